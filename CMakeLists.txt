@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.22)
+project(swarmsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(SWARMSIM_WERROR "treat warnings as errors" ON)
+option(SWARMSIM_BUILD_TESTS "build the test suite" ON)
+option(SWARMSIM_BUILD_BENCHMARKS "build the benchmarks" ON)
+option(SWARMSIM_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# everything lands in the build folder root: build/swarmsim, build/plugins/*.so
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set(SWARMSIM_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/plugins)
+
+add_library(swarmsim_warnings INTERFACE)
+target_compile_options(swarmsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion $<$<BOOL:${SWARMSIM_WERROR}>:-Werror>)
+
+if(SWARMSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(SDL2 REQUIRED CONFIG)
+find_package(SDL2_image CONFIG QUIET)
+if(NOT TARGET SDL2_image::SDL2_image)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(SDL2_IMAGE REQUIRED IMPORTED_TARGET SDL2_image)
+  add_library(SDL2_image::SDL2_image ALIAS PkgConfig::SDL2_IMAGE)
+endif()
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options log log_setup)
+find_package(Threads REQUIRED)
+
+# the git commit goes into run.json
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  OUTPUT_VARIABLE SWARMSIM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT SWARMSIM_GIT_COMMIT)
+  set(SWARMSIM_GIT_COMMIT unknown)
+endif()
+
+include(cmake/SwarmsimPlugin.cmake)
+add_subdirectory(core)
+add_subdirectory(plugins)
+
+if(SWARMSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(SWARMSIM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(tools/bench)
+endif()

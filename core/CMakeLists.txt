@@ -1,0 +1,42 @@
+# the engine library every plugin and the binary link against
+file(GLOB SWARMSIM_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/config/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/world/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sense/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.cpp)
+
+add_library(swarmsim_core SHARED ${SWARMSIM_CORE_SOURCES})
+add_library(swarmsim::core ALIAS swarmsim_core)
+target_include_directories(swarmsim_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(swarmsim_core PRIVATE
+  SWARMSIM_VERSION="${PROJECT_VERSION}" SWARMSIM_GIT_COMMIT="${SWARMSIM_GIT_COMMIT}"
+  SWARMSIM_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/lib/swarmsim/plugins")
+target_link_libraries(swarmsim_core
+  PUBLIC Threads::Threads
+  PRIVATE swarmsim_warnings SDL2::SDL2 SDL2_image::SDL2_image Boost::log Boost::log_setup ${CMAKE_DL_LIBS})
+# boost.log is linked dynamically
+target_compile_definitions(swarmsim_core PRIVATE BOOST_LOG_DYN_LINK)
+set_target_properties(swarmsim_core PROPERTIES OUTPUT_NAME swarmsim)
+
+# internal headers for the tests and tools (not part of the plugin API)
+add_library(swarmsim_core_internal INTERFACE)
+target_include_directories(swarmsim_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swarmsim_core_internal INTERFACE swarmsim_core)
+
+add_executable(swarmsim ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
+target_link_libraries(swarmsim PRIVATE swarmsim_core swarmsim_core_internal swarmsim_warnings
+  Boost::program_options)
+target_compile_definitions(swarmsim PRIVATE SWARMSIM_VERSION="${PROJECT_VERSION}"
+  SWARMSIM_GIT_COMMIT="${SWARMSIM_GIT_COMMIT}")
+set_target_properties(swarmsim PROPERTIES BUILD_RPATH "$ORIGIN")
+
+install(TARGETS swarmsim swarmsim_core EXPORT swarmsimTargets
+  RUNTIME DESTINATION bin LIBRARY DESTINATION lib)
+install(DIRECTORY include/ DESTINATION include)
+install(EXPORT swarmsimTargets NAMESPACE swarmsim:: DESTINATION lib/cmake/swarmsim)
+install(FILES ${PROJECT_SOURCE_DIR}/cmake/SwarmsimPlugin.cmake ${PROJECT_SOURCE_DIR}/cmake/swarmsimConfig.cmake
+  DESTINATION lib/cmake/swarmsim)

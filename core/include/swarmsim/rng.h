@@ -1,0 +1,94 @@
+// swarmsim/rng.h — deterministic random streams.
+//
+// One master seed per run. Every robot and every subsystem draws from its own stream, derived
+// from (master seed, stream kind, index) by SplitMix64 hashing, so a run does not depend on
+// iteration order or thread count. The generator is xoshiro256**; the distributions are our
+// own (not <random>'s, whose output differs between standard libraries).
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+
+namespace swarmsim {
+
+// the kinds of stream; a new subsystem gets a new number, never a reused one.
+enum class StreamKind : uint64_t {
+  RobotPlacement = 1,
+  TokenPlacement = 2,
+  Robot = 3,          // one per robot, handed to its controller
+  PluginWorld = 4,    // one per plugin for world-level logic
+  Engine = 5,
+};
+
+inline uint64_t splitmix64(uint64_t& state) {
+  uint64_t z = (state += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+class Rng {
+ public:
+  Rng() : Rng(0) {}
+  explicit Rng(uint64_t seed) {
+    uint64_t sm = seed;
+    for (auto& word : s_) word = splitmix64(sm);
+  }
+  // the stream (kind, index) of the run with this master seed
+  static Rng stream(uint64_t masterSeed, StreamKind kind, uint64_t index = 0) {
+    uint64_t h = masterSeed;
+    uint64_t a = splitmix64(h);
+    h ^= static_cast<uint64_t>(kind) * 0xD6E8FEB86659FD93ull;
+    uint64_t b = splitmix64(h);
+    h ^= index * 0xA0761D6478BD642Full;
+    uint64_t c = splitmix64(h);
+    return Rng(a ^ (b << 1) ^ (c << 2) ^ index);
+  }
+
+  // xoshiro256**
+  uint64_t next() {
+    const uint64_t result = rotl(s_[1] * 5, 7) * 9;
+    const uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+    return result;
+  }
+  // uniform in [0, 1), 53 bits
+  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+  // uniform in [lo, hi)
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  // uniform integer in [0, n), n > 0 (Lemire's multiply, with rejection for exactness)
+  uint64_t below(uint64_t n) {
+    unsigned __int128 m = static_cast<unsigned __int128>(next()) * n;
+    uint64_t low = static_cast<uint64_t>(m);
+    if (low < n) {
+      const uint64_t threshold = (0 - n) % n;
+      while (low < threshold) {
+        m = static_cast<unsigned __int128>(next()) * n;
+        low = static_cast<uint64_t>(m);
+      }
+    }
+    return static_cast<uint64_t>(m >> 64);
+  }
+  // standard normal, Marsaglia polar method (no cached second value: the stream stays simple)
+  double normal() {
+    double u, v, s;
+    do {
+      u = 2.0 * uniform() - 1.0;
+      v = 2.0 * uniform() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    return u * std::sqrt(-2.0 * std::log(s) / s);
+  }
+  double normal(double mean, double sd) { return mean + sd * normal(); }
+
+ private:
+  static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  uint64_t s_[4];
+};
+
+}  // namespace swarmsim

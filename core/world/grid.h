@@ -1,0 +1,82 @@
+// grid.h — a uniform grid over circle centres, for neighbour, overlap and ray queries.
+//
+// Each item is binned by its centre only; a query for "circles of radius R touching a region"
+// widens the region by R. Items can be inserted and removed one at a time (tokens change a few
+// per step) or the whole grid rebuilt (robots move every step). Within a cell items are kept in
+// no particular order: every query that must be deterministic breaks ties by item index.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace swarmsim {
+
+class UniformGrid {
+ public:
+  UniformGrid() = default;
+  UniformGrid(float width, float height, float cellSize) { reset(width, height, cellSize); }
+
+  void reset(float width, float height, float cellSize) {
+    cell_ = cellSize;
+    inv_ = 1.0f / cellSize;
+    nx_ = std::max(1, static_cast<int>(std::ceil(width / cellSize)));
+    ny_ = std::max(1, static_cast<int>(std::ceil(height / cellSize)));
+    cells_.assign(static_cast<size_t>(nx_) * ny_, {});
+    where_.clear();
+  }
+
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  float cellSize() const { return cell_; }
+  int cellX(float x) const { return std::clamp(static_cast<int>(x * inv_), 0, nx_ - 1); }
+  int cellY(float y) const { return std::clamp(static_cast<int>(y * inv_), 0, ny_ - 1); }
+  const std::vector<int32_t>& cell(int cx, int cy) const { return cells_[cy * nx_ + cx]; }
+
+  void clear() {
+    for (auto& c : cells_) c.clear();
+    std::fill(where_.begin(), where_.end(), -1);
+  }
+  // puts item INDEX (centre x, y) into the grid; an item is in at most one cell
+  void insert(int32_t index, float x, float y) {
+    if (static_cast<size_t>(index) >= where_.size()) where_.resize(index + 1, -1);
+    const int c = cellY(y) * nx_ + cellX(x);
+    cells_[c].push_back(index);
+    where_[index] = c;
+  }
+  void remove(int32_t index) {
+    int& c = where_[index];
+    auto& v = cells_[c];
+    auto it = std::find(v.begin(), v.end(), index);
+    *it = v.back();
+    v.pop_back();
+    c = -1;
+  }
+  bool contains(int32_t index) const {
+    return static_cast<size_t>(index) < where_.size() && where_[index] >= 0;
+  }
+  // rebuilds from scratch with items 0..count-1
+  void rebuild(const float* x, const float* y, int count) {
+    clear();
+    for (int i = 0; i < count; ++i) insert(i, x[i], y[i]);
+  }
+  // calls f(index) for every item whose cell intersects the square [x-r, x+r] x [y-r, y+r]
+  // (a superset of the items within distance r; the caller tests the distance)
+  template <class F>
+  void forEachCandidate(float x, float y, float r, F&& f) const {
+    const int x0 = cellX(x - r), x1 = cellX(x + r);
+    const int y0 = cellY(y - r), y1 = cellY(y + r);
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx)
+        for (int32_t i : cells_[cy * nx_ + cx]) f(i);
+  }
+
+ private:
+  float cell_ = 1, inv_ = 1;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<int32_t>> cells_;
+  std::vector<int> where_;
+};
+
+}  // namespace swarmsim
