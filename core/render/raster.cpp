@@ -1,0 +1,63 @@
+#include "render/raster.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarmsim {
+
+namespace {
+
+// calls f(i, j, squaredDistance) for every pixel of the disc's bounding box inside the view
+template <class F>
+void forEachPixelNear(PixelView view, float cx, float cy, float radius, F&& f) {
+  if (!std::isfinite(cx) || !std::isfinite(cy) || !(radius >= 0)) return;
+  const int x0 = std::max(0, static_cast<int>(std::floor(cx - radius)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(cy - radius)));
+  const int x1 = std::min(view.width - 1, static_cast<int>(std::floor(cx + radius)));
+  const int y1 = std::min(view.height - 1, static_cast<int>(std::floor(cy + radius)));
+  for (int j = y0; j <= y1; ++j) {
+    const float dy = static_cast<float>(j) + 0.5f - cy;
+    for (int i = x0; i <= x1; ++i) {
+      const float dx = static_cast<float>(i) + 0.5f - cx;
+      f(i, j, dx * dx + dy * dy);
+    }
+  }
+}
+
+}  // namespace
+
+void fillDisc(PixelView view, float cx, float cy, float radius, uint32_t colour) {
+  const float r2 = radius * radius;
+  forEachPixelNear(view, cx, cy, radius, [&](int i, int j, float d2) {
+    if (d2 <= r2) view.set(i, j, colour);
+  });
+  // the centre pixel, even for a disc smaller than a pixel
+  if (std::isfinite(cx) && std::isfinite(cy))
+    view.set(static_cast<int>(std::floor(cx)), static_cast<int>(std::floor(cy)), colour);
+}
+
+void drawRing(PixelView view, float cx, float cy, float radius, float thickness, uint32_t colour) {
+  const float outer2 = radius * radius;
+  const float innerRadius = std::max(0.0f, radius - thickness);
+  const float inner2 = innerRadius * innerRadius;
+  forEachPixelNear(view, cx, cy, radius, [&](int i, int j, float d2) {
+    if (d2 <= outer2 && d2 > inner2) view.set(i, j, colour);
+  });
+}
+
+void drawLine(PixelView view, float x0, float y0, float x1, float y1, uint32_t colour) {
+  if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1))
+    return;
+  // sample once per pixel along the longer axis (capped so a wild segment stays cheap)
+  const float dx = x1 - x0, dy = y1 - y0;
+  const float longest = std::max(std::abs(dx), std::abs(dy));
+  const float cap = 4.0f * static_cast<float>(view.width + view.height);
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::min(longest, cap))));
+  for (int k = 0; k <= steps; ++k) {
+    const float t = static_cast<float>(k) / static_cast<float>(steps);
+    view.set(static_cast<int>(std::floor(x0 + t * dx)), static_cast<int>(std::floor(y0 + t * dy)),
+             colour);
+  }
+}
+
+}  // namespace swarmsim

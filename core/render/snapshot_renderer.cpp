@@ -1,0 +1,200 @@
+#include "render/snapshot_renderer.h"
+
+#include <SDL.h>
+#include <SDL_image.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+#include "render/raster.h"
+#include "swarmsim/config.h"
+
+namespace swarmsim {
+
+namespace {
+
+constexpr uint32_t kOpaque = 0xFF000000u;
+constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0f;
+
+PixelView viewOf(SDL_Surface* surface) {
+  return PixelView{static_cast<uint32_t*>(surface->pixels), surface->w, surface->h,
+                   surface->pitch / 4};
+}
+
+// halves each colour channel, keeps alpha
+uint32_t darker(uint32_t colour) {
+  return (colour & kOpaque) | ((colour >> 1) & 0x007F7F7Fu);
+}
+
+SDL_Surface* newSurface(int width, int height) {
+  SDL_Surface* surface = SDL_CreateRGBSurfaceWithFormat(0, width, height, 32,
+                                                        SDL_PIXELFORMAT_ARGB8888);
+  if (!surface)
+    throw std::runtime_error(std::string("snapshot: cannot create a ") + std::to_string(width) +
+                             "x" + std::to_string(height) + " surface: " + SDL_GetError());
+  return surface;
+}
+
+}  // namespace
+
+uint32_t tokenColour(int type, bool positive) {
+  constexpr int paletteSize = static_cast<int>(std::size(kTokenPalette));
+  const uint32_t full = kTokenPalette[((type % paletteSize) + paletteSize) % paletteSize];
+  return positive ? full : darker(full);
+}
+
+uint32_t rayColour(HitKind kind) {
+  switch (kind) {
+    case HitKind::Wall:
+      return 0xFFE08000;
+    case HitKind::Robot:
+      return 0xFFC000C0;
+    case HitKind::Token:
+      return 0xFF00A0A0;
+    case HitKind::Nothing:
+      break;
+  }
+  return 0xFFC8C8C8;
+}
+
+void SnapshotRenderer::SurfaceDeleter::operator()(SDL_Surface* surface) const {
+  SDL_FreeSurface(surface);
+}
+
+SnapshotRenderer::SnapshotRenderer(const Arena& arena,
+                                   const std::filesystem::path& backgroundImage)
+    : width_(arena.width()), height_(arena.height()) {
+  base_.reset(newSurface(width_, height_));
+  image_.reset(newSurface(width_, height_));
+  SDL_FillRect(base_.get(), nullptr, kBackgroundColour);
+
+  // the background image, converted and scaled to the arena, alpha forced opaque
+  if (!backgroundImage.empty()) {
+    SurfacePtr loaded(IMG_Load(backgroundImage.c_str()));
+    if (!loaded)
+      throw ConfigError(backgroundImage.string() + ": cannot load background image (" +
+                        SDL_GetError() + "), expected a PNG file");
+    SurfacePtr converted(SDL_ConvertSurfaceFormat(loaded.get(), SDL_PIXELFORMAT_ARGB8888, 0));
+    if (!converted)
+      throw ConfigError(backgroundImage.string() + ": cannot convert background image (" +
+                        SDL_GetError() + ")");
+    SDL_SetSurfaceBlendMode(converted.get(), SDL_BLENDMODE_NONE);
+    if (SDL_BlitScaled(converted.get(), nullptr, base_.get(), nullptr) != 0)
+      throw std::runtime_error(std::string("snapshot: cannot draw background: ") +
+                               SDL_GetError());
+    PixelView view = viewOf(base_.get());
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) view.set(x, y, view.get(x, y) | kOpaque);
+  }
+
+  // walls on top
+  PixelView view = viewOf(base_.get());
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x)
+      if (arena.wall(x, y)) view.set(x, y, kWallColour);
+}
+
+SnapshotRenderer::~SnapshotRenderer() = default;
+
+void SnapshotRenderer::render(const SnapshotScene& scene) {
+  if (SDL_BlitSurface(base_.get(), nullptr, image_.get(), nullptr) != 0)
+    throw std::runtime_error(std::string("snapshot: cannot copy base image: ") + SDL_GetError());
+  drawTokens(scene);
+  drawRays(scene);
+  drawRobots(scene);
+}
+
+void SnapshotRenderer::drawTokens(const SnapshotScene& scene) {
+  PixelView view = viewOf(image_.get());
+  const float ring = std::min(1.5f, scene.tokenRadius - 1.0f);
+  for (size_t j = 0; j < scene.tokenX.size(); ++j) {
+    if (!scene.tokenAlive.empty() && !scene.tokenAlive[j]) continue;
+    const int type = scene.tokenType[j];
+    const bool positive = type >= 0 && static_cast<size_t>(type) < scene.typePositive.size() &&
+                          scene.typePositive[type] != 0;
+    // a negative token: darker fill and a dark ring (kept off the centre pixel)
+    fillDisc(view, scene.tokenX[j], scene.tokenY[j], scene.tokenRadius, tokenColour(type, positive));
+    if (!positive && ring > 0)
+      drawRing(view, scene.tokenX[j], scene.tokenY[j], scene.tokenRadius, ring, kTokenRingColour);
+  }
+}
+
+void SnapshotRenderer::drawRays(const SnapshotScene& scene) {
+  const size_t perRobot = scene.raySpecs.size();
+  if (perRobot == 0) return;
+  PixelView view = viewOf(image_.get());
+  const size_t robots = std::min(scene.robotX.size(), scene.rayHits.size() / perRobot);
+  for (size_t i = 0; i < robots; ++i) {
+    const float heading = scene.robotHeadingDeg[i] * kDegToRad;
+    const float c = std::cos(heading), s = std::sin(heading);
+    for (size_t k = 0; k < perRobot; ++k) {
+      // origin in the robot frame (forward along the heading, lateral at +90 degrees)
+      const RaySpec& spec = scene.raySpecs[k];
+      const float ox = scene.robotX[i] + spec.forward * c - spec.lateral * s;
+      const float oy = scene.robotY[i] + spec.forward * s + spec.lateral * c;
+      const float angle = heading + spec.angleDeg * kDegToRad;
+      const RayHit& hit = scene.rayHits[i * perRobot + k];
+      drawLine(view, ox, oy, ox + hit.distance * std::cos(angle),
+               oy + hit.distance * std::sin(angle), rayColour(hit.kind));
+    }
+  }
+}
+
+void SnapshotRenderer::drawRobots(const SnapshotScene& scene) {
+  PixelView view = viewOf(image_.get());
+  const float r = scene.robotRadius;
+  for (size_t i = 0; i < scene.robotX.size(); ++i) {
+    const float x = scene.robotX[i], y = scene.robotY[i];
+    const bool active = scene.robotStatus.empty() || scene.robotStatus[i] == RobotStatus::Active;
+    // body: filled with a rim when active, a hollow ring when stopped
+    if (active) {
+      fillDisc(view, x, y, r, kRobotActiveColour);
+      drawRing(view, x, y, r, 1.5f, kRobotOutlineColour);
+    } else {
+      drawRing(view, x, y, r, 2.0f, kRobotStoppedColour);
+    }
+    // heading line from a third of the radius to the rim
+    const float heading = scene.robotHeadingDeg[i] * kDegToRad;
+    const float c = std::cos(heading), s = std::sin(heading);
+    const uint32_t lineColour = active ? kRobotHeadingColour : kRobotStoppedColour;
+    drawLine(view, x + c * r / 3.0f, y + s * r / 3.0f, x + c * (r - 1.0f), y + s * (r - 1.0f),
+             lineColour);
+  }
+}
+
+void SnapshotRenderer::savePng(const std::filesystem::path& path) const {
+  // a temporary name in the same folder, then an atomic rename
+  std::string tempName = ".";
+  tempName += path.filename().string();
+  tempName += ".tmp";
+  tempName += std::to_string(::getpid());
+  std::filesystem::path temp = path;
+  temp.replace_filename(tempName);
+  if (IMG_SavePNG(image_.get(), temp.c_str()) != 0) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw std::runtime_error(path.string() + ": cannot write PNG: " + SDL_GetError());
+  }
+  std::error_code error;
+  std::filesystem::rename(temp, path, error);
+  if (error) {
+    std::error_code ignored;
+    std::filesystem::remove(temp, ignored);
+    throw std::runtime_error(path.string() + ": cannot rename " + temp.string() + ": " +
+                             error.message());
+  }
+}
+
+uint32_t SnapshotRenderer::pixel(int x, int y) const {
+  if (x < 0 || y < 0 || x >= width_ || y >= height_)
+    throw std::out_of_range("snapshot pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                            ") outside the " + std::to_string(width_) + "x" +
+                            std::to_string(height_) + " image");
+  return viewOf(image_.get()).get(x, y);
+}
+
+}  // namespace swarmsim
