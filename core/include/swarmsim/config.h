@@ -88,6 +88,7 @@ struct RawEntry {
 // the result of reading a file and its imports: every entry, with where it came from.
 struct RawProperties {
   std::vector<RawEntry> entries;
+  std::string file;  // the top-level file name, for messages about keys it lacks ("" if none)
   const RawEntry* find(std::string_view key) const;
 };
 
