@@ -1,0 +1,1 @@
+"""swarmsim campaign runner: spec parsing, local and Slurm backends, status, resume."""

@@ -1,0 +1,132 @@
+"""Command line: `campaign run SPEC ...` and `campaign status SPEC ...`.
+
+Exit codes: 0 every run complete (or submitted), 1 some run failed, 2 bad
+spec or usage, 3 the campaign is busy (another runner or live Slurm jobs),
+128 + signal number when interrupted.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from pathlib import Path
+
+from .local import Interrupted, print_dry_run, run_locally
+from .manifest import CampaignBusy, CampaignLock, check_and_write_manifest, record_slurm_job
+from .progress import ProgressLine
+from .rundir import is_complete
+from .slurm import SlurmError, SlurmOptions, active_job_ids, submit, write_submission
+from .spec import CampaignSpec, SpecError, load_spec
+from .status import campaign_status, format_status, status_json
+
+EXIT_OK, EXIT_FAILED_RUNS, EXIT_BAD_INPUT, EXIT_BUSY = 0, 1, 2, 3
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="campaign", description=
+                                     "Run a swarmsim campaign (experiments x seeds) and follow it.")
+    commands = parser.add_subparsers(dest="command", required=True)
+
+    run = commands.add_parser("run", help="run (or resume) every run that is not complete")
+    run.add_argument("spec", help="campaign spec (TOML), e.g. prj/gecco2017/campaign.toml")
+    run.add_argument("--dir", help="campaign folder (default: the spec's campaign.dir)")
+    run.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+                     help="swarmsim processes at once, local backend (default: cores)")
+    run.add_argument("--backend", choices=("local", "slurm"), default="local")
+    run.add_argument("--dry-run", action="store_true",
+                     help="local: print the commands; slurm: write the job script, do not submit")
+    slurm = run.add_argument_group("slurm backend (passed to #SBATCH)")
+    slurm.add_argument("--partition")
+    slurm.add_argument("--time", help="time limit per run, e.g. 04:00:00")
+    slurm.add_argument("--mem", help="memory per run, e.g. 2G")
+    slurm.add_argument("--cpus-per-task", type=int)
+    slurm.add_argument("--array-limit", type=int, help="at most this many array tasks at once")
+
+    status = commands.add_parser("status", help="count runs done, running, failed, to do")
+    status.add_argument("spec")
+    status.add_argument("--dir", help="campaign folder (default: the spec's campaign.dir)")
+    status.add_argument("--json", action="store_true", help="print the counts as JSON")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    arguments = build_parser().parse_args(argv)
+    try:
+        spec = load_spec(arguments.spec)
+        if arguments.dir:
+            spec = spec.with_campaign_dir(Path(arguments.dir))
+        if arguments.command == "status":
+            return status_command(spec, arguments)
+        return run_command(spec, arguments)
+    except SpecError as error:
+        print(f"campaign: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except (CampaignBusy, SlurmError) as error:
+        print(f"campaign: {error}", file=sys.stderr)
+        return EXIT_BUSY if isinstance(error, CampaignBusy) else EXIT_FAILED_RUNS
+
+
+def status_command(spec: CampaignSpec, arguments) -> int:
+    status = campaign_status(spec)
+    print(status_json(status) if arguments.json else format_status(spec, status))
+    return EXIT_OK
+
+
+def run_command(spec: CampaignSpec, arguments) -> int:
+    if arguments.jobs < 1:
+        raise SpecError("--jobs must be at least 1")
+    if not os.access(spec.binary, os.X_OK):
+        raise SpecError(f"simulator {spec.binary} not found or not executable (build it first)")
+    runs = spec.runs()
+    pending = [run for run in runs if not is_complete(run.run_dir)]
+    if arguments.dry_run and arguments.backend == "local":
+        print_dry_run(spec, pending)
+        return EXIT_OK
+    with CampaignLock(spec.campaign_dir):
+        live_jobs = active_job_ids(spec.campaign_dir)
+        if live_jobs:
+            raise CampaignBusy(f"Slurm job(s) {', '.join(live_jobs)} of this campaign are still "
+                               "queued or running; wait for them or scancel them")
+        check_and_write_manifest(spec)
+        # runs finished by anyone before the lock was taken are not run again
+        pending = [run for run in runs if not is_complete(run.run_dir)]
+        print(f"campaign {spec.name}: {len(runs)} runs, {len(runs) - len(pending)} complete, "
+              f"{len(pending)} to run ({arguments.backend}) in {spec.campaign_dir}", file=sys.stderr)
+        if not pending:
+            return EXIT_OK
+        if arguments.backend == "slurm":
+            return run_on_slurm(spec, pending, arguments)
+        return run_here(spec, pending, len(runs), arguments.jobs)
+
+
+def run_here(spec: CampaignSpec, pending, total: int, jobs: int) -> int:
+    progress = ProgressLine()
+    try:
+        outcomes = run_locally(spec, pending, jobs, total - len(pending), total, progress)
+    except Interrupted as interruption:
+        print(f"campaign: stopped by {interruption}; rerun the same command to resume",
+              file=sys.stderr)
+        return 128 + interruption.signal_number
+    failed = [outcome for outcome in outcomes if not outcome.ok]
+    print(f"campaign {spec.name}: {len(outcomes) - len(failed)} run(s) complete, "
+          f"{len(failed)} failed", file=sys.stderr)
+    for outcome in failed:
+        print(f"  failed: {outcome.run.label}: {outcome.reason}; log: {outcome.log_path}",
+              file=sys.stderr)
+    return EXIT_FAILED_RUNS if failed else EXIT_OK
+
+
+def run_on_slurm(spec: CampaignSpec, pending, arguments) -> int:
+    options = SlurmOptions(arguments.partition, arguments.time, arguments.mem,
+                           arguments.cpus_per_task, arguments.array_limit)
+    submission = write_submission(spec, pending, options)
+    if arguments.dry_run:
+        print(f"wrote {submission.script} ({submission.tasks} array tasks, "
+              f"table {submission.task_table}); not submitted")
+        return EXIT_OK
+    job_id = submit(submission)
+    record_slurm_job(spec.campaign_dir, job_id, submission.script, submission.tasks)
+    print(f"submitted Slurm job {job_id}: {submission.tasks} array tasks ({submission.script}); "
+          f"follow with: tools/campaign status {spec.spec_path}")
+    return EXIT_OK

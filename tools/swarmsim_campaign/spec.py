@@ -1,0 +1,264 @@
+"""Campaign description: parse a TOML spec, validate it, resolve it into runs.
+
+A spec names the experiments (properties files, listed or built from a
+product of factors), the seeds, the iteration count, the --set overrides and
+the default campaign folder. Relative paths in the spec are taken from its
+project root: `root` (relative to the spec file), by default the spec's folder.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import itertools
+import string
+import tomllib
+from pathlib import Path
+
+
+class SpecError(Exception):
+    """A campaign spec that cannot be used; the message says why."""
+
+
+# the fields each table of a spec may hold
+CAMPAIGN_FIELDS = {"name", "root", "dir", "binary", "iterations", "seeds", "overrides"}
+EXPERIMENT_FIELDS = {"files", "pattern", "factors"}
+TOP_LEVEL_FIELDS = {"campaign", "experiments"}
+SEED_RANGE_FIELDS = {"first", "last"}
+DEFAULT_BINARY = "build/swarmsim"
+MISSING_FILES_SHOWN = 10
+
+
+@dataclasses.dataclass(frozen=True)
+class Experiment:
+    """One properties file, named by its file stem."""
+
+    name: str
+    properties: Path
+    properties_sha256: str
+
+
+@dataclasses.dataclass(frozen=True)
+class Run:
+    """One (experiment, seed) pair and the folder its swarmsim process writes."""
+
+    experiment: Experiment
+    seed: int
+    run_dir: Path
+
+    @property
+    def label(self) -> str:
+        return f"{self.experiment.name} seed {self.seed}"
+
+
+@dataclasses.dataclass(frozen=True)
+class CampaignSpec:
+    """A validated spec with every path made absolute."""
+
+    spec_path: Path
+    name: str
+    root: Path
+    campaign_dir: Path
+    binary: Path
+    iterations: int
+    seeds: tuple[int, ...]
+    overrides: tuple[tuple[str, str], ...]
+    experiments: tuple[Experiment, ...]
+
+    def runs(self) -> list[Run]:
+        """Every run of the campaign, experiment-major, seeds ascending."""
+        return [
+            Run(experiment, seed, run_dir_of(self.campaign_dir, experiment.name, seed))
+            for experiment in self.experiments
+            for seed in self.seeds
+        ]
+
+    def swarmsim_command(self, run: Run) -> list[str]:
+        """The argv that runs one run (its run dir must be absent or cleared)."""
+        command = [str(self.binary), "-l", str(run.experiment.properties)]
+        for key, value in self.overrides:
+            command += ["--set", f"{key}={value}"]
+        command += ["--seed", str(run.seed), "--iterations", str(self.iterations),
+                    "--out", str(run.run_dir), "--force", "--quiet"]
+        return command
+
+    def with_campaign_dir(self, campaign_dir: Path) -> "CampaignSpec":
+        return dataclasses.replace(self, campaign_dir=campaign_dir.resolve())
+
+
+def run_dir_of(campaign_dir: Path, experiment_name: str, seed: int) -> Path:
+    return campaign_dir / experiment_name / f"seed-{seed}"
+
+
+# ---- loading -------------------------------------------------------------
+
+def load_spec(spec_path: str | Path) -> CampaignSpec:
+    """Reads and validates a spec file; raises SpecError listing every problem."""
+    spec_path = Path(spec_path).resolve()
+    try:
+        with open(spec_path, "rb") as spec_file:
+            document = tomllib.load(spec_file)
+    except FileNotFoundError:
+        raise SpecError(f"{spec_path}: no such spec file") from None
+    except tomllib.TOMLDecodeError as error:
+        raise SpecError(f"{spec_path}: not valid TOML: {error}") from None
+    problems: list[str] = []
+    spec = _resolve(spec_path, document, problems)
+    if problems:
+        raise SpecError(f"{spec_path}: invalid campaign spec:\n  " + "\n  ".join(problems))
+    assert spec is not None
+    return spec
+
+
+def _resolve(spec_path: Path, document: dict, problems: list[str]) -> CampaignSpec | None:
+    _reject_unknown(document, TOP_LEVEL_FIELDS, "", problems)
+    campaign = _table(document, "campaign", problems, required=True)
+    experiments_table = _table(document, "experiments", problems, required=True)
+    _reject_unknown(campaign, CAMPAIGN_FIELDS, "campaign.", problems)
+    _reject_unknown(experiments_table, EXPERIMENT_FIELDS, "experiments.", problems)
+
+    # scalar settings
+    name = _string(campaign, "name", problems, default=spec_path.stem)
+    root = (spec_path.parent / _string(campaign, "root", problems, default=".")).resolve()
+    campaign_dir = root / _string(campaign, "dir", problems, default=f"runs/{name}")
+    binary = root / _string(campaign, "binary", problems, default=DEFAULT_BINARY)
+    iterations = _positive_int(campaign, "iterations", problems)
+    seeds = _seeds(campaign.get("seeds", {"first": 1, "last": 30}), problems)
+    overrides = _overrides(campaign.get("overrides", {}), problems)
+
+    # experiments: the properties files, each checked to exist
+    properties_files = _experiment_files(experiments_table, problems)
+    missing = [str(root / path) for path in properties_files if not (root / path).is_file()]
+    if missing:
+        shown = missing[:MISSING_FILES_SHOWN]
+        more = f"\n    ... and {len(missing) - len(shown)} more" if len(missing) > len(shown) else ""
+        problems.append(f"{len(missing)} experiment file(s) missing:\n    "
+                        + "\n    ".join(shown) + more)
+    names = [Path(path).stem for path in properties_files]
+    duplicates = sorted({n for n in names if names.count(n) > 1})
+    if duplicates:
+        problems.append("experiment names (file stems) repeat: " + ", ".join(duplicates))
+    if problems:
+        return None
+    experiments = tuple(
+        Experiment(Path(path).stem, (root / path).resolve(), _sha256(root / path))
+        for path in properties_files)
+    return CampaignSpec(spec_path, name, root, campaign_dir.resolve(), binary, iterations,
+                        seeds, overrides, experiments)
+
+
+def _experiment_files(table: dict, problems: list[str]) -> list[str]:
+    """Either `files = [...]` or `pattern` with `[experiments.factors]` lists."""
+    has_files, has_pattern = "files" in table, "pattern" in table
+    if has_files == has_pattern:
+        problems.append("experiments: give exactly one of `files` or `pattern` (with `factors`)")
+        return []
+    if has_files:
+        files = table["files"]
+        if not (isinstance(files, list) and files and all(isinstance(f, str) for f in files)):
+            problems.append("experiments.files: must be a non-empty list of paths")
+            return []
+        if "factors" in table:
+            problems.append("experiments.factors: only used with `pattern`")
+        return files
+    return _expand_pattern(table.get("pattern"), table.get("factors"), problems)
+
+
+def _expand_pattern(pattern, factors, problems: list[str]) -> list[str]:
+    """The product of the factor values substituted into the {placeholders} of pattern."""
+    if not isinstance(pattern, str):
+        problems.append("experiments.pattern: must be a string")
+        return []
+    if not isinstance(factors, dict) or not factors:
+        problems.append("experiments.factors: a table of factor = [values] is required with pattern")
+        return []
+    placeholders = {field for _, field, _, _ in string.Formatter().parse(pattern) if field}
+    if placeholders != set(factors):
+        problems.append(f"experiments: pattern placeholders {sorted(placeholders)} "
+                        f"differ from factors {sorted(factors)}")
+        return []
+    for factor, values in factors.items():
+        if not (isinstance(values, list) and values
+                and all(isinstance(v, (str, int)) and not isinstance(v, bool) for v in values)):
+            problems.append(f"experiments.factors.{factor}: must be a non-empty list "
+                            "of strings or integers")
+            return []
+    names = list(factors)
+    return [pattern.format(**dict(zip(names, combination)))
+            for combination in itertools.product(*(factors[n] for n in names))]
+
+
+def _seeds(value, problems: list[str]) -> tuple[int, ...]:
+    """`seeds = [1, 2, 5]` or `seeds = {first = 1, last = 30}`."""
+    if isinstance(value, dict):
+        _reject_unknown(value, SEED_RANGE_FIELDS, "campaign.seeds.", problems)
+        first, last = value.get("first"), value.get("last")
+        if not (_is_int(first) and _is_int(last) and 0 <= first <= last):
+            problems.append("campaign.seeds: {first, last} must be integers with 0 <= first <= last")
+            return ()
+        return tuple(range(first, last + 1))
+    if isinstance(value, list) and value and all(_is_int(s) and s >= 0 for s in value):
+        if len(set(value)) != len(value):
+            problems.append("campaign.seeds: a seed is listed twice")
+        return tuple(value)
+    problems.append("campaign.seeds: must be a non-empty list of integers >= 0 or {first, last}")
+    return ()
+
+
+def _overrides(value, problems: list[str]) -> tuple[tuple[str, str], ...]:
+    """A table KEY = value, each passed as --set KEY=VALUE (booleans as true/false)."""
+    if not isinstance(value, dict):
+        problems.append("campaign.overrides: must be a table of key = value")
+        return ()
+    pairs = []
+    for key, setting in value.items():
+        if isinstance(setting, bool):
+            pairs.append((key, "true" if setting else "false"))
+        elif isinstance(setting, (str, int, float)):
+            pairs.append((key, str(setting)))
+        else:
+            problems.append(f"campaign.overrides.{key}: must be a string, number or boolean")
+    return tuple(pairs)
+
+
+# ---- small field readers -------------------------------------------------
+
+def _reject_unknown(table: dict, known: set[str], prefix: str, problems: list[str]) -> None:
+    for field in sorted(set(table) - known):
+        problems.append(f"unknown field `{prefix}{field}` (known: {', '.join(sorted(known))})")
+
+
+def _table(document: dict, field: str, problems: list[str], required: bool) -> dict:
+    value = document.get(field)
+    if value is None:
+        if required:
+            problems.append(f"missing table [{field}]")
+        return {}
+    if not isinstance(value, dict):
+        problems.append(f"`{field}` must be a table")
+        return {}
+    return value
+
+
+def _string(table: dict, field: str, problems: list[str], default: str) -> str:
+    value = table.get(field, default)
+    if not isinstance(value, str) or not value:
+        problems.append(f"campaign.{field}: must be a non-empty string")
+        return default
+    return value
+
+
+def _positive_int(table: dict, field: str, problems: list[str]) -> int:
+    value = table.get(field)
+    if not (_is_int(value) and value > 0):
+        problems.append(f"campaign.{field}: a positive integer is required")
+        return 1
+    return value
+
+
+def _is_int(value) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
