@@ -1,0 +1,110 @@
+"""Resume on a tiny real campaign (config/wander.properties): kill the runner
+with SIGKILL or SIGTERM mid-campaign, rerun, and every run is complete exactly
+once with outputs identical to an uninterrupted campaign."""
+
+import json
+import signal
+import unittest
+
+from campaign_testlib import (WANDER_PROPERTIES, CampaignTestCase, campaign, completed_run_dirs,
+                              run_json, start_campaign, swarmsim_processes_writing_to, wait_until,
+                              write_spec)
+
+SEEDS = [1, 2, 3, 4, 5, 6]
+RUN_NAMES = [f"wander/seed-{seed}" for seed in SEEDS]
+# long enough that a kill lands while runs are going, short enough for the test budget
+ITERATIONS = 1500
+
+
+class ResumeTest(CampaignTestCase):
+    def setUp(self):
+        super().setUp()
+        self.spec = write_spec(self.folder, [WANDER_PROPERTIES], SEEDS, ITERATIONS)
+
+    def reference_campaign(self):
+        """The same campaign run without interruption into its own folder."""
+        reference_dir = self.folder / "reference"
+        result = campaign("run", self.spec, "--dir", reference_dir, "--jobs", "2")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(len(completed_run_dirs(reference_dir)), len(SEEDS))
+        return reference_dir
+
+    def interrupt_mid_campaign(self, campaign_dir, signal_number):
+        """Starts the runner, waits for a first complete run, sends the signal."""
+        runner = start_campaign("run", self.spec, "--dir", campaign_dir, "--jobs", "2")
+        started = wait_until(lambda: len(completed_run_dirs(campaign_dir)) >= 1, timeout=60,
+                             interval=0.01)
+        self.assertTrue(started, "no run completed within 60 s")
+        runner.send_signal(signal_number)
+        _, stderr = runner.communicate(timeout=30)
+        return runner.returncode, stderr
+
+    def assert_resumes_exactly_once(self, campaign_dir, reference_dir):
+        """After an interruption: children gone, rerun completes only what was not complete."""
+        # the killed runner's swarmsim children die with it
+        self.assertTrue(wait_until(lambda: not swarmsim_processes_writing_to(campaign_dir), 5),
+                        f"orphan swarmsim processes: {swarmsim_processes_writing_to(campaign_dir)}")
+        done_before = completed_run_dirs(campaign_dir)
+        self.assertLess(len(done_before), len(SEEDS), "the runner finished before the kill")
+        stamps = {d: (d / "run.json").stat().st_mtime_ns for d in done_before}
+
+        status = campaign("status", self.spec, "--dir", campaign_dir, "--json")
+        counts = json.loads(status.stdout)
+        self.assertEqual((counts["done"], counts["running"], counts["failed"], counts["to do"]),
+                         (len(done_before), 0, 0, len(SEEDS) - len(done_before)))
+
+        resumed = campaign("run", self.spec, "--dir", campaign_dir, "--jobs", "2")
+        self.assertEqual(resumed.returncode, 0, resumed.stderr)
+        self.assertIn(f"{len(done_before)} complete, {len(SEEDS) - len(done_before)} to run",
+                      resumed.stderr)
+        # runs complete before the kill were not run again
+        for run_dir, stamp in stamps.items():
+            self.assertEqual((run_dir / "run.json").stat().st_mtime_ns, stamp, run_dir)
+        self.assertEqual(len(completed_run_dirs(campaign_dir)), len(SEEDS))
+        self.assertSameOutputs(reference_dir, campaign_dir, RUN_NAMES)
+
+        # a third run has nothing left to do
+        again = campaign("run", self.spec, "--dir", campaign_dir)
+        self.assertEqual(again.returncode, 0, again.stderr)
+        self.assertIn(f"{len(SEEDS)} complete, 0 to run", again.stderr)
+
+    # SIGKILL: the runner cannot clean up; PR_SET_PDEATHSIG takes its children down
+    def test_sigkill_then_resume(self):
+        reference_dir = self.reference_campaign()
+        campaign_dir = self.folder / "killed"
+        returncode, _ = self.interrupt_mid_campaign(campaign_dir, signal.SIGKILL)
+        self.assertEqual(returncode, -signal.SIGKILL)
+        self.assert_resumes_exactly_once(campaign_dir, reference_dir)
+
+    # SIGTERM (and SIGINT alike): the runner stops its children and exits 128 + 15
+    def test_sigterm_then_resume(self):
+        reference_dir = self.reference_campaign()
+        campaign_dir = self.folder / "terminated"
+        returncode, stderr = self.interrupt_mid_campaign(campaign_dir, signal.SIGTERM)
+        self.assertEqual(returncode, 128 + signal.SIGTERM, stderr)
+        self.assertIn("stopped by SIGTERM", stderr)
+        self.assert_resumes_exactly_once(campaign_dir, reference_dir)
+
+    # a runner working on a folder keeps a second one out (exit 3)
+    def test_second_runner_is_refused(self):
+        campaign_dir = self.folder / "busy"
+        runner = start_campaign("run", self.spec, "--dir", campaign_dir, "--jobs", "1")
+        try:
+            # swarmsim marks its run dir "running" once it has started
+            self.assertTrue(wait_until(lambda: any(
+                (run_json(d.parent) or {}).get("status") == "running"
+                for d in campaign_dir.glob("wander/seed-*/run.json")), 30))
+            second = campaign("run", self.spec, "--dir", campaign_dir)
+            self.assertEqual(second.returncode, 3, second.stderr)
+            self.assertIn("another runner is working on", second.stderr)
+            status = json.loads(campaign("status", self.spec, "--dir", campaign_dir, "--json").stdout)
+            self.assertTrue(status["local_runner"])
+            self.assertEqual(status["running"], 1)
+        finally:
+            runner.send_signal(signal.SIGINT)
+            runner.communicate(timeout=30)
+        self.assertEqual(runner.returncode, 128 + signal.SIGINT)
+
+
+if __name__ == "__main__":
+    unittest.main()

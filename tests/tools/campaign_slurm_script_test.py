@@ -1,0 +1,94 @@
+"""The Slurm job array without Slurm: the task table mapping, the #SBATCH lines,
+--dry-run, and the job script run by hand as array task N (real swarmsim)."""
+
+import os
+import subprocess
+import unittest
+
+from campaign_testlib import WANDER_PROPERTIES, CampaignTestCase, campaign, run_json, write_spec
+
+from swarmsim_campaign.slurm import SlurmOptions, job_script, read_task_table, write_task_table
+from swarmsim_campaign.spec import load_spec
+
+
+class TaskTableTest(CampaignTestCase):
+    needs_simulator = False
+
+    # task ids 0..K-1 map to the runs in order and read back unchanged
+    def test_table_round_trip(self):
+        spec = load_spec(write_spec(self.folder, [WANDER_PROPERTIES], [2, 7, 9], 10))
+        runs = spec.runs()
+        table = self.folder / "tasks.tsv"
+        write_task_table(table, runs)
+        rows = read_task_table(table)
+        self.assertEqual(sorted(rows), [0, 1, 2])
+        for task_id, run in enumerate(runs):
+            self.assertEqual(rows[task_id], {
+                "task_id": str(task_id), "experiment": "wander", "seed": str(run.seed),
+                "run_dir": str(run.run_dir), "properties": str(WANDER_PROPERTIES)})
+
+    # the array covers exactly the K tasks and the options become #SBATCH lines
+    def test_script_header(self):
+        spec = load_spec(write_spec(self.folder, [WANDER_PROPERTIES], [1, 2, 3, 4, 5], 10,
+                                    overrides={"gWanderSpeed": "0.5 "}))
+        script = job_script(spec, self.folder / "sub", 5,
+                            SlurmOptions(partition="debug", time="01:00:00", mem="1G",
+                                         cpus_per_task=1, array_limit=2))
+        lines = script.splitlines()
+        self.assertEqual(lines[0], "#!/bin/bash")
+        for expected in ("#SBATCH --array=0-4%2", "#SBATCH --partition=debug",
+                         "#SBATCH --time=01:00:00", "#SBATCH --mem=1G", "#SBATCH --cpus-per-task=1"):
+            self.assertIn(expected, lines)
+        self.assertIn("--set 'gWanderSpeed=0.5 '", script)
+        no_options = job_script(spec, self.folder / "sub", 5, SlurmOptions())
+        self.assertIn("#SBATCH --array=0-4", no_options.splitlines())
+        self.assertNotIn("--partition", no_options)
+
+
+class JobScriptTest(CampaignTestCase):
+    # --dry-run writes the script for the pending runs only and submits nothing
+    def test_dry_run_then_run_task_by_hand(self):
+        spec_path = write_spec(self.folder, [WANDER_PROPERTIES], [1, 2, 3], 300)
+        campaign_dir = self.folder / "campaign"
+        # run seed 2 locally first: the array then covers seeds 1 and 3
+        local = campaign("run", spec_path, "--jobs", "1")
+        self.assertEqual(local.returncode, 0, local.stderr)
+        (campaign_dir / "wander" / "seed-1").rename(self.folder / "local-seed-1")
+        import shutil
+        shutil.rmtree(campaign_dir / "wander" / "seed-3")
+
+        result = campaign("run", spec_path, "--backend", "slurm", "--dry-run")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        scripts = list((campaign_dir / "slurm").glob("*/job.sh"))
+        self.assertEqual(len(scripts), 1)
+        self.assertIn("#SBATCH --array=0-1", scripts[0].read_text().splitlines())
+        rows = read_task_table(scripts[0].parent / "tasks.tsv")
+        self.assertEqual([(row["task_id"], row["seed"]) for row in rows.values()], [("0", "1"), ("1", "3")])
+        self.assertFalse((campaign_dir / ".runner" / "slurm-jobs.json").exists())
+
+        # task 0 runs seed 1 as the local runner did: same outputs
+        environment = dict(os.environ, SLURM_ARRAY_TASK_ID="0", SLURM_JOB_ID="test")
+        task = subprocess.run(["bash", str(scripts[0])], env=environment, capture_output=True,
+                              text=True, timeout=120)
+        self.assertEqual(task.returncode, 0, task.stderr)
+        self.assertIn("wander seed 1: complete", task.stdout)
+        self.assertEqual(run_json(campaign_dir / "wander" / "seed-1")["status"], "complete")
+        self.assertIsNone(run_json(campaign_dir / "wander" / "seed-3"))
+        (self.folder / "reference").mkdir()
+        (self.folder / "local-seed-1").rename(self.folder / "reference" / "seed-1")
+        self.assertSameOutputs(self.folder / "reference", campaign_dir / "wander", ["seed-1"])
+
+        # a task whose run is complete leaves it alone; an unknown task id fails
+        mtime = (campaign_dir / "wander" / "seed-1" / "run.json").stat().st_mtime_ns
+        again = subprocess.run(["bash", str(scripts[0])], env=environment, capture_output=True,
+                               text=True, timeout=60)
+        self.assertIn("already complete", again.stdout)
+        self.assertEqual((campaign_dir / "wander" / "seed-1" / "run.json").stat().st_mtime_ns, mtime)
+        unknown = subprocess.run(["bash", str(scripts[0])], capture_output=True, text=True,
+                                 env=dict(os.environ, SLURM_ARRAY_TASK_ID="5"), timeout=60)
+        self.assertEqual(unknown.returncode, 2)
+        self.assertIn("task 5 is not in", unknown.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
