@@ -59,8 +59,15 @@ class FailedRunTest(CampaignTestCase):
         self.assertEqual(rerun.returncode, 1)
         self.assertIn("2 complete, 2 to run", rerun.stderr)
 
-        # once the experiment file changes, the folder's old runs no longer match it
+        # fixed (none of its runs is complete), the rerun completes them
         self.broken.write_text(wander_copy())
+        fixed = campaign("run", self.spec, "--jobs", "2")
+        self.assertEqual(fixed.returncode, 0, fixed.stderr)
+        self.assertEqual(len(completed_run_dirs(self.campaign_dir)), 4)
+        self.assertFalse(list((self.campaign_dir / ".runner").rglob("*.failure.json")))
+
+        # changed again, now that its runs are complete, the folder is refused
+        self.broken.write_text(wander_copy() + "\ngWanderSpeed = 0.5\n")
         refused = campaign("run", self.spec)
         self.assertEqual(refused.returncode, 2)
         self.assertIn("experiment broken: properties file changed", refused.stderr)

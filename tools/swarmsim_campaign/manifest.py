@@ -16,7 +16,7 @@ import socket
 import time
 from pathlib import Path
 
-from .rundir import RUNNER_DIR, write_json_atomically
+from .rundir import RUNNER_DIR, is_complete, write_json_atomically
 from .spec import CampaignSpec, SpecError
 
 MANIFEST = "campaign.json"
@@ -67,7 +67,8 @@ def check_and_write_manifest(spec: CampaignSpec) -> None:
     """Refuses a campaign folder made with other settings, then records this spec."""
     earlier = read_manifest(spec.campaign_dir)
     if earlier is not None:
-        conflicts = _conflicts(earlier, manifest_document(spec))
+        with_complete_runs = {run.experiment.name for run in spec.runs() if is_complete(run.run_dir)}
+        conflicts = _conflicts(earlier, manifest_document(spec), with_complete_runs)
         if conflicts:
             raise SpecError(
                 f"{spec.campaign_dir} holds a campaign run with other settings "
@@ -75,8 +76,9 @@ def check_and_write_manifest(spec: CampaignSpec) -> None:
     write_json_atomically(spec.campaign_dir / MANIFEST, manifest_document(spec))
 
 
-def _conflicts(earlier: dict, now: dict) -> list[str]:
-    """Differences that would make the runs already there unlike the new ones."""
+def _conflicts(earlier: dict, now: dict, with_complete_runs: set[str]) -> list[str]:
+    """Differences that would make the runs already there unlike the new ones
+    (an experiment file may change while none of its runs is complete)."""
     conflicts = []
     for field in ("iterations", "overrides"):
         if earlier.get(field) != now[field]:
@@ -84,7 +86,8 @@ def _conflicts(earlier: dict, now: dict) -> list[str]:
     earlier_hashes = {e["name"]: e.get("properties_sha256") for e in earlier.get("experiments", [])}
     for experiment in now["experiments"]:
         name = experiment["name"]
-        if name in earlier_hashes and earlier_hashes[name] != experiment["properties_sha256"]:
+        if name in with_complete_runs and name in earlier_hashes \
+                and earlier_hashes[name] != experiment["properties_sha256"]:
             conflicts.append(f"experiment {name}: properties file changed")
     return conflicts
 

@@ -1,0 +1,180 @@
+#!/usr/bin/env bash
+# Runs a tiny campaign through a real, private Slurm started here (slurmctld and
+# slurmd on this machine, config and state in a temporary folder) and checks that
+# its results are identical to the same campaign run by the local backend.
+# Exit codes: 0 passed, 1 failed, 77 skipped (the reason is printed; CTest
+# SKIP_RETURN_CODE 77). Needs root (the daemons run as SlurmUser=root);
+# installs slurmctld, slurmd and slurm-client from Debian when missing.
+set -euo pipefail
+
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+python=/usr/bin/python3
+campaign=("$python" "$repo/tools/campaign")
+binary=${SWARMSIM_BINARY:-$repo/build/swarmsim}
+seeds="[1, 2, 3]"
+iterations=400
+
+skip() { echo "SKIPPED: $*"; exit 77; }
+fail() { echo "FAILED: $*" >&2; exit 1; }
+note() { echo "slurm test: $*"; }
+
+# ---- can it run here? ------------------------------------------------------
+[[ $(id -u) -eq 0 ]] || skip "needs root to start slurmctld and slurmd"
+[[ -x $binary ]] || fail "$binary is not built"
+if ! command -v slurmctld >/dev/null || ! command -v slurmd >/dev/null \
+    || ! command -v sbatch >/dev/null; then
+  note "installing slurmctld slurmd slurm-client"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get install -y -qq slurmctld slurmd slurm-client >/dev/null 2>&1 \
+    || { apt-get update -qq >/dev/null 2>&1 \
+         && apt-get install -y -qq slurmctld slurmd slurm-client >/dev/null 2>&1; } \
+    || skip "could not install Debian's slurmctld slurmd slurm-client"
+fi
+
+# ---- a private Slurm in a temporary folder, stopped on exit ----------------------
+work=$(mktemp -d /tmp/swarmsim-slurm-test.XXXXXX)
+daemon_pids=()
+cleanup() {
+  local status=$?
+  if ((${#daemon_pids[@]})); then
+    scancel --quiet --user=root >/dev/null 2>&1 || true
+    for pid in "${daemon_pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+    for pid in "${daemon_pids[@]}"; do
+      for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+      kill -9 "$pid" 2>/dev/null || true
+    done
+  fi
+  if [[ $status -ne 0 && $status -ne 77 ]]; then
+    for log in "$work"/slurmctld.log "$work"/slurmd.log; do
+      [[ -f $log ]] && { echo "---- tail of $log" >&2; tail -n 20 "$log" >&2; }
+    done
+  fi
+  rm -rf "$work"
+  exit "$status"
+}
+trap cleanup EXIT
+trap 'exit 130' INT TERM
+
+# two free TCP ports for slurmctld and slurmd
+read -r controller_port node_port < <("$python" - <<'EOF'
+import socket
+sockets = [socket.socket() for _ in range(2)]
+for s in sockets:
+    s.bind(("127.0.0.1", 0))
+print(*(s.getsockname()[1] for s in sockets))
+EOF
+)
+mkdir -p "$work/state" "$work/spool"
+cpus=$(nproc)
+export SLURM_CONF=$work/slurm.conf
+cat > "$SLURM_CONF" <<EOF
+ClusterName=swarmsimtest
+SlurmctldHost=localhost
+SlurmctldPort=$controller_port
+SlurmdPort=$node_port
+AuthType=auth/none
+CredType=cred/none
+SlurmUser=root
+SlurmdUser=root
+StateSaveLocation=$work/state
+SlurmdSpoolDir=$work/spool
+SlurmctldPidFile=$work/slurmctld.pid
+SlurmdPidFile=$work/slurmd.pid
+SlurmctldLogFile=$work/slurmctld.log
+SlurmdLogFile=$work/slurmd.log
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core
+ReturnToService=2
+MpiDefault=none
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+NodeName=localhost NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=1000 State=UNKNOWN
+PartitionName=debug Nodes=localhost Default=YES MaxTime=INFINITE State=UP
+EOF
+
+slurmctld -D -f "$SLURM_CONF" >"$work/slurmctld.out" 2>&1 &
+daemon_pids+=($!)
+slurmd -D -f "$SLURM_CONF" -N localhost >"$work/slurmd.out" 2>&1 &
+daemon_pids+=($!)
+for _ in $(seq 100); do
+  [[ $(sinfo -h -N -o %t 2>/dev/null) == idle ]] && break
+  for pid in "${daemon_pids[@]}"; do
+    kill -0 "$pid" 2>/dev/null && continue
+    if grep -qs "Address already in use" "$work"/*.out "$work"/*.log; then
+      skip "a Slurm port is busy: $(grep -hs "Address already in use" "$work"/*.out "$work"/*.log | head -n 1)"
+    fi
+    fail "a Slurm daemon exited at start: $(tail -n 5 "$work"/*.out 2>/dev/null)"
+  done
+  sleep 0.2
+done
+[[ $(sinfo -h -N -o %t) == idle ]] || skip "the Slurm node never became idle: $(sinfo -N 2>&1)"
+note "Slurm is up (ports $controller_port, $node_port; $cpus CPUs)"
+
+# ---- the same tiny campaign, by Slurm and locally ---------------------------------
+spec=$work/tiny.toml
+cat > "$spec" <<EOF
+[campaign]
+name = "slurm-test"
+root = "$repo"
+dir = "$work/by-slurm"
+binary = "$binary"
+iterations = $iterations
+seeds = $seeds
+
+[experiments]
+files = ["config/wander.properties"]
+EOF
+
+wait_for_queue() {
+  for _ in $(seq 600); do
+    [[ -z $(squeue -h -o %i) ]] && return 0
+    sleep 0.2
+  done
+  fail "the Slurm jobs did not finish within 120 s: $(squeue)"
+}
+status_counts() {  # prints "done running failed todo"
+  "${campaign[@]}" status "$spec" --dir "$1" --json \
+    | "$python" -c 'import json,sys; c=json.load(sys.stdin); print(c["done"], c["running"], c["failed"], c["to do"])'
+}
+
+"${campaign[@]}" run "$spec" --backend slurm --partition debug --time 00:10:00 --mem 100M \
+  --cpus-per-task 1 | tee "$work/submit.txt"
+grep -q "submitted Slurm job [0-9]*: 3 array tasks" "$work/submit.txt" || fail "submission: $(cat "$work/submit.txt")"
+wait_for_queue
+[[ $(status_counts "$work/by-slurm") == "3 0 0 0" ]] || fail "status after Slurm: $(status_counts "$work/by-slurm")"
+note "3 array tasks complete"
+
+"${campaign[@]}" run "$spec" --dir "$work/local" --jobs 2
+[[ $(status_counts "$work/local") == "3 0 0 0" ]] || fail "status after the local run"
+
+compare_campaigns() {
+  "$python" - "$1" "$2" "$repo/tests/tools" <<'EOF'
+import sys
+from pathlib import Path
+sys.path.insert(0, sys.argv[3])
+from campaign_testlib import deterministic_outputs
+a, b = Path(sys.argv[1]), Path(sys.argv[2])
+runs = sorted(p.parent.relative_to(a) for p in a.glob("*/seed-*/run.json"))
+assert runs, f"no runs in {a}"
+for run in runs:
+    outputs_a, outputs_b = deterministic_outputs(a / run), deterministic_outputs(b / run)
+    assert any(name.endswith(".csv") for name in outputs_a), f"{run}: no CSV output"
+    differing = sorted(n for n in set(outputs_a) | set(outputs_b) if outputs_a.get(n) != outputs_b.get(n))
+    assert not differing, f"{run}: {differing} differ"
+print(f"{len(runs)} runs identical: " + ", ".join(map(str, runs)))
+EOF
+}
+compare_campaigns "$work/by-slurm" "$work/local" || fail "Slurm and local results differ"
+
+# ---- resume through Slurm: only the missing run is submitted again ----------------
+rm -rf "$work/by-slurm/wander/seed-2"
+[[ $(status_counts "$work/by-slurm") == "2 0 0 1" ]] || fail "status with one run removed"
+"${campaign[@]}" run "$spec" --backend slurm | tee "$work/resubmit.txt"
+grep -q "1 array tasks" "$work/resubmit.txt" || fail "resubmission: $(cat "$work/resubmit.txt")"
+wait_for_queue
+[[ $(status_counts "$work/by-slurm") == "3 0 0 0" ]] || fail "status after the resubmission"
+compare_campaigns "$work/by-slurm" "$work/local" || fail "resumed Slurm results differ"
+
+echo "slurm test: PASSED"
