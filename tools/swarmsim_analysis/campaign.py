@@ -1,0 +1,173 @@
+"""A campaign folder: <campaign>/<experiment>/seed-<n>/ run folders, loaded and checked.
+
+Only runs whose run.json says "complete" and whose logs are all there are used; every other
+run is kept in the list with the reason it is excluded, so the report can name it.
+"""
+
+from dataclasses import dataclass, field
+from pathlib import Path
+import re
+
+import pandas as pd
+
+from .design import (ENVIRONMENT_TOKENS, EXPERIMENT_NAME_FORM, Factors, environment_levels,
+                     parse_experiment_name, season_length_levels, variant_levels)
+from .logs import InputError, property_number, read_epochs, read_properties, read_run_json, read_seasons
+
+SEED_FOLDER = re.compile(r"^seed-(\d+)$")
+END_VALUE_KEY = "end_total_token_ratio"
+
+
+@dataclass
+class Run:
+    """One run folder and what the analysis could read from it."""
+
+    experiment: str
+    factors: Factors | None
+    seed: int
+    path: Path
+    status: str  # complete, running, failed, or "missing" when there is no run.json
+    exclusion: str | None = None  # why the run is left out; None when it is used
+    end_value: float | None = None  # None: undefined (nothing collected at the end)
+    error: str | None = None
+    info: dict = field(default_factory=dict)
+    properties: dict = field(default_factory=dict)
+    epochs: pd.DataFrame | None = None
+    seasons: pd.DataFrame | None = None
+
+    @property
+    def included(self) -> bool:
+        return self.exclusion is None
+
+    @property
+    def has_end_value(self) -> bool:
+        return self.included and self.end_value is not None
+
+
+@dataclass
+class Campaign:
+    """All run folders of a campaign, and notes on anything unusual found while reading."""
+
+    path: Path
+    runs: list[Run]
+    notes: list[str]
+
+    # experiment names: the factorial ones in table order, then the others
+    def experiments(self) -> list[str]:
+        names = {run.experiment: run.factors for run in self.runs}
+        order = {"environment": environment_levels(self.present("environment")),
+                 "variant": variant_levels(self.present("variant"))}
+
+        def key(name):
+            factors = names[name]
+            if factors is None:
+                return (1, "", 0, 0, name)
+            return (0, order["environment"].index(factors.environment), factors.season_length,
+                    order["variant"].index(factors.variant), name)
+        return sorted(names, key=key)
+
+    def runs_of(self, experiment: str) -> list[Run]:
+        return [run for run in self.runs if run.experiment == experiment]
+
+    # the levels of one factor that appear in the campaign
+    def present(self, factor: str) -> set:
+        return {getattr(run.factors, factor) for run in self.runs if run.factors is not None}
+
+    def levels(self, factor: str) -> list:
+        choose = {"environment": environment_levels, "season_length": season_length_levels,
+                  "variant": variant_levels}[factor]
+        return choose(self.present(factor))
+
+    # the end values of the used runs of one experiment (None: no such experiment)
+    def end_values(self, factors: Factors) -> list[float] | None:
+        runs = [run for run in self.runs if run.factors == factors]
+        if not runs:
+            return None
+        return [run.end_value for run in runs if run.has_end_value]
+
+    def factorial_runs(self) -> list[Run]:
+        return [run for run in self.runs if run.factors is not None]
+
+
+# every run folder under PATH; SKIP lists folders (such as the output folder) to pass over
+def load_campaign(path: Path, skip=()) -> Campaign:
+    path = Path(path)
+    if not path.is_dir():
+        raise InputError(f"{path}: not a folder")
+    skip = {Path(folder).resolve() for folder in skip}
+    runs, notes = [], []
+    for experiment_dir in sorted(p for p in path.iterdir() if p.is_dir()):
+        if experiment_dir.resolve() in skip or experiment_dir.name.startswith("."):
+            continue
+        seed_dirs = sorted((d for d in experiment_dir.iterdir()
+                            if d.is_dir() and SEED_FOLDER.match(d.name)),
+                           key=lambda d: int(SEED_FOLDER.match(d.name)[1]))
+        if not seed_dirs:
+            notes.append(f"folder '{experiment_dir.name}' holds no seed-<n> run folders; ignored")
+            continue
+        factors = parse_experiment_name(experiment_dir.name)
+        if factors is None:
+            notes.append(f"experiment '{experiment_dir.name}' is not named "
+                         f"{EXPERIMENT_NAME_FORM}: it is listed in results.csv and the box "
+                         "plots but left out of the tables and the p − n figures")
+        for seed_dir in seed_dirs:
+            runs.append(load_run(experiment_dir.name, factors, seed_dir, notes))
+    if not runs:
+        raise InputError(f"{path}: not a campaign folder: no <experiment>/seed-<n>/ run folders")
+    notes.extend(_configuration_notes(runs))
+    return Campaign(path=path, runs=runs, notes=notes)
+
+
+# one run folder; NOTES collects anything odd that does not exclude the run
+def load_run(experiment: str, factors: Factors | None, seed_dir: Path, notes: list) -> Run:
+    seed = int(SEED_FOLDER.match(seed_dir.name)[1])
+    run_json = seed_dir / "run.json"
+    if not run_json.is_file():
+        return Run(experiment, factors, seed, seed_dir, "missing",
+                   exclusion="no run.json (not started, or killed before writing it)")
+    info = read_run_json(run_json)
+    run = Run(experiment, factors, seed, seed_dir, info["status"], info=info,
+              error=info.get("error"))
+    if info.get("seed") is not None and info.get("seed") != seed:
+        notes.append(f"{experiment}/{seed_dir.name}: run.json says seed {info.get('seed')}")
+    # only complete runs with all their logs are used
+    if run.status == "running":
+        run.exclusion = "still running"
+        return run
+    if run.status == "failed":
+        run.exclusion = f"failed: {run.error or 'no error message'}"
+        return run
+    missing = [name for name in ("epochs.csv", "seasons.csv") if not (seed_dir / name).is_file()]
+    if missing:
+        run.exclusion = f"complete, but {' and '.join(missing)} missing"
+        return run
+    if END_VALUE_KEY not in info["results"]:
+        run.exclusion = f"complete, but run.json has no results.{END_VALUE_KEY}"
+        return run
+    run.end_value = info["results"][END_VALUE_KEY]
+    run.epochs = read_epochs(seed_dir / "epochs.csv")
+    run.seasons = read_seasons(seed_dir / "seasons.csv")
+    if (seed_dir / "config.properties").is_file():
+        run.properties = read_properties(seed_dir / "config.properties")
+    return run
+
+
+# the resolved configuration should match the experiment name
+def _configuration_notes(runs: list[Run]) -> list[str]:
+    notes = set()
+    for run in runs:
+        if run.factors is None or not run.properties:
+            continue
+        expected = {"gSeasonLength": run.factors.season_length}
+        if run.factors.environment in ENVIRONMENT_TOKENS:
+            count, value = ENVIRONMENT_TOKENS[run.factors.environment]
+            expected.update(gTokenCount=count, gTokenValue=value)
+        for key, wanted in expected.items():
+            found = property_number(run.properties, key)
+            if found is not None and found != wanted:
+                notes.add(f"{run.experiment}: config.properties has {key} = {found:g}, "
+                          f"the name implies {wanted}")
+        mode = run.properties.get("gLearningMode")
+        if mode is not None and mode != run.factors.variant:
+            notes.add(f"{run.experiment}: config.properties has gLearningMode = {mode}")
+    return sorted(notes)

@@ -1,0 +1,124 @@
+"""Readers for the files of one run folder: run.json, epochs.csv, seasons.csv, config.properties.
+
+Every reader raises InputError with one complete line naming the file (and the line when
+there is one) on anything malformed.
+"""
+
+import json
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+EPOCH_COLUMNS = ("iteration", "epoch", "season", "positive_type", "positive_tokens",
+                 "negative_tokens", "total_token_ratio", "active_robots", "mean_energy",
+                 "mean_delta_e", "lives_ended_energy", "lives_ended_age", "genomes_loaded",
+                 "mean_learning_rate", "mean_learning_sign")
+SEASON_COLUMNS = ("season", "start_iteration", "end_iteration", "positive_type",
+                  "positive_tokens", "negative_tokens", "normalised_p_minus_n")
+RUN_STATUSES = ("complete", "running", "failed")
+
+
+class InputError(Exception):
+    """Bad input; the message is one line that says what and where."""
+
+
+# run.json as a dict, checked for the fields the analysis reads
+def read_run_json(path: Path) -> dict:
+    try:
+        info = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError) as error:
+        raise InputError(f"{path}: cannot read: {error}") from None
+    except json.JSONDecodeError as error:
+        raise InputError(f"{path}:{error.lineno}: malformed JSON: {error.msg}") from None
+    if not isinstance(info, dict):
+        raise InputError(f"{path}: expected a JSON object")
+    if info.get("status") not in RUN_STATUSES:
+        raise InputError(f"{path}: 'status' is {info.get('status')!r}, "
+                         f"expected one of {', '.join(RUN_STATUSES)}")
+    results = info.get("results", {})
+    if results is None:
+        results = {}
+    if not isinstance(results, dict):
+        raise InputError(f"{path}: 'results' is not an object")
+    for key, value in results.items():
+        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
+            raise InputError(f"{path}: results.{key} is {value!r}, expected a number or null")
+    info["results"] = results
+    return info
+
+
+# a numeric CSV with a header; empty cells become NaN ("undefined")
+def read_numeric_csv(path: Path, required_columns) -> pd.DataFrame:
+    try:
+        table = pd.read_csv(path, dtype=str, keep_default_na=False, skip_blank_lines=True)
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such file") from None
+    except pd.errors.EmptyDataError:
+        raise InputError(f"{path}: empty file, expected a header line") from None
+    except (pd.errors.ParserError, UnicodeDecodeError, OSError) as error:
+        message = " ".join(str(error).split())
+        raise InputError(f"{path}: malformed CSV: {message}") from None
+    # the header
+    missing = [column for column in required_columns if column not in table.columns]
+    if missing:
+        raise InputError(f"{path}:1: header lacks column(s) {', '.join(missing)}")
+    duplicated = sorted({c for c in table.columns if c.split(".")[0] in table.columns and "." in c})
+    if duplicated:
+        raise InputError(f"{path}:1: a column name appears twice ({duplicated[0]})")
+    # every cell: a finite number or empty
+    numeric = pd.DataFrame(index=table.index)
+    for column in table.columns:
+        text = table[column]
+        short = text.isna()
+        if short.any():
+            line = int(np.flatnonzero(short.to_numpy())[0]) + 2
+            raise InputError(f"{path}:{line}: row has fewer cells than the header")
+        text = text.str.strip()
+        values = pd.to_numeric(text.where(text != "", None), errors="coerce").astype(float)
+        bad = (text != "") & ~np.isfinite(values.fillna(0.0))
+        bad |= (text != "") & values.isna()
+        if bad.any():
+            row = int(np.flatnonzero(bad.to_numpy())[0])
+            raise InputError(f"{path}:{row + 2}: column '{column}': {text.iloc[row]!r} "
+                             "is not a finite number")
+        numeric[column] = values
+    return numeric
+
+
+def read_epochs(path: Path) -> pd.DataFrame:
+    return read_numeric_csv(path, EPOCH_COLUMNS)
+
+
+def read_seasons(path: Path) -> pd.DataFrame:
+    return read_numeric_csv(path, SEASON_COLUMNS)
+
+
+# key = value lines; '#' at the start or after a space starts a comment; import(...) lines are skipped (config.properties is
+# the resolved config, so it has none)
+def read_properties(path: Path) -> dict[str, str]:
+    properties = {}
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError) as error:
+        raise InputError(f"{path}: cannot read: {error}") from None
+    for number, line in enumerate(lines, start=1):
+        text = line.strip()
+        if not text or text.startswith("#") or text.startswith("import"):
+            continue
+        if "=" not in text:
+            raise InputError(f"{path}:{number}: expected 'key = value'")
+        key, value = text.split("=", 1)
+        properties[key.strip()] = re.split(r"\s#", value, maxsplit=1)[0].strip()
+    return properties
+
+
+# a number from a properties dict, or None when absent or not a number
+def property_number(properties: dict[str, str], key: str) -> float | None:
+    try:
+        value = float(properties[key])
+    except (KeyError, ValueError):
+        return None
+    return value if math.isfinite(value) else None

@@ -1,0 +1,103 @@
+"""report.md: the run census, every excluded run, the method, all tables and all figures."""
+
+from datetime import datetime, timezone
+from pathlib import Path
+
+from . import stats
+from .campaign import Campaign
+from .render import table_markdown
+from .tables import Table
+
+METHOD = f"""\
+Each comparison takes the end values (totalTokenRatio over the final 10,000 iterations, from
+`results.end_total_token_ratio` of run.json) of two experiments and follows Segura et al. (2016)
+with α = {stats.ALPHA}: Shapiro–Wilk on each sample; if both are normal, Levene's test
+(centred on the **mean**, Levene's original test — it is only reached for normal samples), then
+one-way ANOVA when the variances are equal, Welch's t-test when not; otherwise Kruskal–Wallis.
+
+- The direction (<, =, >) compares the medians, and is = when p ≥ α (when p < α and the medians
+  are equal, it follows Vargha–Delaney A).
+- Effect size: Vargha–Delaney A of the first sample against the second (ties count half);
+  negligible / small / medium / large at |A − 0.5| < 0.06 / ≥ 0.06 / ≥ 0.14 / ≥ 0.21.
+- Arrows: ↑ (first larger) or ↓, once, twice or three times for a small, medium or large effect;
+  **↔ when the effect is negligible or the test is not significant (p ≥ α)**.
+- A sample whose values are all equal has no Shapiro–Wilk statistic; it is treated as not
+  normal (Kruskal–Wallis). If both samples hold one and the same value, no test is run: test
+  "none", p = 1, direction =, A = 0.5.
+- Samples of fewer than 3 values skip Shapiro–Wilk (treated as not normal); a comparison needs
+  at least {stats.MIN_SAMPLE_SIZE} values per sample, otherwise the cell is n/a with the reason.
+- Only runs whose run.json says "complete", and that have epochs.csv and seasons.csv, are used.
+  A complete run whose end value is undefined (nothing collected in the final 10,000
+  iterations) is used in the figures of p − n but has no end value for the tests.
+- Tests: ANOVA, Welch, KW = Kruskal–Wallis, none = all values identical.
+"""
+
+
+# the whole report as Markdown; paths are relative to OUT_DIR
+def report_markdown(campaign: Campaign, tables: list[Table], figures: list[Path],
+                    out_dir: Path) -> str:
+    used = [run for run in campaign.runs if run.included]
+    sections = [
+        "# swarmsim campaign analysis", "",
+        f"- campaign: `{campaign.path}`",
+        f"- generated: {datetime.now(timezone.utc).strftime('%Y-%m-%d %H:%M UTC')}",
+        f"- experiments: {len(campaign.experiments())}; run folders: {len(campaign.runs)}; "
+        f"used (complete): {len(used)}; excluded: {len(campaign.runs) - len(used)}",
+        "", "## Runs per experiment", "", _census(campaign), "",
+        "## Excluded runs", "", _excluded(campaign), "",
+        "## Complete runs without an end value", "", _undefined(campaign), ""]
+    if campaign.notes:
+        sections += ["## Notes", ""] + [f"- {note}" for note in campaign.notes] + [""]
+    sections += ["## Method", "", METHOD]
+    for table in tables:
+        sections += [f"## Table {table.number}", "", table_markdown(table),
+                     f"LaTeX: [`tables/{table.slug}.tex`](tables/{table.slug}.tex)", ""]
+    sections += ["## Figures", ""]
+    for png in [path for path in figures if path.suffix == ".png"]:
+        relative = png.relative_to(out_dir).as_posix()
+        pdf = png.with_suffix(".pdf").relative_to(out_dir).as_posix()
+        sections += [f"![{png.stem}]({relative})", "", f"`{png.stem}` — [PDF]({pdf})", ""]
+    return "\n".join(sections) + "\n"
+
+
+def _census(campaign: Campaign) -> str:
+    lines = ["| experiment | run folders | complete (used) | with end value | excluded | "
+             "seeds used |", "|:--|--:|--:|--:|--:|:--|"]
+    for name in campaign.experiments():
+        runs = campaign.runs_of(name)
+        used = [run for run in runs if run.included]
+        valued = [run for run in used if run.end_value is not None]
+        lines.append(f"| {name} | {len(runs)} | {len(used)} | {len(valued)} | "
+                     f"{len(runs) - len(used)} | {_seed_ranges([run.seed for run in used])} |")
+    return "\n".join(lines)
+
+
+def _excluded(campaign: Campaign) -> str:
+    excluded = [run for run in campaign.runs if not run.included]
+    if not excluded:
+        return "None: every run folder holds a complete run."
+    return "\n".join(f"- `{run.experiment}/seed-{run.seed}` ({run.status}): {run.exclusion}"
+                     for run in excluded)
+
+
+def _undefined(campaign: Campaign) -> str:
+    undefined = [run for run in campaign.runs if run.included and run.end_value is None]
+    if not undefined:
+        return "None."
+    return "\n".join(f"- `{run.experiment}/seed-{run.seed}`: results.end_total_token_ratio is "
+                     "null (no token collected in the final 10,000 iterations); left out of "
+                     "the tests" for run in undefined)
+
+
+# "1-5, 8" for [1, 2, 3, 4, 5, 8]
+def _seed_ranges(seeds: list[int]) -> str:
+    if not seeds:
+        return "—"
+    seeds = sorted(set(seeds))
+    ranges, start = [], seeds[0]
+    for previous, current in zip(seeds, seeds[1:] + [None]):
+        if current is not None and current == previous + 1:
+            continue
+        ranges.append(str(start) if start == previous else f"{start}-{previous}")
+        start = current
+    return ", ".join(ranges)
