@@ -31,7 +31,7 @@ def build_parser() -> argparse.ArgumentParser:
     run = commands.add_parser("run", help="run (or resume) every run that is not complete")
     run.add_argument("spec", help="campaign spec (TOML), e.g. prj/gecco2017/campaign.toml")
     run.add_argument("--dir", help="campaign folder (default: the spec's campaign.dir)")
-    run.add_argument("--jobs", type=int, default=os.cpu_count() or 1,
+    run.add_argument("--jobs", type=int, default=len(os.sched_getaffinity(0)),
                      help="swarmsim processes at once, local backend (default: cores)")
     run.add_argument("--backend", choices=("local", "slurm"), default="local")
     run.add_argument("--dry-run", action="store_true",

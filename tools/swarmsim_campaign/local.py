@@ -21,8 +21,8 @@ import time
 from pathlib import Path
 
 from .progress import ProgressLine
-from .rundir import (clear_run, failure_path, log_path_of_failure, output_path, read_run_json,
-                     write_json_atomically)
+from .rundir import (clear_run, failure_path, is_complete, log_path_of_failure, output_path,
+                     read_run_json, write_json_atomically)
 from .spec import CampaignSpec, Run
 
 PR_SET_PDEATHSIG = 1
@@ -161,7 +161,8 @@ def run_locally(spec: CampaignSpec, pending: list[Run], jobs: int, already_done:
 
 
 def terminate_all(active: list[ActiveRun]) -> None:
-    """SIGTERM to each child, SIGKILL to those still there after a grace period."""
+    """SIGTERM to each child, SIGKILL to those still there after a grace period;
+    then the folders of the runs cut short are cleared: they are simply to do."""
     # a second signal must not cut this short
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_IGN)
@@ -176,6 +177,8 @@ def terminate_all(active: list[ActiveRun]) -> None:
             entry.process.kill()
             entry.process.wait()
         entry.output_file.close()
+        if not is_complete(entry.run.run_dir):
+            clear_run(entry.run.run_dir)
 
 
 def print_dry_run(spec: CampaignSpec, pending: list[Run]) -> None:
