@@ -46,17 +46,36 @@ void drawRing(PixelView view, float cx, float cy, float radius, float thickness,
 }
 
 void drawLine(PixelView view, float x0, float y0, float x1, float y1, uint32_t colour) {
-  if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1))
-    return;
-  // sample once per pixel along the longer axis (capped so a wild segment stays cheap)
-  const float dx = x1 - x0, dy = y1 - y0;
-  const float longest = std::max(std::abs(dx), std::abs(dy));
-  const float cap = 4.0f * static_cast<float>(view.width + view.height);
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::min(longest, cap))));
+  if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1)) return;
+  // clip the segment to the view rectangle (Liang-Barsky), so stepping costs at most its size
+  double ax = x0, ay = y0;
+  const double dx = static_cast<double>(x1) - ax, dy = static_cast<double>(y1) - ay;
+  double enter = 0.0, leave = 1.0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {ax, view.width - ax, ay, view.height - ay};
+  for (int side = 0; side < 4; ++side) {
+    if (p[side] == 0.0) {
+      if (q[side] < 0.0) return;  // parallel to this edge and outside it
+      continue;
+    }
+    const double t = q[side] / p[side];
+    if (p[side] < 0.0) {
+      enter = std::max(enter, t);
+    } else {
+      leave = std::min(leave, t);
+    }
+  }
+  if (enter > leave) return;
+  // sample once per pixel along the longer axis of the clipped part
+  const double bx = ax + leave * dx, by = ay + leave * dy;
+  ax += enter * dx;
+  ay += enter * dy;
+  const double spanX = bx - ax, spanY = by - ay;
+  const int steps =
+      std::max(1, static_cast<int>(std::ceil(std::max(std::abs(spanX), std::abs(spanY)))));
   for (int k = 0; k <= steps; ++k) {
-    const float t = static_cast<float>(k) / static_cast<float>(steps);
-    view.set(static_cast<int>(std::floor(x0 + t * dx)), static_cast<int>(std::floor(y0 + t * dy)),
-             colour);
+    view.set(static_cast<int>(std::floor(ax + k * spanX / steps)),
+             static_cast<int>(std::floor(ay + k * spanY / steps)), colour);
   }
 }
 

@@ -25,14 +25,17 @@ PixelView viewOf(SDL_Surface* surface) {
                    surface->pitch / 4};
 }
 
-// halves each colour channel, keeps alpha
+// scales each colour channel to 5/8 of its brightness, keeps alpha
 uint32_t darker(uint32_t colour) {
-  return (colour & kOpaque) | ((colour >> 1) & 0x007F7F7Fu);
+  uint32_t result = colour & kOpaque;
+  for (int shift = 0; shift < 24; shift += 8)
+    result |= (((colour >> shift) & 0xFFu) * 5 / 8) << shift;
+  return result;
 }
 
 SDL_Surface* newSurface(int width, int height) {
-  SDL_Surface* surface = SDL_CreateRGBSurfaceWithFormat(0, width, height, 32,
-                                                        SDL_PIXELFORMAT_ARGB8888);
+  SDL_Surface* surface =
+      SDL_CreateRGBSurfaceWithFormat(0, width, height, 32, SDL_PIXELFORMAT_ARGB8888);
   if (!surface)
     throw std::runtime_error(std::string("snapshot: cannot create a ") + std::to_string(width) +
                              "x" + std::to_string(height) + " surface: " + SDL_GetError());
@@ -65,8 +68,7 @@ void SnapshotRenderer::SurfaceDeleter::operator()(SDL_Surface* surface) const {
   SDL_FreeSurface(surface);
 }
 
-SnapshotRenderer::SnapshotRenderer(const Arena& arena,
-                                   const std::filesystem::path& backgroundImage)
+SnapshotRenderer::SnapshotRenderer(const Arena& arena, const std::filesystem::path& backgroundImage)
     : width_(arena.width()), height_(arena.height()) {
   base_.reset(newSurface(width_, height_));
   image_.reset(newSurface(width_, height_));
@@ -84,8 +86,7 @@ SnapshotRenderer::SnapshotRenderer(const Arena& arena,
                         SDL_GetError() + ")");
     SDL_SetSurfaceBlendMode(converted.get(), SDL_BLENDMODE_NONE);
     if (SDL_BlitScaled(converted.get(), nullptr, base_.get(), nullptr) != 0)
-      throw std::runtime_error(std::string("snapshot: cannot draw background: ") +
-                               SDL_GetError());
+      throw std::runtime_error(std::string("snapshot: cannot draw background: ") + SDL_GetError());
     PixelView view = viewOf(base_.get());
     for (int y = 0; y < height_; ++y)
       for (int x = 0; x < width_; ++x) view.set(x, y, view.get(x, y) | kOpaque);
@@ -110,14 +111,15 @@ void SnapshotRenderer::render(const SnapshotScene& scene) {
 
 void SnapshotRenderer::drawTokens(const SnapshotScene& scene) {
   PixelView view = viewOf(image_.get());
-  const float ring = std::min(1.5f, scene.tokenRadius - 1.0f);
+  const float ring = std::min(1.0f, scene.tokenRadius - 1.0f);
   for (size_t j = 0; j < scene.tokenX.size(); ++j) {
     if (!scene.tokenAlive.empty() && !scene.tokenAlive[j]) continue;
     const int type = scene.tokenType[j];
     const bool positive = type >= 0 && static_cast<size_t>(type) < scene.typePositive.size() &&
                           scene.typePositive[type] != 0;
     // a negative token: darker fill and a dark ring (kept off the centre pixel)
-    fillDisc(view, scene.tokenX[j], scene.tokenY[j], scene.tokenRadius, tokenColour(type, positive));
+    fillDisc(view, scene.tokenX[j], scene.tokenY[j], scene.tokenRadius,
+             tokenColour(type, positive));
     if (!positive && ring > 0)
       drawRing(view, scene.tokenX[j], scene.tokenY[j], scene.tokenRadius, ring, kTokenRingColour);
   }

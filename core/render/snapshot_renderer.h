@@ -8,9 +8,9 @@
 //            wall pixel of the arena on top in kWallColour
 //   tokens   filled discs coloured by type (kTokenPalette, cycled for many types).
 //            A token of the type that is currently positive is a disc of the type's full
-//            colour. A token of a negative type is a disc of the same hue at half brightness,
-//            outlined by a ring of kTokenRingColour. Either way the token's centre pixel is
-//            exactly tokenColour(type, positive).
+//            colour. A token of a negative type is a disc of the same hue at 5/8 brightness,
+//            outlined by a one-pixel ring of kTokenRingColour. Either way the token's centre pixel
+//            is exactly tokenColour(type, positive).
 //   rays     optional: one thin line per ray, from its origin to the hit (or to the range),
 //            coloured by what it hit (rayColour)
 //   robots   discs of the robot radius: an Active robot is filled kRobotActiveColour with a
@@ -55,7 +55,7 @@ inline constexpr uint32_t kTokenPalette[] = {
 };
 
 // the colour of a token's centre: the type's palette entry when POSITIVE, else the same hue at
-// half brightness
+// 5/8 brightness
 uint32_t tokenColour(int type, bool positive);
 // the colour of a ray line by what it hit
 uint32_t rayColour(HitKind kind);

@@ -222,6 +222,11 @@ TEST(Raster, LineIncludesBothEndsAndClips) {
   // a line leaving the buffer writes only inside it
   drawLine(view, -50.0f, 0.5f, 50.0f, 0.5f, 4);
   EXPECT_EQ(std::count(pixels.begin(), pixels.end(), 4u), 10);
+  // a huge segment is clipped before stepping; one fully outside draws nothing
+  drawLine(view, -1e30f, 5.5f, 1e30f, 5.5f, 6);
+  EXPECT_EQ(std::count(pixels.begin(), pixels.end(), 6u), 10);
+  drawLine(view, -5.0f, -5.0f, 20.0f, -1.0f, 8);
+  EXPECT_EQ(std::count(pixels.begin(), pixels.end(), 8u), 0);
 }
 
 TEST(Raster, RingLeavesItsInsideAlone) {
