@@ -159,29 +159,28 @@ def submit(submission: Submission) -> str:
     return result.stdout.strip().split(";")[0]
 
 
+# job states in which a job may still write run dirs
+LIVE_JOB_STATES = {"PENDING", "RUNNING", "CONFIGURING", "COMPLETING", "SUSPENDED", "REQUEUED",
+                   "REQUEUE_HOLD", "REQUEUE_FED", "RESIZING", "SIGNALING", "STAGE_OUT", "STOPPED"}
+
+
 def active_job_ids(campaign_dir: Path) -> list[str]:
-    """The jobs submitted for this campaign that squeue still lists (pending or running)."""
+    """The jobs submitted for this campaign that Slurm still lists as live."""
     job_ids = [job["job_id"] for job in recorded_slurm_jobs(campaign_dir)]
-    if not job_ids:
-        return []
-    try:
-        result = subprocess.run(["squeue", "-h", "-o", "%F", "-j", ",".join(job_ids)],
-                                capture_output=True, text=True, check=False)
-    except FileNotFoundError:
-        raise SlurmError("squeue not found, cannot tell whether earlier jobs still run") from None
-    if result.returncode != 0:
-        # squeue refuses ids it has forgotten: those jobs have ended long ago
-        if "Invalid job id" in result.stderr:
-            return _still_listed_one_by_one(job_ids)
-        raise SlurmError(f"squeue failed ({result.returncode}): {result.stderr.strip()}")
-    return sorted(set(result.stdout.split()))
-
-
-def _still_listed_one_by_one(job_ids: list[str]) -> list[str]:
-    active = []
+    live = set()
     for job_id in job_ids:
-        result = subprocess.run(["squeue", "-h", "-o", "%F", "-j", job_id],
-                                capture_output=True, text=True, check=False)
-        if result.returncode == 0 and result.stdout.strip():
-            active.append(job_id)
-    return active
+        # one at a time: squeue refuses a whole list when it has forgotten one id
+        try:
+            result = subprocess.run(["squeue", "-h", "-o", "%F %T", "-j", job_id],
+                                    capture_output=True, text=True, check=False)
+        except FileNotFoundError:
+            raise SlurmError("squeue not found, cannot tell whether earlier jobs still run") from None
+        if result.returncode != 0:
+            if "Invalid job id" in result.stderr:
+                continue  # ended long ago
+            raise SlurmError(f"squeue failed ({result.returncode}): {result.stderr.strip()}")
+        for line in result.stdout.splitlines():
+            array_job_id, state = line.split()
+            if state in LIVE_JOB_STATES:
+                live.add(array_job_id)
+    return sorted(live)
