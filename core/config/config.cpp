@@ -59,9 +59,13 @@ std::filesystem::path Config::getPath(std::string_view key) const {
   return std::get<std::string>(found.value);
 }
 
-bool Config::has(std::string_view key) const { return items.count(key) != 0; }
+bool Config::has(std::string_view key) const {
+  return items.count(key) != 0;
+}
 
-const SourceLocation& Config::where(std::string_view key) const { return item(key, "").where; }
+const SourceLocation& Config::where(std::string_view key) const {
+  return item(key, "").where;
+}
 
 std::string Config::text(std::string_view key) const {
   const Item& found = item(key, "");

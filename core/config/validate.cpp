@@ -143,9 +143,8 @@ Config validate(const Schema& schema, const RawProperties& raw) {
       throw ConfigError(entry.where.str() + ": key '" + entry.key + "' given twice (first at " +
                         earlier->second.where.str() + "); use --set to override");
     }
-    config.items.emplace(entry.key,
-                         Config::Item{decl->type, toValue(*decl, entry.value, entry.where),
-                                      entry.where});
+    config.items.emplace(
+        entry.key, Config::Item{decl->type, toValue(*decl, entry.value, entry.where), entry.where});
   }
   // keys not given take their default; a required key must have been given
   for (const KeyDecl& decl : schema.keys()) {
@@ -155,9 +154,8 @@ Config validate(const Schema& schema, const RawProperties& raw) {
       throw ConfigError(file + "missing required key '" + decl.name + "' (" + decl.doc + ")");
     }
     const SourceLocation byDefault;
-    config.items.emplace(decl.name, Config::Item{decl.type,
-                                                 toValue(decl, *decl.defaultText, byDefault),
-                                                 byDefault});
+    config.items.emplace(
+        decl.name, Config::Item{decl.type, toValue(decl, *decl.defaultText, byDefault), byDefault});
   }
   return config;
 }

@@ -13,8 +13,8 @@ namespace swarmsim::value_text {
 namespace {
 // drops a leading '+' when a digit or '.' follows (from_chars does not accept '+')
 std::string_view withoutPlus(std::string_view text) {
-  if (text.size() >= 2 && text[0] == '+' && (std::isdigit(static_cast<unsigned char>(text[1])) ||
-                                             text[1] == '.')) {
+  if (text.size() >= 2 && text[0] == '+' &&
+      (std::isdigit(static_cast<unsigned char>(text[1])) || text[1] == '.')) {
     return text.substr(1);
   }
   return text;
@@ -76,10 +76,17 @@ std::optional<bool> parseBool(std::string_view text) {
 
 std::string formatBound(double bound) {
   if (std::isinf(bound)) return bound > 0 ? "inf" : "-inf";
-  // "1e+12" reads better as "1e12"
+  // "1e+12" reads better as "1e12", and "1e-05" as "1e-5"
   std::string text = formatNumber(bound);
-  const size_t plus = text.find("e+");
-  if (plus != std::string::npos) text.erase(plus + 1, 1);
+  const size_t e = text.find('e');
+  if (e == std::string::npos) return text;
+  size_t digits = e + 1;
+  if (text[digits] == '+') {
+    text.erase(digits, 1);
+  } else if (text[digits] == '-') {
+    ++digits;
+  }
+  while (digits + 1 < text.size() && text[digits] == '0') text.erase(digits, 1);
   return text;
 }
 
