@@ -47,29 +47,37 @@ void drawRing(PixelView view, float cx, float cy, float radius, float thickness,
 
 void drawLine(PixelView view, float x0, float y0, float x1, float y1, uint32_t colour) {
   if (!std::isfinite(x0) || !std::isfinite(y0) || !std::isfinite(x1) || !std::isfinite(y1)) return;
-  // clip the segment to the view rectangle (Liang-Barsky), so stepping costs at most its size
-  double ax = x0, ay = y0;
-  const double dx = static_cast<double>(x1) - ax, dy = static_cast<double>(y1) - ay;
-  double enter = 0.0, leave = 1.0;
+  // clip the segment to the view rectangle (Liang-Barsky), so stepping costs at most its size;
+  // an end cut by an edge is put exactly on that edge (no cancellation on huge segments)
+  const double dx = static_cast<double>(x1) - x0, dy = static_cast<double>(y1) - y0;
   const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {ax, view.width - ax, ay, view.height - ay};
+  const double q[4] = {static_cast<double>(x0), view.width - static_cast<double>(x0),
+                       static_cast<double>(y0), view.height - static_cast<double>(y0)};
+  const double edge[4] = {0.0, static_cast<double>(view.width), 0.0,
+                          static_cast<double>(view.height)};
+  double enter = 0.0, leave = 1.0;
+  int enterSide = -1, leaveSide = -1;
   for (int side = 0; side < 4; ++side) {
     if (p[side] == 0.0) {
       if (q[side] < 0.0) return;  // parallel to this edge and outside it
       continue;
     }
     const double t = q[side] / p[side];
-    if (p[side] < 0.0) {
-      enter = std::max(enter, t);
-    } else {
-      leave = std::min(leave, t);
+    if (p[side] < 0.0 && t > enter) {
+      enter = t;
+      enterSide = side;
+    } else if (p[side] > 0.0 && t < leave) {
+      leave = t;
+      leaveSide = side;
     }
   }
   if (enter > leave) return;
+  double ax = x0 + enter * dx, ay = y0 + enter * dy;
+  double bx = x0 + leave * dx, by = y0 + leave * dy;
+  if (enterSide >= 0) (enterSide < 2 ? ax : ay) = edge[enterSide];
+  if (leaveSide >= 0) (leaveSide < 2 ? bx : by) = edge[leaveSide];
+
   // sample once per pixel along the longer axis of the clipped part
-  const double bx = ax + leave * dx, by = ay + leave * dy;
-  ax += enter * dx;
-  ay += enter * dy;
   const double spanX = bx - ax, spanY = by - ay;
   const int steps =
       std::max(1, static_cast<int>(std::ceil(std::max(std::abs(spanX), std::abs(spanY)))));
