@@ -40,7 +40,8 @@ std::string expectation(const KeyDecl& decl) {
 // the type and range part of checkValue: "" or what is wrong
 std::string checkTypeAndRange(const KeyDecl& decl, const std::string& text) {
   const std::string quoted = "value '" + text + "'";
-  if (text.empty() && decl.type != ValueType::String) {
+  // an empty path means "no file" (an optional image); other types need a value
+  if (text.empty() && decl.type != ValueType::String && decl.type != ValueType::Path) {
     return "value is empty; expected " + expectation(decl);
   }
   const std::string outOfRange =
@@ -79,6 +80,7 @@ std::string checkTypeAndRange(const KeyDecl& decl, const std::string& text) {
 // a relative path from a file is relative to that file's folder; from --set or a default, to
 // the current directory. The result is absolute and normalised.
 std::string resolvePath(const std::string& text, const SourceLocation& where) {
+  if (text.empty()) return text;
   const bool fromFile = where.line > 0;
   const fs::path base = fromFile ? fs::path(where.file).parent_path() : fs::path();
   const fs::path absolute = fs::absolute(base / fs::path(text));

@@ -1,0 +1,126 @@
+// plugin_registry.cpp — dlopen-based plugin discovery.
+#include "plugin/plugin_registry.h"
+
+#include <dlfcn.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+#ifndef SWARMSIM_PLUGIN_INSTALL_DIR
+#define SWARMSIM_PLUGIN_INSTALL_DIR "/usr/local/lib/swarmsim/plugins"
+#endif
+
+namespace swarmsim {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path executableDir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe.parent_path();
+}
+
+std::string joinPaths(const std::vector<fs::path>& paths) {
+  std::string s;
+  for (const auto& p : paths) s += (s.empty() ? "" : ", ") + p.string();
+  return s.empty() ? "(none)" : s;
+}
+
+}  // namespace
+
+std::vector<fs::path> PluginRegistry::defaultSearchPath() {
+  std::vector<fs::path> folders;
+  const fs::path exeDir = executableDir();
+  if (!exeDir.empty()) {
+    folders.push_back(exeDir / "plugins");
+    folders.push_back((exeDir.parent_path() / "lib" / "swarmsim" / "plugins").lexically_normal());
+  }
+  const fs::path installed = SWARMSIM_PLUGIN_INSTALL_DIR;
+  if (std::find(folders.begin(), folders.end(), installed) == folders.end()) {
+    folders.push_back(installed);
+  }
+  // $SWARMSIM_PLUGIN_PATH: colon-separated, searched after the built-in folders
+  if (const char* env = std::getenv("SWARMSIM_PLUGIN_PATH")) {
+    std::stringstream ss(env);
+    std::string item;
+    while (std::getline(ss, item, ':')) {
+      if (!item.empty()) folders.emplace_back(item);
+    }
+  }
+  return folders;
+}
+
+PluginRegistry::PluginRegistry(std::vector<fs::path> folders) : folders_(std::move(folders)) {}
+
+PluginInfo openPlugin(const fs::path& file) {
+  // plugins stay loaded until the process ends: their objects may outlive any scope here
+  void* handle = ::dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    const char* err = ::dlerror();
+    throw ConfigError(file.string() + ": cannot load plugin: " + (err ? err : "dlopen failed"));
+  }
+  using DescriptorFn = const PluginDescriptor* (*)();
+  auto fn = reinterpret_cast<DescriptorFn>(::dlsym(handle, "swarmsim_plugin_descriptor"));
+  if (!fn) {
+    throw ConfigError(file.string() +
+                      ": not a swarmsim plugin (no SWARMSIM_PLUGIN registration found)");
+  }
+  const PluginDescriptor* d = fn();
+  if (!d || d->apiVersion != kPluginApiVersion) {
+    throw ConfigError(file.string() + ": plugin API version " +
+                      std::to_string(d ? d->apiVersion : -1) + ", this swarmsim expects " +
+                      std::to_string(kPluginApiVersion) + ": rebuild the plugin");
+  }
+  return PluginInfo{d->name, d->description, file, d};
+}
+
+std::vector<PluginInfo> PluginRegistry::list() const {
+  std::vector<PluginInfo> found;
+  std::set<std::string> names;
+  for (const auto& folder : folders_) {
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& entry : fs::directory_iterator(folder, ec)) {
+      if (entry.path().extension() == ".so") files.push_back(entry.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& file : files) {
+      try {
+        PluginInfo info = openPlugin(file);
+        if (names.insert(info.name).second) found.push_back(std::move(info));
+      } catch (const ConfigError&) {
+        // a foreign .so in a plugin folder is not a plugin; load() reports real problems
+      }
+    }
+  }
+  return found;
+}
+
+PluginInfo PluginRegistry::load(const std::string& name, const std::string& where) const {
+  for (const auto& folder : folders_) {
+    const fs::path file = folder / (name + ".so");
+    std::error_code ec;
+    if (!fs::exists(file, ec)) continue;
+    PluginInfo info = openPlugin(file);
+    if (info.name != name) {
+      throw ConfigError(file.string() + ": file registers plugin '" + info.name +
+                        "', expected '" + name + "'");
+    }
+    return info;
+  }
+  std::vector<std::string> names;
+  for (const auto& p : list()) names.push_back(p.name);
+  std::string foundText;
+  for (const auto& n : names) foundText += (foundText.empty() ? "" : ", ") + n;
+  throw ConfigError(where + ": key 'gController': unknown plugin '" + name + "' (found: " +
+                    (foundText.empty() ? "none" : foundText) +
+                    "; searched: " + joinPaths(folders_) + ")");
+}
+
+}  // namespace swarmsim

@@ -1,0 +1,45 @@
+// experiment.h — from a properties file to a validated experiment, and running it.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plugin/plugin_registry.h"
+#include "swarmsim/config.h"
+#include "swarmsim/log.h"
+#include "swarmsim/world_params.h"
+
+namespace swarmsim {
+
+// everything known before anything is written: the schema (core + plugin keys), the typed
+// configuration, the world description and the plugin
+struct Experiment {
+  Schema schema;
+  Config config;
+  WorldParams params;
+  PluginInfo plugin;
+  bool seedDrawn = false;  // gRandomSeed was -1: a seed was drawn and recorded
+};
+
+// reads FILE, applies OVERRIDES (KEY=VALUE), loads the plugin named by gController and
+// validates every key; throws ConfigError on any bad input
+Experiment loadExperiment(const std::filesystem::path& file,
+                          const std::vector<std::string>& overrides,
+                          const PluginRegistry& plugins);
+
+struct RunRequest {
+  std::filesystem::path properties;
+  std::vector<std::string> overrides;  // --set, --seed and --iterations as KEY=VALUE
+  std::filesystem::path outDir;        // empty: a new folder under runs/
+  bool force = false;
+  bool quiet = false;
+  LogLevel logLevel = LogLevel::Info;
+};
+
+// runs one experiment end to end; returns the exit code (0 ok, 2 bad input, 1 internal error,
+// 130 interrupted). Errors are one line on stderr.
+int runExperiment(const RunRequest& request, const PluginRegistry& plugins);
+
+}  // namespace swarmsim

@@ -1,0 +1,62 @@
+// simulation.h — one run: the world, the plugin's controllers and observers, the step loop.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "sim/parallel.h"
+#include "swarmsim/plugin.h"
+#include "world/world.h"
+
+namespace swarmsim {
+
+class Simulation final : public WorldView {
+ public:
+  // builds the world (placement) and the plugin with one controller per robot; throws
+  // ConfigError on bad input (arena too full, a plugin's cross-key check)
+  Simulation(const Config& config, const WorldParams& params, const Arena& arena,
+             const PluginDescriptor& plugin, RunOutput& output);
+  ~Simulation() override;
+
+  // observers beyond the plugin (snapshots...), called after it, in the order added
+  void addObserver(Observer* observer) { observers_.push_back(observer); }
+
+  void start();
+  // one iteration: sense, control, move, consume, world, observe
+  void step();
+  void finish();
+
+  World& world() { return world_; }
+  const World& world() const { return world_; }
+  Plugin& plugin() { return *plugin_; }
+
+  // WorldView
+  const WorldParams& params() const override { return params_; }
+  int64_t iteration() const override { return world_.iteration(); }
+  int robotCount() const override { return params_.robotCount; }
+  const float* x() const override { return world_.robots().x.data(); }
+  const float* y() const override { return world_.robots().y.data(); }
+  const float* headingDeg() const override { return world_.robots().headingDeg.data(); }
+  double* energy() override { return world_.robots().energy.data(); }
+  const RobotStatus* status() const override { return world_.robots().status.data(); }
+  void neighbors(int robot, float radius, std::vector<int>& out) const override;
+  int64_t season() const override { return params_.seasonAt(iteration()); }
+  int positiveType() const override { return params_.positiveTypeAt(iteration()); }
+  double tokenValue(int type) const override { return params_.tokenValueAt(type, iteration()); }
+  int activeTokens(int type) const override { return world_.liveTokens(type); }
+  RunOutput& output() override { return output_; }
+
+ private:
+  void control(int begin, int end);
+  RobotContext context(int robot);
+
+  const WorldParams& params_;
+  World world_;
+  RunOutput& output_;
+  std::unique_ptr<Plugin> plugin_;
+  std::vector<std::unique_ptr<Controller>> controllers_;
+  std::vector<Observer*> observers_;
+  ThreadPool pool_;
+};
+
+}  // namespace swarmsim

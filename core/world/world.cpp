@@ -1,0 +1,173 @@
+// world.cpp — building the initial state: robot and token placement, and the state hash.
+#include "world/world.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+namespace swarmsim {
+
+namespace {
+
+constexpr int kPlacementAttemptsPerObject = 100000;
+
+}  // namespace
+
+World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
+    : params_(params),
+      arena_(arena),
+      caster_(arena, params.sensorRange),
+      placementRng_(Rng::stream(seed, StreamKind::RobotPlacement)),
+      tokenRng_(Rng::stream(seed, StreamKind::TokenPlacement)) {
+  const int n = params.robotCount;
+  const size_t rays = params.rays.size();
+  // robots: arrays sized once
+  robots_.x.resize(n);
+  robots_.y.resize(n);
+  robots_.headingDeg.resize(n);
+  robots_.translation.assign(n, 0.0f);
+  robots_.rotation.assign(n, 0.0f);
+  robots_.energy.assign(n, 0.0);
+  robots_.status.assign(n, RobotStatus::Active);
+  robots_.hits.resize(static_cast<size_t>(n) * rays);
+  robots_.rng.reserve(n);
+  for (int i = 0; i < n; ++i) robots_.rng.push_back(Rng::stream(seed, StreamKind::Robot, i));
+  oldX_.resize(n);
+  oldY_.resize(n);
+  moved_.resize(n);
+  revert_.resize(n);
+  // grids: robots binned at a cell of one diameter; tokens at 32 px
+  const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
+  robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));
+  tokenGrid_.reset(w, h, 32.0f);
+  placeRobots();
+  robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
+  // tokens: gTokenCount of each type, type-major order
+  const int total = params.tokenTypes * params.tokenCount;
+  tokens_.x.resize(total);
+  tokens_.y.resize(total);
+  tokens_.type.resize(total);
+  tokens_.alive.assign(total, 0);
+  liveByType_.assign(params.tokenTypes, 0);
+  for (int32_t t = 0; t < total; ++t) {
+    tokens_.type[t] = t / params.tokenCount;
+    placeToken(t);
+  }
+}
+
+void World::placeRobots() {
+  // uniform random positions with clearance from walls and from every robot placed so far
+  const float r = params_.robotRadius;
+  const float minDist2 = 4 * r * r;
+  const int n = params_.robotCount;
+  long attempts = 0;
+  const long maxAttempts = static_cast<long>(kPlacementAttemptsPerObject) * std::max(n, 1);
+  UniformGrid placed(static_cast<float>(params_.width), static_cast<float>(params_.height),
+                     2 * r);
+  for (int i = 0; i < n; ++i) {
+    for (;;) {
+      if (++attempts > maxAttempts) {
+        throw ConfigError(params_.environmentImage.string() + ": cannot place " +
+                          std::to_string(n) + " robots of diameter " +
+                          formatNumber(2 * r) + " px without overlap (placed " +
+                          std::to_string(i) + " after " + std::to_string(maxAttempts) +
+                          " attempts): the arena is too full; lower gInitialNumberOfRobots");
+      }
+      const float x = static_cast<float>(placementRng_.uniform(r, static_cast<double>(params_.width) - r));
+      const float y = static_cast<float>(placementRng_.uniform(r, static_cast<double>(params_.height) - r));
+      if (arena_.clearance(x, y) < r) continue;
+      bool free = true;
+      placed.forEachCandidate(x, y, 2 * r, [&](int32_t j) {
+        const float dx = robots_.x[j] - x, dy = robots_.y[j] - y;
+        if (dx * dx + dy * dy < minDist2) free = false;
+      });
+      if (!free) continue;
+      robots_.x[i] = x;
+      robots_.y[i] = y;
+      robots_.headingDeg[i] = static_cast<float>(placementRng_.uniform(0.0, 360.0));
+      placed.insert(i, x, y);
+      break;
+    }
+  }
+}
+
+bool World::tokenSpotFree(float x, float y) const {
+  // not on a wall, not overlapping a live token, not under a robot
+  const float rt = params_.tokenRadius, rr = params_.robotRadius;
+  if (arena_.clearance(x, y) < rt) return false;
+  bool free = true;
+  tokenGrid_.forEachCandidate(x, y, 2 * rt, [&](int32_t j) {
+    const float dx = tokens_.x[j] - x, dy = tokens_.y[j] - y;
+    if (dx * dx + dy * dy < 4 * rt * rt) free = false;
+  });
+  if (!free) return false;
+  robotGrid_.forEachCandidate(x, y, rr + rt, [&](int32_t j) {
+    const float dx = robots_.x[j] - x, dy = robots_.y[j] - y;
+    if (dx * dx + dy * dy < (rr + rt) * (rr + rt)) free = false;
+  });
+  return free;
+}
+
+void World::placeToken(int32_t index) {
+  const float rt = params_.tokenRadius;
+  for (int attempt = 0; attempt < kPlacementAttemptsPerObject; ++attempt) {
+    const float x = static_cast<float>(tokenRng_.uniform(rt, static_cast<double>(params_.width) - rt));
+    const float y = static_cast<float>(tokenRng_.uniform(rt, static_cast<double>(params_.height) - rt));
+    if (!tokenSpotFree(x, y)) continue;
+    tokens_.x[index] = x;
+    tokens_.y[index] = y;
+    tokens_.alive[index] = 1;
+    ++liveByType_[tokens_.type[index]];
+    tokenGrid_.insert(index, x, y);
+    return;
+  }
+  throw ConfigError(params_.environmentImage.string() + ": cannot place token " +
+                    std::to_string(index) + " on free space after " +
+                    std::to_string(kPlacementAttemptsPerObject) +
+                    " attempts: the arena is too full; lower gTokenCount");
+}
+
+RayScene World::rayScene() const {
+  RayScene s;
+  s.robotX = robots_.x.data();
+  s.robotY = robots_.y.data();
+  s.robotCount = params_.robotCount;
+  s.robotRadius = params_.robotRadius;
+  s.robotGrid = &robotGrid_;
+  s.tokenX = tokens_.x.data();
+  s.tokenY = tokens_.y.data();
+  s.tokenType = tokens_.type.data();
+  s.tokenCount = static_cast<int>(tokens_.x.size());
+  s.tokenRadius = params_.tokenRadius;
+  s.tokenGrid = &tokenGrid_;
+  return s;
+}
+
+namespace {
+
+struct Fnv1a {
+  uint64_t h = 0xcbf29ce484222325ull;
+  template <class T>
+  void add(const std::vector<T>& v) {
+    const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+    for (size_t i = 0; i < v.size() * sizeof(T); ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+  }
+};
+
+}  // namespace
+
+uint64_t World::stateHash() const {
+  Fnv1a f;
+  f.add(std::vector<int64_t>{iteration_});
+  f.add(robots_.x);
+  f.add(robots_.y);
+  f.add(robots_.headingDeg);
+  f.add(robots_.energy);
+  f.add(robots_.status);
+  f.add(tokens_.x);
+  f.add(tokens_.y);
+  f.add(tokens_.alive);
+  return f.h;
+}
+
+}  // namespace swarmsim

@@ -1,0 +1,103 @@
+// world.h — the mutable state of a run (robots, tokens) and the engine's step phases.
+//
+// The model (WorldParams, Arena) is immutable; everything that changes lives here, in flat
+// arrays. Each phase reads what earlier phases wrote and writes only its own outputs, so the
+// result does not depend on robot order or thread count.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <vector>
+
+#include "sense/ray_caster.h"
+#include "swarmsim/plugin.h"
+#include "world/arena.h"
+#include "world/grid.h"
+
+namespace swarmsim {
+
+// robots, structure of arrays (per robot: 3 floats pose + 2 floats speeds + double energy +
+// status byte = 29 bytes hot, plus the ray hits: rays x 12 bytes)
+struct RobotArrays {
+  std::vector<float> x, y, headingDeg;
+  std::vector<float> translation, rotation;  // this step's clamped actuators
+  std::vector<double> energy;
+  std::vector<RobotStatus> status;
+  std::vector<RayHit> hits;  // robot i's rays at [i * rays, (i + 1) * rays)
+  std::vector<Rng> rng;      // one stream per robot, for its controller
+};
+
+// tokens, structure of arrays (per token: 2 floats + type + alive = 13 bytes)
+struct TokenArrays {
+  std::vector<float> x, y;
+  std::vector<int32_t> type;
+  std::vector<uint8_t> alive;
+};
+
+struct PendingRespawn {
+  int64_t iteration;  // when the token comes back
+  int32_t token;
+};
+
+class World {
+ public:
+  // places robots and tokens uniformly at random on free space, without overlap; throws
+  // ConfigError when the arena is too full to place them
+  World(const WorldParams& params, const Arena& arena, uint64_t seed);
+
+  const WorldParams& params() const { return params_; }
+  const Arena& arena() const { return arena_; }
+  int64_t iteration() const { return iteration_; }
+  RobotArrays& robots() { return robots_; }
+  const RobotArrays& robots() const { return robots_; }
+  const TokenArrays& tokens() const { return tokens_; }
+  const UniformGrid& robotGrid() const { return robotGrid_; }
+  const UniformGrid& tokenGrid() const { return tokenGrid_; }
+  int liveTokens(int type) const { return liveByType_[type]; }
+
+  // sense: robots [begin, end) cast their rays against the state at this iteration
+  void sense(int begin, int end);
+  // move: integrate the clamped actuators, resolve collisions (walls, robots)
+  void move();
+  // consume: tokens under robot bodies; calls onEvent for each, ordered by robot then token
+  void consume(const std::function<void(const Consumption&)>& onEvent);
+  // world: tokens due by the next iteration reappear (a token consumed at t is back at
+  // t + respawnDelay); seasons need no state: values follow WorldParams::tokenValueAt
+  void respawn();
+  // the iteration counter moves on (after the observers saw this iteration)
+  void advance() { ++iteration_; }
+
+  RayScene rayScene() const;
+  // FNV-1a over the whole mutable state, for determinism tests
+  uint64_t stateHash() const;
+
+ private:
+  void placeRobots();
+  void placeToken(int32_t index);
+  bool tokenSpotFree(float x, float y) const;
+
+  const WorldParams& params_;
+  const Arena& arena_;
+  RayCaster caster_;
+  int64_t iteration_ = 0;
+  Rng placementRng_;
+  Rng tokenRng_;
+  RobotArrays robots_;
+  TokenArrays tokens_;
+  std::vector<int> liveByType_;
+  std::deque<PendingRespawn> respawns_;
+  UniformGrid robotGrid_;
+  UniformGrid tokenGrid_;
+  // scratch buffers of the move and consume phases (kept to avoid allocation per step)
+  std::vector<float> oldX_, oldY_;
+  std::vector<uint8_t> moved_, revert_;
+  struct Claim {
+    int32_t token;
+    float distance2;
+    int32_t robot;
+  };
+  std::vector<Claim> claims_;
+};
+
+}  // namespace swarmsim

@@ -1,0 +1,133 @@
+// world_step.cpp — the engine's phases of one iteration: sense, move, consume, world.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "world/world.h"
+
+namespace swarmsim {
+
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+}  // namespace
+
+void World::sense(int begin, int end) {
+  const RayScene scene = rayScene();
+  const size_t rays = params_.rays.size();
+  const float range = params_.sensorRange;
+  for (int i = begin; i < end; ++i) {
+    // the robot frame: heading direction (c, s), lateral direction (-s, c)
+    const double h = robots_.headingDeg[i] * kDegToRad;
+    const float c = static_cast<float>(std::cos(h)), s = static_cast<float>(std::sin(h));
+    RayHit* out = &robots_.hits[i * rays];
+    for (size_t k = 0; k < rays; ++k) {
+      const RaySpec& ray = params_.rays[k];
+      const float ox = robots_.x[i] + ray.forward * c - ray.lateral * s;
+      const float oy = robots_.y[i] + ray.forward * s + ray.lateral * c;
+      const double a = h + ray.angleDeg * kDegToRad;
+      const float dx = static_cast<float>(std::cos(a)), dy = static_cast<float>(std::sin(a));
+      out[k] = caster_.cast(scene, ox, oy, dx, dy, range, i);
+    }
+  }
+}
+
+void World::move() {
+  const int n = params_.robotCount;
+  const float r = params_.robotRadius;
+  const float minDist2 = 4 * r * r;
+  // rotate, then propose the translated position; a move into a wall is refused outright
+  for (int i = 0; i < n; ++i) {
+    oldX_[i] = robots_.x[i];
+    oldY_[i] = robots_.y[i];
+    float heading = robots_.headingDeg[i] + robots_.rotation[i];
+    heading = std::fmod(heading, 360.0f);
+    if (heading < 0) heading += 360.0f;
+    robots_.headingDeg[i] = heading;
+    moved_[i] = 0;
+    const float v = robots_.translation[i];
+    if (v == 0) continue;
+    const double h = heading * kDegToRad;
+    const float nx = robots_.x[i] + v * static_cast<float>(std::cos(h));
+    const float ny = robots_.y[i] + v * static_cast<float>(std::sin(h));
+    if (arena_.clearance(nx, ny) < r) continue;
+    robots_.x[i] = nx;
+    robots_.y[i] = ny;
+    moved_[i] = 1;
+  }
+  // robots that now overlap another robot go back, in rounds, until nobody overlaps: a round
+  // decides from one snapshot, so the outcome does not depend on robot order
+  for (;;) {
+    robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
+    bool any = false;
+    for (int i = 0; i < n; ++i) {
+      revert_[i] = 0;
+      if (!moved_[i]) continue;
+      const float x = robots_.x[i], y = robots_.y[i];
+      robotGrid_.forEachCandidate(x, y, 2 * r, [&](int32_t j) {
+        if (j == i) return;
+        const float dx = robots_.x[j] - x, dy = robots_.y[j] - y;
+        if (dx * dx + dy * dy < minDist2) revert_[i] = 1;
+      });
+      any |= revert_[i] != 0;
+    }
+    if (!any) break;
+    for (int i = 0; i < n; ++i) {
+      if (!revert_[i]) continue;
+      robots_.x[i] = oldX_[i];
+      robots_.y[i] = oldY_[i];
+      moved_[i] = 0;
+    }
+  }
+}
+
+void World::consume(const std::function<void(const Consumption&)>& onEvent) {
+  const int n = params_.robotCount;
+  const float reach = params_.robotRadius + params_.tokenRadius;
+  // every (token, robot) overlap of a robot that moved (tokens never appear under a robot)
+  claims_.clear();
+  for (int i = 0; i < n; ++i) {
+    if (!moved_[i]) continue;
+    const float x = robots_.x[i], y = robots_.y[i];
+    tokenGrid_.forEachCandidate(x, y, reach, [&](int32_t t) {
+      const float dx = tokens_.x[t] - x, dy = tokens_.y[t] - y;
+      const float d2 = dx * dx + dy * dy;
+      if (d2 < reach * reach) claims_.push_back({t, d2, i});
+    });
+  }
+  if (claims_.empty()) return;
+  // a token under several robots goes to the nearest one (ties: the lowest index)
+  std::sort(claims_.begin(), claims_.end(), [](const Claim& a, const Claim& b) {
+    if (a.token != b.token) return a.token < b.token;
+    if (a.distance2 != b.distance2) return a.distance2 < b.distance2;
+    return a.robot < b.robot;
+  });
+  claims_.erase(std::unique(claims_.begin(), claims_.end(),
+                            [](const Claim& a, const Claim& b) { return a.token == b.token; }),
+                claims_.end());
+  // events in robot order, then token order; each token leaves and waits for its respawn
+  std::sort(claims_.begin(), claims_.end(), [](const Claim& a, const Claim& b) {
+    return a.robot != b.robot ? a.robot < b.robot : a.token < b.token;
+  });
+  for (const Claim& c : claims_) {
+    const int type = tokens_.type[c.token];
+    const double value = params_.tokenValueAt(type, iteration_);
+    tokens_.alive[c.token] = 0;
+    --liveByType_[type];
+    tokenGrid_.remove(c.token);
+    respawns_.push_back({iteration_ + params_.respawnDelay, c.token});
+    robots_.energy[c.robot] += value;
+    onEvent(Consumption{c.robot, type, c.token, value, iteration_});
+  }
+}
+
+void World::respawn() {
+  // tokens whose delay is over reappear at a new random free place, in consumption order
+  while (!respawns_.empty() && respawns_.front().iteration <= iteration_ + 1) {
+    placeToken(respawns_.front().token);
+    respawns_.pop_front();
+  }
+}
+
+}  // namespace swarmsim
