@@ -4,6 +4,7 @@ Every reader raises InputError with one complete line naming the file (and the l
 there is one) on anything malformed.
 """
 
+import csv
 import json
 import math
 import re
@@ -52,40 +53,47 @@ def read_run_json(path: Path) -> dict:
 
 # a numeric CSV with a header; empty cells become NaN ("undefined")
 def read_numeric_csv(path: Path, required_columns) -> pd.DataFrame:
-    try:
-        table = pd.read_csv(path, dtype=str, keep_default_na=False, skip_blank_lines=True)
-    except FileNotFoundError:
-        raise InputError(f"{path}: no such file") from None
-    except pd.errors.EmptyDataError:
-        raise InputError(f"{path}: empty file, expected a header line") from None
-    except (pd.errors.ParserError, UnicodeDecodeError, OSError) as error:
-        message = " ".join(str(error).split())
-        raise InputError(f"{path}: malformed CSV: {message}") from None
+    header, rows, lines = _read_csv_rows(path)
     # the header
-    missing = [column for column in required_columns if column not in table.columns]
+    missing = [column for column in required_columns if column not in header]
     if missing:
         raise InputError(f"{path}:1: header lacks column(s) {', '.join(missing)}")
-    duplicated = sorted({c for c in table.columns if c.split(".")[0] in table.columns and "." in c})
-    if duplicated:
-        raise InputError(f"{path}:1: a column name appears twice ({duplicated[0]})")
+    repeated = sorted({column for column in header if header.count(column) > 1})
+    if repeated:
+        raise InputError(f"{path}:1: column '{repeated[0]}' appears twice in the header")
     # every cell: a finite number or empty
+    table = pd.DataFrame(rows, columns=header, dtype=str)
     numeric = pd.DataFrame(index=table.index)
-    for column in table.columns:
-        text = table[column]
-        short = text.isna()
-        if short.any():
-            line = int(np.flatnonzero(short.to_numpy())[0]) + 2
-            raise InputError(f"{path}:{line}: row has fewer cells than the header")
-        text = text.str.strip()
+    for column in header:
+        text = table[column].str.strip()
         values = pd.to_numeric(text.where(text != "", None), errors="coerce").astype(float)
-        bad = (text != "") & ~np.isfinite(values.fillna(0.0))
-        bad |= (text != "") & values.isna()
+        bad = (text != "") & ~np.isfinite(values.fillna(np.inf))
         if bad.any():
             row = int(np.flatnonzero(bad.to_numpy())[0])
-            raise InputError(f"{path}:{row + 2}: column '{column}': {text.iloc[row]!r} "
+            raise InputError(f"{path}:{lines[row]}: column '{column}': {text.iloc[row]!r} "
                              "is not a finite number")
         numeric[column] = values
     return numeric
+
+
+# header, data rows and each row's line number; every row must have one cell per column
+def _read_csv_rows(path: Path):
+    try:
+        with path.open(newline="", encoding="utf-8") as file:
+            reader = csv.reader(file, strict=True)
+            records = [(reader.line_num, row) for row in reader if row]
+    except FileNotFoundError:
+        raise InputError(f"{path}: no such file") from None
+    except (csv.Error, UnicodeDecodeError, OSError) as error:
+        raise InputError(f"{path}: malformed CSV: {error}") from None
+    if not records:
+        raise InputError(f"{path}: empty file, expected a header line")
+    header = [name.strip() for name in records[0][1]]
+    for line, row in records[1:]:
+        if len(row) != len(header):
+            raise InputError(f"{path}:{line}: row has {len(row)} cells, the header has "
+                             f"{len(header)}")
+    return header, [row for _, row in records[1:]], [line for line, _ in records[1:]]
 
 
 def read_epochs(path: Path) -> pd.DataFrame:
