@@ -1,0 +1,156 @@
+// elman_network.cpp — the fast network step and its plain reference.
+#include "elman_network.h"
+
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace swarmsim::medea {
+
+ElmanNetwork::ElmanNetwork(NetworkShape shape)
+    : shape_(shape),
+      columns_(shape.inputs + 1 + shape.hidden),
+      hiddenColumns_(static_cast<size_t>(columns_) * static_cast<size_t>(shape.hidden), 0.0),
+      outputWeights_(static_cast<size_t>(shape.outputs) * static_cast<size_t>(shape.hidden + 1),
+                     0.0),
+      column_(static_cast<size_t>(columns_), 0.0),
+      sums_(static_cast<size_t>(shape.hidden), 0.0) {
+  resetContext();
+}
+
+void ElmanNetwork::load(std::span<const double> weights) {
+  if (weights.size() != shape_.weightCount()) {
+    throw std::invalid_argument("ElmanNetwork::load: " + std::to_string(weights.size()) +
+                                " weights, expected " + std::to_string(shape_.weightCount()));
+  }
+  // the hidden rows of the genome are stored transposed, so the step's inner loop runs over
+  // hidden units (independent sums the compiler vectorises) in the genome's summation order
+  const size_t hidden = static_cast<size_t>(shape_.hidden);
+  const size_t columns = static_cast<size_t>(columns_);
+  for (size_t h = 0; h < hidden; ++h) {
+    for (size_t j = 0; j < columns; ++j) hiddenColumns_[j * hidden + h] = weights[h * columns + j];
+  }
+  // the output rows keep the genome order
+  std::copy(weights.begin() + static_cast<std::ptrdiff_t>(hidden * columns), weights.end(),
+            outputWeights_.begin());
+  resetContext();
+}
+
+void ElmanNetwork::resetContext() {
+  std::fill(column_.begin(), column_.end(), 0.0);
+  column_[static_cast<size_t>(shape_.inputs)] = 1.0;  // the bias input
+}
+
+namespace {
+
+// four doubles as one vector (GCC/Clang vector extension): one AVX register, or two SSE
+// registers on the baseline target. Plain IEEE arithmetic per lane and no fused multiply-add
+// (the build passes -ffp-contract=off), so both targets give the same bits.
+using Quad = double __attribute__((vector_size(32)));
+using QuadBits = int64_t __attribute__((vector_size(32)));
+
+[[gnu::always_inline]] inline void loadQuad(const double* from, Quad& to) {
+  __builtin_memcpy(&to, from, sizeof to);
+}
+
+// the 16-unit network step. The hidden sums (4 vectors) stay in registers while the columns
+// [inputs, 1, context] stream past, each sum adding its terms in genome order as the reference
+// does. The two outputs are summed four lanes at a time and then across the lanes (an order
+// the reference does not share; outputs are not fed back, so that difference stays ~1e-16).
+// Built for AVX2 and for the x86-64 baseline, picked when the plugin loads.
+__attribute__((target_clones("avx2", "default"))) void step16(
+    const double* __restrict hiddenColumns, const double* __restrict outputWeights,
+    double* __restrict column, int inputs, int outputs, double* __restrict result) {
+  const int columns = inputs + 1 + 16;
+  Quad sums[4] = {};
+  for (int j = 0; j < columns; ++j, hiddenColumns += 16) {
+    const double value = column[j];
+    for (int k = 0; k < 4; ++k) {
+      Quad weights;
+      loadQuad(hiddenColumns + 4 * k, weights);
+      sums[k] += weights * value;
+    }
+  }
+  // the new hidden activations overwrite the context
+  Quad hidden[4];
+  for (int k = 0; k < 4; ++k) {
+    tanhInto<Quad, QuadBits>(sums[k], hidden[k]);
+    __builtin_memcpy(column + inputs + 1 + 4 * k, &hidden[k], sizeof hidden[k]);
+  }
+  // each output: four partial sums over the hidden units, added up, plus the bias
+  for (int o = 0; o < outputs; ++o, outputWeights += 17) {
+    Quad partial = {};
+    for (int k = 0; k < 4; ++k) {
+      Quad weights;
+      loadQuad(outputWeights + 4 * k, weights);
+      partial += weights * hidden[k];
+    }
+    const double sum = ((partial[0] + partial[1]) + (partial[2] + partial[3])) + outputWeights[16];
+    result[o] = activation(sum);
+  }
+}
+
+// the step for any number of hidden units, in the reference's order
+void stepAny(const double* __restrict hiddenColumns, const double* __restrict outputWeights,
+             double* __restrict column, double* __restrict sums, const NetworkShape& shape,
+             double* __restrict result) {
+  const int hidden = shape.hidden;
+  const int columns = shape.inputs + 1 + hidden;
+  for (int h = 0; h < hidden; ++h) sums[h] = 0.0;
+  for (int j = 0; j < columns; ++j, hiddenColumns += hidden) {
+    const double value = column[j];
+    for (int h = 0; h < hidden; ++h) sums[h] += hiddenColumns[h] * value;
+  }
+  double* context = column + shape.inputs + 1;
+  for (int h = 0; h < hidden; ++h) context[h] = activation(sums[h]);
+  for (int o = 0; o < shape.outputs; ++o, outputWeights += hidden + 1) {
+    double sum = 0.0;
+    for (int h = 0; h < hidden; ++h) sum += outputWeights[h] * context[h];
+    sum += outputWeights[hidden];
+    result[o] = activation(sum);
+  }
+}
+
+}  // namespace
+
+void ElmanNetwork::step(const double* inputs, double* outputs) {
+  // the column holds [inputs, 1, previous hidden]; only the inputs change here
+  double* column = column_.data();
+  for (int i = 0; i < shape_.inputs; ++i) column[i] = inputs[i];
+  if (shape_.hidden == 16) {
+    step16(hiddenColumns_.data(), outputWeights_.data(), column, shape_.inputs, shape_.outputs,
+           outputs);
+  } else {
+    stepAny(hiddenColumns_.data(), outputWeights_.data(), column, sums_.data(), shape_, outputs);
+  }
+}
+
+std::span<const double> ElmanNetwork::hidden() const {
+  return {column_.data() + shape_.inputs + 1, static_cast<size_t>(shape_.hidden)};
+}
+
+void referenceElmanStep(const NetworkShape& shape, std::span<const double> weights,
+                        std::vector<double>& context, const double* inputs, double* outputs) {
+  // each hidden unit: its inputs, its bias, then the previous hidden activations
+  std::vector<double> next(static_cast<size_t>(shape.hidden));
+  size_t at = 0;
+  for (int h = 0; h < shape.hidden; ++h) {
+    double sum = 0.0;
+    for (int i = 0; i < shape.inputs; ++i) sum += weights[at++] * inputs[i];
+    sum += weights[at++] * 1.0;
+    for (int k = 0; k < shape.hidden; ++k) sum += weights[at++] * context[static_cast<size_t>(k)];
+    next[static_cast<size_t>(h)] = activation(sum);
+  }
+  context = next;
+  // each output: the new hidden activations, then its bias
+  for (int o = 0; o < shape.outputs; ++o) {
+    double sum = 0.0;
+    for (int k = 0; k < shape.hidden; ++k) sum += weights[at++] * context[static_cast<size_t>(k)];
+    sum += weights[at++];
+    outputs[o] = activation(sum);
+  }
+}
+
+}  // namespace swarmsim::medea

@@ -1,0 +1,55 @@
+// elman_network.h — the controller network of SPEC 4: an Elman recurrent network.
+//
+// inputs (+ a bias input fixed at 1) and the previous hidden activations (the context) feed
+// one hidden layer of tanh units; the new hidden activations feed the tanh outputs.
+//
+// Weight layout in the genome (all doubles, in this order):
+//   for each hidden unit h = 0..H-1:  w(h, input 0..I-1), w(h, bias), w(h, context 0..H-1)
+//   for each output o = 0..O-1:       w(o, hidden 0..H-1), w(o, bias)
+// so there are H * (I + 1 + H) + O * (H + 1) weights (562 for I = 16, H = 16, O = 2).
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "activation.h"
+
+namespace swarmsim::medea {
+
+struct NetworkShape {
+  int inputs = 16;
+  int hidden = 16;
+  int outputs = 2;
+  size_t weightCount() const {
+    const size_t h = static_cast<size_t>(hidden);
+    return h * static_cast<size_t>(inputs + 1 + hidden) + static_cast<size_t>(outputs) * (h + 1);
+  }
+};
+
+class ElmanNetwork {
+ public:
+  explicit ElmanNetwork(NetworkShape shape);
+  const NetworkShape& shape() const { return shape_; }
+  // takes the weights in genome order (above) and resets the context to 0
+  void load(std::span<const double> weights);
+  void resetContext();
+  // one step: shape().inputs values in, shape().outputs values out; allocates nothing
+  void step(const double* inputs, double* outputs);
+  // the hidden activations of the last step (the next step's context)
+  std::span<const double> hidden() const;
+
+ private:
+  NetworkShape shape_;
+  int columns_;                        // inputs + bias + context
+  std::vector<double> hiddenColumns_;  // hidden-layer weights, column by column (H per column)
+  std::vector<double> outputWeights_;  // output weights in genome order
+  std::vector<double> column_;         // the hidden layer's input: [inputs, 1, context]
+  std::vector<double> sums_;           // the hidden units' weighted sums
+};
+
+// the same network written the plain way, straight from the genome layout (for tests)
+void referenceElmanStep(const NetworkShape& shape, std::span<const double> weights,
+                        std::vector<double>& context, const double* inputs, double* outputs);
+
+}  // namespace swarmsim::medea

@@ -1,0 +1,106 @@
+// learning.cpp — the learning variants and one robot's learning state.
+#include "learning.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace swarmsim::medea {
+
+LearningRule LearningRule::of(LearningMode mode, double fixedLearningRate) {
+  LearningRule rule;
+  rule.mode = mode;
+  rule.fixedLearningRate = fixedLearningRate;
+  switch (mode) {
+    case LearningMode::Baseline:
+      rule.initial = Initial::One;
+      rule.learns = false;
+      break;
+    case LearningMode::Il:
+      rule.initial = Initial::Uniform;
+      rule.learns = true;
+      break;
+    case LearningMode::Evo:
+      rule.initial = Initial::Gene;
+      rule.learns = false;
+      break;
+    case LearningMode::EvoIl:
+      rule.initial = Initial::Gene;
+      rule.learns = true;
+      break;
+  }
+  return rule;
+}
+
+LearningState::LearningState(int tokenTypes)
+    : known_(static_cast<size_t>(tokenTypes), 0),
+      multiplier_(static_cast<size_t>(tokenTypes), 0.0),
+      count_(static_cast<size_t>(tokenTypes), 0.0),
+      lastValue_(static_cast<size_t>(tokenTypes), 0.0) {}
+
+void LearningState::startLife(const LearningRule& rule, const GenomeLayout& layout,
+                              const std::vector<double>& genes) {
+  if (genes.size() != layout.size) {
+    throw std::invalid_argument("LearningState: genome size does not match the layout");
+  }
+  rule_ = &rule;
+  layout_ = &layout;
+  genes_ = &genes;
+  // nothing met yet; every counter and the value bounds at 0
+  std::fill(known_.begin(), known_.end(), uint8_t{0});
+  std::fill(multiplier_.begin(), multiplier_.end(), 0.0);
+  std::fill(count_.begin(), count_.end(), 0.0);
+  std::fill(lastValue_.begin(), lastValue_.end(), 0.0);
+  total_ = 0;
+  minValue_ = 0;
+  maxValue_ = 0;
+  // LR and LS for this life
+  learningRate_ = layout.hasLearningRate ? genes[layout.learningRateIndex]
+                                         : rule.fixedLearningRate;
+  learningSign_ = layout.hasLearningSign && genes[layout.learningSignIndex] < 0 ? -1.0 : 1.0;
+  // without learning the multipliers never change: every type is known from the start
+  if (!rule.learns) {
+    for (size_t x = 0; x < known_.size(); ++x) {
+      known_[x] = 1;
+      multiplier_[x] = rule.initial == LearningRule::Initial::Gene
+                           ? genes[layout.multiplierIndex + x]
+                           : 1.0;
+    }
+  }
+}
+
+void LearningState::meet(int type, Rng& rng) {
+  const size_t x = static_cast<size_t>(type);
+  known_[x] = 1;
+  count_[x] = 0;
+  lastValue_[x] = 0;
+  switch (rule_->initial) {
+    case LearningRule::Initial::One: multiplier_[x] = 1.0; break;
+    case LearningRule::Initial::Uniform: multiplier_[x] = rng.uniform(-1.0, 1.0); break;
+    case LearningRule::Initial::Gene:
+      multiplier_[x] = (*genes_)[layout_->multiplierIndex + x];
+      break;
+  }
+}
+
+void LearningState::consume(int type, double value, Rng& rng) {
+  if (!rule_->learns) return;
+  const size_t x = static_cast<size_t>(type);
+  if (!known_[x]) meet(type, rng);
+  // the counts and the values seen this life
+  count_[x] += 1;
+  total_ += 1;
+  lastValue_[x] = value;
+  minValue_ = std::min(minValue_, value);
+  maxValue_ = std::max(maxValue_, value);
+  const double spread = maxValue_ - minValue_;
+  if (spread <= 0) return;  // only a value of 0 seen so far: nothing to learn from
+  // every known multiplier moves by LS (LR - C_y / C_total) V_y / (V_max - V_min)
+  for (size_t y = 0; y < known_.size(); ++y) {
+    if (!known_[y]) continue;
+    const double step =
+        learningSign_ * (learningRate_ - count_[y] / total_) * lastValue_[y] / spread;
+    multiplier_[y] = std::clamp(multiplier_[y] + step, -1.0, 1.0);
+  }
+}
+
+}  // namespace swarmsim::medea

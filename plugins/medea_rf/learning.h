@@ -1,0 +1,79 @@
+// learning.h — individual learning of SPEC 7: per-type token multipliers m_x.
+//
+// The four variants are one strategy object, LearningRule, chosen by gLearningMode:
+//
+//   variant    initial m_x               learns   LR                LS
+//   baseline   1                         no       -                 -
+//   il         uniform in [-1, 1]        yes      gInitialLearningRate  sign of the LS gene
+//   evo        the m_x gene              no       -                 -
+//   evo_il     the m_x gene              yes      the LR gene       sign of the LS gene
+//
+// A robot meets type x the first time a ray hits a type-x token or it consumes one: m_x gets
+// its initial value, C_x = 0, V_x = 0. On consuming a type-x token of value v: C_x += 1,
+// C_total += 1, V_x = v, V_min = min(V_min, v), V_max = max(V_max, v) (both start at 0), then
+// every known m_y <- clamp(m_y + LS (LR - C_y / C_total) V_y / (V_max - V_min), -1, 1).
+// LS = +1 when the gene is >= 0, else -1. Nothing is written back to the genome.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "genome.h"
+#include "swarmsim/rng.h"
+
+namespace swarmsim::medea {
+
+// the variant's rule (immutable, shared by all robots)
+struct LearningRule {
+  enum class Initial { One, Uniform, Gene };
+  LearningMode mode = LearningMode::Baseline;
+  Initial initial = Initial::One;
+  bool learns = false;
+  double fixedLearningRate = 1.02;  // il: LR (evo_il reads its gene)
+
+  static LearningRule of(LearningMode mode, double fixedLearningRate);
+};
+
+// one robot's learning state over one life
+class LearningState {
+ public:
+  explicit LearningState(int tokenTypes);
+  // a new life: nothing known, counters and V_min / V_max at 0, LR and LS from the genome
+  void startLife(const LearningRule& rule, const GenomeLayout& layout,
+                 const std::vector<double>& genes);
+  // the token input for a ray that hits a type-X token (meets X if it is new; il draws from RNG)
+  double multiplierSeen(int type, Rng& rng) {
+    if (!known_[static_cast<size_t>(type)]) meet(type, rng);
+    return multiplier_[static_cast<size_t>(type)];
+  }
+  // a type-X token of VALUE was consumed
+  void consume(int type, double value, Rng& rng);
+
+  bool known(int type) const { return known_[static_cast<size_t>(type)] != 0; }
+  double multiplier(int type) const { return multiplier_[static_cast<size_t>(type)]; }
+  double count(int type) const { return count_[static_cast<size_t>(type)]; }
+  double lastValue(int type) const { return lastValue_[static_cast<size_t>(type)]; }
+  double total() const { return total_; }
+  double minValue() const { return minValue_; }
+  double maxValue() const { return maxValue_; }
+  double learningRate() const { return learningRate_; }
+  double learningSign() const { return learningSign_; }
+
+ private:
+  void meet(int type, Rng& rng);
+
+  const LearningRule* rule_ = nullptr;
+  const GenomeLayout* layout_ = nullptr;
+  const std::vector<double>* genes_ = nullptr;
+  std::vector<uint8_t> known_;
+  std::vector<double> multiplier_;
+  std::vector<double> count_;
+  std::vector<double> lastValue_;
+  double total_ = 0;
+  double minValue_ = 0;
+  double maxValue_ = 0;
+  double learningRate_ = 0;
+  double learningSign_ = 1;
+};
+
+}  // namespace swarmsim::medea

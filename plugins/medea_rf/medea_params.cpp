@@ -1,0 +1,115 @@
+// medea_params.cpp — key declarations and cross-key validation.
+#include "medea_params.h"
+
+#include <string>
+
+#include "swarmsim/output.h"
+
+namespace swarmsim::medea {
+
+std::vector<KeyDecl> medeaKeys() {
+  constexpr double kBig = 1e12;
+  return {
+      choiceKey("gLearningMode", "baseline", {"baseline", "il", "evo", "evo_il"},
+                "individual learning variant (SPEC 7): baseline, il, evo or evo_il"),
+      realKey("gStartEnergy", 500.0, 1e-9, kBig, "energy of a robot at the start of a life"),
+      intKey("gMaxLifetime", 2500, 1, kBig, "a life ends when its lifetime exceeds this"),
+      realKey("gCommunicationRange", 128.0, 0.0, kBig,
+              "px: robots within it exchange genomes and form the rf neighbourhood"),
+      choiceKey("gCommunicationCost", "new-genome", {"new-genome", "every-neighbour"},
+                "what counts as a paid transmission: only a genome the receiver did not "
+                "hold, or every genome sent to every neighbour"),
+      realKey("gEnergyStepBase", 0.5, 0.0, kBig, "energy paid every active step"),
+      realKey("gEnergyRx", 0.0305, 0.0, kBig, "a_rx: energy per genome received"),
+      realKey("gEnergyTx", 0.01379, 0.0, kBig, "a_tx: energy per transmission"),
+      realKey("gEnergyTxAmp", 0.000614, 0.0, kBig,
+              "a_tx_amp: energy per transmission and squared px of distance"),
+      realKey("gMutationSigma", 0.1, 0.0, kBig, "sd of the Gaussian mutation of every gene"),
+      realKey("gRouletteEpsilon", 1e-6, 0.0, kBig,
+              "roulette weights are rf - min(rf) + this"),
+      realKey("gInitialLearningRate", 1.02, 0.0, kBig,
+              "LR of il, and the starting LR gene of evo_il"),
+      boolKey("gRandomInitialLearningRate", false,
+              "evo_il: initial LR genes uniform in their range instead of gInitialLearningRate"),
+      realKey("gLearningRateMin", 1.0, -kBig, kBig, "lower bound of the evo_il LR gene"),
+      realKey("gLearningRateMax", 1.5, -kBig, kBig, "upper bound of the evo_il LR gene"),
+      realKey("gGeneMin", -1.0, -kBig, kBig, "lower bound of a network weight gene"),
+      realKey("gGeneMax", 1.0, -kBig, kBig, "upper bound of a network weight gene"),
+      intKey("gHiddenUnits", 16, 1, 1024, "hidden (and context) units of the Elman network"),
+      intKey("gEndWindow", 10000, 1, kBig,
+             "iterations at the end of the run over which end_total_token_ratio is taken"),
+  };
+}
+
+namespace {
+
+std::string text(double value) { return formatNumber(value); }
+
+}  // namespace
+
+MedeaParams MedeaParams::from(const Config& config, const WorldParams& world) {
+  MedeaParams p;
+  p.mode = parseLearningMode(config.getString("gLearningMode"));
+  p.startEnergy = config.getReal("gStartEnergy");
+  p.maxLifetime = config.getInt("gMaxLifetime");
+  p.communicationRange = config.getReal("gCommunicationRange");
+  p.communicationCost = config.getString("gCommunicationCost") == "every-neighbour"
+                            ? CommunicationCost::EveryNeighbour
+                            : CommunicationCost::NewGenome;
+  p.energy.stepBase = config.getReal("gEnergyStepBase");
+  p.energy.receive = config.getReal("gEnergyRx");
+  p.energy.transmit = config.getReal("gEnergyTx");
+  p.energy.transmitAmp = config.getReal("gEnergyTxAmp");
+  p.mutationSigma = config.getReal("gMutationSigma");
+  p.rouletteEpsilon = config.getReal("gRouletteEpsilon");
+  p.initialLearningRate = config.getReal("gInitialLearningRate");
+  p.randomInitialLearningRate = config.getBool("gRandomInitialLearningRate");
+  p.learningRateRange = {config.getReal("gLearningRateMin"), config.getReal("gLearningRateMax")};
+  p.weightRange = {config.getReal("gGeneMin"), config.getReal("gGeneMax")};
+  p.hiddenUnits = static_cast<int>(config.getInt("gHiddenUnits"));
+  p.endWindow = config.getInt("gEndWindow");
+  p.robots = world.robotCount;
+  p.tokenTypes = world.tokenTypes;
+  p.rays = static_cast<int>(world.rays.size());
+  p.maxTranslation = world.maxTranslation;
+  p.maxRotationDeg = world.maxRotationDeg;
+  p.maxIterations = world.maxIterations;
+  p.logEpoch = world.logEpoch;
+  p.seasonLength = world.seasonLength;
+  p.check();
+  return p;
+}
+
+void MedeaParams::check() const {
+  // SPEC 4: 16 network inputs, two per ray (proximity, token input)
+  if (rays != 8) {
+    throw ConfigError("key 'gSensorLayout': " + std::to_string(rays) +
+                      " rays give " + std::to_string(2 * rays) +
+                      " network inputs; medea_rf expects 8 rays (16 inputs, 2 per ray)");
+  }
+  if (weightRange.min >= weightRange.max) {
+    throw ConfigError("key 'gGeneMin': " + text(weightRange.min) +
+                      " is not below gGeneMax = " + text(weightRange.max) +
+                      "; expected a non-empty gene range");
+  }
+  if (learningRateRange.min >= learningRateRange.max) {
+    throw ConfigError("key 'gLearningRateMin': " + text(learningRateRange.min) +
+                      " is not below gLearningRateMax = " + text(learningRateRange.max) +
+                      "; expected a non-empty learning rate range");
+  }
+  if (mode == LearningMode::EvoIl && !randomInitialLearningRate &&
+      (initialLearningRate < learningRateRange.min ||
+       initialLearningRate > learningRateRange.max)) {
+    throw ConfigError("key 'gInitialLearningRate': " + text(initialLearningRate) +
+                      " lies outside [gLearningRateMin, gLearningRateMax] = [" +
+                      text(learningRateRange.min) + ", " + text(learningRateRange.max) +
+                      "]; expected a starting LR gene inside its range");
+  }
+  if (maxTranslation <= 0 || maxRotationDeg <= 0) {
+    throw ConfigError("key 'gMaxTranslationalSpeed': medea_rf needs positive maximum speeds "
+                      "(E_step divides by them), got " + text(maxTranslation) + " and " +
+                      text(maxRotationDeg));
+  }
+}
+
+}  // namespace swarmsim::medea

@@ -1,0 +1,51 @@
+// medea_params.h — the plugin's configuration keys and their validated values.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "energy.h"
+#include "genome.h"
+#include "swarmsim/config.h"
+#include "swarmsim/world_params.h"
+
+namespace swarmsim::medea {
+
+enum class CommunicationCost { NewGenome, EveryNeighbour };
+
+// every key the plugin reads, with type, default (SPEC 8 and 12), range and a one-line doc
+std::vector<KeyDecl> medeaKeys();
+
+struct MedeaParams {
+  LearningMode mode = LearningMode::Baseline;
+  double startEnergy = 500;
+  int64_t maxLifetime = 2500;
+  double communicationRange = 128;
+  CommunicationCost communicationCost = CommunicationCost::NewGenome;
+  EnergyCosts energy;
+  double mutationSigma = 0.1;
+  double rouletteEpsilon = 1e-6;
+  double initialLearningRate = 1.02;
+  bool randomInitialLearningRate = false;
+  GeneRange learningRateRange{1.0, 1.5};
+  GeneRange weightRange{-1.0, 1.0};
+  int hiddenUnits = 16;
+  int64_t endWindow = 10000;
+  // from the world
+  int robots = 100;
+  int tokenTypes = 2;
+  int rays = 8;
+  float maxTranslation = 2;
+  float maxRotationDeg = 30;
+  int64_t maxIterations = 1000;
+  int64_t logEpoch = 5000;
+  int64_t seasonLength = 0;
+
+  // reads CONFIG (validated against medeaKeys) and WORLD; throws ConfigError naming the key,
+  // the value and what is expected when keys do not fit together
+  static MedeaParams from(const Config& config, const WorldParams& world);
+  // the cross-key checks alone (also used by tests that fill the struct by hand)
+  void check() const;
+};
+
+}  // namespace swarmsim::medea

@@ -1,0 +1,201 @@
+// medea_plugin.cpp — the swarm-level half of mEDEA_rf: lives, broadcasts, loads and logs.
+#include "medea_plugin.h"
+
+#include <cmath>
+
+#include "energy.h"
+#include "relative_fitness.h"
+#include "selection.h"
+
+namespace swarmsim::medea {
+
+namespace {
+
+// the controller the engine calls: forwards to the robot's agent, which the plugin owns
+class MedeaController : public Controller {
+ public:
+  explicit MedeaController(RobotAgent& agent) : agent_(agent) {}
+  void control(const RobotSensors& sensors, Actuators& out, RobotContext& ctx) override {
+    agent_.control(sensors, out, ctx);
+  }
+  void onConsume(const Consumption& event, RobotContext& ctx) override {
+    agent_.consume(event, ctx);
+  }
+
+ private:
+  RobotAgent& agent_;
+};
+
+LogSetup logSetup(const PluginEnv& env, const MedeaParams& params) {
+  LogSetup setup;
+  setup.dir = env.output.dir();
+  setup.tokenTypes = params.tokenTypes;
+  setup.seasonLength = params.seasonLength;
+  setup.maxIterations = params.maxIterations;
+  setup.endWindow = params.endWindow;
+  return setup;
+}
+
+}  // namespace
+
+MedeaPlugin::MedeaPlugin(const PluginEnv& env)
+    : setup_(std::make_unique<const SwarmSetup>(
+          SwarmSetup::make(MedeaParams::from(env.config, env.world)))),
+      log_(logSetup(env, setup_->params)) {
+  // iteration 0: every robot holds a random genome, drawn from its own stream
+  const MedeaParams& p = setup_->params;
+  agents_.reserve(static_cast<size_t>(p.robots));
+  for (int robot = 0; robot < p.robots; ++robot) {
+    Rng rng = Rng::stream(env.seed, StreamKind::PluginWorld, static_cast<uint64_t>(robot));
+    auto genome = std::make_shared<Genome>();
+    genome->id = genomeId(robot, 0);
+    genome->genes =
+        randomGenes(setup_->layout, p.initialLearningRate, p.randomInitialLearningRate, rng);
+    agents_.emplace_back(*setup_, std::move(genome), rng);
+  }
+  const size_t robots = static_cast<size_t>(p.robots);
+  wasActive_.resize(robots);
+  delta_.resize(robots);
+  cost_.resize(robots);
+  neighbours_.reserve(robots);
+  neighbourDelta_.reserve(robots);
+}
+
+std::unique_ptr<Controller> MedeaPlugin::makeController(int robot) {
+  return std::make_unique<MedeaController>(agent(robot));
+}
+
+void MedeaPlugin::onStart(WorldView& world) {
+  // every robot starts its first life with the start energy
+  double* energy = world.energy();
+  for (int robot = 0; robot < world.robotCount(); ++robot) {
+    energy[robot] = setup_->params.startEnergy;
+  }
+}
+
+void MedeaPlugin::onConsume(const Consumption& event) { log_.tokenCollected(steps_, event.value); }
+
+void MedeaPlugin::onStep(WorldView& world) {
+  double* energy = world.energy();
+  endLives(energy);
+  exchangeGenomes(world);
+  endLives(energy);
+  loadGenomes(energy);
+  ++steps_;
+}
+
+void MedeaPlugin::endLives(double* energy) {
+  const int64_t maxLifetime = setup_->params.maxLifetime;
+  for (size_t robot = 0; robot < agents_.size(); ++robot) {
+    RobotAgent& a = agents_[robot];
+    if (!a.active()) continue;
+    const bool starved = energy[robot] <= 0;
+    if (!starved && a.lifetime() <= maxLifetime) continue;
+    log_.lifeEnded(starved, a.deltaEnergy(energy[robot]));
+    a.endLife(starved);
+  }
+}
+
+void MedeaPlugin::exchangeGenomes(WorldView& world) {
+  const MedeaParams& p = setup_->params;
+  const float* x = world.x();
+  const float* y = world.y();
+  double* energy = world.energy();
+  const float range = static_cast<float>(p.communicationRange);
+  const bool payEveryone = p.communicationCost == CommunicationCost::EveryNeighbour;
+
+  // the snapshot every broadcast of this step is computed from
+  for (size_t robot = 0; robot < agents_.size(); ++robot) {
+    wasActive_[robot] = agents_[robot].active() ? 1 : 0;
+    delta_[robot] = wasActive_[robot] ? agents_[robot].deltaEnergy(energy[robot]) : 0.0;
+    cost_[robot] = 0.0;
+  }
+
+  for (size_t sender = 0; sender < agents_.size(); ++sender) {
+    if (!wasActive_[sender]) continue;
+    // the active robots in range form the rf neighbourhood; none: no broadcast
+    world.neighbors(static_cast<int>(sender), range, neighbours_);
+    neighbourDelta_.clear();
+    for (int other : neighbours_) {
+      if (wasActive_[static_cast<size_t>(other)]) {
+        neighbourDelta_.push_back(delta_[static_cast<size_t>(other)]);
+      }
+    }
+    if (neighbourDelta_.empty()) continue;
+    const double rf = relativeFitness(delta_[sender], neighbourDelta_);
+    // offer (genome, rf) to every robot in range; paid transmissions cost both sides
+    const GenomePtr& genome = agents_[sender].genome();
+    for (int other : neighbours_) {
+      const size_t receiver = static_cast<size_t>(other);
+      RobotAgent& r = agents_[receiver];
+      const uint64_t own = r.active() ? r.genome()->id : ~uint64_t{0};
+      const bool stored = r.inbox().offer(genome, rf, own);
+      if (!stored && !payEveryone) continue;
+      const double dx = static_cast<double>(x[sender]) - static_cast<double>(x[receiver]);
+      const double dy = static_cast<double>(y[sender]) - static_cast<double>(y[receiver]);
+      cost_[receiver] += receiveCost(p.energy);
+      cost_[sender] += transmitCost(p.energy, std::sqrt(dx * dx + dy * dy));
+    }
+  }
+
+  // E_com, all at once
+  for (size_t robot = 0; robot < agents_.size(); ++robot) energy[robot] -= cost_[robot];
+}
+
+void MedeaPlugin::loadGenomes(double* energy) {
+  const MedeaParams& p = setup_->params;
+  for (size_t robot = 0; robot < agents_.size(); ++robot) {
+    RobotAgent& a = agents_[robot];
+    if (a.active() || a.inbox().empty()) continue;
+    // roulette wheel on rf, then Gaussian mutation with reflection
+    const size_t entry = rouletteSelect(a.inbox().rf(), p.rouletteEpsilon, a.rng());
+    auto genome = std::make_shared<Genome>();
+    genome->genes = a.inbox().genome(entry)->genes;
+    mutate(genome->genes, setup_->layout, p.mutationSigma, a.rng());
+    genome->id = genomeId(static_cast<int>(robot), a.nextLife());
+    a.load(std::move(genome), energy[robot]);
+    log_.genomeLoaded();
+  }
+}
+
+SwarmSample MedeaPlugin::sample(WorldView& world) const {
+  const GenomeLayout& layout = setup_->layout;
+  const double* energy = world.energy();
+  SwarmSample s;
+  // sums over the robots holding a genome
+  double energySum = 0, rateSum = 0, signSum = 0;
+  std::vector<double> multiplierSum(static_cast<size_t>(layout.tokenTypes), 0.0);
+  for (size_t robot = 0; robot < agents_.size(); ++robot) {
+    const RobotAgent& a = agents_[robot];
+    if (!a.active()) continue;
+    ++s.activeRobots;
+    energySum += energy[robot];
+    const std::vector<double>& genes = a.genome()->genes;
+    if (layout.hasMultipliers) {
+      for (size_t t = 0; t < multiplierSum.size(); ++t) {
+        multiplierSum[t] += genes[layout.multiplierIndex + t];
+      }
+    }
+    if (layout.hasLearningRate) rateSum += genes[layout.learningRateIndex];
+    if (layout.hasLearningSign) signSum += genes[layout.learningSignIndex] < 0 ? -1.0 : 1.0;
+  }
+  // means; empty when no robot is active or the variant lacks the gene
+  s.meanMultiplier.assign(multiplierSum.size(), std::nullopt);
+  if (s.activeRobots == 0) return s;
+  const double n = static_cast<double>(s.activeRobots);
+  s.meanEnergy = energySum / n;
+  if (layout.hasMultipliers) {
+    for (size_t t = 0; t < multiplierSum.size(); ++t) s.meanMultiplier[t] = multiplierSum[t] / n;
+  }
+  if (layout.hasLearningRate) s.meanLearningRate = rateSum / n;
+  if (layout.hasLearningSign) s.meanLearningSign = signSum / n;
+  return s;
+}
+
+void MedeaPlugin::onEpoch(WorldView& world, int64_t epoch) {
+  log_.endEpoch(epoch, steps_ - 1, sample(world));
+}
+
+void MedeaPlugin::onEnd(WorldView& world) { log_.finish(steps_ - 1, world.output()); }
+
+}  // namespace swarmsim::medea

@@ -1,0 +1,69 @@
+// medea_plugin.h — mEDEA_rf (SPEC 6) with individual learning (SPEC 7) as a swarmsim plugin.
+//
+// Order of effects within iteration t (deterministic, independent of robot order and of the
+// number of threads):
+//   control  (engine, maybe parallel) each robot with a genome senses, runs its network, pays
+//            E_step and ages by one; a robot without one stands still (status Stopped)
+//   consume  (engine) token values are credited; the robot's learning state and the
+//            epoch / season counts see each token
+//   onStep   (single-threaded)
+//     1. lives end: every robot with lifetime > gMaxLifetime or energy <= 0 loses its genome
+//     2. snapshot: who is active and every active robot's δE, taken before any exchange
+//     3. broadcast: each active robot with at least one other active robot within
+//        gCommunicationRange computes rf over itself and those robots (from the snapshot) and
+//        offers (genome, rf) to every robot in range, active or not. Offers reach inboxes in
+//        ascending sender index (the only order-sensitive thing: the order of inbox entries).
+//     4. E_com: each side of a paid transmission pays (gCommunicationCost), all at once
+//     5. lives end again for robots that E_com left with energy <= 0
+//     6. load: every robot without a genome and with a non-empty inbox draws an entry by
+//        roulette wheel, mutates it and starts a new life (active from t + 1)
+//   onEpoch  one epochs.csv row, both CSV files rewritten
+// Random draws: evolution (initial genomes, selection, mutation) from the robot's own stream
+// Rng::stream(seed, PluginWorld, robot); il's initial multipliers from ctx.rng.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "robot_agent.h"
+#include "swarm_log.h"
+#include "swarmsim/plugin.h"
+
+namespace swarmsim::medea {
+
+class MedeaPlugin : public Plugin {
+ public:
+  explicit MedeaPlugin(const PluginEnv& env);
+
+  std::unique_ptr<Controller> makeController(int robot) override;
+  void onStart(WorldView& world) override;
+  void onConsume(const Consumption& event) override;
+  void onStep(WorldView& world) override;
+  void onEpoch(WorldView& world, int64_t epoch) override;
+  void onEnd(WorldView& world) override;
+
+  const SwarmSetup& setup() const { return *setup_; }
+  RobotAgent& agent(int robot) { return agents_[static_cast<size_t>(robot)]; }
+  const SwarmLog& log() const { return log_; }
+  // iterations whose onStep has run
+  int64_t steps() const { return steps_; }
+
+ private:
+  void endLives(double* energy);
+  void exchangeGenomes(WorldView& world);
+  void loadGenomes(double* energy);
+  SwarmSample sample(WorldView& world) const;
+
+  std::unique_ptr<const SwarmSetup> setup_;  // agents point into it: never moves
+  std::vector<RobotAgent> agents_;
+  SwarmLog log_;
+  int64_t steps_ = 0;
+  // scratch buffers reused every step (no allocation on the per-step path)
+  std::vector<int> neighbours_;
+  std::vector<double> neighbourDelta_;
+  std::vector<uint8_t> wasActive_;
+  std::vector<double> delta_;
+  std::vector<double> cost_;
+};
+
+}  // namespace swarmsim::medea

@@ -1,0 +1,94 @@
+// robot_agent.cpp — one robot's control step, token consumption and life cycle.
+#include "robot_agent.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "energy.h"
+
+namespace swarmsim::medea {
+
+SwarmSetup SwarmSetup::make(const MedeaParams& params) {
+  SwarmSetup setup;
+  setup.params = params;
+  setup.shape = NetworkShape{2 * params.rays, params.hiddenUnits, 2};
+  setup.layout = GenomeLayout::make(params.mode, setup.shape.weightCount(), params.tokenTypes,
+                                    params.weightRange, params.learningRateRange);
+  setup.rule = LearningRule::of(params.mode, params.initialLearningRate);
+  return setup;
+}
+
+RobotAgent::RobotAgent(const SwarmSetup& setup, GenomePtr genome, Rng rng)
+    : setup_(&setup),
+      network_(setup.shape),
+      learning_(setup.params.tokenTypes),
+      rng_(rng),
+      inputs_(static_cast<size_t>(setup.shape.inputs), 0.0),
+      outputs_(static_cast<size_t>(setup.shape.outputs), 0.0) {
+  startLife(std::move(genome), setup.params.startEnergy);
+}
+
+void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotContext& ctx) {
+  // a stopped robot waits for a genome: no movement, no E_step
+  if (!active()) {
+    *ctx.status = RobotStatus::Stopped;
+    out.translation = 0;
+    out.rotation = 0;
+    return;
+  }
+  *ctx.status = RobotStatus::Active;
+  lifetime_ += 1;
+
+  // inputs, per ray r: [2r] proximity = distance / range (1 when nothing is hit),
+  // [2r + 1] the hit token type's multiplier m_x (0 when the ray does not hit a token)
+  const int rays = std::min(sensors.count, setup_->shape.inputs / 2);
+  for (int r = 0; r < rays; ++r) {
+    const RayHit& hit = sensors[r];
+    const double proximity = hit.kind == HitKind::Nothing
+                                 ? 1.0
+                                 : std::min(1.0, static_cast<double>(hit.distance / sensors.range));
+    inputs_[static_cast<size_t>(2 * r)] = proximity;
+    inputs_[static_cast<size_t>(2 * r + 1)] =
+        hit.kind == HitKind::Token ? learning_.multiplierSeen(hit.type, *ctx.rng) : 0.0;
+  }
+
+  // outputs scaled to the speeds, clamped as the engine will clamp them
+  network_.step(inputs_.data(), outputs_.data());
+  const MedeaParams& p = setup_->params;
+  out.translation = std::clamp(static_cast<float>(outputs_[0] * p.maxTranslation),
+                               -p.maxTranslation, p.maxTranslation);
+  out.rotation = std::clamp(static_cast<float>(outputs_[1] * p.maxRotationDeg),
+                            -p.maxRotationDeg, p.maxRotationDeg);
+
+  // E_step on the commanded speeds
+  *ctx.energy -= stepCost(p.energy, out.translation, out.rotation, p.maxTranslation,
+                          p.maxRotationDeg);
+}
+
+void RobotAgent::consume(const Consumption& event, RobotContext& ctx) {
+  if (!active()) return;
+  learning_.consume(event.tokenType, event.value, *ctx.rng);
+}
+
+void RobotAgent::endLife(bool starved) {
+  genome_.reset();
+  diedStarving_ = starved;
+}
+
+void RobotAgent::load(GenomePtr genome, double& energy) {
+  if (active()) throw std::logic_error("RobotAgent::load: the robot still holds a genome");
+  if (diedStarving_) energy = setup_->params.startEnergy;
+  startLife(std::move(genome), energy);
+  inbox_.clear();
+}
+
+void RobotAgent::startLife(GenomePtr genome, double energy) {
+  genome_ = std::move(genome);
+  lifetime_ = 0;
+  energyAtLoad_ = energy;
+  diedStarving_ = false;
+  network_.load(std::span<const double>(genome_->genes.data(), setup_->layout.weights));
+  learning_.startLife(setup_->rule, setup_->layout, genome_->genes);
+}
+
+}  // namespace swarmsim::medea

@@ -1,0 +1,77 @@
+// robot_agent.h — one robot under mEDEA_rf: its genome, network, learning state and inbox.
+//
+// The controller side (control, consume) runs in the engine's control and consume phases and
+// touches only this robot; the evolution side (endLife, load, inbox) is driven by the plugin's
+// single-threaded onStep.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "elman_network.h"
+#include "genome.h"
+#include "inbox.h"
+#include "learning.h"
+#include "medea_params.h"
+#include "swarmsim/plugin.h"
+
+namespace swarmsim::medea {
+
+// what the whole swarm shares (immutable during the run)
+struct SwarmSetup {
+  MedeaParams params;
+  GenomeLayout layout;
+  LearningRule rule;
+  NetworkShape shape;
+
+  static SwarmSetup make(const MedeaParams& params);
+};
+
+class RobotAgent {
+ public:
+  // an agent holding GENOME (its iteration-0 genome); its evolution draws come from RNG
+  RobotAgent(const SwarmSetup& setup, GenomePtr genome, Rng rng);
+
+  // the control phase: an active robot senses, runs its network, pays E_step and ages by
+  // one; a stopped robot stands still and pays nothing
+  void control(const RobotSensors& sensors, Actuators& out, RobotContext& ctx);
+  // a token was consumed (its value is already in the energy account)
+  void consume(const Consumption& event, RobotContext& ctx);
+
+  bool active() const { return genome_ != nullptr; }
+  const GenomePtr& genome() const { return genome_; }
+  int64_t lifetime() const { return lifetime_; }
+  uint64_t lives() const { return lives_; }
+  // δE: the energy gained minus the energy lost since the genome was loaded
+  double deltaEnergy(double energy) const { return energy - energyAtLoad_; }
+  bool diedStarving() const { return diedStarving_; }
+  const LearningState& learning() const { return learning_; }
+  Inbox& inbox() { return inbox_; }
+  Rng& rng() { return rng_; }
+
+  // end of life: the genome is removed and the robot stops (its inbox stays)
+  void endLife(bool starved);
+  // a new life with GENOME: lifetime 0, δE 0, learning and context reset, inbox emptied;
+  // ENERGY is refilled to the start energy when the last life ended with energy <= 0
+  void load(GenomePtr genome, double& energy);
+  // the life counter for the next genome id
+  uint64_t nextLife() { return ++lives_; }
+
+ private:
+  void startLife(GenomePtr genome, double energy);
+
+  const SwarmSetup* setup_;
+  GenomePtr genome_;
+  ElmanNetwork network_;
+  LearningState learning_;
+  Inbox inbox_;
+  Rng rng_;
+  int64_t lifetime_ = 0;
+  uint64_t lives_ = 0;
+  double energyAtLoad_ = 0;
+  bool diedStarving_ = false;
+  std::vector<double> inputs_;
+  std::vector<double> outputs_;
+};
+
+}  // namespace swarmsim::medea
