@@ -22,8 +22,8 @@ TYPE_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red")
 
 def save_figure(figure, out_dir: Path, stem: str) -> list[Path]:
     paths = [out_dir / f"{stem}.png", out_dir / f"{stem}.pdf"]
-    figure.savefig(paths[0], dpi=130, bbox_inches="tight")
-    figure.savefig(paths[1], bbox_inches="tight")
+    figure.savefig(paths[0], dpi=130)
+    figure.savefig(paths[1])
     plt.close(figure)
     return paths
 
@@ -107,9 +107,11 @@ def season_figures(campaign: Campaign, out_dir: Path) -> list[Path]:
         figure.suptitle(f"Normalised p − n per season, season length {season_length} "
                         "(mean over seeds)")
         if handles:
-            # below the panels; savefig's tight bounding box keeps it in the picture
-            figure.legend(list(handles.values()), list(handles.keys()), loc="upper center",
-                          bbox_to_anchor=(0.5, 0.0), ncol=len(handles), fontsize=8)
+            # in a strip kept free below the panels
+            strip = 0.45 / figure.get_figheight()
+            figure.get_layout_engine().set(rect=(0, strip, 1, 1 - strip))
+            figure.legend(list(handles.values()), list(handles.keys()), loc="lower center",
+                          ncol=len(handles), fontsize=8, frameon=False)
         written += save_figure(figure, out_dir, f"p_minus_n_s{season_length}")
     return written
 
