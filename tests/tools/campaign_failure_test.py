@@ -10,21 +10,25 @@ from campaign_testlib import (WANDER_PROPERTIES, CampaignTestCase, campaign, com
                               run_json, write_spec)
 
 ITERATIONS = 200
+SMALL_SWARM = {"gInitialNumberOfRobots": "20"}
 
 
-def wander_copy() -> str:
-    """config/wander.properties with its relative data paths made absolute."""
+def wander_copy(speed: str = "1.0") -> str:
+    """config/wander.properties with its data paths made absolute and the given speed."""
     data_dir = WANDER_PROPERTIES.parent.parent / "data"
-    return WANDER_PROPERTIES.read_text().replace("../data/", f"{data_dir}/")
+    text = WANDER_PROPERTIES.read_text().replace("../data/", f"{data_dir}/")
+    assert "gWanderSpeed = 1.0" in text
+    return text.replace("gWanderSpeed = 1.0", f"gWanderSpeed = {speed}")
 
 
 class FailedRunTest(CampaignTestCase):
     def setUp(self):
         super().setUp()
-        # an experiment swarmsim must refuse: the wander setup with a robot count that is no number
+        # an experiment swarmsim must refuse: the wander setup with a speed that is no number
         self.broken = self.folder / "broken.properties"
-        self.broken.write_text(wander_copy() + "\ngInitialNumberOfRobots = many\n")
-        self.spec = write_spec(self.folder, [WANDER_PROPERTIES, self.broken], [1, 2], ITERATIONS)
+        self.broken.write_text(wander_copy(speed="fast"))
+        self.spec = write_spec(self.folder, [WANDER_PROPERTIES, self.broken], [1, 2], ITERATIONS,
+                               SMALL_SWARM)
         self.campaign_dir = self.folder / "campaign"
 
     # the bad runs fail with exit 1 overall, the good ones complete, the log paths are given
@@ -41,7 +45,7 @@ class FailedRunTest(CampaignTestCase):
             log = match.group(1)
             self.assertTrue(log.endswith(("log.txt", ".output.txt")), log)
             with open(log) as log_file:
-                self.assertIn("gInitialNumberOfRobots", log_file.read())
+                self.assertIn("gWanderSpeed", log_file.read())
 
         # status: counts and the failed runs with their logs
         status = campaign("status", self.spec)
@@ -67,14 +71,15 @@ class FailedRunTest(CampaignTestCase):
         self.assertFalse(list((self.campaign_dir / ".runner").rglob("*.failure.json")))
 
         # changed again, now that its runs are complete, the folder is refused
-        self.broken.write_text(wander_copy() + "\ngWanderSpeed = 0.5\n")
+        self.broken.write_text(wander_copy(speed="0.5"))
         refused = campaign("run", self.spec)
         self.assertEqual(refused.returncode, 2)
         self.assertIn("experiment broken: properties file changed", refused.stderr)
 
     # the manifest lists the resolved spec and every run dir
     def test_manifest(self):
-        result = campaign("run", write_spec(self.folder, [WANDER_PROPERTIES], [3, 4], ITERATIONS))
+        result = campaign("run", write_spec(self.folder, [WANDER_PROPERTIES], [3, 4], ITERATIONS,
+                                            SMALL_SWARM))
         self.assertEqual(result.returncode, 0, result.stderr)
         manifest = json.loads((self.campaign_dir / "campaign.json").read_text())
         self.assertEqual(manifest["iterations"], ITERATIONS)
@@ -86,8 +91,8 @@ class FailedRunTest(CampaignTestCase):
             self.assertEqual((document["status"], document["seed"], document["iterations"]),
                              ("complete", run["seed"], ITERATIONS))
         # the same folder with other settings is refused with exit 2
-        other = write_spec(self.folder, [WANDER_PROPERTIES], [3, 4], ITERATIONS + 1, name="other",
-                           campaign_dir="campaign")
+        other = write_spec(self.folder, [WANDER_PROPERTIES], [3, 4], ITERATIONS + 1, SMALL_SWARM,
+                           name="other", campaign_dir="campaign")
         refused = campaign("run", other)
         self.assertEqual(refused.returncode, 2)
         self.assertIn("iterations 200 then, 201 now", refused.stderr)

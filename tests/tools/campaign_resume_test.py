@@ -4,7 +4,9 @@ once with outputs identical to an uninterrupted campaign."""
 
 import json
 import signal
+import tempfile
 import unittest
+from pathlib import Path
 
 from campaign_testlib import (WANDER_PROPERTIES, CampaignTestCase, campaign, completed_run_dirs,
                               run_json, start_campaign, swarmsim_processes_writing_to, wait_until,
@@ -12,22 +14,30 @@ from campaign_testlib import (WANDER_PROPERTIES, CampaignTestCase, campaign, com
 
 SEEDS = [1, 2, 3, 4, 5, 6]
 RUN_NAMES = [f"wander/seed-{seed}" for seed in SEEDS]
-# long enough that a kill lands while runs are going, short enough for the test budget
-ITERATIONS = 1500
+# a small swarm for a short while (one logging epoch): quick runs, kept busy 2 at a time
+ITERATIONS = 1000
+OVERRIDES = {"gInitialNumberOfRobots": "20"}
 
 
 class ResumeTest(CampaignTestCase):
+    @classmethod
+    def setUpClass(cls):
+        """The campaign run once without interruption, the reference for every test."""
+        cls._reference = tempfile.TemporaryDirectory(prefix="campaign-reference-")
+        cls.reference_dir = Path(cls._reference.name) / "reference"
+        spec = write_spec(Path(cls._reference.name), [WANDER_PROPERTIES], SEEDS, ITERATIONS, OVERRIDES)
+        result = campaign("run", spec, "--dir", cls.reference_dir, "--jobs", "2")
+        if result.returncode != 0 or len(completed_run_dirs(cls.reference_dir)) != len(SEEDS):
+            cls._reference.cleanup()
+            raise AssertionError(f"the reference campaign failed: {result.stderr}")
+
+    @classmethod
+    def tearDownClass(cls):
+        cls._reference.cleanup()
+
     def setUp(self):
         super().setUp()
-        self.spec = write_spec(self.folder, [WANDER_PROPERTIES], SEEDS, ITERATIONS)
-
-    def reference_campaign(self):
-        """The same campaign run without interruption into its own folder."""
-        reference_dir = self.folder / "reference"
-        result = campaign("run", self.spec, "--dir", reference_dir, "--jobs", "2")
-        self.assertEqual(result.returncode, 0, result.stderr)
-        self.assertEqual(len(completed_run_dirs(reference_dir)), len(SEEDS))
-        return reference_dir
+        self.spec = write_spec(self.folder, [WANDER_PROPERTIES], SEEDS, ITERATIONS, OVERRIDES)
 
     def interrupt_mid_campaign(self, campaign_dir, signal_number):
         """Starts the runner, waits for a first complete run, sends the signal."""
@@ -70,20 +80,18 @@ class ResumeTest(CampaignTestCase):
 
     # SIGKILL: the runner cannot clean up; PR_SET_PDEATHSIG takes its children down
     def test_sigkill_then_resume(self):
-        reference_dir = self.reference_campaign()
         campaign_dir = self.folder / "killed"
         returncode, _ = self.interrupt_mid_campaign(campaign_dir, signal.SIGKILL)
         self.assertEqual(returncode, -signal.SIGKILL)
-        self.assert_resumes_exactly_once(campaign_dir, reference_dir)
+        self.assert_resumes_exactly_once(campaign_dir, self.reference_dir)
 
     # SIGTERM (and SIGINT alike): the runner stops its children and exits 128 + 15
     def test_sigterm_then_resume(self):
-        reference_dir = self.reference_campaign()
         campaign_dir = self.folder / "terminated"
         returncode, stderr = self.interrupt_mid_campaign(campaign_dir, signal.SIGTERM)
         self.assertEqual(returncode, 128 + signal.SIGTERM, stderr)
         self.assertIn("stopped by SIGTERM", stderr)
-        self.assert_resumes_exactly_once(campaign_dir, reference_dir)
+        self.assert_resumes_exactly_once(campaign_dir, self.reference_dir)
 
     # a runner working on a folder keeps a second one out (exit 3)
     def test_second_runner_is_refused(self):

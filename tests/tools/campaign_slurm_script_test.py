@@ -48,7 +48,8 @@ class TaskTableTest(CampaignTestCase):
 class JobScriptTest(CampaignTestCase):
     # --dry-run writes the script for the pending runs only and submits nothing
     def test_dry_run_then_run_task_by_hand(self):
-        spec_path = write_spec(self.folder, [WANDER_PROPERTIES], [1, 2, 3], 300)
+        spec_path = write_spec(self.folder, [WANDER_PROPERTIES], [1, 2, 3], 1000,
+                               {"gInitialNumberOfRobots": "20"})
         campaign_dir = self.folder / "campaign"
         # run seed 2 locally first: the array then covers seeds 1 and 3
         local = campaign("run", spec_path, "--jobs", "1")
