@@ -139,9 +139,23 @@ status_counts() {  # prints "done running failed todo"
     | "$python" -c 'import json,sys; c=json.load(sys.stdin); print(c["done"], c["running"], c["failed"], c["to do"])'
 }
 
+# submitted held, so that it is surely still queued while the next checks run
 "${campaign[@]}" run "$spec" --backend slurm --partition debug --time 00:10:00 --mem 100M \
-  --cpus-per-task 1 | tee "$work/submit.txt"
-grep -q "submitted Slurm job [0-9]*: 3 array tasks" "$work/submit.txt" || fail "submission: $(cat "$work/submit.txt")"
+  --cpus-per-task 1 --hold | tee "$work/submit.txt"
+job_id=$(sed -n 's/^submitted Slurm job \([0-9]*\): 3 array tasks.*/\1/p' "$work/submit.txt")
+[[ -n $job_id ]] || fail "submission: $(cat "$work/submit.txt")"
+
+# while the job is queued: status names it, and neither backend starts the runs again
+"${campaign[@]}" status "$spec" | tee "$work/status.txt"
+grep -q "Slurm jobs still queued or running: $job_id" "$work/status.txt" || fail "status misses job $job_id"
+for backend in local slurm; do
+  code=0
+  "${campaign[@]}" run "$spec" --backend $backend 2>"$work/refused.txt" || code=$?
+  [[ $code -eq 3 ]] && grep -q "Slurm job(s) $job_id of this campaign are still queued" "$work/refused.txt" \
+    || fail "a $backend run while job $job_id is queued: exit $code, $(cat "$work/refused.txt")"
+done
+note "job $job_id held: status lists it, local and slurm reruns refused (exit 3)"
+scontrol release "$job_id"
 wait_for_queue
 [[ $(status_counts "$work/by-slurm") == "3 0 0 0" ]] || fail "status after Slurm: $(status_counts "$work/by-slurm")"
 note "3 array tasks complete"

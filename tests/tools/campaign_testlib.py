@@ -79,9 +79,9 @@ def completed_run_dirs(campaign_dir: Path) -> list[Path]:
 
 # run.json fields that describe the run itself rather than when or where it ran
 DETERMINISTIC_RUN_JSON_FIELDS = ("status", "error", "seed", "iterations", "iterations_done",
-                                 "robots", "controller", "state_hash", "results")
-# files whose content depends on the clock or the folder, compared through other means
-NONDETERMINISTIC_FILES = {"run.json", "log.txt", "config.properties"}
+                                 "robots", "controller", "properties", "state_hash", "results")
+# files whose content depends on the clock (run.json is compared field by field)
+NONDETERMINISTIC_FILES = {"run.json", "log.txt"}
 
 
 def deterministic_outputs(run_dir: Path) -> dict[str, object]:

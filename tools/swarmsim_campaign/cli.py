@@ -42,6 +42,8 @@ def build_parser() -> argparse.ArgumentParser:
     slurm.add_argument("--mem", help="memory per run, e.g. 2G")
     slurm.add_argument("--cpus-per-task", type=int)
     slurm.add_argument("--array-limit", type=int, help="at most this many array tasks at once")
+    slurm.add_argument("--hold", action="store_true",
+                       help="submit held: nothing runs until `scontrol release JOBID`")
 
     status = commands.add_parser("status", help="count runs done, running, failed, to do")
     status.add_argument("spec")
@@ -119,7 +121,7 @@ def run_here(spec: CampaignSpec, pending, total: int, jobs: int) -> int:
 
 def run_on_slurm(spec: CampaignSpec, pending, arguments) -> int:
     options = SlurmOptions(arguments.partition, arguments.time, arguments.mem,
-                           arguments.cpus_per_task, arguments.array_limit)
+                           arguments.cpus_per_task, arguments.array_limit, arguments.hold)
     submission = write_submission(spec, pending, options)
     if arguments.dry_run:
         print(f"wrote {submission.script} ({submission.tasks} array tasks, "

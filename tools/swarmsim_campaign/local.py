@@ -102,10 +102,21 @@ def finish_run(active: ActiveRun, exit_code: int) -> RunOutcome:
         reason = f"swarmsim exited with code {exit_code}"
     if document and document.get("error"):
         reason += f": {document['error']}"
+    else:
+        reason += last_line_of(output_path(run.run_dir))
     write_json_atomically(failure_path(run.run_dir), {
         "experiment": run.experiment.name, "seed": run.seed, "exit_code": exit_code,
         "reason": reason, "time": datetime.datetime.now().isoformat(timespec="seconds")})
     return RunOutcome(run, False, exit_code, reason)
+
+
+def last_line_of(output: Path, limit: int = 300) -> str:
+    """': <the last non-empty line swarmsim printed>', or '' when it printed nothing."""
+    try:
+        lines = [line for line in output.read_text(errors="replace").splitlines() if line.strip()]
+    except FileNotFoundError:
+        return ""
+    return f": {lines[-1][:limit]}" if lines else ""
 
 
 def _robot_steps(document: dict) -> int:

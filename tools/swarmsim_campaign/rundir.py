@@ -81,7 +81,7 @@ def failure_reason(run_dir: Path) -> str:
     try:
         with open(failure_path(run_dir), encoding="utf-8") as note_file:
             note = json.load(note_file)
-        return f"swarmsim exited with code {note.get('exit_code')}"
+        return str(note.get("reason") or f"swarmsim exited with code {note.get('exit_code')}")
     except (FileNotFoundError, json.JSONDecodeError):
         return "status failed"
 

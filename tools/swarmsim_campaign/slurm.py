@@ -36,9 +36,10 @@ class SlurmOptions:
     mem: str | None = None
     cpus_per_task: int | None = None
     array_limit: int | None = None
+    hold: bool = False
 
     def sbatch_lines(self) -> list[str]:
-        lines = []
+        lines = ["#SBATCH --hold"] if self.hold else []
         for flag, value in (("partition", self.partition), ("time", self.time),
                             ("mem", self.mem), ("cpus-per-task", self.cpus_per_task)):
             if value is not None:
