@@ -1,4 +1,9 @@
 // ray_caster.h — ray sensors: a fast caster and the exact reference it is tested against.
+//
+// The fast caster first walks the robot and token grids along the ray (cells whose circles can
+// reach it, nearest column first, stopping once no later cell can beat the nearest hit), then
+// marches the walls up to that hit: sphere steps on the arena's free-radius map, and exact
+// pixel steps (Amanatides-Woo) where the map says a wall is within 2 px.
 #pragma once
 
 #include <cstdint>
@@ -15,23 +20,29 @@ struct RayScene {
   const float* robotY = nullptr;
   int robotCount = 0;
   float robotRadius = 16;
-  const UniformGrid* robotGrid = nullptr;  // robot centres, rebuilt each step
+  const UniformGrid* robotGrid = nullptr;  // robot centres, rebuilt each step; null: test all
   const float* tokenX = nullptr;
   const float* tokenY = nullptr;
   const int32_t* tokenType = nullptr;
   int tokenCount = 0;
   float tokenRadius = 4;
-  const UniformGrid* tokenGrid = nullptr;  // live token centres only
+  // live token centres only; null: all tokenCount tokens are live
+  const UniformGrid* tokenGrid = nullptr;
 };
 
 class RayCaster {
  public:
+  // ARENA must outlive the caster; MAXRANGE is the longest range cast() will be asked for
   RayCaster(const Arena& arena, float maxRange);
   // the first hit along origin + t * (dx, dy), (dx, dy) a unit vector, 0 <= t <= range; circles
-  // are solid discs, robot IGNORE (the ray's own robot) is skipped; ties go to walls, then
-  // robots, then tokens, then the lowest index
+  // are solid discs (a disc holding the origin is hit at 0), robot IGNORE (the ray's own robot)
+  // is skipped; ties go to walls, then robots, then tokens, then the lowest index
   RayHit cast(const RayScene& scene, float ox, float oy, float dx, float dy, float range,
               int ignoreRobot) const;
+  // the distance along the ray to the first wall pixel square within LIMIT, or a negative
+  // number when there is none (exact to float rounding)
+  float castWalls(float ox, float oy, float dx, float dy, float limit) const;
+  float maxRange() const { return maxRange_; }
 
  private:
   const Arena& arena_;

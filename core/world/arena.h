@@ -3,6 +3,10 @@
 // Colour convention: a pixel is a wall unless it is white (R, G and B all >= 250); alpha is
 // ignored. Pixel (i, j) covers the square [i, i+1) x [j, j+1). Everything outside the image
 // counts as wall.
+//
+// Derived once, at load: the exact Euclidean distance (Felzenszwalb-Huttenlocher) from every
+// point of the half-pixel lattice to the nearest wall pixel square, which gives clearance();
+// and per pixel a whole-pixel free radius for sphere-traced rays.
 #pragma once
 
 #include <cstdint>
@@ -14,9 +18,10 @@ namespace swarmsim {
 class Arena {
  public:
   // loads an environment image with SDL2_image; throws ConfigError when the file is missing,
-  // unreadable, or not WIDTH x HEIGHT ("<file>: image is 800x600, expected 1024x1024 ...")
+  // unreadable, or not WIDTH x HEIGHT ("<file>: image is 800x600 px, expected 1024x1024 ...")
   static Arena load(const std::filesystem::path& image, int width, int height);
-  // from a bitmap (row-major, nonzero = wall), for tests and generated arenas
+  // from a bitmap (row-major, nonzero = wall), for tests and generated arenas; throws
+  // ConfigError when the sizes do not agree
   static Arena fromWalls(int width, int height, std::vector<uint8_t> walls);
 
   int width() const { return width_; }
@@ -30,10 +35,20 @@ class Arena {
   // at p touches no wall). 0 inside a wall. Used for collisions and sphere-traced rays.
   float clearance(float x, float y) const;
 
+  // per pixel of the image: 0 for a wall pixel, else 1 + a whole number of px s such that the
+  // disc of radius s around any point of the pixel square holds no wall (s capped at 254).
+  // Row-major, width x height; index y * width + x for 0 <= x < width, 0 <= y < height.
+  const uint8_t* stepMap() const { return steps_.data(); }
+
  private:
+  void derive();  // fills lattice_ and steps_ from walls_
+
   int width_ = 0, height_ = 0;
   std::vector<uint8_t> walls_;
-  std::vector<float> distance_;  // per pixel: distance from the pixel centre to the nearest wall
+  // exact distance from the lattice point (a/2, b/2), 0 <= a <= 2 width, 0 <= b <= 2 height,
+  // to the nearest wall pixel square; row-major with (2 width + 1) entries per row
+  std::vector<float> lattice_;
+  std::vector<uint8_t> steps_;
 };
 
 }  // namespace swarmsim

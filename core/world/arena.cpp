@@ -1,0 +1,200 @@
+// arena.cpp — loading the wall bitmap and deriving the distance field from it.
+#include "world/arena.h"
+
+#include <SDL.h>
+#include <SDL_image.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "swarmsim/config.h"
+
+namespace swarmsim {
+namespace {
+
+// a pixel is free space when R, G and B are all at least this
+constexpr uint8_t kWhiteLevel = 250;
+// half the diagonal of a pixel, rounded up with room for float rounding of the field
+constexpr float kHalfDiagonal = 0.708f;
+// clearance() subtracts this so float rounding never lifts it above the exact value
+constexpr float kClearanceMargin = 1e-3f;
+
+std::string sizeText(int width, int height) {
+  return std::to_string(width) + "x" + std::to_string(height);
+}
+
+// one line, whatever SDL put into its error string
+std::string oneLine(std::string text) {
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text.empty() ? std::string("unknown error") : text;
+}
+
+// the 1-D squared distance transform of Felzenszwalb & Huttenlocher (2012): out[q] =
+// min_p (q - p)^2 + f[p], by the lower envelope of the parabolas rooted at every p. V and Z
+// are scratch of n and n + 1 entries.
+void distanceTransform1d(const double* f, int n, double* out, int* v, double* z) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  int k = 0;
+  v[0] = 0;
+  z[0] = -kInf;
+  z[1] = kInf;
+  // build the envelope: each new parabola hides those whose region it starts before (f is
+  // finite, so s > z[0] = -inf always and k never drops below 0)
+  for (int q = 1; q < n; ++q) {
+    auto meet = [&](int p) {
+      return ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * (q - p));
+    };
+    double s = meet(v[k]);
+    while (s <= z[k]) s = meet(v[--k]);
+    ++k;
+    v[k] = q;
+    z[k] = s;
+    z[k + 1] = kInf;
+  }
+  // read the envelope from left to right
+  k = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[k + 1] < q) ++k;
+    const double dq = q - v[k];
+    out[q] = dq * dq + f[v[k]];
+  }
+}
+
+}  // namespace
+
+Arena Arena::fromWalls(int width, int height, std::vector<uint8_t> walls) {
+  if (width <= 0 || height <= 0) {
+    throw ConfigError("arena: size is " + sizeText(width, height) +
+                      " px, expected a positive width and height");
+  }
+  if (walls.size() != static_cast<size_t>(width) * height) {
+    throw ConfigError("arena: bitmap has " + std::to_string(walls.size()) +
+                      " pixels, expected " + sizeText(width, height));
+  }
+  Arena arena;
+  arena.width_ = width;
+  arena.height_ = height;
+  arena.walls_ = std::move(walls);
+  arena.derive();
+  return arena;
+}
+
+Arena Arena::load(const std::filesystem::path& image, int width, int height) {
+  const std::string file = image.string();
+  const std::string expected = sizeText(width, height) + " (gScreenWidth x gScreenHeight)";
+  // the file must exist and be a regular file
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(image, ec)) {
+    throw ConfigError(file + ": no such file, expected an environment image (PNG) of " +
+                      expected + " px");
+  }
+  // decode with SDL2_image (no SDL subsystem needs initialising for that)
+  using SurfacePtr = std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)>;
+  SurfacePtr loaded(IMG_Load(file.c_str()), &SDL_FreeSurface);
+  if (!loaded) {
+    throw ConfigError(file + ": cannot read image: " + oneLine(IMG_GetError()));
+  }
+  if (loaded->w != width || loaded->h != height) {
+    throw ConfigError(file + ": image is " + sizeText(loaded->w, loaded->h) + " px, expected " +
+                      expected);
+  }
+  // read pixels in one known layout: bytes R, G, B, A
+  SurfacePtr rgba(SDL_ConvertSurfaceFormat(loaded.get(), SDL_PIXELFORMAT_RGBA32, 0),
+                  &SDL_FreeSurface);
+  if (!rgba) {
+    throw ConfigError(file + ": cannot convert image to RGBA: " + oneLine(SDL_GetError()));
+  }
+  if (SDL_MUSTLOCK(rgba.get()) && SDL_LockSurface(rgba.get()) != 0) {
+    throw ConfigError(file + ": cannot lock image pixels: " + oneLine(SDL_GetError()));
+  }
+  // wall unless white
+  std::vector<uint8_t> walls(static_cast<size_t>(width) * height);
+  const auto* base = static_cast<const uint8_t*>(rgba->pixels);
+  for (int y = 0; y < height; ++y) {
+    const uint8_t* row = base + static_cast<size_t>(y) * rgba->pitch;
+    for (int x = 0; x < width; ++x) {
+      const uint8_t* px = row + 4 * x;
+      const bool white = px[0] >= kWhiteLevel && px[1] >= kWhiteLevel && px[2] >= kWhiteLevel;
+      walls[static_cast<size_t>(y) * width + x] = white ? 0 : 1;
+    }
+  }
+  if (SDL_MUSTLOCK(rgba.get())) SDL_UnlockSurface(rgba.get());
+  return fromWalls(width, height, std::move(walls));
+}
+
+void Arena::derive() {
+  // the half-pixel lattice: point (a, b) is (a/2, b/2) px, 0 <= a <= 2w, 0 <= b <= 2h. The
+  // nearest point of a pixel square to a lattice point is itself a lattice point (clamping a
+  // multiple of 1/2 to whole bounds), so the distance to the walls is the distance to the
+  // nearest lattice point lying in a closed wall square: a site.
+  const int nx = 2 * width_ + 1, ny = 2 * height_ + 1;
+  auto isSite = [this](int a, int b) {
+    // the pixels whose closed square holds (a/2, b/2): one or two per axis
+    const int i0 = (a - 1) >> 1, i1 = a >> 1;
+    const int j0 = (b - 1) >> 1, j1 = b >> 1;
+    return wall(i0, j0) || wall(i1, j0) || wall(i0, j1) || wall(i1, j1);
+  };
+  // pass 1, down each column: squared distance (lattice units) to the nearest site in it. The
+  // image border is all sites (outside is wall), so every column has one.
+  std::vector<double> squared(static_cast<size_t>(nx) * ny);
+  std::vector<int> lastSite(nx, std::numeric_limits<int>::min() / 2);
+  for (int b = 0; b < ny; ++b) {
+    for (int a = 0; a < nx; ++a) {
+      if (isSite(a, b)) lastSite[a] = b;
+      const double gap = b - lastSite[a];
+      squared[static_cast<size_t>(b) * nx + a] = gap * gap;
+    }
+  }
+  std::fill(lastSite.begin(), lastSite.end(), std::numeric_limits<int>::max() / 2);
+  for (int b = ny - 1; b >= 0; --b) {
+    for (int a = 0; a < nx; ++a) {
+      double& cell = squared[static_cast<size_t>(b) * nx + a];
+      if (cell == 0) lastSite[a] = b;
+      const double gap = lastSite[a] - b;
+      cell = std::min(cell, gap * gap);
+    }
+  }
+  // pass 2, along each row: the exact 2-D squared distance, then px = sqrt / 2
+  lattice_.assign(static_cast<size_t>(nx) * ny, 0.0f);
+  std::vector<double> row(nx), out(nx), z(nx + 1);
+  std::vector<int> v(nx);
+  for (int b = 0; b < ny; ++b) {
+    std::copy_n(squared.begin() + static_cast<ptrdiff_t>(b) * nx, nx, row.begin());
+    distanceTransform1d(row.data(), nx, out.data(), v.data(), z.data());
+    for (int a = 0; a < nx; ++a) {
+      lattice_[static_cast<size_t>(b) * nx + a] = static_cast<float>(std::sqrt(out[a]) * 0.5);
+    }
+  }
+  // per pixel: 0 for walls, else 1 + the free radius valid over the whole pixel square
+  steps_.assign(walls_.size(), 0);
+  for (int j = 0; j < height_; ++j) {
+    for (int i = 0; i < width_; ++i) {
+      const size_t p = static_cast<size_t>(j) * width_ + i;
+      if (walls_[p] != 0) continue;
+      const float centre = lattice_[static_cast<size_t>(2 * j + 1) * nx + (2 * i + 1)];
+      const float radius = std::clamp(std::floor(centre - kHalfDiagonal), 0.0f, 254.0f);
+      steps_[p] = static_cast<uint8_t>(1 + static_cast<int>(radius));
+    }
+  }
+}
+
+float Arena::clearance(float x, float y) const {
+  // outside the image (or NaN) and inside walls: 0
+  if (!(x >= 0 && y >= 0 && x < static_cast<float>(width_) && y < static_cast<float>(height_))) {
+    return 0;
+  }
+  const int ix = static_cast<int>(x), iy = static_cast<int>(y);
+  if (walls_[static_cast<size_t>(iy) * width_ + ix] != 0) return 0;
+  // the nearest lattice point q is within sqrt(2)/4 px; the field is 1-Lipschitz, so
+  // field(q) - |p - q| is a lower bound at most 2 |p - q| < 0.71 px below the exact value
+  const int a = static_cast<int>(2 * x + 0.5f), b = static_cast<int>(2 * y + 0.5f);
+  const float qx = 0.5f * static_cast<float>(a), qy = 0.5f * static_cast<float>(b);
+  const float offset = std::hypot(x - qx, y - qy);
+  const float field = lattice_[static_cast<size_t>(b) * (2 * width_ + 1) + a];
+  return std::max(0.0f, field - offset - kClearanceMargin);
+}
+
+}  // namespace swarmsim
