@@ -38,7 +38,7 @@ std::vector<KeyDecl> wanderKeys() {
 
 constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0f;
 
-// where a ray's hit lies, as seen from the robot centre
+// a ray of the layout, with its direction precomputed
 struct RayGeometry {
   float forward, lateral;  // origin in the robot frame
   float cosAngle, sinAngle;
@@ -67,21 +67,21 @@ class WanderController : public Controller {
       if (hit.kind != HitKind::Wall && hit.kind != HitKind::Robot) continue;
       const float closeness = std::clamp(1.0f - hit.distance / sensors.range, 0.0f, 1.0f);
       const RayGeometry& ray = settings_->rays[k];
-      const float hitForward = ray.forward + hit.distance * ray.cosAngle;
-      const float hitLateral = ray.lateral + hit.distance * ray.sinAngle;
-      const float bearing = std::atan2(hitLateral, hitForward);
-      const float frontness = 0.5f * (1.0f + std::cos(bearing));  // 1 ahead, 0 behind
+      // how far ahead the ray looks: 1 straight ahead, 0.5 sideways, 0 backwards
+      const float frontness = 0.5f * (1.0f + ray.cosAngle);
       const float push = closeness * frontness;
+      // which side the hit lies on (positive lateral = right of the heading): turn the other way
+      const float hitLateral = ray.lateral + hit.distance * ray.sinAngle;
       if (hitLateral > 0) {
-        pushLeft += push;  // obstacle on the right (positive angles): turn left
-      } else {
+        pushLeft += push;
+      } else if (hitLateral < 0) {
         pushRight += push;
       }
-      if (std::cos(bearing) > 0.5f) ahead = std::max(ahead, closeness);
+      if (ray.cosAngle > 0.5f) ahead = std::max(ahead, closeness);
     }
 
     // a blocked front turns towards the freer side (or this robot's habit when both are equal)
-    float side = pushRight - pushLeft;
+    const float side = pushRight - pushLeft;
     const float escape = side > 0 ? 1.0f : side < 0 ? -1.0f : preferredTurn_;
     const float turn = std::clamp(side + ahead * escape, -1.0f, 1.0f);
 

@@ -1,0 +1,4 @@
+# the wander plugin compiled into its test, driven only through its descriptor (the public API)
+add_executable(wander_tests wander_test.cpp ${PROJECT_SOURCE_DIR}/plugins/wander/wander.cpp)
+target_link_libraries(wander_tests PRIVATE swarmsim_core swarmsim_warnings GTest::gtest_main)
+gtest_discover_tests(wander_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,215 @@
+// wander through its descriptor: steering away from obstacles, ignoring tokens, the csv log.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "swarmsim/plugin.h"
+
+extern "C" const swarmsim::PluginDescriptor* swarmsim_plugin_descriptor();
+
+namespace swarmsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+// a run directory in the system temp folder, removed afterwards
+class TempRunOutput : public RunOutput {
+ public:
+  TempRunOutput()
+      : dir_(fs::temp_directory_path() / ("swarmsim_wander_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  ~TempRunOutput() override {
+    std::error_code ignored;
+    fs::remove_all(dir_, ignored);
+  }
+  const fs::path& dir() const override { return dir_; }
+  void setResult(const std::string& key, std::optional<double> value) override {
+    results[key] = value;
+  }
+  std::map<std::string, std::optional<double>> results;
+
+ private:
+  fs::path dir_;
+};
+
+// just enough world for onEpoch and onEnd
+class StillWorld : public WorldView {
+ public:
+  StillWorld(const WorldParams& params, RunOutput& output) : params_(params), output_(output) {}
+  const WorldParams& params() const override { return params_; }
+  int64_t iteration() const override { return iteration_; }
+  int robotCount() const override { return 1; }
+  const float* x() const override { return &x_; }
+  const float* y() const override { return &x_; }
+  const float* headingDeg() const override { return &x_; }
+  double* energy() override { return &energy_; }
+  const RobotStatus* status() const override { return &status_; }
+  void neighbors(int, float, std::vector<int>& out) const override { out.clear(); }
+  int64_t season() const override { return 0; }
+  int positiveType() const override { return 0; }
+  double tokenValue(int type) const override { return params_.tokenValueAt(type, 0); }
+  int activeTokens(int) const override { return 0; }
+  RunOutput& output() override { return output_; }
+  int64_t iteration_ = 0;
+
+ private:
+  const WorldParams& params_;
+  RunOutput& output_;
+  float x_ = 100;
+  double energy_ = 0;
+  RobotStatus status_ = RobotStatus::Active;
+};
+
+// a wander plugin built from properties text, with one controller
+class WanderTest : public ::testing::Test {
+ protected:
+  void make(const std::string& properties) {
+    const PluginDescriptor* descriptor = swarmsim_plugin_descriptor();
+    Schema schema;
+    schema.add(descriptor->keys());
+    config_ = validate(schema, parsePropertiesText(properties, "test.properties", "."));
+    world_.rays = parseSensorLayout(kDefaultSensorLayout);
+    plugin_ = descriptor->create(PluginEnv{config_, world_, 42, output_});
+    controller_ = plugin_->makeController(0);
+    hits_.assign(world_.rays.size(), RayHit{world_.sensorRange, HitKind::Nothing, -1, -1});
+  }
+  // one control step with the current hits
+  Actuators step() {
+    RobotSensors sensors{hits_.data(), static_cast<int>(hits_.size()), world_.sensorRange};
+    RobotContext ctx;
+    ctx.rng = &rng_;
+    Actuators out;
+    controller_->control(sensors, out, ctx);
+    return out;
+  }
+  // ray index of the default layout with this angle (and lateral offset)
+  int ray(float angleDeg, float lateral = 0) const {
+    for (size_t k = 0; k < world_.rays.size(); ++k)
+      if (world_.rays[k].angleDeg == angleDeg && world_.rays[k].lateral == lateral)
+        return static_cast<int>(k);
+    return -1;
+  }
+
+  WorldParams world_;
+  Config config_;
+  TempRunOutput output_;
+  Rng rng_{7};
+  std::unique_ptr<Plugin> plugin_;
+  std::unique_ptr<Controller> controller_;
+  std::vector<RayHit> hits_;
+};
+
+constexpr const char* kQuiet = "gWanderNoiseDeg = 0\n";
+
+TEST_F(WanderTest, DescriptorNamesThePluginAndItsKeys) {
+  const PluginDescriptor* descriptor = swarmsim_plugin_descriptor();
+  EXPECT_EQ(descriptor->apiVersion, kPluginApiVersion);
+  EXPECT_STREQ(descriptor->name, "wander");
+  std::vector<std::string> names;
+  for (const KeyDecl& key : descriptor->keys()) names.push_back(key.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"gWanderSpeed", "gWanderTurnGain", "gWanderNoiseDeg",
+                                             "gWanderCsv"}));
+}
+
+TEST_F(WanderTest, OpenSpaceMeansFullSpeedStraightAhead) {
+  make(kQuiet);
+  const Actuators out = step();
+  EXPECT_FLOAT_EQ(out.translation, world_.maxTranslation);
+  EXPECT_FLOAT_EQ(out.rotation, 0.0f);
+}
+
+TEST_F(WanderTest, TurnsAwayFromTheNearerSide) {
+  make(kQuiet);
+  // a wall close on the right (+45 degrees): turn left, slow down
+  hits_[ray(45)] = RayHit{30, HitKind::Wall, -1, -1};
+  const Actuators right = step();
+  EXPECT_LT(right.rotation, 0.0f);
+  EXPECT_LT(right.translation, world_.maxTranslation);
+  // a robot close on the left (-45 degrees): turn right
+  hits_[ray(45)] = RayHit{world_.sensorRange, HitKind::Nothing, -1, -1};
+  hits_[ray(-45)] = RayHit{30, HitKind::Robot, -1, -1};
+  EXPECT_GT(step().rotation, 0.0f);
+  // the closer obstacle wins
+  hits_[ray(45)] = RayHit{100, HitKind::Wall, -1, -1};
+  EXPECT_GT(step().rotation, 0.0f);
+}
+
+TEST_F(WanderTest, AWallStraightAheadStopsAndTurns) {
+  make(kQuiet);
+  hits_[ray(0, -8)] = RayHit{0, HitKind::Wall, -1, -1};
+  hits_[ray(0, 8)] = RayHit{0, HitKind::Wall, -1, -1};
+  const Actuators out = step();
+  EXPECT_FLOAT_EQ(out.translation, 0.0f);
+  EXPECT_FLOAT_EQ(std::abs(out.rotation), world_.maxRotationDeg);
+}
+
+TEST_F(WanderTest, TokensAreNotObstacles) {
+  make(kQuiet);
+  for (RayHit& hit : hits_) hit = RayHit{5, HitKind::Token, 1, 3};
+  const Actuators out = step();
+  EXPECT_FLOAT_EQ(out.translation, world_.maxTranslation);
+  EXPECT_FLOAT_EQ(out.rotation, 0.0f);
+}
+
+TEST_F(WanderTest, ObstaclesBehindDoNotSteer) {
+  make(kQuiet);
+  hits_[ray(180, 8)] = RayHit{10, HitKind::Robot, -1, -1};
+  const Actuators out = step();
+  EXPECT_FLOAT_EQ(out.translation, world_.maxTranslation);
+  EXPECT_NEAR(out.rotation, 0.0f, 1e-3f);
+}
+
+TEST_F(WanderTest, NoiseJittersTheHeadingWithinTheLimit) {
+  make("gWanderNoiseDeg = 5\ngWanderSpeed = 0.5\n");
+  const float first = step().rotation;
+  const Actuators second = step();
+  EXPECT_NE(first, second.rotation);
+  EXPECT_LE(std::abs(second.rotation), world_.maxRotationDeg);
+  EXPECT_FLOAT_EQ(second.translation, 0.5f * world_.maxTranslation);
+}
+
+TEST_F(WanderTest, LogsTokensPerEpochAndTotals) {
+  make(kQuiet);
+  StillWorld world(world_, output_);
+  plugin_->onConsume(Consumption{0, 0, 5, 625, 10});
+  plugin_->onConsume(Consumption{0, 1, 6, -400, 11});
+  plugin_->onConsume(Consumption{0, 0, 7, 625, 12});
+  world.iteration_ = 1000;
+  plugin_->onEpoch(world, 1);
+  world.iteration_ = 2000;
+  plugin_->onEpoch(world, 2);
+  plugin_->onEnd(world);
+
+  std::ifstream csv(output_.dir() / "wander.csv");
+  std::stringstream text;
+  text << csv.rdbuf();
+  EXPECT_EQ(text.str(),
+            "epoch,iteration,positive,negative,type0,type1\n"
+            "1,1000,2,1,2,1\n"
+            "2,2000,0,0,0,0\n");
+  EXPECT_EQ(output_.results.at("wanderTokensCollected"), 3.0);
+  ASSERT_TRUE(output_.results.at("wanderPositiveRatio").has_value());
+  EXPECT_DOUBLE_EQ(*output_.results.at("wanderPositiveRatio"), 2.0 / 3.0);
+}
+
+TEST_F(WanderTest, NoCsvWhenSwitchedOff) {
+  make("gWanderCsv = false\n");
+  StillWorld world(world_, output_);
+  plugin_->onEpoch(world, 1);
+  plugin_->onEnd(world);
+  EXPECT_FALSE(fs::exists(output_.dir() / "wander.csv"));
+  EXPECT_FALSE(output_.results.at("wanderPositiveRatio").has_value());
+}
+
+}  // namespace
+}  // namespace swarmsim
