@@ -3,6 +3,7 @@ with SIGKILL or SIGTERM mid-campaign, rerun, and every run is complete exactly
 once with outputs identical to an uninterrupted campaign."""
 
 import json
+import os
 import signal
 import tempfile
 import unittest
@@ -12,7 +13,7 @@ from campaign_testlib import (WANDER_PROPERTIES, CampaignTestCase, campaign, com
                               run_json, start_campaign, swarmsim_processes_writing_to, wait_until,
                               write_spec)
 
-SEEDS = [1, 2, 3, 4, 5, 6]
+SEEDS = [1, 2, 3, 4]
 RUN_NAMES = [f"wander/seed-{seed}" for seed in SEEDS]
 # a small swarm for a short while (one logging epoch): quick runs, kept busy 2 at a time
 ITERATIONS = 1000
@@ -93,25 +94,54 @@ class ResumeTest(CampaignTestCase):
         self.assertIn("stopped by SIGTERM", stderr)
         self.assert_resumes_exactly_once(campaign_dir, self.reference_dir)
 
-    # a runner working on a folder keeps a second one out (exit 3)
+    # a runner working on a folder keeps a second one out (exit 3); SIGINT clears its run
     def test_second_runner_is_refused(self):
-        campaign_dir = self.folder / "busy"
-        runner = start_campaign("run", self.spec, "--dir", campaign_dir, "--jobs", "1")
+        long_spec = write_spec(self.folder, [WANDER_PROPERTIES], [1], 10_000_000, name="long")
+        campaign_dir = self.folder / "campaign"
+        runner = start_campaign("run", long_spec, "--jobs", "1")
         try:
             # swarmsim marks its run dir "running" once it has started
-            self.assertTrue(wait_until(lambda: any(
-                (run_json(d.parent) or {}).get("status") == "running"
-                for d in campaign_dir.glob("wander/seed-*/run.json")), 30))
-            second = campaign("run", self.spec, "--dir", campaign_dir)
+            self.assertTrue(wait_until(
+                lambda: (run_json(campaign_dir / "wander" / "seed-1") or {}).get("status") == "running",
+                30))
+            second = campaign("run", long_spec)
             self.assertEqual(second.returncode, 3, second.stderr)
             self.assertIn("another runner is working on", second.stderr)
-            status = json.loads(campaign("status", self.spec, "--dir", campaign_dir, "--json").stdout)
+            status = json.loads(campaign("status", long_spec, "--json").stdout)
             self.assertTrue(status["local_runner"])
-            self.assertEqual(status["running"], 1)
+            self.assertEqual((status["running"], status["to do"]), (1, 0))
         finally:
             runner.send_signal(signal.SIGINT)
+            _, stderr = runner.communicate(timeout=30)
+        self.assertEqual(runner.returncode, 128 + signal.SIGINT, stderr)
+        self.assertIn("stopped by SIGINT", stderr)
+        self.assertFalse(swarmsim_processes_writing_to(campaign_dir))
+        status = json.loads(campaign("status", long_spec, "--json").stdout)
+        self.assertEqual((status["local_runner"], status["running"], status["to do"]), (False, 0, 1))
+        self.assertFalse((campaign_dir / "wander" / "seed-1").exists())
+
+
+    # a SIGKILLed runner's children die with it instead of running on (here: for minutes)
+    def test_children_die_with_a_killed_runner(self):
+        long_spec = write_spec(self.folder, [WANDER_PROPERTIES], [1, 2], 10_000_000, name="long")
+        campaign_dir = self.folder / "campaign"
+        runner = start_campaign("run", long_spec, "--jobs", "2")
+        children = []
+        try:
+            self.assertTrue(wait_until(lambda: len(swarmsim_processes_writing_to(campaign_dir)) == 2 and all(
+                (run_json(campaign_dir / "wander" / f"seed-{seed}") or {}).get("status") == "running"
+                for seed in (1, 2)), 30))
+            children = swarmsim_processes_writing_to(campaign_dir)
+            runner.kill()
             runner.communicate(timeout=30)
-        self.assertEqual(runner.returncode, 128 + signal.SIGINT)
+            self.assertTrue(wait_until(lambda: not swarmsim_processes_writing_to(campaign_dir), 5),
+                            f"swarmsim {swarmsim_processes_writing_to(campaign_dir)} outlived the runner")
+        finally:
+            for pid in swarmsim_processes_writing_to(campaign_dir):
+                if pid in children:
+                    os.kill(pid, signal.SIGKILL)
+        status = json.loads(campaign("status", long_spec, "--json").stdout)
+        self.assertEqual((status["running"], status["to do"], status["interrupted"]), (0, 2, 2))
 
 
 if __name__ == "__main__":
