@@ -61,19 +61,32 @@ def read_numeric_csv(path: Path, required_columns) -> pd.DataFrame:
     repeated = sorted({column for column in header if header.count(column) > 1})
     if repeated:
         raise InputError(f"{path}:1: column '{repeated[0]}' appears twice in the header")
-    # every cell: a finite number or empty
-    table = pd.DataFrame(rows, columns=header, dtype=str)
-    numeric = pd.DataFrame(index=table.index)
-    for column in header:
-        text = table[column].str.strip()
-        values = pd.to_numeric(text.where(text != "", None), errors="coerce").astype(float)
-        bad = (text != "") & ~np.isfinite(values.fillna(np.inf))
-        if bad.any():
-            row = int(np.flatnonzero(bad.to_numpy())[0])
-            raise InputError(f"{path}:{lines[row]}: column '{column}': {text.iloc[row]!r} "
+    # every cell: a finite number or empty; numpy converts, Python names the first bad cell
+    cells = np.char.strip(np.array(rows, dtype=str).reshape(len(rows), len(header)))
+    empty = cells == ""
+    try:
+        values = np.where(empty, "nan", cells).astype(float)
+    except ValueError:
+        values = _cell_by_cell(path, header, lines, cells)
+    if not np.isfinite(values[~empty]).all():
+        values = _cell_by_cell(path, header, lines, cells)
+    return pd.DataFrame(values, columns=header)
+
+
+# the slow conversion, which stops at the first cell that is neither empty nor finite
+def _cell_by_cell(path, header, lines, cells) -> np.ndarray:
+    values = np.full(cells.shape, np.nan)
+    for (row, column), text in np.ndenumerate(cells):
+        if text == "":
+            continue
+        try:
+            values[row, column] = float(text)
+        except ValueError:
+            values[row, column] = np.nan
+        if not math.isfinite(values[row, column]):
+            raise InputError(f"{path}:{lines[row]}: column '{header[column]}': {text!r} "
                              "is not a finite number")
-        numeric[column] = values
-    return numeric
+    return values
 
 
 # header, data rows and each row's line number; every row must have one cell per column
