@@ -71,6 +71,19 @@ class SpecParsingTest(CampaignTestCase):
         self.assertEqual(spec.seeds, (4, 5, 6))
         self.assertEqual(spec.overrides, (("gSnapshots", "false"), ("gTokenCount", "12")))
 
+    # an experiment's fingerprint covers the files it imports, so editing those is noticed
+    def test_fingerprint_follows_imports(self):
+        (self.folder / "shared").mkdir()
+        base = self.folder / "shared" / "base.properties"
+        base.write_text("gMaxIt = 10\n")
+        experiment = self.folder / "one.properties"
+        experiment.write_text("# an experiment\nimport(shared/base.properties)\ngSeasonLength = 5\n")
+        spec_path = self.write(f'[campaign]\niterations = 5\n[experiments]\nfiles = ["{experiment}"]\n')
+        before = load_spec(spec_path).experiments[0].properties_sha256
+        self.assertEqual(load_spec(spec_path).experiments[0].properties_sha256, before)
+        base.write_text("gMaxIt = 20\n")
+        self.assertNotEqual(load_spec(spec_path).experiments[0].properties_sha256, before)
+
     # unknown fields, at any level, are named in the error
     def test_unknown_fields_are_rejected(self):
         spec = self.write(f"""\

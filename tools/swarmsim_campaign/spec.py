@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 import hashlib
 import itertools
+import re
 import string
 import tomllib
 from pathlib import Path
@@ -260,5 +261,27 @@ def _is_int(value) -> bool:
     return isinstance(value, int) and not isinstance(value, bool)
 
 
+# a properties file includes another with a line `import(relative/path.properties)`
+IMPORT_LINE = re.compile(rb"^\s*import\((?P<path>[^)]+)\)\s*$", re.MULTILINE)
+
+
 def _sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
+    """sha256 over a properties file and, recursively, the files it imports."""
+    digest = hashlib.sha256()
+    _hash_with_imports(path.resolve(), digest, seen=set())
+    return digest.hexdigest()
+
+
+def _hash_with_imports(path: Path, digest, seen: set[Path]) -> None:
+    if path in seen:
+        return
+    seen.add(path)
+    try:
+        content = path.read_bytes()
+    except OSError:
+        digest.update(b"missing:" + str(path).encode())
+        return
+    digest.update(content)
+    for match in IMPORT_LINE.finditer(content):
+        imported = match.group("path").decode(errors="replace").strip()
+        _hash_with_imports((path.parent / imported).resolve(), digest, seen)
