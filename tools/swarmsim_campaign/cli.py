@@ -21,6 +21,8 @@ from .spec import CampaignSpec, SpecError, load_spec
 from .status import campaign_status, format_status, status_json
 
 EXIT_OK, EXIT_FAILED_RUNS, EXIT_BAD_INPUT, EXIT_BUSY = 0, 1, 2, 3
+# failed runs repeated in the closing summary (each was also reported as it failed)
+FAILURES_LISTED = 20
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -113,9 +115,12 @@ def run_here(spec: CampaignSpec, pending, total: int, jobs: int) -> int:
     failed = [outcome for outcome in outcomes if not outcome.ok]
     print(f"campaign {spec.name}: {len(outcomes) - len(failed)} run(s) complete, "
           f"{len(failed)} failed", file=sys.stderr)
-    for outcome in failed:
+    for outcome in failed[:FAILURES_LISTED]:
         print(f"  failed: {outcome.run.label}: {outcome.reason}; log: {outcome.log_path}",
               file=sys.stderr)
+    if len(failed) > FAILURES_LISTED:
+        print(f"  ... and {len(failed) - FAILURES_LISTED} more: "
+              f"tools/campaign status {spec.spec_path} lists them all", file=sys.stderr)
     return EXIT_FAILED_RUNS if failed else EXIT_OK
 
 
