@@ -66,7 +66,6 @@ TEST(Schema, UnsoundDeclarationsThrow) {
   EXPECT_THROW(schema.add(stringKey("gS", "a # b", "")), std::logic_error);
   EXPECT_THROW(schema.add(stringKey("gS", " padded", "")), std::logic_error);
   EXPECT_THROW(schema.add(boolKey("gB", true, "two\nlines")), std::logic_error);
-  EXPECT_THROW(schema.add(pathKey("gP", "", "")), std::logic_error);
   EXPECT_THROW(schema.add(realKey("gR", std::numeric_limits<double>::quiet_NaN(), -kInf, kInf, "")),
                std::logic_error);
   const ValueCheck neverFine = [](const std::string&) { return std::string("never fine"); };

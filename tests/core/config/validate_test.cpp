@@ -112,7 +112,6 @@ TEST(Validate, BadChoice) {
 TEST(Validate, EmptyValueOnlyForStrings) {
   EXPECT_EQ(validateError("gMaxIt ="),
             "config/x.properties:1: key 'gMaxIt': value is empty; expected an integer");
-  EXPECT_CONTAINS(validateError("gArena = # later"), "value is empty; expected a file path");
   EXPECT_CONTAINS(validateError("gLearningMode ="), "value is empty; expected one of: baseline");
   EXPECT_EQ(validate(testSchema(), fromText("gName =")).getString("gName"), "");
 }
@@ -203,6 +202,16 @@ TEST(PathValues, DefaultsAndOverridesRelativeToTheCurrentDirectory) {
   RawProperties raw = fromText("gArena = a.png");
   applyOverrides(raw, {"gArena=maps/b.png"});
   EXPECT_EQ(validate(testSchema(), raw).getPath("gArena"), cwd / "maps" / "b.png");
+}
+
+TEST(PathValues, EmptyMeansNoFile) {
+  EXPECT_EQ(validate(testSchema(), fromText("gArena = # none")).getString("gArena"), "");
+  RawProperties raw;
+  applyOverrides(raw, {"gArena="});
+  EXPECT_EQ(validate(testSchema(), raw).getPath("gArena"), std::filesystem::path());
+  Schema optional;
+  optional.add(pathKey("gImage", "", "an optional image"));
+  EXPECT_EQ(validate(optional, RawProperties{}).getString("gImage"), "");
 }
 
 TEST(PathValues, ExistenceIsNotChecked) {
