@@ -40,11 +40,14 @@ A step:
   "files":     {PATH: {"contains": [...], "not_contains": [...], "regex": [...],
                        "lines": N, "json": {FIELD: VALUE}, "json_keys": [FIELD, ...],
                        "png_size": [W, H]}}
+  "signal":    {"name": "SIGINT", "when_file": PATH, "when_contains": STR, "delay": S}: once
+               the file holds the text (the run has started), wait S s (default 1), send it
+  "timeout":   seconds before the binary is killed and the step fails (default 60)
   "capture":   {NAME: {"json": PATH, "field": FIELD}}, {NAME: {"file": PATH, "regex": RE}} or
                {NAME: {"stdout": RE}} (group 1, or the whole match): later strings may use {NAME}
 
 Always checked: stderr holds no '\r' (no progress line when stderr is a pipe), and the binary
-ends within "timeout" seconds (default 60).
+ends within "timeout" seconds.
 
 Placeholders in every string: {src} the repository root, {dir} the scenario folder, {tmp} the
 temporary working folder, {out} = {tmp}/out (not created), {binary}, and captured names. Other
@@ -56,10 +59,12 @@ import json
 import os
 import re
 import shutil
+import signal
 import struct
 import subprocess
 import sys
 import tempfile
+import time
 import zlib
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -229,6 +234,25 @@ def check_file(path, spec, problems):
                 problems.append("%s: no field %r" % (path, field))
 
 
+def send_signal(proc, spec, timeout):
+    """waits until spec["when_file"] holds spec["when_contains"], then spec["delay"] s, then
+    sends spec["name"]; a process that ended before is left to the exit-code check"""
+    deadline = time.monotonic() + timeout
+    while proc.poll() is None:
+        try:
+            with open(spec["when_file"], encoding="utf-8", errors="replace") as f:
+                if spec.get("when_contains", "") in f.read():
+                    break
+        except OSError:
+            pass
+        if time.monotonic() > deadline:
+            raise subprocess.TimeoutExpired(proc.args, timeout)
+        time.sleep(0.05)
+    time.sleep(spec.get("delay", 1.0))
+    if proc.poll() is None:
+        proc.send_signal(getattr(signal, spec["name"]))
+
+
 def run_step(index, raw_step, binary, names, tmp, scenario_dir, problems):
     step = substitute(raw_step, names)
     if "args" not in step:
@@ -241,16 +265,23 @@ def run_step(index, raw_step, binary, names, tmp, scenario_dir, problems):
     command = [binary] + step["args"]
     env = dict(os.environ)
     env.setdefault("SDL_VIDEODRIVER", "dummy")
-    try:
-        proc = subprocess.run(command, cwd=tmp, env=env, stdin=subprocess.DEVNULL,
-                              stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                              timeout=step.get("timeout", 60))
-    except subprocess.TimeoutExpired:
-        problems.append("%s: %s did not end within %s s" % (label, " ".join(command),
-                                                            step.get("timeout", 60)))
-        return
-    out = proc.stdout.decode("utf-8", errors="replace")
-    err = proc.stderr.decode("utf-8", errors="replace")
+    timeout = step.get("timeout", 60)
+    with tempfile.TemporaryFile() as out_file, tempfile.TemporaryFile() as err_file:
+        proc = subprocess.Popen(command, cwd=tmp, env=env, stdin=subprocess.DEVNULL,
+                                stdout=out_file, stderr=err_file)
+        try:
+            if "signal" in step:
+                send_signal(proc, step["signal"], timeout)
+            proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+            problems.append("%s: %s did not end within %s s" % (label, " ".join(command), timeout))
+            return
+        out_file.seek(0)
+        err_file.seek(0)
+        out = out_file.read().decode("utf-8", errors="replace")
+        err = err_file.read().decode("utf-8", errors="replace")
     mine = []
     if proc.returncode != code:
         mine.append("exit code %d, expected %d" % (proc.returncode, code))
