@@ -15,7 +15,9 @@ scenario.json (every field optional unless said):
   "setup":   actions run once before the first step, in order:
              {"write": PATH, "text": STR}              a text file (parents made)
              {"write": PATH, "lines": [STR, ...]}      the same, one line per item, '\n' ends
-             {"png": PATH, "width": W, "height": H}    a white PNG with a 1 px black border
+             {"png": PATH, "width": W, "height": H, "mode": M}
+                                                       a white PNG with a 1 px black border;
+                                                       M is rgb (default), gray or rgba
              {"mkdir": PATH}
              {"copy": [FROM, TO]}                      a file or a folder
   "steps":   a list of runs; a scenario with one run may put the step's fields at top level
@@ -85,20 +87,26 @@ def substitute(value, names):
     return value
 
 
-def png_bytes(width, height):
-    """an RGB PNG, white with a 1 px black border, written with zlib and struct only"""
+PNG_MODES = {"rgb": (2, b"\x00\x00\x00", b"\xff\xff\xff"),
+             "gray": (0, b"\x00", b"\xff"),
+             "rgba": (6, b"\x00\x00\x00\xff", b"\xff\xff\xff\xff")}
+
+
+def png_bytes(width, height, mode="rgb"):
+    """a PNG (8-bit rgb, gray or rgba), white with a 1 px black border, from zlib and struct"""
+    color_type, black, white = PNG_MODES[mode]
     rows = bytearray()
     for y in range(height):
         rows.append(0)  # filter: none
         for x in range(width):
             edge = x in (0, width - 1) or y in (0, height - 1)
-            rows += b"\x00\x00\x00" if edge else b"\xff\xff\xff"
+            rows += black if edge else white
 
     def chunk(kind, data):
         body = kind + data
         return struct.pack(">I", len(data)) + body + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF)
 
-    header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)
+    header = struct.pack(">IIBBBBB", width, height, 8, color_type, 0, 0, 0)
     return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", header) +
             chunk(b"IDAT", zlib.compress(bytes(rows), 9)) + chunk(b"IEND", b""))
 
@@ -124,7 +132,8 @@ def run_setup(actions, names):
             path = action["png"]
             os.makedirs(os.path.dirname(path), exist_ok=True)
             with open(path, "wb") as f:
-                f.write(png_bytes(int(action["width"]), int(action["height"])))
+                f.write(png_bytes(int(action["width"]), int(action["height"]),
+                                  action.get("mode", "rgb")))
         elif "mkdir" in action:
             os.makedirs(action["mkdir"], exist_ok=True)
         elif "copy" in action:
