@@ -93,6 +93,9 @@ class MiniatureCampaignTest(unittest.TestCase):
         self.assertIn("`balanced-s0-il/seed-3` (missing): no run.json", report)
         self.assertIn("`balanced-s0-il/seed-2`: results.end_total_token_ratio is null", report)
         self.assertIn("experiment 'pilot' is not named", report)
+        self.assertIn("- 33 experiment(s) of the design have no folder: `scarce-s0-baseline`",
+                      report)
+        self.assertIn("- `scarce-s5000-baseline` has no folder for seed(s) 3, which", report)
         for number in (1, 2, 3, 4):
             self.assertIn(f"**Table {number}.", report)
         self.assertIn("![p_minus_n_s5000](figures/p_minus_n_s5000.png)", report)

@@ -5,6 +5,7 @@ from pathlib import Path
 
 from . import stats
 from .campaign import Campaign
+from .design import Factors, experiment_name
 from .render import table_markdown
 from .tables import Table
 
@@ -33,6 +34,17 @@ one-way ANOVA when the variances are equal, Welch's t-test when not; otherwise K
 """
 
 
+FILES = """\
+- `results.csv`: one row per run folder (used or not) with its factors, status, end value and
+  the reason it is excluded, if it is.
+- `epochs.csv`: every epoch row of every used run, with the factor columns in front.
+- `comparisons.csv`: every comparison behind the tables (samples, sizes, medians, test,
+  statistic, p-value, direction, A, magnitude, arrow), or why it could not be made.
+- `tables/*.md`, `tables/*.tex` (booktabs), and `tables/tables.tex`, a document with all four.
+- `figures/*.png` and `figures/*.pdf`.
+"""
+
+
 # the whole report as Markdown; paths are relative to OUT_DIR
 def report_markdown(campaign: Campaign, tables: list[Table], figures: list[Path],
                     out_dir: Path) -> str:
@@ -45,10 +57,11 @@ def report_markdown(campaign: Campaign, tables: list[Table], figures: list[Path]
         f"used (complete): {len(used)}; excluded: {len(campaign.runs) - len(used)}",
         "", "## Runs per experiment", "", _census(campaign), "",
         "## Excluded runs", "", _excluded(campaign), "",
-        "## Complete runs without an end value", "", _undefined(campaign), ""]
+        "## Complete runs without an end value", "", _undefined(campaign), "",
+        "## Missing run folders", "", _missing(campaign), ""]
     if campaign.notes:
         sections += ["## Notes", ""] + [f"- {note}" for note in campaign.notes] + [""]
-    sections += ["## Method", "", METHOD]
+    sections += ["## Method", "", METHOD, "## Files", "", FILES]
     for table in tables:
         sections += [f"## Table {table.number}", "", table_markdown(table),
                      f"LaTeX: [`tables/{table.slug}.tex`](tables/{table.slug}.tex)", ""]
@@ -87,6 +100,28 @@ def _undefined(campaign: Campaign) -> str:
     return "\n".join(f"- `{run.experiment}/seed-{run.seed}`: results.end_total_token_ratio is "
                      "null (no token collected in the final 10,000 iterations); left out of "
                      "the tests" for run in undefined)
+
+
+# experiments of the design without any folder, and seeds other factorial experiments have
+def _missing(campaign: Campaign) -> str:
+    present = set(campaign.experiments())
+    design = [experiment_name(Factors(e, s, v)) for e in campaign.levels("environment")
+              for s in campaign.levels("season_length") for v in campaign.levels("variant")]
+    absent = [name for name in design if name not in present]
+    factorial = [name for name in campaign.experiments()
+                 if campaign.runs_of(name)[0].factors is not None]
+    seeds = {run.seed for run in campaign.factorial_runs()}
+    lines = []
+    if absent:
+        lines.append(f"- {len(absent)} experiment(s) of the design have no folder: "
+                     + ", ".join(f"`{name}`" for name in absent))
+    for name in factorial:
+        lacking = sorted(seeds - {run.seed for run in campaign.runs_of(name)})
+        if lacking:
+            lines.append(f"- `{name}` has no folder for seed(s) {_seed_ranges(lacking)}, "
+                         "which other experiments have")
+    return "\n".join(lines) if lines else "None: every experiment of the design has a folder " \
+        "for every seed found."
 
 
 # "1-5, 8" for [1, 2, 3, 4, 5, 8]
