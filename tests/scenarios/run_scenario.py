@@ -29,6 +29,7 @@ scenario.json (every field optional unless said):
 
 A step:
   "args":      the command-line arguments (after the binary); required
+  "env":       {NAME: VALUE}: extra environment variables for the binary
   "exit_code": expected exit code (default 0)
   "stdout_contains" / "stderr_contains": substrings that must appear
   "stdout_not_contains" / "stderr_not_contains": substrings that must not appear
@@ -52,7 +53,8 @@ Always checked: stderr holds no '\r' (no progress line when stderr is a pipe), a
 ends within "timeout" seconds.
 
 Placeholders in every string: {src} the repository root, {dir} the scenario folder, {tmp} the
-temporary working folder, {out} = {tmp}/out (not created), {binary}, and captured names. Other
+temporary working folder, {out} = {tmp}/out (not created), {binary}, {bindir} the binary's
+folder (plugins/ is below it), and captured names. Other
 braces (regex counts like \\d{3}) stay as they are.
 """
 import argparse
@@ -274,6 +276,7 @@ def run_step(index, raw_step, binary, names, tmp, scenario_dir, problems):
     command = [binary] + step["args"]
     env = dict(os.environ)
     env.setdefault("SDL_VIDEODRIVER", "dummy")
+    env.update(step.get("env", {}))
     timeout = step.get("timeout", 60)
     with tempfile.TemporaryFile() as out_file, tempfile.TemporaryFile() as err_file:
         proc = subprocess.Popen(command, cwd=tmp, env=env, stdin=subprocess.DEVNULL,
@@ -403,7 +406,7 @@ def main():
 
     tmp = tempfile.mkdtemp(prefix="swarmsim-scenario-%s-" % args.name)
     names = {"src": SRC, "dir": scenario_dir, "tmp": tmp, "out": os.path.join(tmp, "out"),
-             "binary": binary}
+             "binary": binary, "bindir": os.path.dirname(binary)}
     problems = []
     try:
         run_setup(spec.get("setup", []), names)
