@@ -1,4 +1,4 @@
-"""tools/analyze: a campaign folder in, results.csv, epochs.csv, tables, figures and report.md out."""
+"""tools/analyze: a campaign folder in; results.csv, epochs.csv, tables, figures, report.md out."""
 
 import argparse
 import csv

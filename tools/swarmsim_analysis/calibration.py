@@ -260,7 +260,8 @@ def main(argv=None) -> int:
         runs = grid_runs(counts, values, seeds, arguments.out)
         failures = {}
         if not arguments.plot_only:
-            for path, what in ((arguments.binary, "simulator binary"), (arguments.base, "base file")):
+            for path, what in ((arguments.binary, "simulator binary"),
+                               (arguments.base, "base file")):
                 if not path.is_file():
                     raise InputError(f"{path}: no such {what}")
             failures = run_missing(runs, arguments.binary, arguments.base, arguments.iterations,

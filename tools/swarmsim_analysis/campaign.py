@@ -12,7 +12,8 @@ import pandas as pd
 
 from .design import (ENVIRONMENT_TOKENS, EXPERIMENT_NAME_FORM, Factors, environment_levels,
                      parse_experiment_name, season_length_levels, variant_levels)
-from .logs import InputError, property_number, read_epochs, read_properties, read_run_json, read_seasons
+from .logs import (InputError, property_number, read_epochs, read_properties, read_run_json,
+                   read_seasons)
 
 SEED_FOLDER = re.compile(r"^seed-(\d+)$")
 END_VALUE_KEY = "end_total_token_ratio"

@@ -117,8 +117,8 @@ def read_seasons(path: Path) -> pd.DataFrame:
     return read_numeric_csv(path, SEASON_COLUMNS)
 
 
-# key = value lines; '#' at the start or after a space starts a comment; import(...) lines are skipped (config.properties is
-# the resolved config, so it has none)
+# key = value lines; '#' at the start or after a space starts a comment; import(...) lines
+# are skipped (config.properties is the resolved config, so it has none)
 def read_properties(path: Path) -> dict[str, str]:
     properties = {}
     try:

@@ -89,10 +89,11 @@ def median_table(campaign: Campaign) -> Table:
     table = Table(
         number=1, slug="table1_medians_vs_baseline",
         title="Median end totalTokenRatio against Baseline",
-        caption=("Median end totalTokenRatio per environment and season length. Each learning "
-                 "variant carries its arrow against Baseline (↑ higher, ↓ lower, repeated 1–3 "
-                 "times for a small, medium or large Vargha–Delaney effect; ↔ negligible or not "
-                 "significant), the p-value (bold below 0.05), the test and the direction."),
+        caption=("Median end totalTokenRatio per environment and season length. Each "
+                 "learning variant carries its arrow against Baseline (↑ higher, ↓ lower, "
+                 "repeated 1–3 times for a small, medium or large Vargha–Delaney effect; ↔ "
+                 "negligible or not significant), the p-value (bold below 0.05), the test and "
+                 "the direction."),
         header=["Environment", "Season", "Baseline"] + [variant_label(v) for v in variants],
         rows=[], group_columns=2)
     for environment in campaign.levels("environment"):
