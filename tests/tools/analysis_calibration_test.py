@@ -96,7 +96,19 @@ class CalibrateCommandTest(unittest.TestCase):
         self.assertIn("--seed 2", new_calls[0])
         self.assertIn("--force", new_calls[0])
 
-    def test_04_failed_runs_are_reported_and_left_out(self):
+    def test_04_runs_of_another_length_are_not_mixed_in(self):
+        before = len(self.calls())
+        result = self.calibrate("--iterations", "10000", "--plot-only")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        self.assertEqual(len(self.calls()), before)
+        points = self.read_points()
+        self.assertEqual(points[(300, 425.0)]["runs_complete"], "0")
+        self.assertEqual(points[(300, 425.0)]["mean_delta_e"], "")
+        with (self.out / "calibration_runs.csv").open() as file:
+            notes = {row["note"] for row in csv.DictReader(file)}
+        self.assertEqual(notes, {"not a run of 10000 iterations; excluded"})
+
+    def test_05_failed_runs_are_reported_and_left_out(self):
         for run_json in (self.out / "runs").glob("n300-v*/seed-1/run.json"):
             run_json.unlink()
         result = self.calibrate(environment={"FAKE_SWARMSIM_FAIL_COUNT": "300"})
@@ -113,7 +125,7 @@ class CalibrateCommandTest(unittest.TestCase):
         self.assertEqual(runs[("300", "425", "1")]["status"], "missing")
         self.assertEqual(runs[("300", "425", "1")]["mean_delta_e"], "")
 
-    def test_05_missing_base_file_is_bad_input(self):
+    def test_06_missing_base_file_is_bad_input(self):
         missing_base = self.root / "nope.properties"
         self.base.rename(missing_base)
         try:
@@ -124,7 +136,7 @@ class CalibrateCommandTest(unittest.TestCase):
         self.assertEqual(len(result.stderr.strip().splitlines()), 1)
         self.assertIn("no such base file", result.stderr)
 
-    def test_06_simulator_refusal_stops_the_sweep_with_exit_code_2(self):
+    def test_07_simulator_refusal_stops_the_sweep_with_exit_code_2(self):
         for run_json in (self.out / "runs").glob("n1150-v425/seed-*/run.json"):
             run_json.unlink()
         before = len(self.calls())
@@ -134,14 +146,14 @@ class CalibrateCommandTest(unittest.TestCase):
         self.assertIn("unknown key 'gLearningMode' (on purpose)", result.stderr)
         self.assertEqual(len(self.calls()) - before, 1)  # the second run was not started
 
-    def test_07_binary_that_writes_nothing_is_a_failure(self):
+    def test_08_binary_that_writes_nothing_is_a_failure(self):
         for run_json in (self.out / "runs").glob("n1150-v425/seed-*/run.json"):
             run_json.unlink(missing_ok=True)
         result = self.calibrate(binary=Path("/bin/true"))
         self.assertEqual(result.returncode, 1)
         self.assertIn("exited 0 but left no complete run.json", result.stderr)
 
-    def test_08_bad_grid_is_bad_input(self):
+    def test_09_bad_grid_is_bad_input(self):
         result = self.calibrate("--values", "425,lots")
         self.assertEqual(result.returncode, 2)
         self.assertIn("--values: expected comma-separated numbers", result.stderr)

@@ -78,12 +78,17 @@ def grid_runs(counts, values, seeds: list[int], out_dir: Path) -> list[GridRun]:
             for count in counts for value in values for seed in seeds]
 
 
-# the status in a run folder's run.json ("missing" when there is none)
-def run_status(run: GridRun) -> str:
+# the status in a run folder's run.json ("missing" when there is none); a complete run of
+# another length than ITERATIONS is "stale", so changing --iterations never mixes run lengths
+def run_status(run: GridRun, iterations: int | None = None) -> str:
     path = run.path / "run.json"
     if not path.is_file():
         return "missing"
-    return read_run_json(path)["status"]
+    info = read_run_json(path)
+    if info["status"] == "complete" and iterations is not None \
+            and info.get("iterations", iterations) != iterations:
+        return "stale"
+    return info["status"]
 
 
 def simulator_command(binary: Path, base: Path, run: GridRun, iterations: int,
@@ -108,7 +113,7 @@ class SimulatorFailure(Exception):
 # runs every grid run that is not complete yet; returns {run: failure message}
 def run_missing(runs, binary: Path, base: Path, iterations: int, jobs: int,
                 extra_settings=(), log=print) -> dict:
-    pending = [run for run in runs if run_status(run) != "complete"]
+    pending = [run for run in runs if run_status(run, iterations) != "complete"]
     log(f"calibrate: {len(runs) - len(pending)} of {len(runs)} runs already complete; "
         f"running {len(pending)} with {jobs} job(s)")
     failures, refused = {}, threading.Event()
@@ -130,7 +135,7 @@ def run_missing(runs, binary: Path, base: Path, iterations: int, jobs: int,
         elif result.returncode != 0:
             message = _last_line(result.stderr) or f"exit code {result.returncode}"
             failures[run] = message
-        elif run_status(run) != "complete":
+        elif run_status(run, iterations) != "complete":
             failures[run] = "the simulator exited 0 but left no complete run.json"
         with lock:
             done[0] += 1
@@ -152,8 +157,10 @@ def _last_line(text: str) -> str:
 
 
 # mean δE over the lives of one run, from its epochs.csv
-def measure_run(run: GridRun) -> RunMeasure:
-    status = run_status(run)
+def measure_run(run: GridRun, iterations: int) -> RunMeasure:
+    status = run_status(run, iterations)
+    if status == "stale":
+        return RunMeasure(run, status, note=f"not a run of {iterations} iterations; excluded")
     if status != "complete":
         return RunMeasure(run, status, note="not complete; excluded")
     path = run.path / "epochs.csv"
@@ -266,7 +273,7 @@ def main(argv=None) -> int:
                     raise InputError(f"{path}: no such {what}")
             failures = run_missing(runs, arguments.binary, arguments.base, arguments.iterations,
                                    arguments.jobs, arguments.settings)
-        measures = [measure_run(run) for run in runs]
+        measures = [measure_run(run, arguments.iterations) for run in runs]
         points = summarise(measures)
         arguments.out.mkdir(parents=True, exist_ok=True)
         write_csv(arguments.out / "calibration_runs.csv", RUN_COLUMNS, measure_rows(measures))
