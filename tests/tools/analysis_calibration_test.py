@@ -44,7 +44,7 @@ class CalibrateCommandTest(unittest.TestCase):
     @classmethod
     def calibrate(cls, *extra, environment=None, binary=FAKE):
         env = dict(os.environ, FAKE_SWARMSIM_LOG=str(cls.log), **(environment or {}))
-        command = ["/usr/bin/python3", str(CALIBRATE), "--counts", "300,1150", "--values",
+        command = [str(CALIBRATE), "--counts", "300,1150", "--values",
                    "425", "--seeds", "2", "--iterations", "20000", "--jobs", "2",
                    "--out", str(cls.out), "--binary", str(binary), "--base", str(cls.base),
                    *extra]

@@ -17,10 +17,10 @@ from fixture_campaign import write_campaign, write_run  # noqa: E402
 from swarmsim_analysis.figures import run_season_series  # noqa: E402
 
 
+# the script itself, so its #!/usr/bin/python3 line is tested too
 def analyze(*arguments):
-    return subprocess.run([sys.executable if Path(sys.executable).name == "python3"
-                           else "/usr/bin/python3", str(ANALYZE), *map(str, arguments)],
-                          capture_output=True, text=True, timeout=300)
+    return subprocess.run([str(ANALYZE), *map(str, arguments)], capture_output=True, text=True,
+                          timeout=300)
 
 
 class MiniatureCampaignTest(unittest.TestCase):
