@@ -65,7 +65,8 @@ class WanderController : public Controller {
     for (int k = 0; k < rays; ++k) {
       const RayHit& hit = sensors[k];
       if (hit.kind != HitKind::Wall && hit.kind != HitKind::Robot) continue;
-      const float closeness = std::clamp(1.0f - hit.distance / sensors.range, 0.0f, 1.0f);
+      const float nearness = std::clamp(1.0f - hit.distance / sensors.range, 0.0f, 1.0f);
+      const float closeness = nearness * nearness;
       const RayGeometry& ray = settings_->rays[k];
       // how far ahead the ray looks: 1 straight ahead, 0.5 sideways, 0 backwards
       const float frontness = 0.5f * (1.0f + ray.cosAngle);
