@@ -17,3 +17,8 @@ foreach(name ${plugin_test_dirs})
 endforeach()
 
 add_subdirectory(scenarios)
+
+# the engine tests load the real wander plugin from the build's plugin folder
+if(TARGET wander)
+  add_dependencies(core_tests wander)
+endif()

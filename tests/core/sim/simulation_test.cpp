@@ -1,0 +1,97 @@
+// whole runs with the real wander plugin: determinism across seeds and thread counts.
+#include "sim/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "plugin/plugin_registry.h"
+#include "sim/experiment.h"
+#include "sim/run_directory.h"
+
+namespace swarmsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() /
+           ("swarmsim-sim-" + std::to_string(::getpid()) + "-" + std::to_string(counter()++));
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  static int& counter() {
+    static int c = 0;
+    return c;
+  }
+};
+
+// the state hash after ITERATIONS of config/wander.properties with these overrides
+uint64_t runWander(int64_t iterations, std::vector<std::string> overrides) {
+  const PluginRegistry registry({SWARMSIM_PLUGIN_DIR});
+  overrides.push_back("gSnapshots=false");
+  overrides.push_back("gMaxIt=" + std::to_string(iterations));
+  const Experiment e =
+      loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties", overrides, registry);
+  const Arena arena = Arena::load(e.params.environmentImage, e.params.width, e.params.height);
+  TempDir dir;
+  RunDirectory out(dir.path);
+  Simulation sim(e.config, e.params, arena, *e.plugin.descriptor, out);
+  sim.start();
+  for (int64_t i = 0; i < iterations; ++i) sim.step();
+  sim.finish();
+  EXPECT_EQ(sim.iteration(), iterations);
+  return sim.world().stateHash();
+}
+
+TEST(Simulation, SameSeedSameStateAfter10000Iterations) {
+  const std::vector<std::string> set = {"gRandomSeed=42", "gInitialNumberOfRobots=40"};
+  const uint64_t a = runWander(10000, set);
+  const uint64_t b = runWander(10000, set);
+  EXPECT_EQ(a, b);
+}
+
+TEST(Simulation, DifferentSeedDifferentState) {
+  EXPECT_NE(runWander(2000, {"gRandomSeed=42", "gInitialNumberOfRobots=40"}),
+            runWander(2000, {"gRandomSeed=43", "gInitialNumberOfRobots=40"}));
+}
+
+TEST(Simulation, ThreadCountDoesNotChangeTheResult) {
+  const std::vector<std::string> base = {"gRandomSeed=5", "gInitialNumberOfRobots=60"};
+  auto with = [&](int threads) {
+    auto s = base;
+    s.push_back("gThreads=" + std::to_string(threads));
+    return runWander(3000, s);
+  };
+  const uint64_t one = with(1);
+  EXPECT_EQ(one, with(2));
+  EXPECT_EQ(one, with(3));
+}
+
+TEST(Simulation, EpochHooksAndRunDirectoryFiles) {
+  const PluginRegistry registry({SWARMSIM_PLUGIN_DIR});
+  const Experiment e = loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties",
+                                      {"gMaxIt=2500", "gLogEpoch=1000", "gSnapshots=false"},
+                                      registry);
+  const Arena arena = Arena::load(e.params.environmentImage, e.params.width, e.params.height);
+  TempDir dir;
+  RunDirectory out(dir.path);
+  Simulation sim(e.config, e.params, arena, *e.plugin.descriptor, out);
+  sim.start();
+  for (int i = 0; i < 2500; ++i) sim.step();
+  sim.finish();
+  // wander logs one row per epoch: after iterations 1000 and 2000
+  std::ifstream csv(dir.path / "wander.csv");
+  std::string line;
+  int rows = -1;
+  while (std::getline(csv, line)) ++rows;
+  EXPECT_EQ(rows, 2);
+}
+
+}  // namespace
+}  // namespace swarmsim

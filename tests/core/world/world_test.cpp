@@ -1,0 +1,258 @@
+// the engine's phases: placement, motion and collisions, consumption, respawn, seasons.
+#include "world/world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "swarmsim/config.h"
+#include "world_test_util.h"
+
+namespace swarmsim {
+namespace {
+
+float distance(float ax, float ay, float bx, float by) { return std::hypot(ax - bx, ay - by); }
+
+// no two robots overlap and no robot touches a wall
+void expectNoOverlap(const World& w) {
+  const auto& r = w.robots();
+  const float R = w.params().robotRadius;
+  for (int i = 0; i < w.params().robotCount; ++i) {
+    ASSERT_GE(w.arena().clearance(r.x[i], r.y[i]), R) << "robot " << i << " in a wall";
+    for (int j = i + 1; j < w.params().robotCount; ++j) {
+      ASSERT_GE(distance(r.x[i], r.y[i], r.x[j], r.y[j]), 2 * R - 1e-3f)
+          << "robots " << i << " and " << j << " overlap at iteration " << w.iteration();
+    }
+  }
+}
+
+TEST(World, PlacementIsFreeAndDeterministic) {
+  const Arena arena = Arena::load(SWARMSIM_SOURCE_DIR "/data/arena_obstacles.png", 1024, 1024);
+  WorldParams p = test::smallParams(1024, 100, 300);
+  World a(p, arena, 5), b(p, arena, 5), c(p, arena, 6);
+  expectNoOverlap(a);
+  EXPECT_EQ(a.stateHash(), b.stateHash());
+  EXPECT_NE(a.stateHash(), c.stateHash());
+  // tokens: on free space, not overlapping each other nor any robot
+  const auto& t = a.tokens();
+  for (size_t k = 0; k < t.x.size(); ++k) {
+    ASSERT_TRUE(t.alive[k]);
+    ASSERT_GE(arena.clearance(t.x[k], t.y[k]), p.tokenRadius);
+    for (int i = 0; i < p.robotCount; ++i) {
+      ASSERT_GE(distance(t.x[k], t.y[k], a.robots().x[i], a.robots().y[i]),
+                p.robotRadius + p.tokenRadius);
+    }
+  }
+  EXPECT_EQ(a.liveTokens(0), 300);
+  EXPECT_EQ(a.liveTokens(1), 300);
+}
+
+TEST(World, TooFullArenaIsAClearError) {
+  const Arena arena = test::walledSquare(128, 4);
+  WorldParams p = test::smallParams(128, 40, 0);
+  try {
+    World w(p, arena, 1);
+    FAIL() << "40 robots of 32 px cannot fit in 120x120 px";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("too full"), std::string::npos) << e.what();
+  }
+}
+
+TEST(World, RobotsNeverOverlapAfter10000RandomSteps) {
+  const Arena arena = Arena::load(SWARMSIM_SOURCE_DIR "/data/arena_obstacles.png", 1024, 1024);
+  WorldParams p = test::smallParams(1024, 100, 0);
+  World w(p, arena, 3);
+  Rng rng(99);
+  auto& r = w.robots();
+  for (int it = 0; it < 10000; ++it) {
+    // random actuators at the speed limits, heading into walls and each other
+    for (int i = 0; i < p.robotCount; ++i) {
+      r.translation[i] = static_cast<float>(rng.uniform(-2.0, 2.0));
+      r.rotation[i] = static_cast<float>(rng.uniform(-30.0, 30.0));
+    }
+    w.move();
+    w.advance();
+    if (it % 500 == 0 || it == 9999) expectNoOverlap(w);
+  }
+}
+
+TEST(World, CrowdedRobotsStayApart) {
+  // a 200x200 box with 16 robots all driving forward: constant contact
+  const Arena arena = test::walledSquare(200, 4);
+  WorldParams p = test::smallParams(200, 16, 0);
+  World w(p, arena, 8);
+  auto& r = w.robots();
+  for (int it = 0; it < 2000; ++it) {
+    for (int i = 0; i < p.robotCount; ++i) {
+      r.translation[i] = 2;
+      r.rotation[i] = (it / 50 + i) % 3 == 0 ? 7.0f : 0.0f;
+    }
+    w.move();
+    w.advance();
+  }
+  expectNoOverlap(w);
+}
+
+TEST(World, MoveRotatesThenTranslates) {
+  const Arena arena = test::walledSquare(512, 4);
+  WorldParams p = test::smallParams(512, 1, 0);
+  World w(p, arena, 1);
+  auto& r = w.robots();
+  r.x[0] = 256;
+  r.y[0] = 256;
+  r.headingDeg[0] = 0;
+  r.rotation[0] = 90;  // the engine clamps, but move() itself takes what it is given
+  r.translation[0] = 2;
+  w.move();
+  // facing +y (down the image) after the turn, then 2 px along it
+  EXPECT_FLOAT_EQ(r.headingDeg[0], 90);
+  EXPECT_NEAR(r.x[0], 256, 1e-4);
+  EXPECT_NEAR(r.y[0], 258, 1e-4);
+  // a wall stops a robot: it stays where it was
+  r.x[0] = 4 + 16 + 1;
+  r.headingDeg[0] = 180;
+  r.rotation[0] = 0;
+  r.translation[0] = 2;
+  w.move();
+  EXPECT_FLOAT_EQ(r.x[0], 21);
+}
+
+// a world with one robot and the given tokens at known places
+struct TokenWorld {
+  Arena arena = test::walledSquare(256, 4);
+  WorldParams p;
+  std::unique_ptr<World> w;
+  TokenWorld(int64_t respawnDelay, int64_t season) {
+    p = test::smallParams(256, 1, 1);
+    p.respawnDelay = respawnDelay;
+    p.seasonLength = season;
+    p.tokenValue = 625;
+    p.tokenNegativeValue = -400;
+    // the first seed whose token 0 leaves room for the approach from the left
+    for (uint64_t seed = 1;; ++seed) {
+      w = std::make_unique<World>(p, arena, seed);
+      const float tx = w->tokens().x[0], ty = w->tokens().y[0];
+      if (arena.clearance(tx - 21, ty) > 17 && arena.clearance(tx - 19, ty) > 17) break;
+    }
+  }
+  // puts the robot 3 px before token K (from the left), heading at it
+  void aimAt(int k) {
+    auto& r = w->robots();
+    r.x[0] = w->tokens().x[k] - p.robotRadius - p.tokenRadius - 1;
+    r.y[0] = w->tokens().y[k];
+    r.headingDeg[0] = 0;
+    r.rotation[0] = 0;
+    r.translation[0] = 2;
+  }
+};
+
+TEST(World, ConsumingATokenCreditsItsValueAndReportsIt) {
+  TokenWorld tw(500, 0);
+  World& w = *tw.w;
+  tw.aimAt(0);
+  std::vector<Consumption> events;
+  w.move();
+  w.consume([&](const Consumption& c) { events.push_back(c); });
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].robot, 0);
+  EXPECT_EQ(events[0].tokenType, 0);
+  EXPECT_EQ(events[0].tokenIndex, 0);
+  EXPECT_DOUBLE_EQ(events[0].value, 625);  // type 0 is positive in season 0
+  EXPECT_DOUBLE_EQ(w.robots().energy[0], 625);
+  EXPECT_FALSE(w.tokens().alive[0]);
+  EXPECT_EQ(w.liveTokens(0), 0);
+}
+
+TEST(World, TokenRespawnsAfterTheDelayAtANewFreePlace) {
+  TokenWorld tw(500, 0);
+  World& w = *tw.w;
+  const float tx = w.tokens().x[0], ty = w.tokens().y[0];
+  tw.aimAt(0);
+  const int64_t consumedAt = w.iteration();
+  w.move();
+  w.consume([](const Consumption&) {});
+  w.robots().translation[0] = 0;
+  ASSERT_FALSE(w.tokens().alive[0]);
+  // gone for iterations consumedAt+1 .. consumedAt+499, back at consumedAt+500
+  for (;;) {
+    w.respawn();
+    w.advance();
+    if (w.iteration() == consumedAt + 500) break;
+    ASSERT_FALSE(w.tokens().alive[0]) << "back too early, at " << w.iteration();
+  }
+  ASSERT_TRUE(w.tokens().alive[0]);
+  EXPECT_TRUE(w.tokens().x[0] != tx || w.tokens().y[0] != ty) << "respawned at the same place";
+  const auto& r = w.robots();
+  EXPECT_GE(distance(w.tokens().x[0], w.tokens().y[0], r.x[0], r.y[0]), 20.0f);
+  EXPECT_GE(w.arena().clearance(w.tokens().x[0], w.tokens().y[0]), 4.0f);
+}
+
+TEST(World, SeasonSwapsTokenValuesAtTheRightIteration) {
+  WorldParams p;
+  p.tokenTypes = 2;
+  p.tokenValue = 1150;
+  p.tokenNegativeValue = -400;
+  p.seasonLength = 5000;
+  // season 0: [0, 5000) type 0 positive; season 1: [5000, 10000) type 1 positive
+  EXPECT_EQ(p.seasonAt(4999), 0);
+  EXPECT_EQ(p.seasonAt(5000), 1);
+  EXPECT_DOUBLE_EQ(p.tokenValueAt(0, 4999), 1150);
+  EXPECT_DOUBLE_EQ(p.tokenValueAt(1, 4999), -400);
+  EXPECT_DOUBLE_EQ(p.tokenValueAt(0, 5000), -400);
+  EXPECT_DOUBLE_EQ(p.tokenValueAt(1, 5000), 1150);
+  EXPECT_DOUBLE_EQ(p.tokenValueAt(0, 10000), 1150);
+  // static: never changes
+  p.seasonLength = 0;
+  EXPECT_DOUBLE_EQ(p.tokenValueAt(0, 999999), 1150);
+  // three types: the positive one cycles 0, 1, 2, 0
+  p.tokenTypes = 3;
+  p.seasonLength = 100;
+  EXPECT_EQ(p.positiveTypeAt(50), 0);
+  EXPECT_EQ(p.positiveTypeAt(150), 1);
+  EXPECT_EQ(p.positiveTypeAt(250), 2);
+  EXPECT_EQ(p.positiveTypeAt(350), 0);
+}
+
+TEST(World, ConsumptionUsesTheSeasonOfItsIteration) {
+  TokenWorld tw(500, 5000);
+  World& w = *tw.w;
+  while (w.iteration() < 5000) w.advance();  // the first iteration of season 1
+  tw.aimAt(0);
+  double credited = 0;
+  w.move();
+  w.consume([&](const Consumption& c) { credited = c.value; });
+  EXPECT_DOUBLE_EQ(credited, -400);  // type 0 turned negative at 5000
+}
+
+TEST(World, ATokenUnderTwoRobotsGoesToTheNearest) {
+  const Arena arena = test::walledSquare(256, 4);
+  WorldParams p = test::smallParams(256, 2, 1);
+  // the first seed whose token is far enough from the walls for two robots beside it
+  std::unique_ptr<World> world;
+  for (uint64_t seed = 1;; ++seed) {
+    world = std::make_unique<World>(p, arena, seed);
+    if (arena.clearance(world->tokens().x[0], world->tokens().y[0]) > 45) break;
+  }
+  World& w = *world;
+  auto& r = w.robots();
+  const float tx = w.tokens().x[0], ty = w.tokens().y[0];
+  // robot 0 ends 18 px left of the token, robot 1 ends 17 px right of it: both overlap
+  r.x[0] = tx - 20;
+  r.y[0] = ty;
+  r.headingDeg[0] = 0;
+  r.x[1] = tx + 19;
+  r.y[1] = ty;
+  r.headingDeg[1] = 180;
+  for (int i = 0; i < 2; ++i) {
+    r.translation[i] = 2;
+    r.rotation[i] = 0;
+  }
+  w.move();
+  std::vector<Consumption> events;
+  w.consume([&](const Consumption& c) { events.push_back(c); });
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].robot, 1);
+}
+
+}  // namespace
+}  // namespace swarmsim
