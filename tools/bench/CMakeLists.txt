@@ -3,4 +3,12 @@ file(GLOB SWARMSIM_MICRO_BENCH CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_m
 if(SWARMSIM_MICRO_BENCH)
   add_executable(swarmsim_microbench ${SWARMSIM_MICRO_BENCH})
   target_link_libraries(swarmsim_microbench PRIVATE swarmsim_core_internal benchmark::benchmark_main)
+  # benchmarks read the arena images from data/
+  target_compile_definitions(swarmsim_microbench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# the whole-run benchmark: build/swarmsim_bench (robot-steps per second)
+add_executable(swarmsim_bench ${CMAKE_CURRENT_SOURCE_DIR}/run_bench.cpp)
+target_link_libraries(swarmsim_bench PRIVATE swarmsim_core_internal swarmsim_warnings)
+target_compile_definitions(swarmsim_bench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(swarmsim_bench PROPERTIES BUILD_RPATH "$ORIGIN")
