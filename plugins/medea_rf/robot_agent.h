@@ -47,6 +47,7 @@ class RobotAgent {
   bool diedStarving() const { return diedStarving_; }
   const LearningState& learning() const { return learning_; }
   Inbox& inbox() { return inbox_; }
+  const Inbox& inbox() const { return inbox_; }
   Rng& rng() { return rng_; }
 
   // end of life: the genome is removed and the robot stops (its inbox stays)

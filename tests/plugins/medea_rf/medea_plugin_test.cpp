@@ -1,0 +1,272 @@
+// medea_plugin_test.cpp — mEDEA_rf at swarm level on a small test world (no engine).
+#include "medea_plugin.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "energy.h"
+#include "medea_test_world.h"
+
+namespace swarmsim::medea {
+namespace {
+
+using testing::TestWorld;
+using testing::testParams;
+
+constexpr double kStart = 500;
+// a_rx + a_tx + a_tx_amp * 100^2: one new genome over 100 px, paid by both sides together
+constexpr double kReceive = 0.0305;
+constexpr double kSend100 = 0.01379 + 0.000614 * 10000;
+
+double stepCostOf(const Actuators& a) {
+  return stepCost(EnergyCosts{}, a.translation, a.rotation, 2, 30);
+}
+
+TEST(MedeaPlugin, EveryRobotStartsActiveWithARandomGenome) {
+  TestWorld world(testParams(3), "gLearningMode = evo_il\n", "start");
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_EQ(world.energy()[r], kStart);
+    const RobotAgent& a = world.plugin->agent(r);
+    ASSERT_TRUE(a.active());
+    EXPECT_EQ(a.genome()->genes.size(), 566u);
+    EXPECT_EQ(a.genome()->id, genomeId(r, 0));
+    EXPECT_EQ(a.genome()->genes[564], 1.02);  // LR gene starts at gInitialLearningRate
+  }
+  EXPECT_NE(world.plugin->agent(0).genome()->genes[0], world.plugin->agent(1).genome()->genes[0]);
+}
+
+TEST(MedeaPlugin, AnIsolatedRobotDoesNotBroadcast) {
+  TestWorld world(testParams(2), "", "isolated");
+  world.place(0, 100, 100);
+  world.place(1, 900, 900);
+  world.step();
+  for (int r = 0; r < 2; ++r) {
+    EXPECT_TRUE(world.plugin->agent(r).inbox().empty());
+    // only E_step was paid
+    EXPECT_NEAR(world.energy()[r], kStart - stepCostOf(world.last[static_cast<size_t>(r)]), 1e-12);
+    EXPECT_EQ(world.plugin->agent(r).lifetime(), 1);
+  }
+}
+
+TEST(MedeaPlugin, APairExchangesGenomesAndPaysOnlyForNewOnes) {
+  TestWorld world(testParams(2), "", "pair");
+  world.place(0, 100, 100);
+  world.place(1, 200, 100);  // 100 px apart
+  world.step();
+  const double cost0 = stepCostOf(world.last[0]), cost1 = stepCostOf(world.last[1]);
+  // each received the other's genome and sent its own: a_rx + a_tx + a_tx_amp * 100^2
+  EXPECT_NEAR(world.energy()[0], kStart - cost0 - kReceive - kSend100, 1e-9);
+  EXPECT_NEAR(world.energy()[1], kStart - cost1 - kReceive - kSend100, 1e-9);
+  ASSERT_EQ(world.plugin->agent(0).inbox().size(), 1u);
+  EXPECT_EQ(world.plugin->agent(0).inbox().genome(0)->id, genomeId(1, 0));
+  // rf of two robots is +1 for the one with more δE (= -E_step), -1 for the other
+  const double rfOf1 = world.plugin->agent(0).inbox().rf()[0];
+  EXPECT_EQ(rfOf1, cost1 < cost0 ? 1.0 : cost1 > cost0 ? -1.0 : 0.0);
+  // again: the genomes are not new, so only E_step is paid
+  const double before0 = world.energy()[0];
+  world.step();
+  EXPECT_NEAR(world.energy()[0], before0 - stepCostOf(world.last[0]), 1e-9);
+  EXPECT_EQ(world.plugin->agent(0).inbox().size(), 1u);
+}
+
+TEST(MedeaPlugin, EveryNeighbourModePaysEveryStep) {
+  TestWorld world(testParams(2), "gCommunicationCost = every-neighbour\n", "everyone");
+  world.place(0, 100, 100);
+  world.place(1, 200, 100);
+  world.step();
+  const double before0 = world.energy()[0];
+  world.step();
+  EXPECT_NEAR(world.energy()[0], before0 - stepCostOf(world.last[0]) - kReceive - kSend100, 1e-9);
+}
+
+TEST(MedeaPlugin, RelativeFitnessOfANeighbourhoodOfThree) {
+  TestWorld world(testParams(3), "", "rf3");
+  world.place(0, 100, 100);
+  world.place(1, 150, 100);
+  world.place(2, 100, 150);
+  // δE = 10, 20, 60 (set directly; no control step, so no E_step)
+  world.energy()[0] = kStart + 10;
+  world.energy()[1] = kStart + 20;
+  world.energy()[2] = kStart + 60;
+  world.plugin->onStep(world);
+  // robot 0 holds (1, rf -10 / 21.6025) and (2, rf 30 / 21.6025), in sender order
+  const Inbox& inbox = world.plugin->agent(0).inbox();
+  ASSERT_EQ(inbox.size(), 2u);
+  EXPECT_EQ(inbox.genome(0)->id, genomeId(1, 0));
+  EXPECT_NEAR(inbox.rf()[0], -0.4629100499, 1e-9);
+  EXPECT_EQ(inbox.genome(1)->id, genomeId(2, 0));
+  EXPECT_NEAR(inbox.rf()[1], 1.3887301497, 1e-9);
+  EXPECT_NEAR(world.plugin->agent(1).inbox().rf()[0], -0.9258200998, 1e-9);  // robot 0's
+}
+
+TEST(MedeaPlugin, ARobotDiesWaitsReceivesAndRestartsWithTheStartEnergy) {
+  TestWorld world(testParams(3), "gLearningMode = il\n", "restart");
+  world.place(0, 100, 100);
+  world.place(1, 900, 900);
+  world.place(2, 950, 900);
+  // robot 0 runs out of energy: its life ends, nobody is in range, so it waits
+  world.energy()[0] = -1;
+  world.step();
+  const double afterDeath = world.energy()[0];  // -1 - this step's E_step
+  const RobotAgent& zero = world.plugin->agent(0);
+  EXPECT_FALSE(zero.active());
+  EXPECT_TRUE(zero.diedStarving());
+  // waiting: status Stopped, no movement, no E_step
+  world.step();
+  EXPECT_EQ(world.status()[0], RobotStatus::Stopped);
+  EXPECT_EQ(world.last[0].translation, 0.0f);
+  EXPECT_EQ(world.last[0].rotation, 0.0f);
+  EXPECT_EQ(world.energy()[0], afterDeath);
+  EXPECT_FALSE(zero.active());
+  // robots 1 and 2 come within range: robot 0 receives both genomes (paying 2 a_rx), loads one
+  world.place(0, 925, 950);
+  world.step();
+  ASSERT_TRUE(zero.active());
+  EXPECT_EQ(world.energy()[0], kStart);  // refilled: the last life ended with energy <= 0
+  EXPECT_EQ(zero.genome()->id, genomeId(0, 1));
+  EXPECT_EQ(zero.lifetime(), 0);
+  EXPECT_EQ(zero.deltaEnergy(world.energy()[0]), 0.0);
+  EXPECT_TRUE(zero.inbox().empty());
+  EXPECT_FALSE(zero.learning().known(0));
+  // the new genome is a small mutation of one parent's
+  double closest = 1e9;
+  for (int parent : {1, 2}) {
+    const auto& genes = world.plugin->agent(parent).genome()->genes;
+    double largest = 0;
+    for (size_t g = 0; g < genes.size(); ++g) {
+      largest = std::max(largest, std::fabs(genes[g] - zero.genome()->genes[g]));
+    }
+    closest = std::min(closest, largest);
+  }
+  EXPECT_LT(closest, 0.7);  // 563 genes with sd 0.1: the largest step is about 0.35
+  // active again from the next iteration: it pays E_step
+  world.step();
+  EXPECT_EQ(world.status()[0], RobotStatus::Active);
+  EXPECT_LT(world.energy()[0], kStart);
+}
+
+TEST(MedeaPlugin, AnOldRobotKeepsItsEnergyWhenItLoads) {
+  TestWorld world(testParams(2), "gMaxLifetime = 2\n", "age");
+  world.place(0, 100, 100);
+  world.place(1, 200, 100);
+  world.step();  // lifetime 1, genomes exchanged
+  world.step();  // lifetime 2
+  const double before = world.energy()[0];
+  world.step();  // lifetime 3 > 2: both lives end; both inboxes hold the other's genome
+  const double paid = stepCostOf(world.last[0]);
+  const RobotAgent& zero = world.plugin->agent(0);
+  ASSERT_TRUE(zero.active());
+  EXPECT_EQ(zero.genome()->id, genomeId(0, 1));
+  EXPECT_NEAR(world.energy()[0], before - paid, 1e-9);  // not refilled
+  EXPECT_EQ(zero.lifetime(), 0);
+}
+
+std::string readFile(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(MedeaPlugin, EpochRowsCountTokensLivesAndLoads) {
+  TestWorld world(testParams(2), "gLearningMode = evo\n", "epochs");
+  world.place(0, 100, 100);
+  world.place(1, 900, 900);
+  // epoch 1: nothing collected: the ratio is empty, not 0
+  for (int t = 0; t < 10; ++t) world.step();
+  world.plugin->onEpoch(world, 1);
+  // epoch 2: two positive tokens and one negative, one life ended by energy
+  world.plugin->onConsume({0, 0, 5, 625, 10});
+  world.plugin->onConsume({1, 0, 6, 625, 10});
+  world.plugin->onConsume({1, 1, 7, -400, 10});
+  world.energy()[1] = -5;
+  for (int t = 0; t < 10; ++t) world.step();
+  world.plugin->onEpoch(world, 2);
+  world.plugin->onEnd(world);
+
+  const std::string text = readFile(world.testOutput().dir() / "epochs.csv");
+  std::istringstream lines(text);
+  std::string header, first, second;
+  std::getline(lines, header);
+  std::getline(lines, first);
+  std::getline(lines, second);
+  EXPECT_EQ(header,
+            "iteration,epoch,season,positive_type,positive_tokens,negative_tokens,"
+            "total_token_ratio,active_robots,mean_energy,mean_delta_e,lives_ended_energy,"
+            "lives_ended_age,genomes_loaded,mean_initial_multiplier_0,"
+            "mean_initial_multiplier_1,mean_learning_rate,mean_learning_sign");
+  EXPECT_EQ(first.rfind("10,1,0,0,0,0,,2,", 0), 0u) << first;
+  // epoch 2: 2 positive, 1 negative, ratio 2/3, one robot active, one life ended by energy
+  EXPECT_EQ(second.rfind("20,2,0,0,2,1,0.6666666666666666,1,", 0), 0u) << second;
+  EXPECT_NE(second.find(",1,0,0,"), std::string::npos) << second;  // ended: energy 1, age 0
+  // evo has multiplier genes but no LR or LS: the last two cells are empty
+  EXPECT_EQ(second.substr(second.size() - 2), ",,");
+
+  const std::string seasons = readFile(world.testOutput().dir() / "seasons.csv");
+  EXPECT_EQ(seasons,
+            "season,start_iteration,end_iteration,positive_type,positive_tokens,"
+            "negative_tokens,normalised_p_minus_n\n0,0,19,0,2,1,0.3333333333333333\n");
+  const auto& results = world.testOutput().results;
+  ASSERT_TRUE(results.at("total_token_ratio").has_value());
+  EXPECT_DOUBLE_EQ(*results.at("total_token_ratio"), 2.0 / 3.0);
+  EXPECT_EQ(*results.at("lives_ended_energy"), 1.0);
+}
+
+TEST(MedeaPlugin, SameSeedSameSwarm) {
+  // two worlds with the same seed, robots moving the same way: identical energies and genomes
+  auto run = [](const std::string& name) {
+    TestWorld world(testParams(12), "gLearningMode = evo_il\ngMaxLifetime = 30\n", name, 77);
+    for (int t = 0; t < 300; ++t) {
+      for (int r = 0; r < 12; ++r) {
+        const float angle = 0.05f * static_cast<float>(t) + static_cast<float>(r);
+        world.place(r, 300 + 120 * std::cos(angle) + 10 * static_cast<float>(r), 300 + 80 * std::sin(angle));
+      }
+      world.step();
+    }
+    std::vector<double> state;
+    for (int r = 0; r < 12; ++r) {
+      state.push_back(world.energy()[r]);
+      const RobotAgent& a = world.plugin->agent(r);
+      state.push_back(a.active() ? static_cast<double>(a.genome()->id) : -1.0);
+      state.push_back(a.active() ? a.genome()->genes[3] : 0.0);
+    }
+    return state;
+  };
+  EXPECT_EQ(run("same_a"), run("same_b"));
+}
+
+TEST(MedeaParams, RejectsALayoutWithoutSixteenInputs) {
+  WorldParams params = testParams(2);
+  params.rays.pop_back();
+  const Config config = testing::medeaConfig("");
+  try {
+    MedeaParams::from(config, params);
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("gSensorLayout"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("7 rays"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MedeaParams, RejectsAnEmptyGeneRange) {
+  const Config config = testing::medeaConfig("gGeneMin = 1\ngGeneMax = 1\n");
+  EXPECT_THROW(MedeaParams::from(config, testParams(2)), ConfigError);
+  const Config rate = testing::medeaConfig("gLearningRateMin = 1.6\n");
+  EXPECT_THROW(MedeaParams::from(rate, testParams(2)), ConfigError);
+  const Config start =
+      testing::medeaConfig("gLearningMode = evo_il\ngInitialLearningRate = 0.9\n");
+  EXPECT_THROW(MedeaParams::from(start, testParams(2)), ConfigError);
+}
+
+TEST(MedeaParams, EveryKeyHasADoc) {
+  for (const KeyDecl& key : medeaKeys()) {
+    EXPECT_FALSE(key.doc.empty()) << key.name;
+    EXPECT_TRUE(key.defaultText.has_value()) << key.name;
+  }
+}
+
+}  // namespace
+}  // namespace swarmsim::medea

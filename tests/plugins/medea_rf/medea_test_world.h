@@ -1,0 +1,145 @@
+// medea_test_world.h — a small WorldView for plugin tests without the engine.
+//
+// Robots sit where the test puts them; neighbours are found by brute force; the test drives
+// the step loop itself (control of every robot, then onStep), as the engine would.
+#pragma once
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "medea_params.h"
+#include "medea_plugin.h"
+#include "swarmsim/config.h"
+#include "swarmsim/plugin.h"
+
+namespace swarmsim::medea::testing {
+
+class TestOutput : public RunOutput {
+ public:
+  explicit TestOutput(std::filesystem::path dir) : dir_(std::move(dir)) {
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  ~TestOutput() override {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir_, ignored);
+  }
+  const std::filesystem::path& dir() const override { return dir_; }
+  void setResult(const std::string& key, std::optional<double> value) override {
+    results[key] = value;
+  }
+  std::map<std::string, std::optional<double>> results;
+
+ private:
+  std::filesystem::path dir_;
+};
+
+// a validated Config of the plugin's keys from properties TEXT (defaults for the rest)
+inline Config medeaConfig(const std::string& text) {
+  Schema schema;
+  schema.add(medeaKeys());
+  return validate(schema, parsePropertiesText(text, "test.properties", "."));
+}
+
+class TestWorld : public WorldView {
+ public:
+  TestWorld(WorldParams params, const std::string& properties, const std::string& name,
+            uint64_t seed = 1)
+      : params_(std::move(params)),
+        config_(medeaConfig(properties)),
+        output_(std::filesystem::temp_directory_path() /
+                ("medea_rf_test_" + name + "_" + std::to_string(::getpid()))),
+        x_(static_cast<size_t>(params_.robotCount), 0.0f),
+        y_(static_cast<size_t>(params_.robotCount), 0.0f),
+        heading_(static_cast<size_t>(params_.robotCount), 0.0f),
+        energy_(static_cast<size_t>(params_.robotCount), 0.0),
+        status_(static_cast<size_t>(params_.robotCount), RobotStatus::Active),
+        rays_(static_cast<size_t>(params_.rays.size())) {
+    PluginEnv env{config_, params_, seed, output_};
+    plugin = std::make_unique<MedeaPlugin>(env);
+    for (int robot = 0; robot < params_.robotCount; ++robot) {
+      controllers.push_back(plugin->makeController(robot));
+      rngs.push_back(Rng::stream(seed, StreamKind::Robot, static_cast<uint64_t>(robot)));
+    }
+    plugin->onStart(*this);
+  }
+
+  // one iteration: every robot's control (nothing seen), then the plugin's onStep
+  void step() {
+    last.assign(static_cast<size_t>(params_.robotCount), Actuators{});
+    for (int robot = 0; robot < params_.robotCount; ++robot) {
+      const size_t r = static_cast<size_t>(robot);
+      RobotSensors sensors{rays_.data(), static_cast<int>(rays_.size()), params_.sensorRange};
+      RobotContext ctx{robot, iteration_, &rngs[r], &energy_[r], &status_[r], x_[r], y_[r], 0};
+      controllers[r]->control(sensors, last[r], ctx);
+    }
+    plugin->onStep(*this);
+    ++iteration_;
+  }
+  void place(int robot, float px, float py) {
+    x_[static_cast<size_t>(robot)] = px;
+    y_[static_cast<size_t>(robot)] = py;
+  }
+
+  // WorldView
+  const WorldParams& params() const override { return params_; }
+  int64_t iteration() const override { return iteration_; }
+  int robotCount() const override { return params_.robotCount; }
+  const float* x() const override { return x_.data(); }
+  const float* y() const override { return y_.data(); }
+  const float* headingDeg() const override { return heading_.data(); }
+  double* energy() override { return energy_.data(); }
+  const RobotStatus* status() const override { return status_.data(); }
+  void neighbors(int robot, float radius, std::vector<int>& out) const override {
+    out.clear();
+    const size_t r = static_cast<size_t>(robot);
+    for (size_t other = 0; other < x_.size(); ++other) {
+      if (other == r) continue;
+      const float dx = x_[other] - x_[r];
+      const float dy = y_[other] - y_[r];
+      if (dx * dx + dy * dy <= radius * radius) out.push_back(static_cast<int>(other));
+    }
+  }
+  int64_t season() const override { return params_.seasonAt(iteration_); }
+  int positiveType() const override { return params_.positiveTypeAt(iteration_); }
+  double tokenValue(int type) const override { return params_.tokenValueAt(type, iteration_); }
+  int activeTokens(int /*type*/) const override { return params_.tokenCount; }
+  RunOutput& output() override { return output_; }
+
+  std::unique_ptr<MedeaPlugin> plugin;
+  std::vector<std::unique_ptr<Controller>> controllers;
+  std::vector<Rng> rngs;
+  std::vector<Actuators> last;
+  TestOutput& testOutput() { return output_; }
+
+ private:
+  WorldParams params_;
+  Config config_;
+  TestOutput output_;
+  std::vector<float> x_, y_, heading_;
+  std::vector<double> energy_;
+  std::vector<RobotStatus> status_;
+  std::vector<RayHit> rays_;
+  int64_t iteration_ = 0;
+};
+
+// world parameters of SPEC 8 for N robots
+inline WorldParams testParams(int robots) {
+  WorldParams params;
+  params.robotCount = robots;
+  params.rays = parseSensorLayout(kDefaultSensorLayout);
+  params.tokenCount = 625;
+  params.tokenValue = 625;
+  params.maxIterations = 100;
+  params.logEpoch = 10;
+  return params;
+}
+
+}  // namespace swarmsim::medea::testing
