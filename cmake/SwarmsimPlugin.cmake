@@ -8,4 +8,7 @@ function(swarmsim_add_plugin name)
   set_target_properties(${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
     LIBRARY_OUTPUT_DIRECTORY ${SWARMSIM_PLUGIN_OUTPUT_DIR}
     CXX_VISIBILITY_PRESET hidden)
+  # installed (when built) where the engine looks beside an installed binary:
+  # <prefix>/lib/swarmsim/plugins
+  install(TARGETS ${name} LIBRARY DESTINATION lib/swarmsim/plugins OPTIONAL)
 endfunction()

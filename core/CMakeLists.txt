@@ -32,7 +32,8 @@ target_link_libraries(swarmsim PRIVATE swarmsim_core swarmsim_core_internal swar
   Boost::program_options)
 target_compile_definitions(swarmsim PRIVATE SWARMSIM_VERSION="${PROJECT_VERSION}"
   SWARMSIM_GIT_COMMIT="${SWARMSIM_GIT_COMMIT}")
-set_target_properties(swarmsim PROPERTIES BUILD_RPATH "$ORIGIN")
+# the installed binary finds libswarmsim.so in <prefix>/lib
+set_target_properties(swarmsim PROPERTIES BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN/../lib")
 
 install(TARGETS swarmsim swarmsim_core EXPORT swarmsimTargets
   RUNTIME DESTINATION bin LIBRARY DESTINATION lib)
