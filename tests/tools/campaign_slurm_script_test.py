@@ -1,7 +1,9 @@
 """The Slurm job array without Slurm: the task table mapping, the #SBATCH lines,
 --dry-run, and the job script run by hand as array task N (real swarmsim)."""
 
+import json
 import os
+import shutil
 import subprocess
 import unittest
 
@@ -55,7 +57,6 @@ class JobScriptTest(CampaignTestCase):
         local = campaign("run", spec_path, "--jobs", "1")
         self.assertEqual(local.returncode, 0, local.stderr)
         (campaign_dir / "wander" / "seed-1").rename(self.folder / "local-seed-1")
-        import shutil
         shutil.rmtree(campaign_dir / "wander" / "seed-3")
 
         result = campaign("run", spec_path, "--backend", "slurm", "--dry-run")
@@ -89,6 +90,23 @@ class JobScriptTest(CampaignTestCase):
                                  env=dict(os.environ, SLURM_ARRAY_TASK_ID="5"), timeout=60)
         self.assertEqual(unknown.returncode, 2)
         self.assertIn("task 5 is not in", unknown.stderr)
+
+    # a task whose swarmsim fails (a bad override: exit 2) leaves the failure note status reads
+    def test_failed_task(self):
+        spec_path = write_spec(self.folder, [WANDER_PROPERTIES], [1, 2], 100, {"gWanderSpeed": "fast"})
+        result = campaign("run", spec_path, "--backend", "slurm", "--dry-run")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        [script] = (self.folder / "campaign" / "slurm").glob("*/job.sh")
+        task = subprocess.run(["bash", str(script)], capture_output=True, text=True, timeout=60,
+                              env=dict(os.environ, SLURM_ARRAY_TASK_ID="1", SLURM_JOB_ID="77"))
+        self.assertEqual(task.returncode, 2, task.stderr)
+        self.assertIn("wander seed 2: FAILED, swarmsim exited with code 2", task.stderr)
+        status = json.loads(campaign("status", spec_path, "--json").stdout)
+        self.assertEqual((status["done"], status["failed"], status["to do"]), (0, 1, 1))
+        [failed] = status["failed_runs"]
+        self.assertEqual((failed["seed"], failed["reason"]), (2, "swarmsim exited with code 2 (Slurm job 77)"))
+        with open(failed["log"]) as log:
+            self.assertIn("gWanderSpeed", log.read())
 
 
 if __name__ == "__main__":
