@@ -69,6 +69,10 @@ def main(argv: list[str] | None = None) -> int:
     except (CampaignBusy, SlurmError) as error:
         print(f"campaign: {error}", file=sys.stderr)
         return EXIT_BUSY if isinstance(error, CampaignBusy) else EXIT_FAILED_RUNS
+    except BrokenPipeError:
+        # the reader of our output went away (e.g. `| head`): stop quietly
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK
 
 
 def status_command(spec: CampaignSpec, arguments) -> int:
