@@ -151,8 +151,9 @@ grep -q "Slurm jobs still queued or running: $job_id" "$work/status.txt" || fail
 for backend in local slurm; do
   code=0
   "${campaign[@]}" run "$spec" --backend $backend 2>"$work/refused.txt" || code=$?
-  [[ $code -eq 3 ]] && grep -q "Slurm job(s) $job_id of this campaign are still queued" "$work/refused.txt" \
-    || fail "a $backend run while job $job_id is queued: exit $code, $(cat "$work/refused.txt")"
+  if [[ $code -ne 3 ]] || ! grep -q "Slurm job(s) $job_id of this campaign are still queued" "$work/refused.txt"; then
+    fail "a $backend run while job $job_id is queued: exit $code, $(cat "$work/refused.txt")"
+  fi
 done
 note "job $job_id held: status lists it, local and slurm reruns refused (exit 3)"
 scontrol release "$job_id"

@@ -26,7 +26,7 @@ def format_duration(seconds: float) -> str:
 def format_rate(per_second: float) -> str:
     for threshold, suffix in ((1e9, "G"), (1e6, "M"), (1e3, "k")):
         if per_second >= threshold:
-            return f"{per_second / threshold:.2f}{suffix}"
+            return f"{per_second / threshold:.3g}{suffix}"
     return f"{per_second:.0f}"
 
 
@@ -53,7 +53,7 @@ class ProgressLine:
             self.failed += 1
 
     def text(self, running: int, remaining: int) -> str:
-        """e.g. `runs 12/144 done, 2 running, 1 failed | 3.10M robot-steps/s | ETA 4m10s`."""
+        """e.g. `runs 12/144 done, 2 running, 1 failed | 3.1M robot-steps/s | ETA 4m10s`."""
         elapsed = max(time.monotonic() - self.started, 1e-9)
         parts = [f"runs {self.done}/{self.total} done, {running} running"]
         if self.failed:
