@@ -118,7 +118,7 @@ PluginInfo PluginRegistry::load(const std::string& name, const std::string& wher
   for (const auto& p : list()) names.push_back(p.name);
   std::string foundText;
   for (const auto& n : names) foundText += (foundText.empty() ? "" : ", ") + n;
-  throw ConfigError(where + ": key 'gController': unknown plugin '" + name + "' (found: " +
+  throw ConfigError(where + ": unknown plugin '" + name + "' (found: " +
                     (foundText.empty() ? "none" : foundText) +
                     "; searched: " + joinPaths(folders_) + ")");
 }

@@ -28,8 +28,8 @@ class PluginRegistry {
   // every plugin found, first folder first; a name found twice keeps the first
   std::vector<PluginInfo> list() const;
   // the plugin NAME (file NAME.so in the first folder holding it); throws ConfigError
-  // "WHERE: unknown plugin 'x' (found: a, b; searched: /p, /q)" when there is none
-  PluginInfo load(const std::string& name, const std::string& where) const;
+  // "CONTEXT: unknown plugin 'x' (found: a, b; searched: /p, /q)" when there is none
+  PluginInfo load(const std::string& name, const std::string& context) const;
 
  private:
   std::vector<std::filesystem::path> folders_;

@@ -41,6 +41,50 @@ void checkOutDir(const fs::path& dir, bool force) {
   }
 }
 
+// an image named by a Path key; errors say which key and where it was set
+Arena loadImage(const Experiment& e, const std::string& key) {
+  const SourceLocation& where = e.config.where(key);
+  const fs::path file = e.config.getPath(key);
+  if (file.empty()) {
+    throw ConfigError(where.str() + ": key '" + key + "': value is empty; expected a PNG file");
+  }
+  try {
+    return Arena::load(file, e.params.width, e.params.height);
+  } catch (const ConfigError& err) {
+    throw ConfigError(where.str() + ": key '" + key + "': " + err.what());
+  }
+}
+
+// --out must be creatable: its nearest existing ancestor is a writable directory, and --force
+// never wipes the folder we stand in or the experiment's own files
+void checkOutLocation(const fs::path& dir, bool force, const fs::path& properties) {
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(dir).lexically_normal();
+  fs::path ancestor = absolute;
+  while (!ancestor.empty() && !fs::exists(ancestor, ec)) ancestor = ancestor.parent_path();
+  if (!fs::is_directory(ancestor, ec)) {
+    throw ConfigError(dir.string() + ": --out cannot be created: " + ancestor.string() +
+                      " is not a directory");
+  }
+  if (::access(ancestor.c_str(), W_OK) != 0) {
+    throw ConfigError(dir.string() + ": --out cannot be created: " + ancestor.string() +
+                      " is not writable");
+  }
+  if (force && fs::exists(absolute, ec)) {
+    const fs::path cwd = fs::current_path();
+    const fs::path props = fs::absolute(properties).lexically_normal();
+    const auto inside = [&](const fs::path& p) {
+      const auto rel = p.lexically_relative(absolute);
+      return !rel.empty() && *rel.begin() != "..";
+    };
+    if (inside(cwd) || inside(props)) {
+      throw ConfigError(dir.string() +
+                        ": --force refuses to empty a folder holding the current directory or "
+                        "the experiment file");
+    }
+  }
+}
+
 // creates DIR (and snapshots/) fresh; with --force an old folder's contents go first
 void prepareOutDir(const fs::path& dir, bool snapshots) {
   std::error_code ec;
@@ -71,20 +115,23 @@ Experiment loadExperiment(const fs::path& file, const std::vector<std::string>& 
                       }() +
                       ")");
   }
-  e.plugin = plugins.load(controller->value, controller->where.str());
+  e.plugin = plugins.load(controller->value, controller->where.str() + ": key 'gController'");
   e.schema.add(e.plugin.descriptor->keys());
   e.config = validate(e.schema, raw);
-  // a seed of -1 means "draw one"; the drawn seed is recorded like any other value
-  if (e.config.getInt("gRandomSeed") < 0) {
-    std::random_device device;
-    const uint64_t drawn = ((static_cast<uint64_t>(device()) << 32) | device()) >> 12;
-    auto& item = e.config.items.find("gRandomSeed")->second;
-    item.value = static_cast<int64_t>(drawn);
-    item.where = SourceLocation{"drawn at start", 0};
-    e.seedDrawn = true;
-  }
   e.params = worldParamsFrom(e.config);
   return e;
+}
+
+void drawSeedIfUnset(Experiment& e) {
+  // a seed of -1 means "draw one"; the drawn seed is recorded like any other value
+  if (e.config.getInt("gRandomSeed") >= 0) return;
+  std::random_device device;
+  const uint64_t drawn = ((static_cast<uint64_t>(device()) << 32) | device()) >> 12;
+  auto& item = e.config.items.find("gRandomSeed")->second;
+  item.value = static_cast<int64_t>(drawn);
+  item.where = SourceLocation{"drawn at start", 0};
+  e.params.seed = drawn;
+  e.seedDrawn = true;
 }
 
 int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
@@ -95,14 +142,13 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
   fs::path outDir;
   try {
     e = std::make_unique<Experiment>(loadExperiment(request.properties, request.overrides, plugins));
-    arena = std::make_unique<Arena>(
-        Arena::load(e->params.environmentImage, e->params.width, e->params.height));
-    if (!e->params.backgroundImage.empty()) {
-      Arena::load(e->params.backgroundImage, e->params.width, e->params.height);
-    }
+    drawSeedIfUnset(*e);
+    arena = std::make_unique<Arena>(loadImage(*e, "gEnvironmentImageFilename"));
+    if (!e->params.backgroundImage.empty()) loadImage(*e, "gBackgroundImageFilename");
     outDir = request.outDir.empty() ? defaultRunDir(e->plugin.name, e->params.seed)
                                     : request.outDir;
     checkOutDir(outDir, request.force);
+    checkOutLocation(outDir, request.force, request.properties);
   } catch (const ConfigError& err) {
     std::cerr << "swarmsim: " << err.what() << "\n";
     return 2;
@@ -128,7 +174,13 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     }
     // the run folder: config.properties, run.json (running), log.txt, snapshots/
     const bool wantSnapshots = e->config.getBool("gSnapshots");
-    prepareOutDir(outDir, wantSnapshots);
+    try {
+      prepareOutDir(outDir, wantSnapshots);
+    } catch (const fs::filesystem_error& err) {
+      std::cerr << "swarmsim: " << outDir.string() << ": --out cannot be created: "
+                << err.code().message() << "\n";
+      return 2;
+    }
     folderMade = true;
     writeFileAtomic(outDir / "config.properties", e->config.toProperties(e->schema));
     run.writeRunJson();

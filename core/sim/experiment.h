@@ -29,6 +29,9 @@ Experiment loadExperiment(const std::filesystem::path& file,
                           const std::vector<std::string>& overrides,
                           const PluginRegistry& plugins);
 
+// gRandomSeed = -1: draws a seed and records it in the configuration (as "drawn at start")
+void drawSeedIfUnset(Experiment& e);
+
 struct RunRequest {
   std::filesystem::path properties;
   std::vector<std::string> overrides;  // --set, --seed and --iterations as KEY=VALUE

@@ -9,7 +9,10 @@ namespace swarmsim {
 
 namespace {
 
-constexpr int kPlacementAttemptsPerObject = 100000;
+// random placement gives up after this many failed tries in a row for one object
+constexpr int kPlacementAttemptsPerObject = 20000;
+// random sequential packing of discs jams near 55% of the area: above this, refuse at once
+constexpr double kMaxRobotAreaFraction = 0.5;
 
 }  // namespace
 
@@ -60,18 +63,26 @@ void World::placeRobots() {
   const float r = params_.robotRadius;
   const float minDist2 = 4 * r * r;
   const int n = params_.robotCount;
-  long attempts = 0;
-  const long maxAttempts = static_cast<long>(kPlacementAttemptsPerObject) * std::max(n, 1);
+  const auto tooFull = [&](int placed, const std::string& why) {
+    return ConfigError(params_.environmentImage.string() + ": cannot place " +
+                       std::to_string(n) + " robots of diameter " + formatNumber(2 * r) +
+                       " px without overlap (" + why + std::to_string(placed) +
+                       " placed): the arena is too full; lower gInitialNumberOfRobots");
+  };
+  // the bodies alone would cover more free space than random placement can fill
+  size_t freePixels = 0;
+  for (uint8_t wall : arena_.walls()) freePixels += wall ? 0 : 1;
+  const double bodyArea = static_cast<double>(n) * 3.14159265358979 * r * r;
+  if (bodyArea > kMaxRobotAreaFraction * static_cast<double>(freePixels)) {
+    throw tooFull(0, "their bodies need " + formatNumber(std::round(bodyArea)) + " of " +
+                         std::to_string(freePixels) + " free px; ");
+  }
   UniformGrid placed(static_cast<float>(params_.width), static_cast<float>(params_.height),
                      2 * r);
   for (int i = 0; i < n; ++i) {
-    for (;;) {
-      if (++attempts > maxAttempts) {
-        throw ConfigError(params_.environmentImage.string() + ": cannot place " +
-                          std::to_string(n) + " robots of diameter " +
-                          formatNumber(2 * r) + " px without overlap (placed " +
-                          std::to_string(i) + " after " + std::to_string(maxAttempts) +
-                          " attempts): the arena is too full; lower gInitialNumberOfRobots");
+    for (int attempts = 0;; ++attempts) {
+      if (attempts == kPlacementAttemptsPerObject) {
+        throw tooFull(i, std::to_string(kPlacementAttemptsPerObject) + " tries failed after ");
       }
       const float x = static_cast<float>(placementRng_.uniform(r, static_cast<double>(params_.width) - r));
       const float y = static_cast<float>(placementRng_.uniform(r, static_cast<double>(params_.height) - r));
@@ -124,7 +135,7 @@ void World::placeToken(int32_t index) {
   throw ConfigError(params_.environmentImage.string() + ": cannot place token " +
                     std::to_string(index) + " on free space after " +
                     std::to_string(kPlacementAttemptsPerObject) +
-                    " attempts: the arena is too full; lower gTokenCount");
+                    " attempts: the arena is too full; lower gTokenCount or gTokenRadius");
 }
 
 RayScene World::rayScene() const {
