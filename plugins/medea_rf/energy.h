@@ -6,9 +6,9 @@
 namespace swarmsim::medea {
 
 struct EnergyCosts {
-  double stepBase = 0.5;        // gEnergyStepBase: paid every active step, even standing still
-  double receive = 0.0305;      // gEnergyRx: a_rx, per genome received
-  double transmit = 0.01379;    // gEnergyTx: a_tx, per transmission
+  double stepBase = 0.5;          // gEnergyStepBase: paid every active step, even standing still
+  double receive = 0.0305;        // gEnergyRx: a_rx, per genome received
+  double transmit = 0.01379;      // gEnergyTx: a_tx, per transmission
   double transmitAmp = 0.000614;  // gEnergyTxAmp: a_tx_amp, per transmission and px^2
 };
 
@@ -21,7 +21,9 @@ inline double stepCost(const EnergyCosts& costs, double translation, double rota
 }
 
 // what the receiver of one transmission pays: a_rx
-inline double receiveCost(const EnergyCosts& costs) { return costs.receive; }
+inline double receiveCost(const EnergyCosts& costs) {
+  return costs.receive;
+}
 
 // what the sender of one transmission over DISTANCE px pays: a_tx + a_tx_amp * d^2
 inline double transmitCost(const EnergyCosts& costs, double distance) {

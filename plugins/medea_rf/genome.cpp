@@ -11,16 +11,19 @@ LearningMode parseLearningMode(const std::string& text) {
   if (text == "il") return LearningMode::Il;
   if (text == "evo") return LearningMode::Evo;
   if (text == "evo_il") return LearningMode::EvoIl;
-  throw std::invalid_argument("learning mode '" + text +
-                              "': expected baseline, il, evo or evo_il");
+  throw std::invalid_argument("learning mode '" + text + "': expected baseline, il, evo or evo_il");
 }
 
 const char* learningModeName(LearningMode mode) {
   switch (mode) {
-    case LearningMode::Baseline: return "baseline";
-    case LearningMode::Il: return "il";
-    case LearningMode::Evo: return "evo";
-    case LearningMode::EvoIl: return "evo_il";
+    case LearningMode::Baseline:
+      return "baseline";
+    case LearningMode::Il:
+      return "il";
+    case LearningMode::Evo:
+      return "evo";
+    case LearningMode::EvoIl:
+      return "evo_il";
   }
   return "?";
 }

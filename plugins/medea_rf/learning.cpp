@@ -54,16 +54,14 @@ void LearningState::startLife(const LearningRule& rule, const GenomeLayout& layo
   minValue_ = 0;
   maxValue_ = 0;
   // LR and LS for this life
-  learningRate_ = layout.hasLearningRate ? genes[layout.learningRateIndex]
-                                         : rule.fixedLearningRate;
+  learningRate_ = layout.hasLearningRate ? genes[layout.learningRateIndex] : rule.fixedLearningRate;
   learningSign_ = layout.hasLearningSign && genes[layout.learningSignIndex] < 0 ? -1.0 : 1.0;
   // without learning the multipliers never change: every type is known from the start
   if (!rule.learns) {
     for (size_t x = 0; x < known_.size(); ++x) {
       known_[x] = 1;
-      multiplier_[x] = rule.initial == LearningRule::Initial::Gene
-                           ? genes[layout.multiplierIndex + x]
-                           : 1.0;
+      multiplier_[x] =
+          rule.initial == LearningRule::Initial::Gene ? genes[layout.multiplierIndex + x] : 1.0;
     }
   }
 }
@@ -74,8 +72,12 @@ void LearningState::meet(int type, Rng& rng) {
   count_[x] = 0;
   lastValue_[x] = 0;
   switch (rule_->initial) {
-    case LearningRule::Initial::One: multiplier_[x] = 1.0; break;
-    case LearningRule::Initial::Uniform: multiplier_[x] = rng.uniform(-1.0, 1.0); break;
+    case LearningRule::Initial::One:
+      multiplier_[x] = 1.0;
+      break;
+    case LearningRule::Initial::Uniform:
+      multiplier_[x] = rng.uniform(-1.0, 1.0);
+      break;
     case LearningRule::Initial::Gene:
       multiplier_[x] = (*genes_)[layout_->multiplierIndex + x];
       break;

@@ -25,8 +25,7 @@ std::vector<KeyDecl> medeaKeys() {
       realKey("gEnergyTxAmp", 0.000614, 0.0, kBig,
               "a_tx_amp: energy per transmission and squared px of distance"),
       realKey("gMutationSigma", 0.1, 0.0, kBig, "sd of the Gaussian mutation of every gene"),
-      realKey("gRouletteEpsilon", 1e-6, 0.0, kBig,
-              "roulette weights are rf - min(rf) + this"),
+      realKey("gRouletteEpsilon", 1e-6, 0.0, kBig, "roulette weights are rf - min(rf) + this"),
       realKey("gInitialLearningRate", 1.02, 0.0, kBig,
               "LR of il, and the starting LR gene of evo_il"),
       boolKey("gRandomInitialLearningRate", false,
@@ -43,7 +42,9 @@ std::vector<KeyDecl> medeaKeys() {
 
 namespace {
 
-std::string text(double value) { return formatNumber(value); }
+std::string text(double value) {
+  return formatNumber(value);
+}
 
 }  // namespace
 
@@ -83,14 +84,13 @@ MedeaParams MedeaParams::from(const Config& config, const WorldParams& world) {
 void MedeaParams::check() const {
   // SPEC 4: 16 network inputs, two per ray (proximity, token input)
   if (rays != 8) {
-    throw ConfigError("key 'gSensorLayout': " + std::to_string(rays) +
-                      " rays give " + std::to_string(2 * rays) +
+    throw ConfigError("key 'gSensorLayout': " + std::to_string(rays) + " rays give " +
+                      std::to_string(2 * rays) +
                       " network inputs; medea_rf expects 8 rays (16 inputs, 2 per ray)");
   }
   if (weightRange.min >= weightRange.max) {
-    throw ConfigError("key 'gGeneMin': " + text(weightRange.min) +
-                      " is not below gGeneMax = " + text(weightRange.max) +
-                      "; expected a non-empty gene range");
+    throw ConfigError("key 'gGeneMin': " + text(weightRange.min) + " is not below gGeneMax = " +
+                      text(weightRange.max) + "; expected a non-empty gene range");
   }
   if (learningRateRange.min >= learningRateRange.max) {
     throw ConfigError("key 'gLearningRateMin': " + text(learningRateRange.min) +
@@ -106,9 +106,10 @@ void MedeaParams::check() const {
                       "]; expected a starting LR gene inside its range");
   }
   if (maxTranslation <= 0 || maxRotationDeg <= 0) {
-    throw ConfigError("key 'gMaxTranslationalSpeed': medea_rf needs positive maximum speeds "
-                      "(E_step divides by them), got " + text(maxTranslation) + " and " +
-                      text(maxRotationDeg));
+    throw ConfigError(
+        "key 'gMaxTranslationalSpeed': medea_rf needs positive maximum speeds "
+        "(E_step divides by them), got " +
+        text(maxTranslation) + " and " + text(maxRotationDeg));
   }
 }
 

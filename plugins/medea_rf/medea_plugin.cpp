@@ -73,7 +73,9 @@ void MedeaPlugin::onStart(WorldView& world) {
   }
 }
 
-void MedeaPlugin::onConsume(const Consumption& event) { log_.tokenCollected(steps_, event.value); }
+void MedeaPlugin::onConsume(const Consumption& event) {
+  log_.tokenCollected(steps_, event.value);
+}
 
 void MedeaPlugin::onStep(WorldView& world) {
   double* energy = world.energy();
@@ -196,6 +198,8 @@ void MedeaPlugin::onEpoch(WorldView& world, int64_t epoch) {
   log_.endEpoch(epoch, steps_ - 1, sample(world));
 }
 
-void MedeaPlugin::onEnd(WorldView& world) { log_.finish(steps_ - 1, world.output()); }
+void MedeaPlugin::onEnd(WorldView& world) {
+  log_.finish(steps_ - 1, world.output());
+}
 
 }  // namespace swarmsim::medea

@@ -57,12 +57,12 @@ void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotConte
   const MedeaParams& p = setup_->params;
   out.translation = std::clamp(static_cast<float>(outputs_[0] * p.maxTranslation),
                                -p.maxTranslation, p.maxTranslation);
-  out.rotation = std::clamp(static_cast<float>(outputs_[1] * p.maxRotationDeg),
-                            -p.maxRotationDeg, p.maxRotationDeg);
+  out.rotation = std::clamp(static_cast<float>(outputs_[1] * p.maxRotationDeg), -p.maxRotationDeg,
+                            p.maxRotationDeg);
 
   // E_step on the commanded speeds
-  *ctx.energy -= stepCost(p.energy, out.translation, out.rotation, p.maxTranslation,
-                          p.maxRotationDeg);
+  *ctx.energy -=
+      stepCost(p.energy, out.translation, out.rotation, p.maxTranslation, p.maxRotationDeg);
 }
 
 void RobotAgent::consume(const Consumption& event, RobotContext& ctx) {

@@ -8,12 +8,18 @@ namespace swarmsim::medea {
 namespace {
 
 std::vector<std::string> epochHeader(int tokenTypes) {
-  std::vector<std::string> header = {"iteration",        "epoch",
-                                     "season",           "positive_type",
-                                     "positive_tokens",  "negative_tokens",
-                                     "total_token_ratio", "active_robots",
-                                     "mean_energy",      "mean_delta_e",
-                                     "lives_ended_energy", "lives_ended_age",
+  std::vector<std::string> header = {"iteration",
+                                     "epoch",
+                                     "season",
+                                     "positive_type",
+                                     "positive_tokens",
+                                     "negative_tokens",
+                                     "total_token_ratio",
+                                     "active_robots",
+                                     "mean_energy",
+                                     "mean_delta_e",
+                                     "lives_ended_energy",
+                                     "lives_ended_age",
                                      "genomes_loaded"};
   for (int x = 0; x < tokenTypes; ++x) {
     header.push_back("mean_initial_multiplier_" + std::to_string(x));
@@ -23,8 +29,12 @@ std::vector<std::string> epochHeader(int tokenTypes) {
   return header;
 }
 
-std::string cell(std::optional<double> value) { return value ? formatNumber(*value) : ""; }
-std::string cell(int64_t value) { return std::to_string(value); }
+std::string cell(std::optional<double> value) {
+  return value ? formatNumber(*value) : "";
+}
+std::string cell(int64_t value) {
+  return std::to_string(value);
+}
 
 }  // namespace
 

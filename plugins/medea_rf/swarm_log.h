@@ -41,7 +41,10 @@ class SwarmLog {
 
   void tokenCollected(int64_t iteration, double value);
   void lifeEnded(bool byEnergy, double deltaEnergy);
-  void genomeLoaded() { ++epoch_.loaded; ++total_.loaded; }
+  void genomeLoaded() {
+    ++epoch_.loaded;
+    ++total_.loaded;
+  }
 
   // one epochs.csv row for the epoch that ended with iteration LAST (counts since the last
   // row), then both files rewritten; seasons.csv holds every season up to LAST

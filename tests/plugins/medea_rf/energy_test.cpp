@@ -31,8 +31,8 @@ TEST(CommunicationCost, KnownTransmissions) {
   // a robot that receives 2 new genomes and sends to receivers 10 px and 100 px away:
   // 2 * 0.0305 + (0.01379 + 0.000614 * 100) + (0.01379 + 0.000614 * 10000)
   // = 0.061 + 0.07519 + 6.15379 = 6.28998
-  const double total = 2 * receiveCost(kCosts) + transmitCost(kCosts, 10) +
-                       transmitCost(kCosts, 100);
+  const double total =
+      2 * receiveCost(kCosts) + transmitCost(kCosts, 10) + transmitCost(kCosts, 100);
   EXPECT_NEAR(total, 6.28998, 1e-12);
   EXPECT_NEAR(transmitCost(kCosts, 0), 0.01379, 1e-15);
   // at the communication range, 128 px: 0.01379 + 0.000614 * 16384 = 0.01379 + 10.059776

@@ -13,8 +13,8 @@ const GeneRange kWeightRange{-1, 1};
 const GeneRange kRateRange{1, 1.5};
 
 TEST(GenomeLayout, BaselineHoldsOnlyWeights) {
-  const auto layout = GenomeLayout::make(LearningMode::Baseline, kWeights, 2, kWeightRange,
-                                         kRateRange);
+  const auto layout =
+      GenomeLayout::make(LearningMode::Baseline, kWeights, 2, kWeightRange, kRateRange);
   EXPECT_EQ(layout.size, 562u);
   EXPECT_FALSE(layout.hasMultipliers);
   EXPECT_FALSE(layout.hasLearningRate);
@@ -54,8 +54,8 @@ TEST(GenomeLayout, EvoIlAddsMultipliersThenRateThenSign) {
 }
 
 TEST(GenomeLayout, ModeNamesRoundTrip) {
-  for (auto mode : {LearningMode::Baseline, LearningMode::Il, LearningMode::Evo,
-                    LearningMode::EvoIl}) {
+  for (auto mode :
+       {LearningMode::Baseline, LearningMode::Il, LearningMode::Evo, LearningMode::EvoIl}) {
     EXPECT_EQ(parseLearningMode(learningModeName(mode)), mode);
   }
   EXPECT_THROW(parseLearningMode("lamarck"), std::invalid_argument);
@@ -116,7 +116,8 @@ TEST(Mutation, SmallStepsThatStayInRange) {
   for (size_t g = 0; g < genes.size(); ++g) {
     EXPECT_GE(genes[g], layout.ranges[g].min);
     EXPECT_LE(genes[g], layout.ranges[g].max);
-    if (g % 2 == 1 && g < layout.weights) squares += (genes[g] - parent[g]) * (genes[g] - parent[g]);
+    if (g % 2 == 1 && g < layout.weights)
+      squares += (genes[g] - parent[g]) * (genes[g] - parent[g]);
   }
   // the unreflected genes moved with sd about 0.1 (281 samples)
   EXPECT_NEAR(std::sqrt(squares / 281.0), 0.1, 0.015);

@@ -13,8 +13,8 @@
 namespace swarmsim::medea {
 namespace {
 
-using testing::TestWorld;
 using testing::testParams;
+using testing::TestWorld;
 
 constexpr double kStart = 500;
 // a_rx + a_tx + a_tx_amp * 100^2: one new genome over 100 px, paid by both sides together
@@ -222,7 +222,8 @@ TEST(MedeaPlugin, SameSeedSameSwarm) {
     for (int t = 0; t < 300; ++t) {
       for (int r = 0; r < 12; ++r) {
         const float angle = 0.05f * static_cast<float>(t) + static_cast<float>(r);
-        world.place(r, 300 + 120 * std::cos(angle) + 10 * static_cast<float>(r), 300 + 80 * std::sin(angle));
+        world.place(r, 300 + 120 * std::cos(angle) + 10 * static_cast<float>(r),
+                    300 + 80 * std::sin(angle));
       }
       world.step();
     }
@@ -256,8 +257,7 @@ TEST(MedeaParams, RejectsAnEmptyGeneRange) {
   EXPECT_THROW(MedeaParams::from(config, testParams(2)), ConfigError);
   const Config rate = testing::medeaConfig("gLearningRateMin = 1.6\n");
   EXPECT_THROW(MedeaParams::from(rate, testParams(2)), ConfigError);
-  const Config start =
-      testing::medeaConfig("gLearningMode = evo_il\ngInitialLearningRate = 0.9\n");
+  const Config start = testing::medeaConfig("gLearningMode = evo_il\ngInitialLearningRate = 0.9\n");
   EXPECT_THROW(MedeaParams::from(start, testParams(2)), ConfigError);
 }
 
