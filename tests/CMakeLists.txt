@@ -22,3 +22,23 @@ add_subdirectory(scenarios)
 if(TARGET wander)
   add_dependencies(core_tests wander)
 endif()
+
+# the Python tools (campaign, analysis, calibration): one CTest test per test file, against
+# this build's binary
+file(GLOB SWARMSIM_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.py)
+foreach(file ${SWARMSIM_PYTHON_TESTS})
+  get_filename_component(stem ${file} NAME_WE)
+  add_test(NAME python.${stem}
+    COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/tools -p ${stem}.py -v
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python.${stem} PROPERTIES LABELS "python;release-only" TIMEOUT 900
+    ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")
+endforeach()
+
+# the out-of-tree plugin project: install into a temporary prefix, build prj/template, run it
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/template_project/run.sh)
+  add_test(NAME scenario.template_project
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/template_project/run.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(scenario.template_project PROPERTIES LABELS "scenario;release-only" TIMEOUT 600
+    ENVIRONMENT "SDL_VIDEODRIVER=dummy")
+endif()
