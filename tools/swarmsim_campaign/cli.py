@@ -36,6 +36,7 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--jobs", type=int, default=len(os.sched_getaffinity(0)),
                      help="swarmsim processes at once, local backend (default: cores)")
     run.add_argument("--backend", choices=("local", "slurm"), default="local")
+    run.add_argument("--binary", help="the swarmsim to run (default: the spec's campaign.binary)")
     run.add_argument("--dry-run", action="store_true",
                      help="local: print the commands; slurm: write the job script, do not submit")
     slurm = run.add_argument_group("slurm backend (passed to #SBATCH)")
@@ -60,6 +61,8 @@ def main(argv: list[str] | None = None) -> int:
         spec = load_spec(arguments.spec)
         if arguments.dir:
             spec = spec.with_campaign_dir(Path(arguments.dir))
+        if getattr(arguments, "binary", None):
+            spec = spec.with_binary(Path(arguments.binary))
         if arguments.command == "status":
             return status_command(spec, arguments)
         return run_command(spec, arguments)

@@ -86,6 +86,9 @@ class CampaignSpec:
     def with_campaign_dir(self, campaign_dir: Path) -> "CampaignSpec":
         return dataclasses.replace(self, campaign_dir=campaign_dir.resolve())
 
+    def with_binary(self, binary: Path) -> "CampaignSpec":
+        return dataclasses.replace(self, binary=binary.resolve())
+
 
 def run_dir_of(campaign_dir: Path, experiment_name: str, seed: int) -> Path:
     return campaign_dir / experiment_name / f"seed-{seed}"
