@@ -11,8 +11,12 @@ repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 python=/usr/bin/python3
 campaign=("$python" "$repo/tools/campaign")
 binary=${SWARMSIM_BINARY:-$repo/build/swarmsim}
-seeds="[1, 2, 3]"
+# 2 experiments (the wander plugin, one GECCO 2017 medea_rf experiment) x 2 seeds, 400
+# iterations of 30 robots with 100-iteration epochs and 200-iteration seasons
+experiments='["config/wander.properties", "config/gecco2017/scarce-s5000-evo_il.properties"]'
+seeds="[1, 2]"
 iterations=400
+runs=4
 
 skip() { echo "SKIPPED: $*"; exit 77; }
 fail() { echo "FAILED: $*" >&2; exit 1; }
@@ -21,6 +25,9 @@ note() { echo "slurm test: $*"; }
 # ---- can it run here? ------------------------------------------------------
 [[ $(id -u) -eq 0 ]] || skip "needs root to start slurmctld and slurmd"
 [[ -x $binary ]] || fail "$binary is not built"
+for plugin in wander medea_rf; do
+  [[ -f $(dirname "$binary")/plugins/$plugin.so ]] || fail "the $plugin plugin is not built beside $binary"
+done
 if ! command -v slurmctld >/dev/null || ! command -v slurmd >/dev/null \
     || ! command -v sbatch >/dev/null; then
   note "installing slurmctld slurmd slurm-client"
@@ -123,8 +130,13 @@ binary = "$binary"
 iterations = $iterations
 seeds = $seeds
 
+[campaign.overrides]
+gInitialNumberOfRobots = 30
+gLogEpoch = 100
+gSeasonLength = 200
+
 [experiments]
-files = ["config/wander.properties"]
+files = $experiments
 EOF
 
 wait_for_queue() {
@@ -142,7 +154,7 @@ status_counts() {  # prints "done running failed todo"
 # submitted held, so that it is surely still queued while the next checks run
 "${campaign[@]}" run "$spec" --backend slurm --partition debug --time 00:10:00 --mem 100M \
   --cpus-per-task 1 --hold | tee "$work/submit.txt"
-job_id=$(sed -n 's/^submitted Slurm job \([0-9]*\): 3 array tasks.*/\1/p' "$work/submit.txt")
+job_id=$(sed -n "s/^submitted Slurm job \([0-9]*\): $runs array tasks.*/\1/p" "$work/submit.txt")
 [[ -n $job_id ]] || fail "submission: $(cat "$work/submit.txt")"
 
 # while the job is queued: status names it, and neither backend starts the runs again
@@ -158,11 +170,11 @@ done
 note "job $job_id held: status lists it, local and slurm reruns refused (exit 3)"
 scontrol release "$job_id"
 wait_for_queue
-[[ $(status_counts "$work/by-slurm") == "3 0 0 0" ]] || fail "status after Slurm: $(status_counts "$work/by-slurm")"
-note "3 array tasks complete"
+[[ $(status_counts "$work/by-slurm") == "$runs 0 0 0" ]] || fail "status after Slurm: $(status_counts "$work/by-slurm")"
+note "$runs array tasks complete"
 
 "${campaign[@]}" run "$spec" --dir "$work/local" --jobs 2
-[[ $(status_counts "$work/local") == "3 0 0 0" ]] || fail "status after the local run"
+[[ $(status_counts "$work/local") == "$runs 0 0 0" ]] || fail "status after the local run"
 
 compare_campaigns() {
   "$python" - "$1" "$2" "$repo/tests/tools" <<'EOF'
@@ -176,6 +188,9 @@ assert runs, f"no runs in {a}"
 for run in runs:
     outputs_a, outputs_b = deterministic_outputs(a / run), deterministic_outputs(b / run)
     assert any(name.endswith(".csv") for name in outputs_a), f"{run}: no CSV output"
+    if run.parts[0] != "wander":
+        assert {"epochs.csv", "seasons.csv"} <= set(outputs_a), f"{run}: {sorted(outputs_a)}"
+        assert outputs_a["run.json fields"]["results"], f"{run}: no results in run.json"
     differing = sorted(n for n in set(outputs_a) | set(outputs_b) if outputs_a.get(n) != outputs_b.get(n))
     assert not differing, f"{run}: {differing} differ"
 print(f"{len(runs)} runs identical: " + ", ".join(map(str, runs)))
@@ -184,12 +199,12 @@ EOF
 compare_campaigns "$work/by-slurm" "$work/local" || fail "Slurm and local results differ"
 
 # ---- resume through Slurm: only the missing run is submitted again ----------------
-rm -rf "$work/by-slurm/wander/seed-2"
-[[ $(status_counts "$work/by-slurm") == "2 0 0 1" ]] || fail "status with one run removed"
+rm -rf "$work/by-slurm/scarce-s5000-evo_il/seed-2"
+[[ $(status_counts "$work/by-slurm") == "$((runs - 1)) 0 0 1" ]] || fail "status with one run removed"
 "${campaign[@]}" run "$spec" --backend slurm | tee "$work/resubmit.txt"
 grep -q "1 array tasks" "$work/resubmit.txt" || fail "resubmission: $(cat "$work/resubmit.txt")"
 wait_for_queue
-[[ $(status_counts "$work/by-slurm") == "3 0 0 0" ]] || fail "status after the resubmission"
+[[ $(status_counts "$work/by-slurm") == "$runs 0 0 0" ]] || fail "status after the resubmission"
 compare_campaigns "$work/by-slurm" "$work/local" || fail "resumed Slurm results differ"
 
 echo "slurm test: PASSED"
