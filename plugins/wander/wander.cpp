@@ -1,11 +1,11 @@
 // wander — a Braitenberg-style obstacle avoider with no evolution.
 //
 // Each step a robot reads its rays. Every ray that hit a wall or a robot pushes the robot to
-// turn away from the hit point, the harder the closer it is (closeness = 1 - distance / range)
-// and the more it lies ahead. Tokens are not obstacles: the robot drives over them. The robot
-// slows down as the nearest obstacle ahead gets close, and adds a small random turn from its own
-// stream so it does not lock into loops. The ray layout is data: each ray's bearing is computed
-// from env.world.rays, never assumed.
+// turn away from the hit, the harder the closer it is (closeness = (1 - distance / range)^2, so
+// far obstacles barely matter) and the more the ray looks ahead. Tokens are not obstacles: the
+// robot drives over them. The robot slows down as the nearest obstacle ahead gets close, and adds a
+// small random turn from its own stream so it does not lock into loops. The ray layout is data:
+// each ray's direction and side come from env.world.rays, never assumed.
 //
 // The plugin also counts consumed tokens and writes wander.csv (one row per logging epoch).
 #include <algorithm>
