@@ -237,7 +237,8 @@ def parse_arguments(argv):
     parser.add_argument("--first-seed", type=int, default=1, help="seeds are first-seed.. "
                         "first-seed+seeds-1 (default 1)")
     parser.add_argument("--iterations", type=int, default=20000,
-                        help="iterations per run (default 20000)")
+                        help="iterations per run (default 20000); epochs.csv holds full "
+                        "logging epochs only, so use a multiple of gLogEpoch (5000)")
     parser.add_argument("--jobs", type=int, default=1, help="simulator runs at once (default 1)")
     parser.add_argument("--out", type=Path, default=Path("runs/calibration"),
                         help="output folder (default runs/calibration)")
