@@ -35,6 +35,11 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   robots_.hits.resize(static_cast<size_t>(n) * rays);
   robots_.rng.reserve(n);
   for (int i = 0; i < n; ++i) robots_.rng.push_back(Rng::stream(seed, StreamKind::Robot, i));
+  for (const RaySpec& ray : params.rays) {
+    const double a = ray.angleDeg * 3.14159265358979323846 / 180.0;
+    rayCos_.push_back(static_cast<float>(std::cos(a)));
+    raySin_.push_back(static_cast<float>(std::sin(a)));
+  }
   oldX_.resize(n);
   oldY_.resize(n);
   moved_.resize(n);

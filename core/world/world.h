@@ -89,6 +89,8 @@ class World {
   std::deque<PendingRespawn> respawns_;
   UniformGrid robotGrid_;
   UniformGrid tokenGrid_;
+  // per ray of the layout: cos and sin of its angle to the heading
+  std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)
   std::vector<float> oldX_, oldY_;
   std::vector<uint8_t> moved_, revert_;

@@ -23,11 +23,12 @@ void World::sense(int begin, int end) {
     const float c = static_cast<float>(std::cos(h)), s = static_cast<float>(std::sin(h));
     RayHit* out = &robots_.hits[i * rays];
     for (size_t k = 0; k < rays; ++k) {
+      // origin and direction: the layout's offsets and angle turned by the heading
       const RaySpec& ray = params_.rays[k];
       const float ox = robots_.x[i] + ray.forward * c - ray.lateral * s;
       const float oy = robots_.y[i] + ray.forward * s + ray.lateral * c;
-      const double a = h + ray.angleDeg * kDegToRad;
-      const float dx = static_cast<float>(std::cos(a)), dy = static_cast<float>(std::sin(a));
+      const float dx = c * rayCos_[k] - s * raySin_[k];
+      const float dy = s * rayCos_[k] + c * raySin_[k];
       out[k] = caster_.cast(scene, ox, oy, dx, dy, range, i);
     }
   }
