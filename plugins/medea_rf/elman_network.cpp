@@ -55,24 +55,37 @@ using QuadBits = int64_t __attribute__((vector_size(32)));
   __builtin_memcpy(&to, from, sizeof to);
 }
 
-// the 16-unit network step. The hidden sums (4 vectors) stay in registers while the columns
-// [inputs, 1, context] stream past, each sum adding its terms in genome order as the reference
-// does. The two outputs are summed four lanes at a time and then across the lanes (an order
-// the reference does not share; outputs are not fed back, so that difference stays ~1e-16).
-// Built for AVX2 and for the x86-64 baseline, picked when the plugin loads.
+// the 16-unit network step. A hidden unit's sum is (inputs and bias) + (context), each part
+// added in genome order, exactly as the reference does; the two parts are independent chains
+// the processor overlaps. The sums (4 vectors per part) stay in registers while the columns
+// stream past. The two outputs are summed four lanes at a time and then across the lanes (an
+// order the reference does not share; outputs are not fed back, so that difference stays
+// ~1e-16). Built for AVX2 and for the x86-64 baseline, picked when the plugin loads.
 __attribute__((target_clones("avx2", "default"))) void step16(
     const double* __restrict hiddenColumns, const double* __restrict outputWeights,
     double* __restrict column, int inputs, int outputs, double* __restrict result) {
-  const int columns = inputs + 1 + 16;
-  Quad sums[4] = {};
-  for (int j = 0; j < columns; ++j, hiddenColumns += 16) {
+  const int fed = inputs + 1;  // the inputs and the bias
+  const int columns = fed + 16;
+  Quad fedSums[4] = {};
+  for (int j = 0; j < fed; ++j, hiddenColumns += 16) {
     const double value = column[j];
     for (int k = 0; k < 4; ++k) {
       Quad weights;
       loadQuad(hiddenColumns + 4 * k, weights);
-      sums[k] += weights * value;
+      fedSums[k] += weights * value;
     }
   }
+  Quad contextSums[4] = {};
+  for (int j = fed; j < columns; ++j, hiddenColumns += 16) {
+    const double value = column[j];
+    for (int k = 0; k < 4; ++k) {
+      Quad weights;
+      loadQuad(hiddenColumns + 4 * k, weights);
+      contextSums[k] += weights * value;
+    }
+  }
+  Quad sums[4];
+  for (int k = 0; k < 4; ++k) sums[k] = fedSums[k] + contextSums[k];
   // the new hidden activations overwrite the context
   Quad hidden[4];
   for (int k = 0; k < 4; ++k) {
@@ -97,13 +110,16 @@ void stepAny(const double* __restrict hiddenColumns, const double* __restrict ou
              double* __restrict column, double* __restrict sums, const NetworkShape& shape,
              double* __restrict result) {
   const int hidden = shape.hidden;
-  const int columns = shape.inputs + 1 + hidden;
-  for (int h = 0; h < hidden; ++h) sums[h] = 0.0;
-  for (int j = 0; j < columns; ++j, hiddenColumns += hidden) {
-    const double value = column[j];
-    for (int h = 0; h < hidden; ++h) sums[h] += hiddenColumns[h] * value;
+  const int fed = shape.inputs + 1;
+  const double* contextColumns = hiddenColumns + fed * hidden;
+  double* context = column + fed;
+  for (int h = 0; h < hidden; ++h) {
+    double fedSum = 0.0;
+    for (int j = 0; j < fed; ++j) fedSum += hiddenColumns[j * hidden + h] * column[j];
+    double contextSum = 0.0;
+    for (int k = 0; k < hidden; ++k) contextSum += contextColumns[k * hidden + h] * context[k];
+    sums[h] = fedSum + contextSum;
   }
-  double* context = column + shape.inputs + 1;
   for (int h = 0; h < hidden; ++h) context[h] = activation(sums[h]);
   for (int o = 0; o < shape.outputs; ++o, outputWeights += hidden + 1) {
     double sum = 0.0;
@@ -133,15 +149,18 @@ std::span<const double> ElmanNetwork::hidden() const {
 
 void referenceElmanStep(const NetworkShape& shape, std::span<const double> weights,
                         std::vector<double>& context, const double* inputs, double* outputs) {
-  // each hidden unit: its inputs, its bias, then the previous hidden activations
+  // each hidden unit: tanh((inputs and bias) + (previous hidden activations))
   std::vector<double> next(static_cast<size_t>(shape.hidden));
   size_t at = 0;
   for (int h = 0; h < shape.hidden; ++h) {
-    double sum = 0.0;
-    for (int i = 0; i < shape.inputs; ++i) sum += weights[at++] * inputs[i];
-    sum += weights[at++] * 1.0;
-    for (int k = 0; k < shape.hidden; ++k) sum += weights[at++] * context[static_cast<size_t>(k)];
-    next[static_cast<size_t>(h)] = activation(sum);
+    double fed = 0.0;
+    for (int i = 0; i < shape.inputs; ++i) fed += weights[at++] * inputs[i];
+    fed += weights[at++] * 1.0;
+    double recurrent = 0.0;
+    for (int k = 0; k < shape.hidden; ++k) {
+      recurrent += weights[at++] * context[static_cast<size_t>(k)];
+    }
+    next[static_cast<size_t>(h)] = activation(fed + recurrent);
   }
   context = next;
   // each output: the new hidden activations, then its bias

@@ -7,6 +7,9 @@
 //   for each hidden unit h = 0..H-1:  w(h, input 0..I-1), w(h, bias), w(h, context 0..H-1)
 //   for each output o = 0..O-1:       w(o, hidden 0..H-1), w(o, bias)
 // so there are H * (I + 1 + H) + O * (H + 1) weights (562 for I = 16, H = 16, O = 2).
+//
+// hidden h = tanh(sum_i w(h,i) in_i + w(h,bias)  +  sum_k w(h,k) context_k), each of the two
+// sums added in genome order; output o = tanh(sum_h w(o,h) hidden_h + w(o,bias)).
 #pragma once
 
 #include <cstddef>
