@@ -45,6 +45,7 @@ def draw_heat_map(points: list[dict], out_dir: Path) -> list[Path]:
     counts, values, delta_e = grid_arrays(points)
     figure, axis = plt.subplots(figsize=(7.5, 5.8), constrained_layout=True)
     finite = delta_e[np.isfinite(delta_e)]
+    norm = None  # no colours when nothing was measured
     if finite.size:
         # diverging colours centred on δE = 0 when both signs occur
         low, high = float(finite.min()), float(finite.max())
@@ -54,24 +55,36 @@ def draw_heat_map(points: list[dict], out_dir: Path) -> list[Path]:
             norm = colors.Normalize(vmin=low, vmax=high if high > low else low + 1)
         mesh = axis.pcolormesh(counts, values, np.ma.masked_invalid(delta_e), cmap="RdBu",
                                norm=norm, shading="nearest")
-        figure.colorbar(mesh, ax=axis, label="mean δE over robot lives")
+        bar = figure.colorbar(mesh, ax=axis, label="mean δE over robot lives")
+        if low < 0 < high:
+            # ticks on both sides of 0, however lopsided the range
+            bar.set_ticks(np.concatenate([np.linspace(low, 0, 4), np.linspace(0, high, 5)[1:]]))
     problem = contour_problem(counts, values, delta_e)
     if problem is None:
         lines = axis.contour(counts, values, np.ma.masked_invalid(delta_e), levels=[0.0],
                              colors="black", linewidths=2)
         axis.clabel(lines, fmt={0.0: "δE = 0"}, fontsize=8)
-    # the value of each cell, small, where measured
-    if delta_e.size <= MAX_LABELLED_CELLS:
-        for r, value in enumerate(values):
-            for c, count in enumerate(counts):
-                text = "–" if np.isnan(delta_e[r, c]) else f"{delta_e[r, c]:.0f}"
-                axis.text(count, value, text, ha="center", va="center", fontsize=6,
-                          color="dimgrey")
-    # the study environments
+    # the study environments; one on a grid point carries that point's value
+    on_grid = {}
     for name, (count, value) in ENVIRONMENT_TOKENS.items():
+        label = f"{name} ({count}/{value})"
+        if count in counts and value in values:
+            cell = (int(np.flatnonzero(values == value)[0]), int(np.flatnonzero(counts == count)[0]))
+            on_grid[cell] = name
+            if np.isfinite(delta_e[cell]):
+                label += f": δE {delta_e[cell]:.0f}"
         axis.plot(count, value, marker="*", markersize=14, color="gold", markeredgecolor="black")
-        axis.annotate(f"{name} ({count}/{value})", (count, value), xytext=(7, 7),
-                      textcoords="offset points", fontsize=8, weight="bold")
+        axis.annotate(label, (count, value), xytext=(7, 7), textcoords="offset points",
+                      fontsize=8, weight="bold")
+    # the value of every other cell, small, while the grid stays readable
+    if delta_e.size <= MAX_LABELLED_CELLS:
+        for (r, c), measured in np.ndenumerate(delta_e):
+            if (r, c) in on_grid:
+                continue
+            # white on the dark ends of the colour map, black in its pale middle
+            dark = np.isfinite(measured) and abs(float(norm(measured)) - 0.5) > 0.3
+            axis.text(counts[c], values[r], "–" if np.isnan(measured) else f"{measured:.0f}",
+                      ha="center", va="center", fontsize=6, color="white" if dark else "black")
     axis.set_xlabel("tokens per type (gTokenCount)")
     axis.set_ylabel("positive token value (gTokenValue)")
     title = "Mean δE over robot lives, Baseline controller, static seasons"
