@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Integration test of medea_rf with the real binary: a seeded 20,000-iteration run, twice.
 
+The second run may use another thread count (--threads N): the logs must not depend on it.
 Passes when both runs give byte-identical epochs.csv and seasons.csv and the run is sane:
 every epoch collected tokens, robots are alive, every ratio lies in [0, 1], run.json has the
 results. Exit code 0 on success, 1 with a one-line reason on failure.
@@ -17,11 +18,11 @@ ITERATIONS = 20000
 SEED = 7
 
 
-def run(binary, properties, out):
+def run(binary, properties, out, threads):
     if out.exists():
         shutil.rmtree(out)
     command = [binary, "-l", properties, "--iterations", str(ITERATIONS), "--seed", str(SEED),
-               "--out", str(out), "--quiet"]
+               "--out", str(out), "--quiet", "--set", f"gThreads={threads}"]
     done = subprocess.run(command, capture_output=True, text=True, timeout=110)
     if done.returncode != 0:
         sys.exit(f"FAIL: {' '.join(command)} exited {done.returncode}: {done.stderr.strip()}")
@@ -36,17 +37,19 @@ def main():
     parser.add_argument("--binary", required=True)
     parser.add_argument("--properties", required=True)
     parser.add_argument("--work", required=True)
+    parser.add_argument("--threads", type=int, default=1, help="gThreads of the second run")
     args = parser.parse_args()
     work = pathlib.Path(args.work)
     work.mkdir(parents=True, exist_ok=True)
 
     # the same seed twice: the same logs, byte for byte
     first, second = work / "first", work / "second"
-    run(args.binary, args.properties, first)
-    run(args.binary, args.properties, second)
+    run(args.binary, args.properties, first, 1)
+    run(args.binary, args.properties, second, args.threads)
     for name in ["epochs.csv", "seasons.csv"]:
         if (first / name).read_bytes() != (second / name).read_bytes():
-            fail(f"{name} differs between two runs with seed {SEED}")
+            fail(f"{name} differs between two runs with seed {SEED} "
+                 f"(1 thread, then {args.threads})")
 
     # sane: 4 epochs of 5000, tokens collected, robots alive, ratios in [0, 1]
     rows = list(csv.DictReader(open(first / "epochs.csv")))
