@@ -108,6 +108,27 @@ class JobScriptTest(CampaignTestCase):
         with open(failed["log"]) as log:
             self.assertIn("gWanderSpeed", log.read())
 
+    # with Slurm jobs on record and no Slurm to ask, nothing runs: they might still be running
+    def test_unreachable_slurm_blocks_runs(self):
+        spec_path = write_spec(self.folder, [WANDER_PROPERTIES], [1], 100)
+        jobs = self.folder / "campaign" / ".runner" / "slurm-jobs.json"
+        jobs.parent.mkdir(parents=True)
+        jobs.write_text(json.dumps([{"job_id": "4242", "script": "job.sh", "tasks": 1}]))
+        # a machine without Slurm's commands: an empty PATH
+        (self.folder / "empty-bin").mkdir()
+        no_slurm = {"PATH": str(self.folder / "empty-bin")}
+        refused = campaign("run", spec_path, environment=no_slurm)
+        self.assertEqual(refused.returncode, 3, refused.stderr)
+        self.assertIn("cannot tell whether this campaign's Slurm jobs still run (squeue not found",
+                      refused.stderr)
+        self.assertIn(str(jobs), refused.stderr)
+        self.assertFalse((self.folder / "campaign" / "wander").exists())
+        status = json.loads(campaign("status", spec_path, "--json", environment=no_slurm).stdout)
+        self.assertEqual(status["active_slurm_jobs"], ["unknown"])
+        # once the record is removed, as the message says, the run goes ahead
+        jobs.unlink()
+        self.assertEqual(campaign("run", spec_path, environment=no_slurm).returncode, 0)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -52,10 +52,12 @@ def write_spec(folder: Path, experiments: list[Path], seeds: list[int], iteratio
     return spec
 
 
-def campaign(*arguments: str | Path, timeout: float = 120) -> subprocess.CompletedProcess:
+def campaign(*arguments: str | Path, timeout: float = 120,
+             environment: dict[str, str] | None = None) -> subprocess.CompletedProcess:
     """Runs tools/campaign to the end with its output captured."""
     return subprocess.run([PYTHON, str(CAMPAIGN_TOOL), *map(str, arguments)],
-                          capture_output=True, text=True, timeout=timeout)
+                          capture_output=True, text=True, timeout=timeout,
+                          env=dict(os.environ, **(environment or {})))
 
 
 def start_campaign(*arguments: str | Path) -> subprocess.Popen:

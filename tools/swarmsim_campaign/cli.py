@@ -13,7 +13,8 @@ import sys
 from pathlib import Path
 
 from .local import Interrupted, print_dry_run, run_locally
-from .manifest import CampaignBusy, CampaignLock, check_and_write_manifest, record_slurm_job
+from .manifest import (SLURM_JOBS_FILE, CampaignBusy, CampaignLock, check_and_write_manifest,
+                       record_slurm_job, runner_dir)
 from .progress import ProgressLine
 from .rundir import is_complete
 from .slurm import SlurmError, SlurmOptions, active_job_ids, submit, write_submission
@@ -95,7 +96,12 @@ def run_command(spec: CampaignSpec, arguments) -> int:
         print_dry_run(spec, pending)
         return EXIT_OK
     with CampaignLock(spec.campaign_dir):
-        live_jobs = active_job_ids(spec.campaign_dir)
+        try:
+            live_jobs = active_job_ids(spec.campaign_dir)
+        except SlurmError as error:
+            raise CampaignBusy(f"cannot tell whether this campaign's Slurm jobs still run ({error}); "
+                               f"if they are gone, remove {runner_dir(spec.campaign_dir) / SLURM_JOBS_FILE}"
+                               ) from None
         if live_jobs:
             raise CampaignBusy(f"Slurm job(s) {', '.join(live_jobs)} of this campaign are still "
                                "queued or running; wait for them or scancel them")

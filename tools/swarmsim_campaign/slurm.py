@@ -166,6 +166,7 @@ def submit(submission: Submission) -> str:
     return result.stdout.strip().split(";")[0]
 
 
+SQUEUE_TIMEOUT_SECONDS = 90
 # job states in which a job may still write run dirs
 LIVE_JOB_STATES = {"PENDING", "RUNNING", "CONFIGURING", "COMPLETING", "SUSPENDED", "REQUEUED",
                    "REQUEUE_HOLD", "REQUEUE_FED", "RESIZING", "SIGNALING", "STAGE_OUT", "STOPPED"}
@@ -179,9 +180,12 @@ def active_job_ids(campaign_dir: Path) -> list[str]:
         # one at a time: squeue refuses a whole list when it has forgotten one id
         try:
             result = subprocess.run(["squeue", "-h", "-o", "%F %T", "-j", job_id],
-                                    capture_output=True, text=True, check=False)
+                                    capture_output=True, text=True, check=False,
+                                    timeout=SQUEUE_TIMEOUT_SECONDS)
         except FileNotFoundError:
-            raise SlurmError("squeue not found, cannot tell whether earlier jobs still run") from None
+            raise SlurmError("squeue not found") from None
+        except subprocess.TimeoutExpired:
+            raise SlurmError(f"squeue gave no answer within {SQUEUE_TIMEOUT_SECONDS} s") from None
         if result.returncode != 0:
             if "Invalid job id" in result.stderr:
                 continue  # ended long ago
