@@ -1,10 +1,12 @@
 """The progress line: runs done/total, robot-steps/s and ETA; drawn on terminals only."""
 
 import io
+import sys
 import unittest
+from pathlib import Path
 from unittest import mock
 
-from campaign_testlib import REPO  # noqa: F401  (puts tools/ on sys.path)
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
 
 from swarmsim_campaign import progress
 from swarmsim_campaign.progress import ProgressLine, format_duration, format_rate
