@@ -65,6 +65,22 @@ class CampaignTest(unittest.TestCase):
         self.assertEqual([(run.seed, run.exclusion) for run in excluded],
                          [(2, "complete, but seasons.csv missing")])
 
+    def test_run_shorter_than_one_epoch_needs_no_epochs_csv(self):
+        write_campaign(self.root, {"balanced-s0-evo": [(1, 0.7), (2, 0.6)]}, iterations=3000)
+        for seed in (1, 2):
+            run_dir = self.root / "balanced-s0-evo" / f"seed-{seed}"
+            (run_dir / "epochs.csv").unlink()
+        # only seed 1 says its logging epoch is longer than the run
+        config = self.root / "balanced-s0-evo" / "seed-1" / "config.properties"
+        config.write_text(config.read_text() + "gLogEpoch = 5000\n")
+        campaign = load_campaign(self.root)
+        short, unexplained = campaign.runs
+        self.assertTrue(short.included)
+        self.assertEqual(len(short.epochs), 0)
+        self.assertIn("balanced-s0-evo/seed-1: 3000 iterations are less than one logging epoch "
+                      "(5000), so it has no epochs.csv rows", campaign.notes)
+        self.assertEqual(unexplained.exclusion, "complete, but epochs.csv missing")
+
     def test_missing_end_value_key_is_excluded(self):
         write_campaign(self.root, {"balanced-s0-evo": [(1, 0.7)]})
         path = self.root / "balanced-s0-evo" / "seed-1" / "run.json"

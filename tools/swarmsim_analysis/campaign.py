@@ -12,8 +12,8 @@ import pandas as pd
 
 from .design import (ENVIRONMENT_TOKENS, EXPERIMENT_NAME_FORM, Factors, environment_levels,
                      parse_experiment_name, season_length_levels, variant_levels)
-from .logs import (InputError, property_number, read_epochs, read_properties, read_run_json,
-                   read_seasons)
+from .logs import (EPOCH_COLUMNS, InputError, property_number, read_epochs, read_properties,
+                   read_run_json, read_seasons)
 
 SEED_FOLDER = re.compile(r"^seed-(\d+)$")
 END_VALUE_KEY = "end_total_token_ratio"
@@ -138,7 +138,15 @@ def load_run(experiment: str, factors: Factors | None, seed_dir: Path, notes: li
     if run.status == "failed":
         run.exclusion = f"failed: {run.error or 'no error message'}"
         return run
-    missing = [name for name in ("epochs.csv", "seasons.csv") if not (seed_dir / name).is_file()]
+    if (seed_dir / "config.properties").is_file():
+        run.properties = read_properties(seed_dir / "config.properties")
+    # a run shorter than one logging epoch has no epoch row, hence no epochs.csv
+    iterations = info.get("iterations")
+    log_epoch = property_number(run.properties, "gLogEpoch")
+    no_epoch_expected = isinstance(iterations, (int, float)) and log_epoch is not None \
+        and iterations < log_epoch
+    missing = [name for name in ("epochs.csv", "seasons.csv") if not (seed_dir / name).is_file()
+               and not (name == "epochs.csv" and no_epoch_expected)]
     if missing:
         run.exclusion = f"complete, but {' and '.join(missing)} missing"
         return run
@@ -146,10 +154,13 @@ def load_run(experiment: str, factors: Factors | None, seed_dir: Path, notes: li
         run.exclusion = f"complete, but run.json has no results.{END_VALUE_KEY}"
         return run
     run.end_value = info["results"][END_VALUE_KEY]
-    run.epochs = read_epochs(seed_dir / "epochs.csv")
+    if (seed_dir / "epochs.csv").is_file():
+        run.epochs = read_epochs(seed_dir / "epochs.csv")
+    else:
+        run.epochs = pd.DataFrame(columns=list(EPOCH_COLUMNS), dtype=float)
+        notes.append(f"{experiment}/{seed_dir.name}: {iterations:g} iterations are less than "
+                     f"one logging epoch ({log_epoch:g}), so it has no epochs.csv rows")
     run.seasons = read_seasons(seed_dir / "seasons.csv")
-    if (seed_dir / "config.properties").is_file():
-        run.properties = read_properties(seed_dir / "config.properties")
     return run
 
 

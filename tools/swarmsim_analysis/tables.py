@@ -152,7 +152,7 @@ def pairwise_table(campaign: Campaign, number: int) -> Table:
     levels = campaign.levels(compared)
     table = Table(
         number=number, slug=slug, title=title,
-        caption=(f"{title}. Each cell compares the row {compared.replace('_', ' ')} (first median) "
+        caption=(f"Each cell compares the row {compared.replace('_', ' ')} (first median) "
                  "with the column one (second median): p-value (bold below 0.05), test, "
                  "direction of the medians and Vargha–Delaney arrow of the row against the "
                  "column."),
