@@ -79,6 +79,25 @@ TEST(ElmanNetwork, MatchesReferenceForTheStudyShape) {
   for (uint64_t seed = 1; seed <= 5; ++seed) expectMatchesReference({16, 16, 2}, seed);
 }
 
+TEST(ElmanNetwork, HiddenLayerHasTheReferenceBits) {
+  // the hidden sums add in the reference's order, and the vector tanh does the scalar's
+  // operations: the context is bit for bit the same, step after step
+  const NetworkShape shape;
+  Rng rng(21);
+  std::vector<double> weights(shape.weightCount());
+  for (double& w : weights) w = rng.uniform(-1.0, 1.0);
+  ElmanNetwork net(shape);
+  net.load(weights);
+  std::vector<double> context(16, 0.0), inputs(16);
+  double fast[2], plain[2];
+  for (int step = 0; step < 2000; ++step) {
+    for (double& value : inputs) value = rng.uniform();
+    net.step(inputs.data(), fast);
+    referenceElmanStep(shape, weights, context, inputs.data(), plain);
+    for (size_t h = 0; h < 16; ++h) ASSERT_EQ(net.hidden()[h], context[h]) << "step " << step;
+  }
+}
+
 TEST(ElmanNetwork, MatchesReferenceForOtherShapes) {
   expectMatchesReference({16, 7, 2}, 11);
   expectMatchesReference({4, 32, 3}, 12);
