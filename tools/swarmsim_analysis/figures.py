@@ -18,6 +18,7 @@ from .design import Factors, season_label, variant_label  # noqa: E402
 # line style per positive token type; the solid line is every full cycle of colourings
 TYPE_STYLES = ("--", ":", "-.", (0, (5, 1, 1, 1)))
 TYPE_COLOURS = ("tab:blue", "tab:orange", "tab:green", "tab:red")
+MARKER_BELOW_POINTS = 30
 
 
 def save_figure(figure, out_dir: Path, stem: str) -> list[Path]:
@@ -126,14 +127,20 @@ def _season_axis(axis, runs, handles: dict):
     label = "both seasons (consecutive pairs pooled)" if type_count == 2 else \
         f"every cycle of {type_count} seasons"
     (line,) = axis.plot(cycle_means["iteration"], cycle_means["value"], "-", color="black",
-                        linewidth=1.2)
+                        linewidth=1.2, marker=_marker(cycle_means), markersize=4)
     handles.setdefault(label, line)
     for positive_type in range(type_count):
         chosen = season_means[season_means["positive_type"] == positive_type]
         style = TYPE_STYLES[positive_type % len(TYPE_STYLES)]
         (line,) = axis.plot(chosen["iteration"], chosen["value"], linestyle=style,
-                            color=TYPE_COLOURS[positive_type % len(TYPE_COLOURS)], linewidth=1)
+                            color=TYPE_COLOURS[positive_type % len(TYPE_COLOURS)], linewidth=1,
+                            marker=_marker(chosen), markersize=4)
         handles.setdefault(f"seasons where type {positive_type} is positive", line)
+
+
+# short series get markers, so that a single season still shows
+def _marker(series) -> str | None:
+    return "o" if len(series) < MARKER_BELOW_POINTS else None
 
 
 # box plots of end values: environments (rows) × season lengths (columns), a box per variant
