@@ -42,3 +42,10 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/template_project/run.sh)
   set_tests_properties(scenario.template_project PROPERTIES LABELS "scenario;release-only" TIMEOUT 600
     ENVIRONMENT "SDL_VIDEODRIVER=dummy")
 endif()
+
+# a real single-node Slurm (slurmctld + slurmd on 127.0.0.1) runs a tiny campaign; exit 77 when
+# it cannot start here (not root, packages not installable), which CTest reports as skipped
+add_test(NAME slurm.campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run_slurm_test.sh
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm.campaign PROPERTIES LABELS "slurm;release-only" TIMEOUT 900
+  SKIP_RETURN_CODE 77 ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")
