@@ -52,52 +52,86 @@ struct DiscTest {
   }
 };
 
-// visits the grid cells that can hold the centre of a circle of radius TEST.radius touching
-// the ray from t = 0 to t = best.t, one column across the ray's major axis at a time in the
-// direction of travel, and stops once no circle centred beyond the next column boundary could
-// be hit before best.t (which shrinks as hits are found).
+// visits the occupied grid cells that can hold the centre of a circle of radius TEST.radius
+// touching the ray from t = 0 to t = best.t (which shrinks as hits are found). The cells are
+// scanned by lines across the ray's minor axis v (rows for a ray closer to x, columns for one
+// closer to y), so a line spans many cells along the major axis u and its occupancy bits skip
+// empty cells a word at a time. Lines go in the ray's v direction and cells within a line in
+// its u direction; both stop once no circle centred further on could be hit before best.t.
 template <bool kYMajor, class Skip>
-void walkGrid(const UniformGrid& grid, const DiscTest& test, Nearest& best, Skip&& skip) {
-  // coordinates along the major axis (u) and across it (v)
+void scanLines(const UniformGrid& grid, const DiscTest& test, Nearest& best, Skip&& skip) {
   const float ou = kYMajor ? test.oy : test.ox, ov = kYMajor ? test.ox : test.oy;
   const float du = kYMajor ? test.dy : test.dx, dv = kYMajor ? test.dx : test.dy;
-  const int nu = kYMajor ? grid.ny() : grid.nx();
+  const int nu = kYMajor ? grid.ny() : grid.nx(), nv = kYMajor ? grid.nx() : grid.ny();
+  const int words = kYMajor ? grid.colWords() : grid.rowWords();
   const float cell = grid.cellSize(), r = test.radius;
-  const int su = du > 0 ? 1 : -1;
-  const float slope = dv / du;         // |slope| <= 1 on the major axis
-  const float band = r / std::abs(du);  // half-width across of centres within r of the line
+  const int su = du > 0 ? 1 : -1, sv = dv >= 0 ? 1 : -1;
+  // the centre line is v(u) = ov + (u - ou) * slope; centres within r of it lie within band
+  const float band = r / std::abs(du);
+  const float uPerV = dv != 0 ? du / dv : 0;
+  // reciprocals for the pruning bounds (a rounding there only matters in exact ties)
+  const float invDu = 1 / du, invDv = dv != 0 ? 1 / dv : 0;
   auto cellU = [&](float u) { return kYMajor ? grid.cellY(u) : grid.cellX(u); };
   auto cellV = [&](float v) { return kYMajor ? grid.cellX(v) : grid.cellY(v); };
-  // the first column holds centres up to r behind the origin
-  int cu = cellU(ou - static_cast<float>(su) * r);
-  for (;;) {
-    // this column's u-extent (border columns hold everything beyond the grid) clipped to the
-    // centres within r of the segment
-    const float colLo = cu == 0 ? -kInf : static_cast<float>(cu) * cell;
-    const float colHi = cu == nu - 1 ? kInf : static_cast<float>(cu + 1) * cell;
-    const float endU = ou + best.t * du, endV = ov + best.t * dv;
-    const float a = std::max(colLo, std::min(ou, endU) - r);
-    const float b = std::min(colHi, std::max(ou, endU) + r);
-    if (a <= b) {
-      // the v-extent of the band over [a, b], clipped to the segment's v-extent
-      const float va = ov + (a - ou) * slope, vb = ov + (b - ou) * slope;
-      const float vLo = std::max(std::min(va, vb) - band, std::min(ov, endV) - r);
-      const float vHi = std::min(std::max(va, vb) + band, std::max(ov, endV) + r);
-      const int v0 = cellV(vLo), v1 = cellV(vHi);
-      for (int cv = v0; cv <= v1; ++cv) {
-        const auto& items = kYMajor ? grid.cell(cv, cu) : grid.cell(cu, cv);
-        for (const int32_t i : items) {
-          if (!skip(i)) test(i, best);
+  const int lastLine = cellV(ov + best.t * dv + static_cast<float>(sv) * r);
+  for (int lv = cellV(ov - static_cast<float>(sv) * r);; lv += sv) {
+    // this line's v-extent (border lines hold everything beyond the grid)
+    const float vLo = lv == 0 ? -kInf : static_cast<float>(lv) * cell;
+    const float vHi = lv == nv - 1 ? kInf : static_cast<float>(lv + 1) * cell;
+    // a circle centred in this line or beyond is hit no earlier than its near boundary -+ r
+    if (dv != 0 && ((sv > 0 ? vLo - r : vHi + r) - ov) * invDv > best.t) return;
+    // the u-interval where the band crosses this line, within r of the segment
+    const float endU = ou + best.t * du;
+    float lo = std::min(ou, endU) - r, hi = std::max(ou, endU) + r;
+    if (dv != 0) {
+      const float uA = ou + (vLo - band - ov) * uPerV, uB = ou + (vHi + band - ov) * uPerV;
+      lo = std::max(lo, std::min(uA, uB));
+      hi = std::min(hi, std::max(uA, uB));
+    } else if (ov < vLo - band || ov > vHi + band) {
+      lo = kInf;
+    }
+    if (lo <= hi) {
+      // occupied cells from c0 to c1 in the ray's u direction
+      const int first = cellU(su > 0 ? lo : hi), last = cellU(su > 0 ? hi : lo);
+      const int c0 = std::min(first, last), c1 = std::max(first, last);
+      const uint64_t* bits = kYMajor ? grid.colBits(lv) : grid.rowBits(lv);
+      for (int w = (su > 0 ? c0 : c1) / 64;
+           w >= 0 && w < words && w * 64 <= c1 && w * 64 + 63 >= c0; w += su) {
+        // this word's bits within [c0, c1]
+        uint64_t word = bits[w];
+        const int base = w * 64;
+        if (c0 > base) word &= ~uint64_t{0} << (c0 - base);
+        if (c1 < base + 63) word &= ~uint64_t{0} >> (base + 63 - c1);
+        while (word != 0) {
+          const int bit = su > 0 ? __builtin_ctzll(word) : 63 - __builtin_clzll(word);
+          word &= ~(uint64_t{1} << bit);
+          const int cu = base + bit;
+          // a circle centred in this cell or beyond is hit no earlier than its near side -+ r
+          const float near = su > 0 ? (cu == 0 ? -kInf : static_cast<float>(cu) * cell - r)
+                                    : (cu == nu - 1 ? kInf : static_cast<float>(cu + 1) * cell + r);
+          if ((near - ou) * invDu > best.t) {
+            word = 0;
+            w = su > 0 ? words : -1;  // this line is done
+            break;
+          }
+          for (const int32_t i : kYMajor ? grid.cell(lv, cu) : grid.cell(cu, lv)) {
+            if (!skip(i)) test(i, best);
+          }
         }
       }
     }
-    // a circle centred beyond the next boundary is hit no earlier than (boundary -+ r - ou)/du
-    const int next = cu + su;
-    if (next < 0 || next >= nu) return;
-    const float boundary = su > 0 ? colHi : colLo;
-    if ((boundary - static_cast<float>(su) * r - ou) / du > best.t) return;
-    cu = next;
+    if (lv == lastLine || lv + sv < 0 || lv + sv >= nv) return;
   }
+}
+
+// scanLines on local copies of the ray and the nearest hit: stores to the nearest hit then
+// cannot alias the grid or the ray, so the compiler keeps them in registers
+template <bool kYMajor, class Skip>
+void scanGrid(const UniformGrid& grid, const DiscTest& test, Nearest& best, Skip&& skip) {
+  const DiscTest ray = test;
+  Nearest nearest = best;
+  scanLines<kYMajor>(grid, ray, nearest, skip);
+  best = nearest;
 }
 
 // the circles of one kind: through the grid when there is one, else every item
@@ -109,9 +143,9 @@ void castDiscs(const UniformGrid* grid, int count, const DiscTest& test, Nearest
       if (!skip(i)) test(i, best);
     }
   } else if (std::abs(test.dx) >= std::abs(test.dy)) {
-    walkGrid<false>(*grid, test, best, skip);
+    scanGrid<false>(*grid, test, best, skip);
   } else {
-    walkGrid<true>(*grid, test, best, skip);
+    scanGrid<true>(*grid, test, best, skip);
   }
 }
 
@@ -162,20 +196,35 @@ float RayCaster::castWalls(float ox, float oy, float dx, float dy, float limit) 
   }
 }
 
-RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, float dy,
-                       float range, int ignoreRobot) const {
+RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, float dy, float range,
+                       int ignoreRobot) const {
   Nearest best{range};
-  // robots, then tokens: the nearest circle bounds the wall march
+  // tokens, then robots (ranks settle ties whatever the order): tokens are the many small
+  // circles, so their nearest hit usually shortens the robot scan, and both bound the walls
+  if (scene.tokenCount > 0) {
+    const DiscTest tokens{ox,
+                          oy,
+                          dx,
+                          dy,
+                          scene.tokenRadius,
+                          scene.tokenRadius * scene.tokenRadius,
+                          scene.tokenX,
+                          scene.tokenY,
+                          2};
+    castDiscs(scene.tokenGrid, scene.tokenCount, tokens, best, [](int32_t) { return false; });
+  }
   if (scene.robotCount > 0) {
-    const DiscTest robots{ox, oy, dx, dy, scene.robotRadius,
-                          scene.robotRadius * scene.robotRadius, scene.robotX, scene.robotY, 1};
+    const DiscTest robots{ox,
+                          oy,
+                          dx,
+                          dy,
+                          scene.robotRadius,
+                          scene.robotRadius * scene.robotRadius,
+                          scene.robotX,
+                          scene.robotY,
+                          1};
     castDiscs(scene.robotGrid, scene.robotCount, robots, best,
               [ignoreRobot](int32_t i) { return i == ignoreRobot; });
-  }
-  if (scene.tokenCount > 0) {
-    const DiscTest tokens{ox, oy, dx, dy, scene.tokenRadius,
-                          scene.tokenRadius * scene.tokenRadius, scene.tokenX, scene.tokenY, 2};
-    castDiscs(scene.tokenGrid, scene.tokenCount, tokens, best, [](int32_t) { return false; });
   }
   // walls win ties
   const float wallT = castWalls(ox, oy, dx, dy, best.t);

@@ -1,7 +1,7 @@
 // ray_caster.h — ray sensors: a fast caster and the exact reference it is tested against.
 //
-// The fast caster first walks the robot and token grids along the ray (cells whose circles can
-// reach it, nearest column first, stopping once no later cell can beat the nearest hit), then
+// The fast caster first scans the robot and token grids (only occupied cells whose circles can
+// reach the ray, nearest first, stopping once no later cell can beat the nearest hit), then
 // marches the walls up to that hit: sphere steps on the arena's free-radius map, and exact
 // pixel steps (Amanatides-Woo) where the map says a wall is within 2 px.
 #pragma once

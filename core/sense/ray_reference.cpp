@@ -11,8 +11,7 @@ constexpr double kNever = std::numeric_limits<double>::infinity();
 
 // the entry distance of the first wall pixel square along the ray within RANGE (Amanatides &
 // Woo 1987, in double), or kNever
-double wallDistance(const Arena& arena, double ox, double oy, double dx, double dy,
-                    double range) {
+double wallDistance(const Arena& arena, double ox, double oy, double dx, double dy, double range) {
   int ix = static_cast<int>(std::floor(ox)), iy = static_cast<int>(std::floor(oy));
   if (arena.wall(ix, iy)) return 0;
   // per axis: the step, the distance to the next pixel boundary and between boundaries
@@ -40,8 +39,7 @@ double wallDistance(const Arena& arena, double ox, double oy, double dx, double 
 
 // the distance along the ray to the disc (centre cx, cy, radius r), 0 when it holds the origin,
 // or kNever when the ray misses it
-double discDistance(double ox, double oy, double dx, double dy, double cx, double cy,
-                    double r) {
+double discDistance(double ox, double oy, double dx, double dy, double cx, double cy, double r) {
   const double fx = cx - ox, fy = cy - oy;
   const double along = fx * dx + fy * dy;
   const double outside = fx * fx + fy * fy - r * r;  // > 0 when the origin is outside

@@ -71,8 +71,8 @@ Arena Arena::fromWalls(int width, int height, std::vector<uint8_t> walls) {
                       " px, expected a positive width and height");
   }
   if (walls.size() != static_cast<size_t>(width) * height) {
-    throw ConfigError("arena: bitmap has " + std::to_string(walls.size()) +
-                      " pixels, expected " + sizeText(width, height));
+    throw ConfigError("arena: bitmap has " + std::to_string(walls.size()) + " pixels, expected " +
+                      sizeText(width, height));
   }
   Arena arena;
   arena.width_ = width;
@@ -88,8 +88,8 @@ Arena Arena::load(const std::filesystem::path& image, int width, int height) {
   // the file must exist and be a regular file
   std::error_code ec;
   if (!std::filesystem::is_regular_file(image, ec)) {
-    throw ConfigError(file + ": no such file, expected an environment image (PNG) of " +
-                      expected + " px");
+    throw ConfigError(file + ": no such file, expected an environment image (PNG) of " + expected +
+                      " px");
   }
   // decode with SDL2_image (no SDL subsystem needs initialising for that)
   using SurfacePtr = std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)>;

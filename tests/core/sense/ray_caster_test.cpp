@@ -70,8 +70,8 @@ TEST(RayCaster, WallColumnAtTwoHundredIsHitAtOneHundred) {
              196, -1, -1);
   // at 45 degrees: 100 sqrt(2) = 141.42
   const float c = std::sqrt(0.5f);
-  expectBoth(arena, hand.scene(), 100, 100, c, c, 196, -1, HitKind::Wall, 100 * std::sqrt(2.0f),
-             -1, -1);
+  expectBoth(arena, hand.scene(), 100, 100, c, c, 196, -1, HitKind::Wall, 100 * std::sqrt(2.0f), -1,
+             -1);
 }
 
 TEST(RayCaster, TokenAheadIsHitAtItsNearSide) {
@@ -82,8 +82,8 @@ TEST(RayCaster, TokenAheadIsHitAtItsNearSide) {
   hand.tokenY = {100, 203};
   hand.tokenType = {1, 0};
   expectBoth(arena, hand.scene(), 100, 100, 1, 0, 196, -1, HitKind::Token, 46, 0, 1);
-  expectBoth(arena, hand.scene(), 100, 200, 1, 0, 196, -1, HitKind::Token,
-             50 - std::sqrt(7.0f), 1, 0);
+  expectBoth(arena, hand.scene(), 100, 200, 1, 0, 196, -1, HitKind::Token, 50 - std::sqrt(7.0f), 1,
+             0);
   // offset 4.5 > radius: missed
   expectBoth(arena, hand.scene(), 100, 198.5f, 1, 0, 196, -1, HitKind::Nothing, 196, -1, -1);
   // behind the origin: missed
@@ -141,8 +141,8 @@ TEST(RayCaster, WallsWinTiesAndOriginsInWallsHitAtZero) {
 }
 
 // the exact distance of the object a reading names, for judging near-ties
-double referenceDistanceOf(const Arena& arena, const RayScene& scene, const RayHit& hit,
-                           float ox, float oy, float dx, float dy, float range) {
+double referenceDistanceOf(const Arena& arena, const RayScene& scene, const RayHit& hit, float ox,
+                           float oy, float dx, float dy, float range) {
   if (hit.kind == HitKind::Nothing) return range;
   if (hit.kind == HitKind::Wall) {
     const RayHit wall = castReference(arena, RayScene{}, ox, oy, dx, dy, range + 2, -1);
@@ -223,8 +223,8 @@ TEST(RayCaster, AgreesWithReferenceInClutteredObstacleArena) {
 
 TEST(RayCaster, AgreesWithReferenceForOtherCellSizes) {
   // the grid walk must not depend on the cell size: smaller and larger than the robots
-  const Arena arena = Arena::load(
-      std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data/arena_small.png", 256, 256);
+  const Arena arena =
+      Arena::load(std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data/arena_small.png", 256, 256);
   for (const float cellSize : {5.0f, 17.0f, 64.0f, 300.0f}) {
     const RandomWorld world(arena, 12, 200, 3, cellSize, 23);
     SCOPED_TRACE("cell size " + std::to_string(cellSize));
@@ -234,8 +234,8 @@ TEST(RayCaster, AgreesWithReferenceForOtherCellSizes) {
 
 TEST(RayCaster, AgreesWithReferenceWithoutGrids) {
   // no grids: every robot and every token is tested
-  const Arena arena = Arena::load(
-      std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data/arena_small.png", 256, 256);
+  const Arena arena =
+      Arena::load(std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data/arena_small.png", 256, 256);
   const RandomWorld world(arena, 10, 150, 2, 32, 31);
   RayScene scene = world.scene();
   scene.robotGrid = nullptr;

@@ -60,8 +60,8 @@ struct TempDir {
 // writes an RGBA PNG whose pixel (x, y) is COLOURS[y * width + x] = {r, g, b, a}
 void writePng(const fs::path& file, int width, int height,
               const std::vector<std::array<uint8_t, 4>>& colours) {
-  SDL_Surface* surface = SDL_CreateRGBSurfaceWithFormat(0, width, height, 32,
-                                                        SDL_PIXELFORMAT_RGBA32);
+  SDL_Surface* surface =
+      SDL_CreateRGBSurfaceWithFormat(0, width, height, 32, SDL_PIXELFORMAT_RGBA32);
   ASSERT_NE(surface, nullptr) << SDL_GetError();
   for (int y = 0; y < height; ++y) {
     auto* row = static_cast<uint8_t*>(surface->pixels) + y * surface->pitch;
@@ -89,7 +89,8 @@ TEST(Arena, ClearanceMatchesBruteForceWithinOnePixelAndNeverAbove) {
   Rng rng(5);
   double worst = 0;
   for (int k = 0; k < 4000; ++k) {
-    const float x = static_cast<float>(rng.uniform() * 37), y = static_cast<float>(rng.uniform() * 29);
+    const float x = static_cast<float>(rng.uniform() * 37),
+                y = static_cast<float>(rng.uniform() * 29);
     const double exact = bruteClearance(arena, x, y);
     const double fast = arena.clearance(x, y);
     ASSERT_LE(fast, exact + 1e-6) << "at " << x << "," << y;
@@ -127,8 +128,8 @@ TEST(Arena, StepMapRadiusIsFreeOverTheWholePixel) {
       ASSERT_EQ(step == 0, arena.wall(i, j));
       if (step == 0) continue;
       // every corner and the centre of the pixel is at least step - 1 from any wall
-      for (const auto& [x, y] : {std::pair{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {1.0, 1.0},
-                                 {0.5, 0.5}}) {
+      for (const auto& [x, y] :
+           {std::pair{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {1.0, 1.0}, {0.5, 0.5}}) {
         ASSERT_GE(bruteClearance(arena, i + x, j + y), step - 1) << i << "," << j;
       }
     }
@@ -136,8 +137,7 @@ TEST(Arena, StepMapRadiusIsFreeOverTheWholePixel) {
 }
 
 TEST(Arena, LoadsTheSmallArenaWithItsBorder) {
-  const Arena arena =
-      Arena::load(fs::path(SWARMSIM_SOURCE_DIR) / "data/arena_small.png", 256, 256);
+  const Arena arena = Arena::load(fs::path(SWARMSIM_SOURCE_DIR) / "data/arena_small.png", 256, 256);
   ASSERT_EQ(arena.width(), 256);
   ASSERT_EQ(arena.height(), 256);
   // 8 px of wall on every side, free inside
@@ -156,8 +156,12 @@ TEST(Arena, PixelConventionWhiteIsFreeAlphaIgnored) {
   const fs::path file = dir.path / "convention.png";
   // a 3 x 2 image: white, near white (250), one channel 249 / black, red, transparent white
   writePng(file, 3, 2,
-           {{255, 255, 255, 255}, {250, 250, 250, 255}, {255, 249, 255, 255},
-            {0, 0, 0, 255}, {255, 0, 0, 255}, {255, 255, 255, 0}});
+           {{255, 255, 255, 255},
+            {250, 250, 250, 255},
+            {255, 249, 255, 255},
+            {0, 0, 0, 255},
+            {255, 0, 0, 255},
+            {255, 255, 255, 0}});
   const Arena arena = Arena::load(file, 3, 2);
   EXPECT_FALSE(arena.wall(0, 0));
   EXPECT_FALSE(arena.wall(1, 0));
@@ -193,7 +197,8 @@ TEST(Arena, UnreadableImageIsAConfigError) {
 }
 
 TEST(Arena, FromWallsChecksTheBitmapSize) {
-  const std::string message = configErrorOf([] { Arena::fromWalls(4, 4, std::vector<uint8_t>(15)); });
+  const std::string message =
+      configErrorOf([] { Arena::fromWalls(4, 4, std::vector<uint8_t>(15)); });
   EXPECT_NE(message.find("expected 4x4"), std::string::npos) << message;
 }
 
