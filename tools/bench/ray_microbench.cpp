@@ -1,0 +1,174 @@
+// ray_microbench.cpp — ns per ray of the fast caster and the reference on the study's worlds.
+//
+// Worlds: 100 robots (radius 16) placed at random on free space of data/arena_square.png or
+// data/arena_obstacles.png, with 0, 2 x 300 or 2 x 1150 tokens (radius 4), grids of 32 px cells
+// (as the engine uses). Rays: the study's 8-ray layout (range 196) of every robot at several
+// random headings. One iteration is one cast, so the reported time is ns per ray.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sense/ray_caster.h"
+#include "swarmsim/rng.h"
+#include "swarmsim/sensors.h"
+#include "world/arena.h"
+#include "world/grid.h"
+
+namespace swarmsim {
+namespace {
+
+constexpr float kRange = 196;
+constexpr float kCellSize = 32;
+constexpr int kHeadingsPerRobot = 10;
+
+// one cast's arguments
+struct Ray {
+  float ox, oy, dx, dy;
+  int ignore;
+};
+
+// an arena, robots and tokens placed at random, and the rays of every robot
+struct BenchWorld {
+  Arena arena;
+  std::vector<float> robotX, robotY, tokenX, tokenY;
+  std::vector<int32_t> tokenType;
+  UniformGrid robotGrid, tokenGrid;
+  std::vector<Ray> rays;
+
+  BenchWorld(const std::string& image, int robots, int tokensPerType)
+      : arena(Arena::load(std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / image, 1024, 1024)),
+        robotGrid(1024, 1024, kCellSize),
+        tokenGrid(1024, 1024, kCellSize) {
+    Rng rng(2017);
+    // free of walls and of everything placed before
+    auto freeSpot = [&](float r, float& x, float& y) {
+      for (;;) {
+        x = static_cast<float>(rng.uniform(0, 1024));
+        y = static_cast<float>(rng.uniform(0, 1024));
+        if (arena.clearance(x, y) < r) continue;
+        bool clash = false;
+        robotGrid.forEachCandidate(x, y, r + 16, [&](int32_t i) {
+          clash = clash || std::hypot(robotX[i] - x, robotY[i] - y) < r + 16;
+        });
+        tokenGrid.forEachCandidate(x, y, r + 4, [&](int32_t i) {
+          clash = clash || std::hypot(tokenX[i] - x, tokenY[i] - y) < r + 4;
+        });
+        if (!clash) return;
+      }
+    };
+    for (int i = 0; i < robots; ++i) {
+      float x = 0, y = 0;
+      freeSpot(16, x, y);
+      robotX.push_back(x);
+      robotY.push_back(y);
+      robotGrid.insert(i, x, y);
+    }
+    for (int i = 0; i < 2 * tokensPerType; ++i) {
+      float x = 0, y = 0;
+      freeSpot(4, x, y);
+      tokenX.push_back(x);
+      tokenY.push_back(y);
+      tokenType.push_back(i % 2);
+      tokenGrid.insert(i, x, y);
+    }
+    // the study's sensor layout at random headings
+    const std::vector<RaySpec> layout = parseSensorLayout(kDefaultSensorLayout);
+    for (int h = 0; h < kHeadingsPerRobot; ++h) {
+      for (int i = 0; i < robots; ++i) {
+        const double heading = rng.uniform(0, 2 * M_PI);
+        const double ch = std::cos(heading), sh = std::sin(heading);
+        for (const RaySpec& spec : layout) {
+          const double a = heading + spec.angleDeg * M_PI / 180;
+          rays.push_back({static_cast<float>(robotX[i] + spec.forward * ch - spec.lateral * sh),
+                          static_cast<float>(robotY[i] + spec.forward * sh + spec.lateral * ch),
+                          static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), i});
+        }
+      }
+    }
+  }
+
+  RayScene scene() const {
+    RayScene s;
+    s.robotX = robotX.data();
+    s.robotY = robotY.data();
+    s.robotCount = static_cast<int>(robotX.size());
+    s.robotGrid = &robotGrid;
+    s.tokenX = tokenX.data();
+    s.tokenY = tokenY.data();
+    s.tokenType = tokenType.data();
+    s.tokenCount = static_cast<int>(tokenX.size());
+    s.tokenGrid = &tokenGrid;
+    return s;
+  }
+};
+
+// worlds are built once per process, by name (Google Benchmark calls each case several times)
+const BenchWorld& world(const std::string& name) {
+  static std::map<std::string, std::unique_ptr<BenchWorld>> worlds;
+  auto& w = worlds[name];
+  if (!w) {
+    if (name == "empty") w = std::make_unique<BenchWorld>("arena_square.png", 100, 0);
+    if (name == "obstacles") w = std::make_unique<BenchWorld>("arena_obstacles.png", 100, 0);
+    if (name == "tokens2x300") w = std::make_unique<BenchWorld>("arena_square.png", 100, 300);
+    if (name == "tokens2x1150") w = std::make_unique<BenchWorld>("arena_square.png", 100, 1150);
+    if (name == "obstacles2x625") {
+      w = std::make_unique<BenchWorld>("arena_obstacles.png", 100, 625);
+    }
+  }
+  return *w;
+}
+
+// times CAST over all the world's rays, in order
+template <class Cast>
+void runRays(benchmark::State& state, const BenchWorld& w, Cast&& cast) {
+  const RayScene scene = w.scene();
+  size_t k = 0;
+  for (auto _ : state) {
+    const Ray& r = w.rays[k];
+    benchmark::DoNotOptimize(cast(scene, r));
+    k = k + 1 == w.rays.size() ? 0 : k + 1;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void castFast(benchmark::State& state, const std::string& name) {
+  const BenchWorld& w = world(name);
+  const RayCaster caster(w.arena, kRange);
+  runRays(state, w, [&](const RayScene& scene, const Ray& r) {
+    return caster.cast(scene, r.ox, r.oy, r.dx, r.dy, kRange, r.ignore);
+  });
+}
+
+void castWallsOnly(benchmark::State& state, const std::string& name) {
+  const BenchWorld& w = world(name);
+  const RayCaster caster(w.arena, kRange);
+  runRays(state, w, [&](const RayScene&, const Ray& r) {
+    return caster.castWalls(r.ox, r.oy, r.dx, r.dy, kRange);
+  });
+}
+
+void castReferenceRays(benchmark::State& state, const std::string& name) {
+  const BenchWorld& w = world(name);
+  runRays(state, w, [&](const RayScene& scene, const Ray& r) {
+    return castReference(w.arena, scene, r.ox, r.oy, r.dx, r.dy, kRange, r.ignore);
+  });
+}
+
+BENCHMARK_CAPTURE(castFast, empty, std::string("empty"));
+BENCHMARK_CAPTURE(castFast, obstacles, std::string("obstacles"));
+BENCHMARK_CAPTURE(castFast, tokens2x300, std::string("tokens2x300"));
+BENCHMARK_CAPTURE(castFast, tokens2x1150, std::string("tokens2x1150"));
+BENCHMARK_CAPTURE(castFast, obstacles2x625, std::string("obstacles2x625"));
+BENCHMARK_CAPTURE(castWallsOnly, empty, std::string("empty"));
+BENCHMARK_CAPTURE(castWallsOnly, obstacles, std::string("obstacles"));
+BENCHMARK_CAPTURE(castReferenceRays, empty, std::string("empty"));
+BENCHMARK_CAPTURE(castReferenceRays, tokens2x300, std::string("tokens2x300"));
+BENCHMARK_CAPTURE(castReferenceRays, tokens2x1150, std::string("tokens2x1150"));
+
+}  // namespace
+}  // namespace swarmsim
