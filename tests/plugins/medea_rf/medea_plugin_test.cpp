@@ -239,6 +239,44 @@ TEST(MedeaPlugin, SameSeedSameSwarm) {
   EXPECT_EQ(run("same_a"), run("same_b"));
 }
 
+TEST(MedeaPlugin, ARayMeetsATokenType) {
+  // il: a ray on a type-1 token gives m_1 its initial value (uniform draw) at first sight
+  TestWorld world(testParams(1), "gLearningMode = il\n", "sight");
+  std::vector<RayHit> hits(8, RayHit{196, HitKind::Nothing, -1, -1});
+  world.step();
+  EXPECT_FALSE(world.plugin->agent(0).learning().known(1));
+  hits[2] = RayHit{50, HitKind::Token, 1, 17};
+  world.see(hits);
+  world.step();
+  const LearningState& learning = world.plugin->agent(0).learning();
+  EXPECT_TRUE(learning.known(1));
+  EXPECT_FALSE(learning.known(0));
+  EXPECT_GE(learning.multiplier(1), -1.0);
+  EXPECT_LE(learning.multiplier(1), 1.0);
+}
+
+TEST(MedeaPlugin, OneSeasonsRowPerSeason) {
+  WorldParams params = testParams(1);
+  params.seasonLength = 5;
+  TestWorld world(params, "", "seasons");
+  // iterations 0..11: season 0 = 0..4 (type 0 positive), 1 = 5..9 (type 1), 2 = 10..11
+  for (int t = 0; t < 12; ++t) {
+    if (t == 1 || t == 3) world.plugin->onConsume({0, 0, 0, 625, t});
+    if (t == 4) world.plugin->onConsume({0, 1, 0, -400, t});
+    if (t == 6) world.plugin->onConsume({0, 0, 0, -400, t});
+    world.step();
+  }
+  world.plugin->onEnd(world);
+  EXPECT_EQ(readFile(world.testOutput().dir() / "seasons.csv"),
+            "season,start_iteration,end_iteration,positive_type,positive_tokens,"
+            "negative_tokens,normalised_p_minus_n\n"
+            "0,0,4,0,2,1,0.3333333333333333\n"
+            "1,5,9,1,0,1,-1\n"
+            "2,10,11,0,0,0,\n");
+  // the end window (10000 iterations) covers this whole run: 2 positive tokens of 4
+  EXPECT_DOUBLE_EQ(*world.testOutput().results.at("end_total_token_ratio"), 0.5);
+}
+
 TEST(MedeaParams, RejectsALayoutWithoutSixteenInputs) {
   WorldParams params = testParams(2);
   params.rays.pop_back();

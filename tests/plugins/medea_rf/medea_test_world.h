@@ -83,6 +83,8 @@ class TestWorld : public WorldView {
     plugin->onStep(*this);
     ++iteration_;
   }
+  // what every robot's rays see from now on
+  void see(const std::vector<RayHit>& hits) { rays_ = hits; }
   void place(int robot, float px, float py) {
     x_[static_cast<size_t>(robot)] = px;
     y_[static_cast<size_t>(robot)] = py;
