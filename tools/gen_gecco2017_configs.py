@@ -51,6 +51,8 @@ gEnergyStepBase = 0.5
 gEnergyRx = 0.0305
 gEnergyTx = 0.01379
 gEnergyTxAmp = 0.000614
+gRfIncludeSelf = true
+gRfDeviation = population
 gMutationSigma = 0.1
 gRouletteEpsilon = 1e-6
 gGeneMin = -1
@@ -59,6 +61,7 @@ gHiddenUnits = 16
 
 # individual learning (SPEC 7)
 gInitialLearningRate = 1.02
+gRandomInitialLearningRate = false
 gLearningRateMin = 1
 gLearningRateMax = 1.5
 

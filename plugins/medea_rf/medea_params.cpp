@@ -25,6 +25,10 @@ std::vector<KeyDecl> medeaKeys() {
       realKey("gEnergyTxAmp", 0.000614, 0.0, kBig,
               "a_tx_amp: energy per transmission and squared px of distance"),
       realKey("gMutationSigma", 0.1, 0.0, kBig, "sd of the Gaussian mutation of every gene"),
+      boolKey("gRfIncludeSelf", true,
+              "the rf neighbourhood includes the robot itself (else only its active neighbours)"),
+      choiceKey("gRfDeviation", "population", {"population", "sample"},
+                "standard deviation of rf: population (divide by n) or sample (n - 1)"),
       realKey("gRouletteEpsilon", 1e-6, 0.0, kBig, "roulette weights are rf - min(rf) + this"),
       realKey("gInitialLearningRate", 1.02, 0.0, kBig,
               "LR of il, and the starting LR gene of evo_il"),
@@ -63,6 +67,8 @@ MedeaParams MedeaParams::from(const Config& config, const WorldParams& world) {
   p.energy.transmitAmp = config.getReal("gEnergyTxAmp");
   p.mutationSigma = config.getReal("gMutationSigma");
   p.rouletteEpsilon = config.getReal("gRouletteEpsilon");
+  p.rf.includeSelf = config.getBool("gRfIncludeSelf");
+  p.rf.sampleSd = config.getString("gRfDeviation") == "sample";
   p.initialLearningRate = config.getReal("gInitialLearningRate");
   p.randomInitialLearningRate = config.getBool("gRandomInitialLearningRate");
   p.learningRateRange = {config.getReal("gLearningRateMin"), config.getReal("gLearningRateMax")};

@@ -6,6 +6,7 @@
 
 #include "energy.h"
 #include "genome.h"
+#include "relative_fitness.h"
 #include "swarmsim/config.h"
 #include "swarmsim/world_params.h"
 
@@ -25,6 +26,7 @@ struct MedeaParams {
   EnergyCosts energy;
   double mutationSigma = 0.1;
   double rouletteEpsilon = 1e-6;
+  RfOptions rf;
   double initialLearningRate = 1.02;
   bool randomInitialLearningRate = false;
   GeneRange learningRateRange{1.0, 1.5};

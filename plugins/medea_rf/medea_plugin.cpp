@@ -124,7 +124,7 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
       }
     }
     if (neighbourDelta_.empty()) continue;
-    const double rf = relativeFitness(delta_[sender], neighbourDelta_);
+    const double rf = relativeFitness(delta_[sender], neighbourDelta_, p.rf);
     // offer (genome, rf) to every robot in range; paid transmissions cost both sides
     const GenomePtr& genome = agents_[sender].genome();
     for (int other : neighbours_) {

@@ -5,21 +5,25 @@
 
 namespace swarmsim::medea {
 
-double relativeFitness(double self, std::span<const double> neighbours) {
+double relativeFitness(double self, std::span<const double> neighbours, RfOptions options) {
+  // sub: the neighbours, and the robot itself unless told otherwise
+  const size_t n = neighbours.size() + (options.includeSelf ? 1 : 0);
+  const size_t dof = options.sampleSd ? n - 1 : n;
+  if (n == 0 || dof == 0) return 0.0;
   // all equal: the sd is 0 (the mean of equal values may be off by one ulp, so test directly)
+  const double first = options.includeSelf ? self : neighbours[0];
   bool allEqual = true;
-  double sum = self;
+  double sum = options.includeSelf ? self : 0.0;
   for (double value : neighbours) {
     sum += value;
-    allEqual = allEqual && value == self;
+    allEqual = allEqual && value == first;
   }
   if (allEqual) return 0.0;
-  // population mean and standard deviation of sub
-  const double count = static_cast<double>(neighbours.size() + 1);
-  const double mean = sum / count;
-  double squares = (self - mean) * (self - mean);
+  // mean and standard deviation of sub
+  const double mean = sum / static_cast<double>(n);
+  double squares = options.includeSelf ? (self - mean) * (self - mean) : 0.0;
   for (double value : neighbours) squares += (value - mean) * (value - mean);
-  const double sd = std::sqrt(squares / count);
+  const double sd = std::sqrt(squares / static_cast<double>(dof));
   if (sd == 0.0) return 0.0;
   return (self - mean) / sd;
 }

@@ -34,5 +34,22 @@ TEST(RelativeFitness, ZeroWhenTheSdIsZero) {
   EXPECT_EQ(relativeFitness(-3, none), 0.0);
 }
 
+TEST(RelativeFitness, WithoutSelf) {
+  // sub = {20, 60}: mean 40, population sd 20: (10 - 40) / 20 = -1.5
+  const std::vector<double> twentySixty = {20, 60};
+  EXPECT_DOUBLE_EQ(relativeFitness(10, twentySixty, {false, false}), -1.5);
+  // one neighbour alone has sd 0
+  const std::vector<double> twenty = {20};
+  EXPECT_EQ(relativeFitness(10, twenty, {false, false}), 0.0);
+}
+
+TEST(RelativeFitness, SampleDeviation) {
+  // sub = {10, 20, 60}: sample sd = sqrt(1400 / 2) = 26.4575131106: -20 / 26.4575 = -0.7559289
+  const std::vector<double> twentySixty = {20, 60};
+  EXPECT_NEAR(relativeFitness(10, twentySixty, {true, true}), -0.7559289460, 1e-9);
+  // a single value has no sample sd
+  EXPECT_EQ(relativeFitness(10, std::vector<double>{}, {true, true}), 0.0);
+}
+
 }  // namespace
 }  // namespace swarmsim::medea
