@@ -63,7 +63,6 @@ void scanLines(const UniformGrid& grid, const DiscTest& test, Nearest& best, Ski
   const float ou = kYMajor ? test.oy : test.ox, ov = kYMajor ? test.ox : test.oy;
   const float du = kYMajor ? test.dy : test.dx, dv = kYMajor ? test.dx : test.dy;
   const int nu = kYMajor ? grid.ny() : grid.nx(), nv = kYMajor ? grid.nx() : grid.ny();
-  const int words = kYMajor ? grid.colWords() : grid.rowWords();
   const float cell = grid.cellSize(), r = test.radius;
   const int su = du > 0 ? 1 : -1, sv = dv >= 0 ? 1 : -1;
   // the centre line is v(u) = ov + (u - ou) * slope; centres within r of it lie within band
@@ -95,13 +94,14 @@ void scanLines(const UniformGrid& grid, const DiscTest& test, Nearest& best, Ski
       const int first = cellU(su > 0 ? lo : hi), last = cellU(su > 0 ? hi : lo);
       const int c0 = std::min(first, last), c1 = std::max(first, last);
       const uint64_t* bits = kYMajor ? grid.colBits(lv) : grid.rowBits(lv);
-      for (int w = (su > 0 ? c0 : c1) / 64;
-           w >= 0 && w < words && w * 64 <= c1 && w * 64 + 63 >= c0; w += su) {
+      const int wFirst = (su > 0 ? c0 : c1) >> 6, wLast = (su > 0 ? c1 : c0) >> 6;
+      for (int w = wFirst;; w += su) {
         // this word's bits within [c0, c1]
-        uint64_t word = bits[w];
         const int base = w * 64;
+        uint64_t word = bits[w];
         if (c0 > base) word &= ~uint64_t{0} << (c0 - base);
         if (c1 < base + 63) word &= ~uint64_t{0} >> (base + 63 - c1);
+        bool lineDone = w == wLast;
         while (word != 0) {
           const int bit = su > 0 ? __builtin_ctzll(word) : 63 - __builtin_clzll(word);
           word &= ~(uint64_t{1} << bit);
@@ -110,14 +110,14 @@ void scanLines(const UniformGrid& grid, const DiscTest& test, Nearest& best, Ski
           const float near = su > 0 ? (cu == 0 ? -kInf : static_cast<float>(cu) * cell - r)
                                     : (cu == nu - 1 ? kInf : static_cast<float>(cu + 1) * cell + r);
           if ((near - ou) * invDu > best.t) {
-            word = 0;
-            w = su > 0 ? words : -1;  // this line is done
+            lineDone = true;
             break;
           }
           for (const int32_t i : kYMajor ? grid.cell(lv, cu) : grid.cell(cu, lv)) {
             if (!skip(i)) test(i, best);
           }
         }
+        if (lineDone) break;
       }
     }
     if (lv == lastLine || lv + sv < 0 || lv + sv >= nv) return;
