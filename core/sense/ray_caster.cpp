@@ -26,16 +26,14 @@ struct Nearest {
   }
 };
 
-// one ray and the circles of one kind it is tested against
+// one ray against discs of one radius
 struct DiscTest {
   float ox, oy, dx, dy;
   float radius, radius2;
-  const float* x;
-  const float* y;
   int rank;
-  // offers the disc of item I to BEST when the ray hits it before BEST
-  void operator()(int32_t i, Nearest& best) const {
-    const float fx = x[i] - ox, fy = y[i] - oy;
+  // offers the disc centred at (cx, cy) with id I to BEST when the ray hits it before BEST
+  void operator()(float cx, float cy, int32_t i, Nearest& best) const {
+    const float fx = cx - ox, fy = cy - oy;
     const float along = fx * dx + fy * dy;
     // entirely behind the origin, or cannot come before the nearest hit
     if (along + radius < 0 || along - radius > best.t) return;
@@ -52,100 +50,38 @@ struct DiscTest {
   }
 };
 
-// visits the occupied grid cells that can hold the centre of a circle of radius TEST.radius
-// touching the ray from t = 0 to t = best.t (which shrinks as hits are found). The cells are
-// scanned by lines across the ray's minor axis v (rows for a ray closer to x, columns for one
-// closer to y), so a line spans many cells along the major axis u and its occupancy bits skip
-// empty cells a word at a time. Lines go in the ray's v direction and cells within a line in
-// its u direction; both stop once no circle centred further on could be hit before best.t.
-template <bool kYMajor, class Skip>
-void scanLines(const UniformGrid& grid, const DiscTest& test, Nearest& best, Skip&& skip) {
-  const float ou = kYMajor ? test.oy : test.ox, ov = kYMajor ? test.ox : test.oy;
-  const float du = kYMajor ? test.dy : test.dx, dv = kYMajor ? test.dx : test.dy;
-  const int nu = kYMajor ? grid.ny() : grid.nx(), nv = kYMajor ? grid.nx() : grid.ny();
-  const float cell = grid.cellSize(), r = test.radius;
-  const int su = du > 0 ? 1 : -1, sv = dv >= 0 ? 1 : -1;
-  // the centre line is v(u) = ov + (u - ou) * slope; centres within r of it lie within band
-  const float band = r / std::abs(du);
-  const float uPerV = dv != 0 ? du / dv : 0;
-  // reciprocals for the pruning bounds (a rounding there only matters in exact ties)
-  const float invDu = 1 / du, invDv = dv != 0 ? 1 / dv : 0;
-  auto cellU = [&](float u) { return kYMajor ? grid.cellY(u) : grid.cellX(u); };
-  auto cellV = [&](float v) { return kYMajor ? grid.cellX(v) : grid.cellY(v); };
-  const int lastLine = cellV(ov + best.t * dv + static_cast<float>(sv) * r);
-  for (int lv = cellV(ov - static_cast<float>(sv) * r);; lv += sv) {
-    // this line's v-extent (border lines hold everything beyond the grid)
-    const float vLo = lv == 0 ? -kInf : static_cast<float>(lv) * cell;
-    const float vHi = lv == nv - 1 ? kInf : static_cast<float>(lv + 1) * cell;
-    // a circle centred in this line or beyond is hit no earlier than its near boundary -+ r
-    if (dv != 0 && ((sv > 0 ? vLo - r : vHi + r) - ov) * invDv > best.t) return;
-    // the u-interval where the band crosses this line, within r of the segment
-    const float endU = ou + best.t * du;
-    float lo = std::min(ou, endU) - r, hi = std::max(ou, endU) + r;
-    if (dv != 0) {
-      const float uA = ou + (vLo - band - ov) * uPerV, uB = ou + (vHi + band - ov) * uPerV;
-      lo = std::max(lo, std::min(uA, uB));
-      hi = std::min(hi, std::max(uA, uB));
-    } else if (ov < vLo - band || ov > vHi + band) {
-      lo = kInf;
+// walks the cells the ray passes through, in order (Amanatides-Woo), testing the discs stored
+// in each; a disc is stored in every cell it overlaps, so the cell holding a hit point holds
+// the disc, and the walk ends in the first cell whose exit lies beyond the nearest hit
+void walkCells(const CircleGrid& tokens, const CircleGrid& robots, const DiscTest& tokenTest,
+               const DiscTest& robotTest, int ignoreRobot, Nearest& best) {
+  const float ox = tokenTest.ox, oy = tokenTest.oy, dx = tokenTest.dx, dy = tokenTest.dy;
+  const float cell = tokens.cellSize();
+  const int nx = tokens.nx(), ny = tokens.ny();
+  int cx = tokens.cellX(ox), cy = tokens.cellY(oy);
+  const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
+  float nextX = dx == 0 ? kInf : (static_cast<float>(cx + (dx > 0)) * cell - ox) / dx;
+  float nextY = dy == 0 ? kInf : (static_cast<float>(cy + (dy > 0)) * cell - oy) / dy;
+  const float stepX = dx == 0 ? kInf : cell / std::abs(dx);
+  const float stepY = dy == 0 ? kInf : cell / std::abs(dy);
+  for (;;) {
+    // the discs of this cell
+    for (const CircleGrid::Entry& e : tokens.cell(cx, cy)) tokenTest(e.x, e.y, e.id, best);
+    for (const CircleGrid::Entry& e : robots.cell(cx, cy)) {
+      if (e.id != ignoreRobot) robotTest(e.x, e.y, e.id, best);
     }
-    if (lo <= hi) {
-      // occupied cells from c0 to c1 in the ray's u direction
-      const int first = cellU(su > 0 ? lo : hi), last = cellU(su > 0 ? hi : lo);
-      const int c0 = std::min(first, last), c1 = std::max(first, last);
-      const uint64_t* bits = kYMajor ? grid.colBits(lv) : grid.rowBits(lv);
-      const int wFirst = (su > 0 ? c0 : c1) >> 6, wLast = (su > 0 ? c1 : c0) >> 6;
-      for (int w = wFirst;; w += su) {
-        // this word's bits within [c0, c1]
-        const int base = w * 64;
-        uint64_t word = bits[w];
-        if (c0 > base) word &= ~uint64_t{0} << (c0 - base);
-        if (c1 < base + 63) word &= ~uint64_t{0} >> (base + 63 - c1);
-        bool lineDone = w == wLast;
-        while (word != 0) {
-          const int bit = su > 0 ? __builtin_ctzll(word) : 63 - __builtin_clzll(word);
-          word &= ~(uint64_t{1} << bit);
-          const int cu = base + bit;
-          // a circle centred in this cell or beyond is hit no earlier than its near side -+ r
-          const float near = su > 0 ? (cu == 0 ? -kInf : static_cast<float>(cu) * cell - r)
-                                    : (cu == nu - 1 ? kInf : static_cast<float>(cu + 1) * cell + r);
-          if ((near - ou) * invDu > best.t) {
-            lineDone = true;
-            break;
-          }
-          for (const int32_t i : kYMajor ? grid.cell(lv, cu) : grid.cell(cu, lv)) {
-            if (!skip(i)) test(i, best);
-          }
-        }
-        if (lineDone) break;
-      }
+    // a hit no further than this cell's exit cannot be beaten by a later cell
+    const float exit = std::min(nextX, nextY);
+    if (best.t <= exit) return;
+    if (nextX < nextY) {
+      cx += sx;
+      nextX += stepX;
+      if (cx < 0 || cx >= nx) return;
+    } else {
+      cy += sy;
+      nextY += stepY;
+      if (cy < 0 || cy >= ny) return;
     }
-    if (lv == lastLine || lv + sv < 0 || lv + sv >= nv) return;
-  }
-}
-
-// scanLines on local copies of the ray and the nearest hit: stores to the nearest hit then
-// cannot alias the grid or the ray, so the compiler keeps them in registers
-template <bool kYMajor, class Skip>
-void scanGrid(const UniformGrid& grid, const DiscTest& test, Nearest& best, Skip&& skip) {
-  const DiscTest ray = test;
-  Nearest nearest = best;
-  scanLines<kYMajor>(grid, ray, nearest, skip);
-  best = nearest;
-}
-
-// the circles of one kind: through the grid when there is one, else every item
-template <class Skip>
-void castDiscs(const UniformGrid* grid, int count, const DiscTest& test, Nearest& best,
-               Skip&& skip) {
-  if (grid == nullptr) {
-    for (int i = 0; i < count; ++i) {
-      if (!skip(i)) test(i, best);
-    }
-  } else if (std::abs(test.dx) >= std::abs(test.dy)) {
-    scanGrid<false>(*grid, test, best, skip);
-  } else {
-    scanGrid<true>(*grid, test, best, skip);
   }
 }
 
@@ -199,32 +135,25 @@ float RayCaster::castWalls(float ox, float oy, float dx, float dy, float limit) 
 RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, float dy, float range,
                        int ignoreRobot) const {
   Nearest best{range};
-  // tokens, then robots (ranks settle ties whatever the order): tokens are the many small
-  // circles, so their nearest hit usually shortens the robot scan, and both bound the walls
-  if (scene.tokenCount > 0) {
-    const DiscTest tokens{ox,
-                          oy,
-                          dx,
-                          dy,
-                          scene.tokenRadius,
-                          scene.tokenRadius * scene.tokenRadius,
-                          scene.tokenX,
-                          scene.tokenY,
-                          2};
-    castDiscs(scene.tokenGrid, scene.tokenCount, tokens, best, [](int32_t) { return false; });
-  }
-  if (scene.robotCount > 0) {
-    const DiscTest robots{ox,
-                          oy,
-                          dx,
-                          dy,
-                          scene.robotRadius,
-                          scene.robotRadius * scene.robotRadius,
-                          scene.robotX,
-                          scene.robotY,
-                          1};
-    castDiscs(scene.robotGrid, scene.robotCount, robots, best,
-              [ignoreRobot](int32_t i) { return i == ignoreRobot; });
+  const float rt = scene.tokenRadius, rr = scene.robotRadius;
+  const DiscTest tokens{ox, oy, dx, dy, rt, rt * rt, 2};
+  const DiscTest robots{ox, oy, dx, dy, rr, rr * rr, 1};
+  if (scene.tokenCells != nullptr && scene.robotCells != nullptr) {
+    // the cells along the ray, nearest first (on a local copy of the nearest hit, which the
+    // compiler then keeps in registers: it cannot alias the grids)
+    Nearest nearest = best;
+    walkCells(*scene.tokenCells, *scene.robotCells, tokens, robots, ignoreRobot, nearest);
+    best = nearest;
+  } else {
+    // no grids: every live token and every other robot
+    for (int i = 0; i < scene.tokenCount; ++i) {
+      if (scene.tokenAlive == nullptr || scene.tokenAlive[i]) {
+        tokens(scene.tokenX[i], scene.tokenY[i], i, best);
+      }
+    }
+    for (int i = 0; i < scene.robotCount; ++i) {
+      if (i != ignoreRobot) robots(scene.robotX[i], scene.robotY[i], i, best);
+    }
   }
   // walls win ties
   const float wallT = castWalls(ox, oy, dx, dy, best.t);

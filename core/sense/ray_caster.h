@@ -1,8 +1,8 @@
 // ray_caster.h — ray sensors: a fast caster and the exact reference it is tested against.
 //
-// The fast caster first scans the robot and token grids (only occupied cells whose circles can
-// reach the ray, nearest first, stopping once no later cell can beat the nearest hit), then
-// marches the walls up to that hit: sphere steps on the arena's free-radius map, and exact
+// The fast caster first walks the cells the ray passes through (a DDA over CircleGrids that
+// hold each disc in every cell it overlaps, nearest cell first, stopping in the first cell
+// whose exit lies beyond the nearest hit), then marches the walls up to that hit: sphere steps on the arena's free-radius map, and exact
 // pixel steps (Amanatides-Woo) where the map says a wall is within 2 px.
 #pragma once
 
@@ -10,7 +10,7 @@
 
 #include "swarmsim/sensors.h"
 #include "world/arena.h"
-#include "world/grid.h"
+#include "world/circle_grid.h"
 
 namespace swarmsim {
 
@@ -20,14 +20,15 @@ struct RayScene {
   const float* robotY = nullptr;
   int robotCount = 0;
   float robotRadius = 16;
-  const UniformGrid* robotGrid = nullptr;  // robot centres, rebuilt each step; null: test all
+  const CircleGrid* robotCells = nullptr;  // robot discs by cell; null (with tokenCells): test all
   const float* tokenX = nullptr;
   const float* tokenY = nullptr;
   const int32_t* tokenType = nullptr;
   int tokenCount = 0;
   float tokenRadius = 4;
-  // live token centres only; null: all tokenCount tokens are live
-  const UniformGrid* tokenGrid = nullptr;
+  const uint8_t* tokenAlive = nullptr;  // without grids: null = every token is live
+  // live token discs by cell, with the same cell geometry as robotCells
+  const CircleGrid* tokenCells = nullptr;
 };
 
 class RayCaster {

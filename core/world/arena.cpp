@@ -192,7 +192,7 @@ float Arena::clearance(float x, float y) const {
   // field(q) - |p - q| is a lower bound at most 2 |p - q| < 0.71 px below the exact value
   const int a = static_cast<int>(2 * x + 0.5f), b = static_cast<int>(2 * y + 0.5f);
   const float qx = 0.5f * static_cast<float>(a), qy = 0.5f * static_cast<float>(b);
-  const float offset = std::hypot(x - qx, y - qy);
+  const float offset = std::sqrt((x - qx) * (x - qx) + (y - qy) * (y - qy));
   const float field = lattice_[static_cast<size_t>(b) * (2 * width_ + 1) + a];
   return std::max(0.0f, field - offset - kClearanceMargin);
 }

@@ -4,9 +4,6 @@
 // widens the region by R. Items can be inserted and removed one at a time (tokens change a few
 // per step) or the whole grid rebuilt (robots move every step). Within a cell items are kept in
 // no particular order: every query that must be deterministic breaks ties by item index.
-//
-// Occupancy bits (one per cell, by rows and by columns) let a ray skip empty cells by whole
-// 64-cell words.
 #pragma once
 
 #include <algorithm>
@@ -28,10 +25,6 @@ class UniformGrid {
     ny_ = std::max(1, static_cast<int>(std::ceil(height / cellSize)));
     cells_.assign(static_cast<size_t>(nx_) * ny_, {});
     where_.clear();
-    rowWords_ = (nx_ + 63) / 64;
-    colWords_ = (ny_ + 63) / 64;
-    rowBits_.assign(static_cast<size_t>(ny_) * rowWords_, 0);
-    colBits_.assign(static_cast<size_t>(nx_) * colWords_, 0);
   }
 
   int nx() const { return nx_; }
@@ -44,15 +37,11 @@ class UniformGrid {
   void clear() {
     for (auto& c : cells_) c.clear();
     std::fill(where_.begin(), where_.end(), -1);
-    std::fill(rowBits_.begin(), rowBits_.end(), 0);
-    std::fill(colBits_.begin(), colBits_.end(), 0);
   }
   // puts item INDEX (centre x, y) into the grid; an item is in at most one cell
   void insert(int32_t index, float x, float y) {
     if (static_cast<size_t>(index) >= where_.size()) where_.resize(index + 1, -1);
-    const int cx = cellX(x), cy = cellY(y);
-    const int c = cy * nx_ + cx;
-    if (cells_[c].empty()) setOccupied(cx, cy, true);
+    const int c = cellY(y) * nx_ + cellX(x);
     cells_[c].push_back(index);
     where_[index] = c;
   }
@@ -62,18 +51,11 @@ class UniformGrid {
     auto it = std::find(v.begin(), v.end(), index);
     *it = v.back();
     v.pop_back();
-    if (v.empty()) setOccupied(c % nx_, c / nx_, false);
     c = -1;
   }
   bool contains(int32_t index) const {
     return static_cast<size_t>(index) < where_.size() && where_[index] >= 0;
   }
-  // occupancy: bit cx of row cy's words (bit cy of column cx's words) is set when cell (cx, cy)
-  // holds an item; bit k of a line lives in word k / 64 at position k % 64
-  int rowWords() const { return rowWords_; }
-  int colWords() const { return colWords_; }
-  const uint64_t* rowBits(int cy) const { return &rowBits_[static_cast<size_t>(cy) * rowWords_]; }
-  const uint64_t* colBits(int cx) const { return &colBits_[static_cast<size_t>(cx) * colWords_]; }
   // rebuilds from scratch with items 0..count-1
   void rebuild(const float* x, const float* y, int count) {
     clear();
@@ -95,16 +77,6 @@ class UniformGrid {
   int nx_ = 1, ny_ = 1;
   std::vector<std::vector<int32_t>> cells_;
   std::vector<int> where_;
-  int rowWords_ = 1, colWords_ = 1;
-  std::vector<uint64_t> rowBits_, colBits_;
-
-  void setOccupied(int cx, int cy, bool on) {
-    uint64_t& row = rowBits_[static_cast<size_t>(cy) * rowWords_ + cx / 64];
-    uint64_t& col = colBits_[static_cast<size_t>(cx) * colWords_ + cy / 64];
-    const uint64_t rowBit = uint64_t{1} << (cx % 64), colBit = uint64_t{1} << (cy % 64);
-    row = on ? (row | rowBit) : (row & ~rowBit);
-    col = on ? (col | colBit) : (col & ~colBit);
-  }
 };
 
 }  // namespace swarmsim

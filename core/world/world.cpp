@@ -13,6 +13,8 @@ namespace {
 constexpr int kPlacementAttemptsPerObject = 20000;
 // random sequential packing of discs jams near 55% of the area: above this, refuse at once
 constexpr double kMaxRobotAreaFraction = 0.5;
+// the cell of the ray-casting grids, in px (measured: 32 beats 16 and 64 on the study world)
+constexpr float kRayCellSize = 32.0f;
 
 }  // namespace
 
@@ -48,8 +50,11 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
   robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));
   tokenGrid_.reset(w, h, 32.0f);
+  robotCells_.reset(w, h, kRayCellSize, params.robotRadius);
+  tokenCells_.reset(w, h, kRayCellSize, params.tokenRadius);
   placeRobots();
   robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
+  robotCells_.moveAll(robots_.x.data(), robots_.y.data(), n);
   // tokens: gTokenCount of each type, type-major order
   const int total = params.tokenTypes * params.tokenCount;
   tokens_.x.resize(total);
@@ -135,6 +140,7 @@ void World::placeToken(int32_t index) {
     tokens_.alive[index] = 1;
     ++liveByType_[tokens_.type[index]];
     tokenGrid_.insert(index, x, y);
+    tokenCells_.insert(index, x, y);
     return;
   }
   throw ConfigError(params_.environmentImage.string() + ": cannot place token " +
@@ -149,13 +155,14 @@ RayScene World::rayScene() const {
   s.robotY = robots_.y.data();
   s.robotCount = params_.robotCount;
   s.robotRadius = params_.robotRadius;
-  s.robotGrid = &robotGrid_;
+  s.robotCells = &robotCells_;
   s.tokenX = tokens_.x.data();
   s.tokenY = tokens_.y.data();
   s.tokenType = tokens_.type.data();
   s.tokenCount = static_cast<int>(tokens_.x.size());
   s.tokenRadius = params_.tokenRadius;
-  s.tokenGrid = &tokenGrid_;
+  s.tokenAlive = tokens_.alive.data();
+  s.tokenCells = &tokenCells_;
   return s;
 }
 

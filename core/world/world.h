@@ -13,6 +13,7 @@
 #include "sense/ray_caster.h"
 #include "swarmsim/plugin.h"
 #include "world/arena.h"
+#include "world/circle_grid.h"
 #include "world/grid.h"
 
 namespace swarmsim {
@@ -87,8 +88,10 @@ class World {
   TokenArrays tokens_;
   std::vector<int> liveByType_;
   std::deque<PendingRespawn> respawns_;
-  UniformGrid robotGrid_;
+  UniformGrid robotGrid_;  // centres: neighbours, overlaps
   UniformGrid tokenGrid_;
+  CircleGrid robotCells_;  // discs by every cell they overlap: ray casting
+  CircleGrid tokenCells_;
   // per ray of the layout: cos and sin of its angle to the heading
   std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)

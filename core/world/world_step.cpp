@@ -73,7 +73,10 @@ void World::move() {
       });
       any |= revert_[i] != 0;
     }
-    if (!any) break;
+    if (!any) {
+      robotCells_.moveAll(robots_.x.data(), robots_.y.data(), n);
+      break;
+    }
     for (int i = 0; i < n; ++i) {
       if (!revert_[i]) continue;
       robots_.x[i] = oldX_[i];
@@ -117,6 +120,7 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
     tokens_.alive[c.token] = 0;
     --liveByType_[type];
     tokenGrid_.remove(c.token);
+    tokenCells_.remove(c.token);
     respawns_.push_back({iteration_ + params_.respawnDelay, c.token});
     robots_.energy[c.robot] += value;
     onEvent(Consumption{c.robot, type, c.token, value, iteration_});

@@ -17,7 +17,7 @@
 #include "swarmsim/rng.h"
 #include "swarmsim/sensors.h"
 #include "world/arena.h"
-#include "world/grid.h"
+#include "world/circle_grid.h"
 
 namespace swarmsim {
 namespace {
@@ -37,13 +37,13 @@ struct BenchWorld {
   Arena arena;
   std::vector<float> robotX, robotY, tokenX, tokenY;
   std::vector<int32_t> tokenType;
-  UniformGrid robotGrid, tokenGrid;
+  CircleGrid robotGrid, tokenGrid;
   std::vector<Ray> rays;
 
   BenchWorld(const std::string& image, int robots, int tokensPerType)
       : arena(Arena::load(std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / image, 1024, 1024)),
-        robotGrid(1024, 1024, kCellSize),
-        tokenGrid(1024, 1024, kCellSize) {
+        robotGrid(1024, 1024, kCellSize, 16),
+        tokenGrid(1024, 1024, kCellSize, 4) {
     Rng rng(2017);
     // free of walls and of everything placed before
     auto freeSpot = [&](float r, float& x, float& y) {
@@ -97,12 +97,12 @@ struct BenchWorld {
     s.robotX = robotX.data();
     s.robotY = robotY.data();
     s.robotCount = static_cast<int>(robotX.size());
-    s.robotGrid = &robotGrid;
+    s.robotCells = &robotGrid;
     s.tokenX = tokenX.data();
     s.tokenY = tokenY.data();
     s.tokenType = tokenType.data();
     s.tokenCount = static_cast<int>(tokenX.size());
-    s.tokenGrid = &tokenGrid;
+    s.tokenCells = &tokenGrid;
     return s;
   }
 };

@@ -27,9 +27,9 @@ Arena columnArena(int width, int height, int wallFrom) {
 struct HandScene {
   std::vector<float> robotX, robotY, tokenX, tokenY;
   std::vector<int32_t> tokenType;
-  UniformGrid robotGrid{400, 300, 32}, tokenGrid{400, 300, 32};
+  CircleGrid robotGrid{400, 300, 32, 16}, tokenGrid{400, 300, 32, 4};
   RayScene scene() {
-    robotGrid.rebuild(robotX.data(), robotY.data(), static_cast<int>(robotX.size()));
+    robotGrid.moveAll(robotX.data(), robotY.data(), static_cast<int>(robotX.size()));
     tokenGrid.clear();
     for (size_t i = 0; i < tokenX.size(); ++i) {
       tokenGrid.insert(static_cast<int32_t>(i), tokenX[i], tokenY[i]);
@@ -38,12 +38,12 @@ struct HandScene {
     s.robotX = robotX.data();
     s.robotY = robotY.data();
     s.robotCount = static_cast<int>(robotX.size());
-    s.robotGrid = &robotGrid;
+    s.robotCells = &robotGrid;
     s.tokenX = tokenX.data();
     s.tokenY = tokenY.data();
     s.tokenType = tokenType.data();
     s.tokenCount = static_cast<int>(tokenX.size());
-    s.tokenGrid = &tokenGrid;
+    s.tokenCells = &tokenGrid;
     return s;
   }
 };
@@ -238,8 +238,8 @@ TEST(RayCaster, AgreesWithReferenceWithoutGrids) {
       Arena::load(std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data/arena_small.png", 256, 256);
   const RandomWorld world(arena, 10, 150, 2, 32, 31);
   RayScene scene = world.scene();
-  scene.robotGrid = nullptr;
-  scene.tokenGrid = nullptr;
+  scene.robotCells = nullptr;
+  scene.tokenCells = nullptr;
   compareRandomRays(arena, scene, 5000, 3);
 }
 

@@ -8,7 +8,7 @@
 #include "sense/ray_caster.h"
 #include "swarmsim/rng.h"
 #include "world/arena.h"
-#include "world/grid.h"
+#include "world/circle_grid.h"
 
 namespace swarmsim::testing {
 
@@ -17,15 +17,15 @@ namespace swarmsim::testing {
 struct RandomWorld {
   std::vector<float> robotX, robotY, tokenX, tokenY;
   std::vector<int32_t> tokenType;
-  UniformGrid robotGrid, tokenGrid;
+  CircleGrid robotGrid, tokenGrid;
   float robotRadius = 16, tokenRadius = 4;
 
   RandomWorld(const Arena& arena, int robots, int tokens, int types, float cellSize,
               uint64_t seed) {
     Rng rng(seed);
     const float w = static_cast<float>(arena.width()), h = static_cast<float>(arena.height());
-    robotGrid.reset(w, h, cellSize);
-    tokenGrid.reset(w, h, cellSize);
+    robotGrid.reset(w, h, cellSize, robotRadius);
+    tokenGrid.reset(w, h, cellSize, tokenRadius);
     auto overlaps = [&](float x, float y, float r) {
       for (size_t i = 0; i < robotX.size(); ++i) {
         if (std::hypot(robotX[i] - x, robotY[i] - y) < robotRadius + r) return true;
@@ -47,7 +47,7 @@ struct RandomWorld {
         break;
       }
     }
-    robotGrid.rebuild(robotX.data(), robotY.data(), static_cast<int>(robotX.size()));
+    robotGrid.moveAll(robotX.data(), robotY.data(), static_cast<int>(robotX.size()));
     for (int i = 0; i < tokens; ++i) {
       for (int attempt = 0; attempt < 10000; ++attempt) {
         const float x = static_cast<float>(rng.uniform() * w);
@@ -69,13 +69,13 @@ struct RandomWorld {
     s.robotY = robotY.data();
     s.robotCount = static_cast<int>(robotX.size());
     s.robotRadius = robotRadius;
-    s.robotGrid = &robotGrid;
+    s.robotCells = &robotGrid;
     s.tokenX = tokenX.data();
     s.tokenY = tokenY.data();
     s.tokenType = tokenType.data();
     s.tokenCount = static_cast<int>(tokenX.size());
     s.tokenRadius = tokenRadius;
-    s.tokenGrid = &tokenGrid;
+    s.tokenCells = &tokenGrid;
     return s;
   }
 };
