@@ -13,7 +13,8 @@ namespace {
 constexpr int kPlacementAttemptsPerObject = 20000;
 // random sequential packing of discs jams near 55% of the area: above this, refuse at once
 constexpr double kMaxRobotAreaFraction = 0.5;
-// the cell of the ray-casting grids, in px (measured: 32 beats 16 and 64 on the study world)
+// the cell of the ray-casting grids, in px (callgrind on wander 2x1150: 16 px costs 16% more
+// instructions per ray than 32 px; 24 px about the same as 32)
 constexpr float kRayCellSize = 32.0f;
 
 }  // namespace
