@@ -95,8 +95,19 @@ void Simulation::finish() {
 void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const {
   out.clear();
   const auto& r = world_.robots();
+  // the grid of this iteration's positions, in cells of the query radius
+  if (neighbourGridIteration_ != world_.iteration() || neighbourGridRadius_ != radius) {
+    if (neighbourGridRadius_ != radius) {
+      neighbourGrid_.reset(static_cast<float>(params_.width),
+                           static_cast<float>(params_.height),
+                           std::max(radius, params_.robotRadius));
+    }
+    neighbourGrid_.rebuild(r.x.data(), r.y.data(), params_.robotCount);
+    neighbourGridIteration_ = world_.iteration();
+    neighbourGridRadius_ = radius;
+  }
   const float x = r.x[robot], y = r.y[robot], r2 = radius * radius;
-  world_.robotGrid().forEachCandidate(x, y, radius, [&](int32_t j) {
+  neighbourGrid_.forEachCandidate(x, y, radius, [&](int32_t j) {
     if (j == robot) return;
     const float dx = r.x[j] - x, dy = r.y[j] - y;
     if (dx * dx + dy * dy <= r2) out.push_back(j);

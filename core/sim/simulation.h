@@ -57,6 +57,11 @@ class Simulation final : public WorldView {
   std::vector<std::unique_ptr<Controller>> controllers_;
   std::vector<Observer*> observers_;
   ThreadPool pool_;
+  // robot centres in cells as large as the last neighbour query's radius (a communication
+  // range spans 3x3 cells instead of 9x9 body-sized ones), rebuilt once per iteration
+  mutable UniformGrid neighbourGrid_;
+  mutable int64_t neighbourGridIteration_ = -1;
+  mutable float neighbourGridRadius_ = 0;
 };
 
 }  // namespace swarmsim

@@ -73,6 +73,34 @@ TEST(Simulation, ThreadCountDoesNotChangeTheResult) {
   EXPECT_EQ(one, with(3));
 }
 
+TEST(Simulation, NeighboursMatchBruteForceAtAnyRadius) {
+  const PluginRegistry registry({SWARMSIM_PLUGIN_DIR});
+  const Experiment e = loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties",
+                                      {"gSnapshots=false", "gWanderCsv=false"}, registry);
+  const Arena arena = Arena::load(e.params.environmentImage, e.params.width, e.params.height);
+  TempDir dir;
+  RunDirectory out(dir.path);
+  Simulation sim(e.config, e.params, arena, *e.plugin.descriptor, out);
+  sim.start();
+  std::vector<int> got;
+  for (int it = 0; it < 300; ++it) {
+    sim.step();
+    if (it % 100 != 0) continue;
+    // the radii alternate so the grid is rebuilt for each
+    for (float radius : {128.0f, 40.0f, 300.0f}) {
+      for (int i = 0; i < sim.robotCount(); ++i) {
+        sim.neighbors(i, radius, got);
+        std::vector<int> expected;
+        for (int j = 0; j < sim.robotCount(); ++j) {
+          const float dx = sim.x()[j] - sim.x()[i], dy = sim.y()[j] - sim.y()[i];
+          if (j != i && dx * dx + dy * dy <= radius * radius) expected.push_back(j);
+        }
+        ASSERT_EQ(got, expected) << "robot " << i << " radius " << radius;
+      }
+    }
+  }
+}
+
 TEST(Simulation, EpochHooksAndRunDirectoryFiles) {
   const PluginRegistry registry({SWARMSIM_PLUGIN_DIR});
   const Experiment e = loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties",
