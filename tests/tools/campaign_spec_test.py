@@ -186,11 +186,18 @@ class RepositorySpecsTest(unittest.TestCase):
     # the miniature is a subset of the same experiment files
     def test_gecco2017_mini(self):
         mini = load_spec(REPO / "prj" / "gecco2017" / "mini.toml")
-        self.assertEqual(len(mini.experiments), 4)
+        self.assertEqual(len(mini.experiments), 8)
         self.assertEqual(mini.seeds, (1, 2))
-        self.assertEqual(mini.iterations, 3000)
+        self.assertEqual(mini.iterations, 10000)
         full = {e.properties for e in load_spec(REPO / "prj" / "gecco2017" / "campaign.toml").experiments}
         self.assertTrue({e.properties for e in mini.experiments} <= full)
+
+    # the quick version covers the whole design with few seeds and iterations
+    def test_gecco2017_quick(self):
+        quick = load_spec(REPO / "prj" / "gecco2017" / "quick.toml")
+        self.assertEqual(len(quick.experiments), 36)
+        self.assertEqual(quick.seeds, (1, 2, 3))
+        self.assertEqual(quick.iterations, 20000)
 
 
 if __name__ == "__main__":
