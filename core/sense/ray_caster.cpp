@@ -1,6 +1,8 @@
 // ray_caster.cpp — the fast ray caster: grid walks for circles, sphere tracing for walls.
 #include "sense/ray_caster.h"
 
+#include "sense/nearest_hit.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,19 +14,7 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 // sphere steps shorter than this many px are replaced by exact pixel steps
 constexpr int kShortestSphereStep = 2;
 
-// the nearest hit so far; rank orders ties: wall 0, robot 1, token 2, nothing 3
-struct Nearest {
-  float t;
-  int rank = 3;
-  int32_t index = -1;
-  void offer(float at, int kindRank, int32_t i) {
-    if (at < t || (at == t && (kindRank < rank || (kindRank == rank && i < index)))) {
-      t = at;
-      rank = kindRank;
-      index = i;
-    }
-  }
-};
+using Nearest = NearestHit<float>;
 
 // one ray against discs of one radius
 struct DiscTest {

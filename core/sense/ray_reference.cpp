@@ -4,6 +4,8 @@
 
 #include "sense/ray_caster.h"
 
+#include "sense/nearest_hit.h"
+
 namespace swarmsim {
 namespace {
 
@@ -51,19 +53,7 @@ double discDistance(double ox, double oy, double dx, double dy, double cx, doubl
   return outside / (along + std::sqrt(disc));  // = along - sqrt(disc), without cancellation
 }
 
-// the nearest hit so far; rank orders ties: wall 0, robot 1, token 2, nothing 3
-struct Nearest {
-  double t;
-  int rank = 3;
-  int32_t index = -1;
-  void offer(double at, int kindRank, int32_t i) {
-    if (at < t || (at == t && (kindRank < rank || (kindRank == rank && i < index)))) {
-      t = at;
-      rank = kindRank;
-      index = i;
-    }
-  }
-};
+using Nearest = NearestHit<double>;
 
 }  // namespace
 
