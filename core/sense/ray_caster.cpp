@@ -63,14 +63,15 @@ void walkCells(const CircleGrid& tokens, const CircleGrid& robots, const DiscTes
     // a hit no further than this cell's exit cannot be beaten by a later cell
     const float exit = std::min(nextX, nextY);
     if (best.t <= exit) return;
-    if (nextX < nextY) {
-      cx += sx;
-      nextX += stepX;
-      if (cx < 0 || cx >= nx) return;
-    } else {
-      cy += sy;
-      nextY += stepY;
-      if (cy < 0 || cy >= ny) return;
+    // the next cell, chosen without a branch (the choice is a coin flip to the predictor)
+    const bool alongX = nextX < nextY;
+    cx += alongX ? sx : 0;
+    cy += alongX ? 0 : sy;
+    nextX += alongX ? stepX : 0.0f;
+    nextY += alongX ? 0.0f : stepY;
+    if (static_cast<unsigned>(cx) >= static_cast<unsigned>(nx) ||
+        static_cast<unsigned>(cy) >= static_cast<unsigned>(ny)) {
+      return;
     }
   }
 }
