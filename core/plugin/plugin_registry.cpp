@@ -102,6 +102,12 @@ std::vector<PluginInfo> PluginRegistry::list() const {
   return found;
 }
 
+std::string PluginRegistry::namesFound() const {
+  std::string names;
+  for (const auto& p : list()) names += (names.empty() ? "" : ", ") + p.name;
+  return names.empty() ? std::string("none") : names;
+}
+
 PluginInfo PluginRegistry::load(const std::string& name, const std::string& where) const {
   for (const auto& folder : folders_) {
     const fs::path file = folder / (name + ".so");
@@ -114,12 +120,7 @@ PluginInfo PluginRegistry::load(const std::string& name, const std::string& wher
     }
     return info;
   }
-  std::vector<std::string> names;
-  for (const auto& p : list()) names.push_back(p.name);
-  std::string foundText;
-  for (const auto& n : names) foundText += (foundText.empty() ? "" : ", ") + n;
-  throw ConfigError(where + ": unknown plugin '" + name + "' (found: " +
-                    (foundText.empty() ? "none" : foundText) +
+  throw ConfigError(where + ": unknown plugin '" + name + "' (found: " + namesFound() +
                     "; searched: " + joinPaths(folders_) + ")");
 }
 

@@ -27,6 +27,8 @@ class PluginRegistry {
   const std::vector<std::filesystem::path>& folders() const { return folders_; }
   // every plugin found, first folder first; a name found twice keeps the first
   std::vector<PluginInfo> list() const;
+  // the names list() finds, as "a, b" ("none" when there are none)
+  std::string namesFound() const;
   // the plugin NAME (file NAME.so in the first folder holding it); throws ConfigError
   // "CONTEXT: unknown plugin 'x' (found: a, b; searched: /p, /q)" when there is none
   PluginInfo load(const std::string& name, const std::string& context) const;

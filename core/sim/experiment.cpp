@@ -28,37 +28,35 @@ std::atomic<int> interruptSignal{0};
 
 extern "C" void onInterrupt(int sig) { interruptSignal.store(sig); }
 
-// the output folder must be new or empty (or --force): checked before anything is written
-void checkOutDir(const fs::path& dir, bool force) {
-  std::error_code ec;
-  if (!fs::exists(dir, ec)) return;
-  if (!fs::is_directory(dir, ec)) {
-    throw ConfigError(dir.string() + ": --out exists and is not a directory");
-  }
-  if (!fs::is_empty(dir, ec) && !force) {
-    throw ConfigError(dir.string() +
-                      ": --out directory is not empty (use --force to replace its contents)");
-  }
-}
-
-// an image named by a Path key; errors say which key and where it was set
-Arena loadImage(const Experiment& e, const std::string& key) {
+// F(file) on the image named by a Path key; errors say which key and where it was set
+template <class F>
+auto withImage(const Experiment& e, const std::string& key, F&& f) {
   const SourceLocation& where = e.config.where(key);
   const fs::path file = e.config.getPath(key);
   if (file.empty()) {
     throw ConfigError(where.str() + ": key '" + key + "': value is empty; expected a PNG file");
   }
   try {
-    return Arena::load(file, e.params.width, e.params.height);
+    return f(file);
   } catch (const ConfigError& err) {
     throw ConfigError(where.str() + ": key '" + key + "': " + err.what());
   }
 }
 
-// --out must be creatable: its nearest existing ancestor is a writable directory, and --force
-// never wipes the folder we stand in or the experiment's own files
-void checkOutLocation(const fs::path& dir, bool force, const fs::path& properties) {
+// --out, checked before anything is written: an existing one must be an empty directory (or
+// --force, which never wipes the folder we stand in or the experiment's own files); a new one
+// must be creatable: its nearest existing ancestor is a writable directory
+void checkOutDir(const fs::path& dir, bool force, const fs::path& properties) {
   std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) {
+      throw ConfigError(dir.string() + ": --out exists and is not a directory");
+    }
+    if (!fs::is_empty(dir, ec) && !force) {
+      throw ConfigError(dir.string() +
+                        ": --out directory is not empty (use --force to replace its contents)");
+    }
+  }
   const fs::path absolute = fs::absolute(dir).lexically_normal();
   fs::path ancestor = absolute;
   while (!ancestor.empty() && !fs::exists(ancestor, ec)) ancestor = ancestor.parent_path();
@@ -108,12 +106,7 @@ Experiment loadExperiment(const fs::path& file, const std::vector<std::string>& 
   if (!controller) {
     throw ConfigError(file.string() +
                       ": missing required key 'gController' (the controller plugin; found: " +
-                      [&] {
-                        std::string names;
-                        for (const auto& p : plugins.list()) names += (names.empty() ? "" : ", ") + p.name;
-                        return names.empty() ? std::string("none") : names;
-                      }() +
-                      ")");
+                      plugins.namesFound() + ")");
   }
   e.plugin = plugins.load(controller->value, controller->where.str() + ": key 'gController'");
   e.schema.add(e.plugin.descriptor->keys());
@@ -143,12 +136,18 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
   try {
     e = std::make_unique<Experiment>(loadExperiment(request.properties, request.overrides, plugins));
     drawSeedIfUnset(*e);
-    arena = std::make_unique<Arena>(loadImage(*e, "gEnvironmentImageFilename"));
-    if (!e->params.backgroundImage.empty()) loadImage(*e, "gBackgroundImageFilename");
+    const int w = e->params.width, h = e->params.height;
+    arena = withImage(*e, "gEnvironmentImageFilename", [&](const fs::path& file) {
+      return std::make_unique<Arena>(Arena::load(file, w, h));
+    });
+    // the background is only drawn: its size is checked, no arena is built from it
+    if (!e->params.backgroundImage.empty()) {
+      withImage(*e, "gBackgroundImageFilename",
+                [&](const fs::path& file) { Arena::checkImage(file, w, h); });
+    }
     outDir = request.outDir.empty() ? defaultRunDir(e->plugin.name, e->params.seed)
                                     : request.outDir;
-    checkOutDir(outDir, request.force);
-    checkOutLocation(outDir, request.force, request.properties);
+    checkOutDir(outDir, request.force, request.properties);
   } catch (const ConfigError& err) {
     std::cerr << "swarmsim: " << err.what() << "\n";
     return 2;

@@ -82,17 +82,20 @@ Arena Arena::fromWalls(int width, int height, std::vector<uint8_t> walls) {
   return arena;
 }
 
-Arena Arena::load(const std::filesystem::path& image, int width, int height) {
+namespace {
+
+using SurfacePtr = std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)>;
+
+// the decoded image, after checking it exists, decodes and is WIDTH x HEIGHT
+SurfacePtr loadImageOfSize(const std::filesystem::path& image, int width, int height) {
   const std::string file = image.string();
   const std::string expected = sizeText(width, height) + " (gScreenWidth x gScreenHeight)";
   // the file must exist and be a regular file
   std::error_code ec;
   if (!std::filesystem::is_regular_file(image, ec)) {
-    throw ConfigError(file + ": no such file, expected an environment image (PNG) of " + expected +
-                      " px");
+    throw ConfigError(file + ": no such file, expected a PNG image of " + expected + " px");
   }
   // decode with SDL2_image (no SDL subsystem needs initialising for that)
-  using SurfacePtr = std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)>;
   SurfacePtr loaded(IMG_Load(file.c_str()), &SDL_FreeSurface);
   if (!loaded) {
     throw ConfigError(file + ": cannot read image: " + oneLine(IMG_GetError()));
@@ -101,6 +104,18 @@ Arena Arena::load(const std::filesystem::path& image, int width, int height) {
     throw ConfigError(file + ": image is " + sizeText(loaded->w, loaded->h) + " px, expected " +
                       expected);
   }
+  return loaded;
+}
+
+}  // namespace
+
+void Arena::checkImage(const std::filesystem::path& image, int width, int height) {
+  loadImageOfSize(image, width, height);
+}
+
+Arena Arena::load(const std::filesystem::path& image, int width, int height) {
+  const std::string file = image.string();
+  SurfacePtr loaded = loadImageOfSize(image, width, height);
   // read pixels in one known layout: bytes R, G, B, A
   SurfacePtr rgba(SDL_ConvertSurfaceFormat(loaded.get(), SDL_PIXELFORMAT_RGBA32, 0),
                   &SDL_FreeSurface);

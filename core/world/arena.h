@@ -20,6 +20,8 @@ class Arena {
   // loads an environment image with SDL2_image; throws ConfigError when the file is missing,
   // unreadable, or not WIDTH x HEIGHT ("<file>: image is 800x600 px, expected 1024x1024 ...")
   static Arena load(const std::filesystem::path& image, int width, int height);
+  // the same checks without building an arena (for images only drawn, like a background)
+  static void checkImage(const std::filesystem::path& image, int width, int height);
   // from a bitmap (row-major, nonzero = wall), for tests and generated arenas; throws
   // ConfigError when the sizes do not agree
   static Arena fromWalls(int width, int height, std::vector<uint8_t> walls);
