@@ -2,6 +2,7 @@
 #include "world/world.h"
 
 #include <cmath>
+#include <numbers>
 #include <cstring>
 #include <string>
 
@@ -39,7 +40,7 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   robots_.rng.reserve(n);
   for (int i = 0; i < n; ++i) robots_.rng.push_back(Rng::stream(seed, StreamKind::Robot, i));
   for (const RaySpec& ray : params.rays) {
-    const double a = ray.angleDeg * 3.14159265358979323846 / 180.0;
+    const double a = ray.angleDeg * std::numbers::pi / 180.0;
     rayCos_.push_back(static_cast<float>(std::cos(a)));
     raySin_.push_back(static_cast<float>(std::sin(a)));
   }
@@ -47,10 +48,9 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   oldY_.resize(n);
   moved_.resize(n);
   revert_.resize(n);
-  // grids: robots binned at a cell of one diameter; tokens at 32 px
+  // grids: robot centres binned at a cell of one diameter; discs for rays at 32 px
   const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
   robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));
-  tokenGrid_.reset(w, h, 32.0f);
   robotCells_.reset(w, h, kRayCellSize, params.robotRadius);
   tokenCells_.reset(w, h, kRayCellSize, params.tokenRadius);
   placeRobots();
@@ -83,7 +83,7 @@ void World::placeRobots() {
   // the bodies alone would cover more free space than random placement can fill
   size_t freePixels = 0;
   for (uint8_t wall : arena_.walls()) freePixels += wall ? 0 : 1;
-  const double bodyArea = static_cast<double>(n) * 3.14159265358979 * r * r;
+  const double bodyArea = static_cast<double>(n) * std::numbers::pi * r * r;
   if (bodyArea > kMaxRobotAreaFraction * static_cast<double>(freePixels)) {
     throw tooFull(0, "their bodies need " + formatNumber(std::round(bodyArea)) + " of " +
                          std::to_string(freePixels) + " free px; ");
@@ -118,7 +118,7 @@ bool World::tokenSpotFree(float x, float y) const {
   const float rt = params_.tokenRadius, rr = params_.robotRadius;
   if (arena_.clearance(x, y) < rt) return false;
   bool free = true;
-  tokenGrid_.forEachCandidate(x, y, 2 * rt, [&](int32_t j) {
+  tokenCells_.forEachCandidate(x, y, 2 * rt, [&](int32_t j) {
     const float dx = tokens_.x[j] - x, dy = tokens_.y[j] - y;
     if (dx * dx + dy * dy < 4 * rt * rt) free = false;
   });
@@ -140,7 +140,6 @@ void World::placeToken(int32_t index) {
     tokens_.y[index] = y;
     tokens_.alive[index] = 1;
     ++liveByType_[tokens_.type[index]];
-    tokenGrid_.insert(index, x, y);
     tokenCells_.insert(index, x, y);
     return;
   }

@@ -53,8 +53,6 @@ class World {
   RobotArrays& robots() { return robots_; }
   const RobotArrays& robots() const { return robots_; }
   const TokenArrays& tokens() const { return tokens_; }
-  const UniformGrid& robotGrid() const { return robotGrid_; }
-  const UniformGrid& tokenGrid() const { return tokenGrid_; }
   int liveTokens(int type) const { return liveByType_[type]; }
 
   // sense: robots [begin, end) cast their rays against the state at this iteration
@@ -88,10 +86,9 @@ class World {
   TokenArrays tokens_;
   std::vector<int> liveByType_;
   std::deque<PendingRespawn> respawns_;
-  UniformGrid robotGrid_;  // centres: neighbours, overlaps
-  UniformGrid tokenGrid_;
-  CircleGrid robotCells_;  // discs by every cell they overlap: ray casting
-  CircleGrid tokenCells_;
+  UniformGrid robotGrid_;  // robot centres: overlaps while moving and placing tokens
+  CircleGrid robotCells_;  // discs in every cell they overlap: rays
+  CircleGrid tokenCells_;  // live tokens likewise: rays, consumption and placement
   // per ray of the layout: cos and sin of its angle to the heading
   std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)

@@ -94,7 +94,8 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
   for (int i = 0; i < n; ++i) {
     if (!moved_[i]) continue;
     const float x = robots_.x[i], y = robots_.y[i];
-    tokenGrid_.forEachCandidate(x, y, reach, [&](int32_t t) {
+    // (a token may come from several cells: duplicate claims are merged below)
+    tokenCells_.forEachCandidate(x, y, reach, [&](int32_t t) {
       const float dx = tokens_.x[t] - x, dy = tokens_.y[t] - y;
       const float d2 = dx * dx + dy * dy;
       if (d2 < reach * reach) claims_.push_back({t, d2, i});
@@ -119,7 +120,6 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
     const double value = params_.tokenValueAt(type, iteration_);
     tokens_.alive[c.token] = 0;
     --liveByType_[type];
-    tokenGrid_.remove(c.token);
     tokenCells_.remove(c.token);
     respawns_.push_back({iteration_ + params_.respawnDelay, c.token});
     robots_.energy[c.robot] += value;
