@@ -13,6 +13,8 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 // sphere steps shorter than this many px are replaced by exact pixel steps
 constexpr int kShortestSphereStep = 2;
+// block steps up to this many px are replaced by the pixel's own step
+constexpr int kSmallestBlockStep = 8;
 
 using Nearest = NearestHit<float>;
 
@@ -24,16 +26,18 @@ struct DiscTest {
   // offers the disc centred at (cx, cy) with id I to BEST when the ray hits it before BEST
   void operator()(float cx, float cy, int32_t i, Nearest& best) const {
     const float fx = cx - ox, fy = cy - oy;
+    // the squared half-chord from the cross product, which keeps its precision at grazing
+    const float across = fx * dy - fy * dx;
+    const float disc = radius2 - across * across;
+    const float outside = fx * fx + fy * fy - radius2;
+    // the line misses the disc and the origin is outside it (most discs of a cell)
+    if (disc < 0 && outside > 0) return;
     const float along = fx * dx + fy * dy;
     // entirely behind the origin, or cannot come before the nearest hit
     if (along + radius < 0 || along - radius > best.t) return;
-    const float outside = fx * fx + fy * fy - radius2;
     float t = 0;
     if (outside > 0) {
-      // the squared half-chord from the cross product, which keeps its precision at grazing
-      const float across = fx * dy - fy * dx;
-      const float disc = radius2 - across * across;
-      if (along <= 0 || disc < 0) return;
+      if (along <= 0) return;
       t = outside / (along + std::sqrt(disc));  // along - sqrt(disc) without cancellation
     }
     best.offer(t, rank, i);
@@ -56,8 +60,9 @@ void walkCells(const CircleGrid& tokens, const CircleGrid& robots, const DiscTes
   const float stepY = dy == 0 ? kInf : cell / std::abs(dy);
   for (;;) {
     // the discs of this cell
-    for (const CircleGrid::Entry& e : tokens.cell(cx, cy)) tokenTest(e.x, e.y, e.id, best);
-    for (const CircleGrid::Entry& e : robots.cell(cx, cy)) {
+    const int c = cy * nx + cx;
+    for (const CircleGrid::Entry& e : tokens.cellAt(c)) tokenTest(e.x, e.y, e.id, best);
+    for (const CircleGrid::Entry& e : robots.cellAt(c)) {
       if (e.id != ignoreRobot) robotTest(e.x, e.y, e.id, best);
     }
     // a hit no further than this cell's exit cannot be beaten by a later cell
@@ -82,6 +87,8 @@ RayCaster::RayCaster(const Arena& arena, float maxRange) : arena_(arena), maxRan
 
 float RayCaster::castWalls(float ox, float oy, float dx, float dy, float limit) const {
   const uint8_t* steps = arena_.stepMap();
+  const uint8_t* blocks = arena_.blockStepMap();
+  const int blocksX = arena_.blocksX();
   const int width = arena_.width(), height = arena_.height();
   const float w = static_cast<float>(width), h = static_cast<float>(height);
   float t = 0;
@@ -90,24 +97,27 @@ float RayCaster::castWalls(float ox, float oy, float dx, float dy, float limit) 
     // the pixel holding the current point: outside the image is wall
     if (!(px >= 0 && py >= 0 && px < w && py < h)) return t;
     int ix = static_cast<int>(px), iy = static_cast<int>(py);
-    int step = steps[iy * width + ix];
+    // far from walls the block's step will do, from a map small enough to stay in cache;
+    // nearer, the pixel's own
+    int step = blocks[(iy >> Arena::kBlockShift) * blocksX + (ix >> Arena::kBlockShift)];
+    if (step <= kSmallestBlockStep) step = steps[iy * width + ix];
     if (step == 0) return t;
     if (step <= kShortestSphereStep) {
-      // near a wall: exact pixel steps, distances measured from the origin
+      // near a wall: exact pixel steps, each crossing computed from the origin (so the answer
+      // does not depend on where the sphere steps ended)
       const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
-      float nextX = dx == 0 ? kInf : (static_cast<float>(dx > 0 ? ix + 1 : ix) - ox) / dx;
-      float nextY = dy == 0 ? kInf : (static_cast<float>(dy > 0 ? iy + 1 : iy) - oy) / dy;
-      const float deltaX = dx == 0 ? kInf : 1 / std::abs(dx);
-      const float deltaY = dy == 0 ? kInf : 1 / std::abs(dy);
+      const int ex = dx > 0 ? 1 : 0, ey = dy > 0 ? 1 : 0;
+      float nextX = dx == 0 ? kInf : (static_cast<float>(ix + ex) - ox) / dx;
+      float nextY = dy == 0 ? kInf : (static_cast<float>(iy + ey) - oy) / dy;
       do {
         if (nextX <= nextY) {
           t = nextX;
           ix += sx;
-          nextX += deltaX;
+          nextX = (static_cast<float>(ix + ex) - ox) / dx;
         } else {
           t = nextY;
           iy += sy;
-          nextY += deltaY;
+          nextY = (static_cast<float>(iy + ey) - oy) / dy;
         }
         if (t > limit) return -1;
         if (ix < 0 || iy < 0 || ix >= width || iy >= height) return t;

@@ -194,6 +194,32 @@ void Arena::derive() {
       steps_[p] = static_cast<uint8_t>(1 + static_cast<int>(radius));
     }
   }
+  // per block (the last ones may be cut by the image edge)
+  blocksX_ = (width_ + kBlockSize - 1) >> kBlockShift;
+  blocksY_ = (height_ + kBlockSize - 1) >> kBlockShift;
+  blockSteps_.assign(static_cast<size_t>(blocksX_) * blocksY_, 255);
+  blockClearance_.assign(blockSteps_.size(), std::numeric_limits<float>::infinity());
+  for (int j = 0; j < height_; ++j) {
+    for (int i = 0; i < width_; ++i) {
+      uint8_t& block = blockSteps_[(j >> kBlockShift) * blocksX_ + (i >> kBlockShift)];
+      block = std::min(block, steps_[static_cast<size_t>(j) * width_ + i]);
+    }
+  }
+  // clearance() at a point of a block reads a lattice point a = round(2x), b = round(2y) of
+  // the block's closed lattice range and subtracts at most sqrt(2)/4 px (bounded here by
+  // 0.36) and the margin; a block holding a wall pixel has 0
+  for (int by = 0; by < blocksY_; ++by) {
+    for (int bx = 0; bx < blocksX_; ++bx) {
+      const int a0 = 2 * (bx << kBlockShift), a1 = std::min(2 * width_, a0 + 2 * kBlockSize);
+      const int b0 = 2 * (by << kBlockShift), b1 = std::min(2 * height_, b0 + 2 * kBlockSize);
+      float least = std::numeric_limits<float>::infinity();
+      for (int b = b0; b <= b1; ++b)
+        for (int a = a0; a <= a1; ++a) least = std::min(least, lattice_[static_cast<size_t>(b) * nx + a]);
+      const bool walled = blockSteps_[by * blocksX_ + bx] == 0;
+      blockClearance_[by * blocksX_ + bx] =
+          walled ? 0.0f : std::max(0.0f, least - 0.36f - 2 * kClearanceMargin);
+    }
+  }
 }
 
 float Arena::clearance(float x, float y) const {

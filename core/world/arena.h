@@ -36,11 +36,27 @@ class Arena {
   // the exact value and never more than it (so clearance(p) >= r means a circle of radius r - 1
   // at p touches no wall). 0 inside a wall. Used for collisions and sphere-traced rays.
   float clearance(float x, float y) const;
+  // clearance(x, y) >= r, answered from a small per-block map where the whole block is clear
+  // enough (the common case, which then leaves the large lattice alone)
+  bool clearanceAtLeast(float x, float y, float r) const {
+    if (x >= 0 && y >= 0 && x < static_cast<float>(width_) && y < static_cast<float>(height_)) {
+      const int block = (static_cast<int>(y) >> kBlockShift) * blocksX_ +
+                        (static_cast<int>(x) >> kBlockShift);
+      if (blockClearance_[block] >= r) return true;
+    }
+    return clearance(x, y) >= r;
+  }
 
   // per pixel of the image: 0 for a wall pixel, else 1 + a whole number of px s such that the
   // disc of radius s around any point of the pixel square holds no wall (s capped at 254).
   // Row-major, width x height; index y * width + x for 0 <= x < width, 0 <= y < height.
   const uint8_t* stepMap() const { return steps_.data(); }
+  // the same per block of kBlockSize x kBlockSize pixels: the smallest step of its pixels (so
+  // the free radius valid at every point of the block), row-major with blocksX() per row
+  static constexpr int kBlockShift = 4;
+  static constexpr int kBlockSize = 1 << kBlockShift;
+  int blocksX() const { return blocksX_; }
+  const uint8_t* blockStepMap() const { return blockSteps_.data(); }
 
  private:
   void derive();  // fills lattice_ and steps_ from walls_
@@ -51,6 +67,10 @@ class Arena {
   // to the nearest wall pixel square; row-major with (2 width + 1) entries per row
   std::vector<float> lattice_;
   std::vector<uint8_t> steps_;
+  // per block: the smallest step, and a lower bound of clearance() over the block
+  int blocksX_ = 0, blocksY_ = 0;
+  std::vector<uint8_t> blockSteps_;
+  std::vector<float> blockClearance_;
 };
 
 }  // namespace swarmsim

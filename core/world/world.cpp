@@ -97,7 +97,7 @@ void World::placeRobots() {
       }
       const float x = static_cast<float>(placementRng_.uniform(r, static_cast<double>(params_.width) - r));
       const float y = static_cast<float>(placementRng_.uniform(r, static_cast<double>(params_.height) - r));
-      if (arena_.clearance(x, y) < r) continue;
+      if (!arena_.clearanceAtLeast(x, y, r)) continue;
       bool free = true;
       placed.forEachCandidate(x, y, 2 * r, [&](int32_t j) {
         const float dx = robots_.x[j] - x, dy = robots_.y[j] - y;
@@ -116,7 +116,7 @@ void World::placeRobots() {
 bool World::tokenSpotFree(float x, float y) const {
   // not on a wall, not overlapping a live token, not under a robot
   const float rt = params_.tokenRadius, rr = params_.robotRadius;
-  if (arena_.clearance(x, y) < rt) return false;
+  if (!arena_.clearanceAtLeast(x, y, rt)) return false;
   bool free = true;
   tokenCells_.forEachCandidate(x, y, 2 * rt, [&](int32_t j) {
     const float dx = tokens_.x[j] - x, dy = tokens_.y[j] - y;

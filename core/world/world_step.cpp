@@ -52,7 +52,7 @@ void World::move() {
     const double h = heading * kDegToRad;
     const float nx = robots_.x[i] + v * static_cast<float>(std::cos(h));
     const float ny = robots_.y[i] + v * static_cast<float>(std::sin(h));
-    if (arena_.clearance(nx, ny) < r) continue;
+    if (!arena_.clearanceAtLeast(nx, ny, r)) continue;
     robots_.x[i] = nx;
     robots_.y[i] = ny;
     moved_[i] = 1;

@@ -136,6 +136,38 @@ TEST(Arena, StepMapRadiusIsFreeOverTheWholePixel) {
   }
 }
 
+TEST(Arena, BlockStepIsTheSmallestPixelStepOfItsBlock) {
+  // 70 x 50: the last block column and row are cut by the image edge
+  const Arena arena = randomArena(70, 50, 0.002, 8);
+  const int size = Arena::kBlockSize;
+  for (int by = 0; by * size < arena.height(); ++by) {
+    for (int bx = 0; bx * size < arena.width(); ++bx) {
+      int least = 255;
+      for (int j = by * size; j < std::min(arena.height(), (by + 1) * size); ++j)
+        for (int i = bx * size; i < std::min(arena.width(), (bx + 1) * size); ++i)
+          least = std::min<int>(least, arena.stepMap()[j * arena.width() + i]);
+      ASSERT_EQ(arena.blockStepMap()[by * arena.blocksX() + bx], least) << bx << "," << by;
+    }
+  }
+}
+
+TEST(Arena, ClearanceAtLeastAgreesWithClearanceEverywhere) {
+  // open space (the block map answers) and cluttered space (the lattice answers)
+  for (const double fraction : {0.0005, 0.02}) {
+    const Arena arena = randomArena(200, 150, fraction, 21);
+    Rng rng(4);
+    int fromBlocks = 0;
+    for (int k = 0; k < 40000; ++k) {
+      const float x = static_cast<float>(rng.uniform(-2, 202)), y = static_cast<float>(rng.uniform(-2, 152));
+      const float r = static_cast<float>(rng.uniform(0, 40));
+      const bool fast = arena.clearanceAtLeast(x, y, r);
+      ASSERT_EQ(fast, arena.clearance(x, y) >= r) << x << "," << y << " r " << r;
+      fromBlocks += fast ? 1 : 0;
+    }
+    EXPECT_GT(fromBlocks, 1000);
+  }
+}
+
 TEST(Arena, LoadsTheSmallArenaWithItsBorder) {
   const Arena arena = Arena::load(fs::path(SWARMSIM_SOURCE_DIR) / "data/arena_small.png", 256, 256);
   ASSERT_EQ(arena.width(), 256);
