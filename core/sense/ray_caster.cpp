@@ -7,6 +7,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace swarmsim {
 namespace {
 
@@ -44,15 +48,95 @@ struct DiscTest {
   }
 };
 
+// the ray's origin, direction and ignored robot, once per lane
+struct RayLanes {
+#if defined(__SSE2__)
+  __m128 ox, oy, dx, dy;
+  __m128i ignore;
+#endif
+  DiscTest test;  // the same ray, for discs tested one at a time
+  int32_t ignoreKey;
+};
+
+// offers the disc KEY at (x, y) of radius R to BEST, as DiscTest does
+inline void offerDisc(const RayLanes& ray, float x, float y, float r, int32_t key,
+                      Nearest& best) {
+  if (key == ray.ignoreKey || key == RayGrid::kNoKey) return;
+  DiscTest test = ray.test;
+  test.radius = r;
+  test.radius2 = r * r;
+  test.rank = RayGrid::rankOf(key);
+  test(x, y, RayGrid::indexOf(key), best);
+}
+
+#if defined(__SSE2__)
+// the disc test of DiscTest on four lanes: the distance to each disc hit no further than
+// LIMIT, +inf for the others. The same single-precision operations in the same order, so
+// every lane's distance is the one DiscTest computes, to the bit.
+inline __m128 laneHits(const RayGrid::CellView& cell, int first, const RayLanes& ray,
+                       __m128 limit) {
+  const __m128 x = _mm_loadu_ps(cell.x + first), y = _mm_loadu_ps(cell.y + first);
+  const __m128 r = _mm_loadu_ps(cell.r + first);
+  const __m128i key = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cell.key + first));
+  const __m128 zero = _mm_setzero_ps();
+  const __m128 fx = _mm_sub_ps(x, ray.ox), fy = _mm_sub_ps(y, ray.oy);
+  const __m128 r2 = _mm_mul_ps(r, r);
+  const __m128 across = _mm_sub_ps(_mm_mul_ps(fx, ray.dy), _mm_mul_ps(fy, ray.dx));
+  const __m128 disc = _mm_sub_ps(r2, _mm_mul_ps(across, across));
+  const __m128 outside = _mm_sub_ps(_mm_add_ps(_mm_mul_ps(fx, fx), _mm_mul_ps(fy, fy)), r2);
+  const __m128 along = _mm_add_ps(_mm_mul_ps(fx, ray.dx), _mm_mul_ps(fy, ray.dy));
+  // a hit: origin inside, or the line crosses the disc ahead; within [0, limit]; not the
+  // ignored robot (NaN lanes fail every comparison)
+  const __m128 inside = _mm_cmple_ps(outside, zero);
+  const __m128 ahead = _mm_and_ps(_mm_cmpgt_ps(along, zero), _mm_cmpge_ps(disc, zero));
+  const __m128 inRange = _mm_and_ps(_mm_cmpge_ps(_mm_add_ps(along, r), zero),
+                                    _mm_cmple_ps(_mm_sub_ps(along, r), limit));
+  const __m128 self = _mm_castsi128_ps(_mm_cmpeq_epi32(key, ray.ignore));
+  const __m128 hit = _mm_andnot_ps(self, _mm_and_ps(_mm_or_ps(inside, ahead), inRange));
+  // the entry distance, along - sqrt(disc) without cancellation; 0 from inside
+  const __m128 entry = _mm_div_ps(outside, _mm_add_ps(along, _mm_sqrt_ps(disc)));
+  const __m128 t = _mm_andnot_ps(inside, entry);
+  const __m128 inf = _mm_set1_ps(kInf);
+  return _mm_or_ps(_mm_and_ps(hit, t), _mm_andnot_ps(hit, inf));
+}
+#endif
+
+// offers the nearest discs of cell C to BEST, four lanes at a time
+inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& best) {
+  const RayGrid::CellView cell = grid.cell(c);
+#if defined(__SSE2__)
+  for (int first = 0; first < cell.count; first += RayGrid::kLanes) {
+    const __m128 t = laneHits(cell, first, ray, _mm_set1_ps(best.t));
+    // the smallest distance of the four lanes
+    __m128 least = _mm_min_ps(t, _mm_shuffle_ps(t, t, _MM_SHUFFLE(1, 0, 3, 2)));
+    least = _mm_min_ps(least, _mm_shuffle_ps(least, least, _MM_SHUFFLE(2, 3, 0, 1)));
+    const float nearest = _mm_cvtss_f32(least);
+    if (nearest <= best.t) {
+      // the lanes at that distance, ties broken by NearestHit
+      const int at = _mm_movemask_ps(_mm_cmpeq_ps(t, least));
+      for (int lane = 0; lane < RayGrid::kLanes; ++lane) {
+        if (at & (1 << lane)) {
+          const int32_t key = cell.key[first + lane];
+          best.offer(nearest, RayGrid::rankOf(key), RayGrid::indexOf(key));
+        }
+      }
+    }
+  }
+#else
+  for (int lane = 0; lane < cell.count; ++lane) {
+    offerDisc(ray, cell.x[lane], cell.y[lane], cell.r[lane], cell.key[lane], best);
+  }
+#endif
+}
+
 // walks the cells the ray passes through, in order (Amanatides-Woo), testing the discs stored
 // in each; a disc is stored in every cell it overlaps, so the cell holding a hit point holds
 // the disc, and the walk ends in the first cell whose exit lies beyond the nearest hit
-void walkCells(const CircleGrid& tokens, const CircleGrid& robots, const DiscTest& tokenTest,
-               const DiscTest& robotTest, int ignoreRobot, Nearest& best) {
-  const float ox = tokenTest.ox, oy = tokenTest.oy, dx = tokenTest.dx, dy = tokenTest.dy;
-  const float cell = tokens.cellSize();
-  const int nx = tokens.nx(), ny = tokens.ny();
-  int cx = tokens.cellX(ox), cy = tokens.cellY(oy);
+void walkCells(const RayGrid& grid, const RayLanes& ray, Nearest& best) {
+  const float ox = ray.test.ox, oy = ray.test.oy, dx = ray.test.dx, dy = ray.test.dy;
+  const float cell = grid.cellSize();
+  const int nx = grid.nx(), ny = grid.ny();
+  int cx = grid.cellX(ox), cy = grid.cellY(oy);
   const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
   float nextX = dx == 0 ? kInf : (static_cast<float>(cx + (dx > 0)) * cell - ox) / dx;
   float nextY = dy == 0 ? kInf : (static_cast<float>(cy + (dy > 0)) * cell - oy) / dy;
@@ -60,11 +144,7 @@ void walkCells(const CircleGrid& tokens, const CircleGrid& robots, const DiscTes
   const float stepY = dy == 0 ? kInf : cell / std::abs(dy);
   for (;;) {
     // the discs of this cell
-    const int c = cy * nx + cx;
-    for (const CircleGrid::Entry& e : tokens.cellAt(c)) tokenTest(e.x, e.y, e.id, best);
-    for (const CircleGrid::Entry& e : robots.cellAt(c)) {
-      if (e.id != ignoreRobot) robotTest(e.x, e.y, e.id, best);
-    }
+    offerCell(grid, cy * nx + cx, ray, best);
     // a hit no further than this cell's exit cannot be beaten by a later cell
     const float exit = std::min(nextX, nextY);
     if (best.t <= exit) return;
@@ -139,11 +219,21 @@ RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, floa
   const float rt = scene.tokenRadius, rr = scene.robotRadius;
   const DiscTest tokens{ox, oy, dx, dy, rt, rt * rt, 2};
   const DiscTest robots{ox, oy, dx, dy, rr, rr * rr, 1};
-  if (scene.tokenCells != nullptr && scene.robotCells != nullptr) {
+  if (scene.grid != nullptr) {
     // the cells along the ray, nearest first (on a local copy of the nearest hit, which the
-    // compiler then keeps in registers: it cannot alias the grids)
+    // compiler then keeps in registers: it cannot alias the grid)
+    RayLanes ray;
+#if defined(__SSE2__)
+    ray.ox = _mm_set1_ps(ox);
+    ray.oy = _mm_set1_ps(oy);
+    ray.dx = _mm_set1_ps(dx);
+    ray.dy = _mm_set1_ps(dy);
+    ray.ignore = _mm_set1_epi32(ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey);
+#endif
+    ray.test = tokens;
+    ray.ignoreKey = ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey;
     Nearest nearest = best;
-    walkCells(*scene.tokenCells, *scene.robotCells, tokens, robots, ignoreRobot, nearest);
+    walkCells(*scene.grid, ray, nearest);
     best = nearest;
   } else {
     // no grids: every live token and every other robot

@@ -1,16 +1,18 @@
 // ray_caster.h — ray sensors: a fast caster and the exact reference it is tested against.
 //
-// The fast caster first walks the cells the ray passes through (a DDA over CircleGrids that
-// hold each disc in every cell it overlaps, nearest cell first, stopping in the first cell
-// whose exit lies beyond the nearest hit), then marches the walls up to that hit: sphere steps on the arena's free-radius map, and exact
-// pixel steps (Amanatides-Woo) where the map says a wall is within 2 px.
+// The fast caster first walks the cells the ray passes through (a DDA over a RayGrid that
+// holds each disc in every cell it overlaps, nearest cell first, testing a cell's discs four
+// at a time and stopping in the first cell whose exit lies beyond the nearest hit), then
+// marches the walls up to that hit: sphere steps on the arena's free-radius maps (per block
+// far from walls, per pixel near them), and exact pixel steps (Amanatides-Woo) where the map
+// says a wall is within 2 px.
 #pragma once
 
 #include <cstdint>
 
 #include "swarmsim/sensors.h"
 #include "world/arena.h"
-#include "world/circle_grid.h"
+#include "world/ray_grid.h"
 
 namespace swarmsim {
 
@@ -20,15 +22,14 @@ struct RayScene {
   const float* robotY = nullptr;
   int robotCount = 0;
   float robotRadius = 16;
-  const CircleGrid* robotCells = nullptr;  // robot discs by cell; null (with tokenCells): test all
   const float* tokenX = nullptr;
   const float* tokenY = nullptr;
   const int32_t* tokenType = nullptr;
   int tokenCount = 0;
   float tokenRadius = 4;
-  const uint8_t* tokenAlive = nullptr;  // without grids: null = every token is live
-  // live token discs by cell, with the same cell geometry as robotCells
-  const CircleGrid* tokenCells = nullptr;
+  const uint8_t* tokenAlive = nullptr;  // null = every token is live
+  // robots and live tokens by cell; null: every robot and live token is tested
+  const RayGrid* grid = nullptr;
 };
 
 class RayCaster {

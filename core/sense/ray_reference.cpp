@@ -73,7 +73,6 @@ RayHit castReference(const Arena& arena, const RayScene& scene, float ox, float 
   // every live token
   for (int i = 0; i < scene.tokenCount; ++i) {
     if (scene.tokenAlive != nullptr && !scene.tokenAlive[i]) continue;
-    if (scene.tokenCells != nullptr && !scene.tokenCells->contains(i)) continue;
     const double t =
         discDistance(ox, oy, dx, dy, scene.tokenX[i], scene.tokenY[i], scene.tokenRadius);
     if (t <= range) best.offer(t, 2, i);

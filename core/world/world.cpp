@@ -14,9 +14,11 @@ namespace {
 constexpr int kPlacementAttemptsPerObject = 20000;
 // random sequential packing of discs jams near 55% of the area: above this, refuse at once
 constexpr double kMaxRobotAreaFraction = 0.5;
-// the cell of the ray-casting grids, in px (callgrind on wander 2x1150: 16 px costs 16% more
-// instructions per ray than 32 px; 24 px about the same as 32)
-constexpr float kRayCellSize = 32.0f;
+// the cell of the ray-casting grid, in px (callgrind on wander with the 4-wide disc tests,
+// instructions and mispredicted branches per robot-step in cast(), 2x300 tokens: 32 px 5,600
+// and 55, 48 px 5,000 and 40, 64 px 4,600 and 33, 96 px 4,300 and 32; 2x1150: 64 px 5,000,
+// 96 px 5,400; wall time 64 px ~20% faster than the scalar 32 px caster)
+constexpr float kRayCellSize = 64.0f;
 
 }  // namespace
 
@@ -48,14 +50,14 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   oldY_.resize(n);
   moved_.resize(n);
   revert_.resize(n);
-  // grids: robot centres binned at a cell of one diameter; discs for rays at 32 px
+  // grids: robot centres binned at a cell of one diameter; discs for rays at kRayCellSize
   const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
   robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));
-  robotCells_.reset(w, h, kRayCellSize, params.robotRadius);
+  rayGrid_.reset(w, h, kRayCellSize);
   tokenCells_.reset(w, h, kRayCellSize, params.tokenRadius);
   placeRobots();
   robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
-  robotCells_.moveAll(robots_.x.data(), robots_.y.data(), n);
+  rayGrid_.moveRobots(robots_.x.data(), robots_.y.data(), n, params.robotRadius);
   // tokens: gTokenCount of each type, type-major order
   const int total = params.tokenTypes * params.tokenCount;
   tokens_.x.resize(total);
@@ -141,6 +143,7 @@ void World::placeToken(int32_t index) {
     tokens_.alive[index] = 1;
     ++liveByType_[tokens_.type[index]];
     tokenCells_.insert(index, x, y);
+    rayGrid_.insert(RayGrid::tokenKey(index), x, y, rt);
     return;
   }
   throw ConfigError(params_.environmentImage.string() + ": cannot place token " +
@@ -155,14 +158,13 @@ RayScene World::rayScene() const {
   s.robotY = robots_.y.data();
   s.robotCount = params_.robotCount;
   s.robotRadius = params_.robotRadius;
-  s.robotCells = &robotCells_;
   s.tokenX = tokens_.x.data();
   s.tokenY = tokens_.y.data();
   s.tokenType = tokens_.type.data();
   s.tokenCount = static_cast<int>(tokens_.x.size());
   s.tokenRadius = params_.tokenRadius;
   s.tokenAlive = tokens_.alive.data();
-  s.tokenCells = &tokenCells_;
+  s.grid = &rayGrid_;
   return s;
 }
 

@@ -15,6 +15,7 @@
 #include "world/arena.h"
 #include "world/circle_grid.h"
 #include "world/grid.h"
+#include "world/ray_grid.h"
 
 namespace swarmsim {
 
@@ -87,8 +88,8 @@ class World {
   std::vector<int> liveByType_;
   std::deque<PendingRespawn> respawns_;
   UniformGrid robotGrid_;  // robot centres: overlaps while moving and placing tokens
-  CircleGrid robotCells_;  // discs in every cell they overlap: rays
-  CircleGrid tokenCells_;  // live tokens likewise: rays, consumption and placement
+  RayGrid rayGrid_;        // robot and live token discs in every cell they overlap: rays
+  CircleGrid tokenCells_;  // live tokens likewise: consumption and placement
   // per ray of the layout: cos and sin of its angle to the heading
   std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)

@@ -74,7 +74,7 @@ void World::move() {
       any |= revert_[i] != 0;
     }
     if (!any) {
-      robotCells_.moveAll(robots_.x.data(), robots_.y.data(), n);
+      rayGrid_.moveRobots(robots_.x.data(), robots_.y.data(), n, r);
       break;
     }
     for (int i = 0; i < n; ++i) {
@@ -121,6 +121,7 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
     tokens_.alive[c.token] = 0;
     --liveByType_[type];
     tokenCells_.remove(c.token);
+    rayGrid_.remove(RayGrid::tokenKey(c.token));
     respawns_.push_back({iteration_ + params_.respawnDelay, c.token});
     robots_.energy[c.robot] += value;
     onEvent(Consumption{c.robot, type, c.token, value, iteration_});

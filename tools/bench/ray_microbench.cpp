@@ -1,7 +1,7 @@
 // ray_microbench.cpp — ns per ray of the fast caster and the reference on the study's worlds.
 //
 // Worlds: 100 robots (radius 16) placed at random on free space of data/arena_square.png or
-// data/arena_obstacles.png, with 0, 2 x 300 or 2 x 1150 tokens (radius 4), grids of 32 px cells
+// data/arena_obstacles.png, with 0, 2 x 300 or 2 x 1150 tokens (radius 4), a grid of 64 px cells
 // (as the engine uses). Rays: the study's 8-ray layout (range 196) of every robot at several
 // random headings. One iteration is one cast, so the reported time is ns per ray.
 #include <benchmark/benchmark.h>
@@ -18,12 +18,13 @@
 #include "swarmsim/sensors.h"
 #include "world/arena.h"
 #include "world/circle_grid.h"
+#include "world/ray_grid.h"
 
 namespace swarmsim {
 namespace {
 
 constexpr float kRange = 196;
-constexpr float kCellSize = 32;
+constexpr float kCellSize = 64;  // as the engine
 constexpr int kHeadingsPerRobot = 10;
 
 // one cast's arguments
@@ -37,13 +38,15 @@ struct BenchWorld {
   Arena arena;
   std::vector<float> robotX, robotY, tokenX, tokenY;
   std::vector<int32_t> tokenType;
-  CircleGrid robotGrid, tokenGrid;
+  CircleGrid robotGrid, tokenGrid;  // for placement
+  RayGrid grid;                     // for the caster
   std::vector<Ray> rays;
 
   BenchWorld(const std::string& image, int robots, int tokensPerType)
       : arena(Arena::load(std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / image, 1024, 1024)),
         robotGrid(1024, 1024, kCellSize, 16),
-        tokenGrid(1024, 1024, kCellSize, 4) {
+        tokenGrid(1024, 1024, kCellSize, 4),
+        grid(1024, 1024, kCellSize) {
     Rng rng(2017);
     // free of walls and of everything placed before
     auto freeSpot = [&](float r, float& x, float& y) {
@@ -67,6 +70,7 @@ struct BenchWorld {
       robotX.push_back(x);
       robotY.push_back(y);
       robotGrid.insert(i, x, y);
+      grid.insert(RayGrid::robotKey(i), x, y, 16);
     }
     for (int i = 0; i < 2 * tokensPerType; ++i) {
       float x = 0, y = 0;
@@ -75,6 +79,7 @@ struct BenchWorld {
       tokenY.push_back(y);
       tokenType.push_back(i % 2);
       tokenGrid.insert(i, x, y);
+      grid.insert(RayGrid::tokenKey(i), x, y, 4);
     }
     // the study's sensor layout at random headings
     const std::vector<RaySpec> layout = parseSensorLayout(kDefaultSensorLayout);
@@ -97,12 +102,11 @@ struct BenchWorld {
     s.robotX = robotX.data();
     s.robotY = robotY.data();
     s.robotCount = static_cast<int>(robotX.size());
-    s.robotCells = &robotGrid;
     s.tokenX = tokenX.data();
     s.tokenY = tokenY.data();
     s.tokenType = tokenType.data();
     s.tokenCount = static_cast<int>(tokenX.size());
-    s.tokenCells = &tokenGrid;
+    s.grid = &grid;
     return s;
   }
 };

@@ -27,23 +27,22 @@ Arena columnArena(int width, int height, int wallFrom) {
 struct HandScene {
   std::vector<float> robotX, robotY, tokenX, tokenY;
   std::vector<int32_t> tokenType;
-  CircleGrid robotGrid{400, 300, 32, 16}, tokenGrid{400, 300, 32, 4};
+  RayGrid grid{400, 300, 32};
   RayScene scene() {
-    robotGrid.moveAll(robotX.data(), robotY.data(), static_cast<int>(robotX.size()));
-    tokenGrid.clear();
+    grid.reset(400, 300, 32);
+    grid.moveRobots(robotX.data(), robotY.data(), static_cast<int>(robotX.size()), 16);
     for (size_t i = 0; i < tokenX.size(); ++i) {
-      tokenGrid.insert(static_cast<int32_t>(i), tokenX[i], tokenY[i]);
+      grid.insert(RayGrid::tokenKey(static_cast<int32_t>(i)), tokenX[i], tokenY[i], 4);
     }
     RayScene s;
     s.robotX = robotX.data();
     s.robotY = robotY.data();
     s.robotCount = static_cast<int>(robotX.size());
-    s.robotCells = &robotGrid;
     s.tokenX = tokenX.data();
     s.tokenY = tokenY.data();
     s.tokenType = tokenType.data();
     s.tokenCount = static_cast<int>(tokenX.size());
-    s.tokenCells = &tokenGrid;
+    s.grid = &grid;
     return s;
   }
 };
@@ -121,7 +120,10 @@ TEST(RayCaster, ConsumedTokensAreNotHit) {
   hand.tokenY = {100, 100};
   hand.tokenType = {0, 1};
   RayScene scene = hand.scene();
-  hand.tokenGrid.remove(0);
+  // token 0 is consumed: out of the grid and no longer alive
+  hand.grid.remove(RayGrid::tokenKey(0));
+  const std::vector<uint8_t> alive = {0, 1};
+  scene.tokenAlive = alive.data();
   expectBoth(arena, scene, 100, 100, 1, 0, 196, -1, HitKind::Token, 66, 1, 1);
 }
 
@@ -238,8 +240,7 @@ TEST(RayCaster, AgreesWithReferenceWithoutGrids) {
       Arena::load(std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data/arena_small.png", 256, 256);
   const RandomWorld world(arena, 10, 150, 2, 32, 31);
   RayScene scene = world.scene();
-  scene.robotCells = nullptr;
-  scene.tokenCells = nullptr;
+  scene.grid = nullptr;
   compareRandomRays(arena, scene, 5000, 3);
 }
 

@@ -9,6 +9,7 @@
 #include "swarmsim/rng.h"
 #include "world/arena.h"
 #include "world/circle_grid.h"
+#include "world/ray_grid.h"
 
 namespace swarmsim::testing {
 
@@ -17,14 +18,15 @@ namespace swarmsim::testing {
 struct RandomWorld {
   std::vector<float> robotX, robotY, tokenX, tokenY;
   std::vector<int32_t> tokenType;
-  CircleGrid robotGrid, tokenGrid;
+  CircleGrid tokenGrid;  // for placement
+  RayGrid grid;          // robots and tokens, for the caster
   float robotRadius = 16, tokenRadius = 4;
 
   RandomWorld(const Arena& arena, int robots, int tokens, int types, float cellSize,
               uint64_t seed) {
     Rng rng(seed);
     const float w = static_cast<float>(arena.width()), h = static_cast<float>(arena.height());
-    robotGrid.reset(w, h, cellSize, robotRadius);
+    grid.reset(w, h, cellSize);
     tokenGrid.reset(w, h, cellSize, tokenRadius);
     auto overlaps = [&](float x, float y, float r) {
       for (size_t i = 0; i < robotX.size(); ++i) {
@@ -47,7 +49,7 @@ struct RandomWorld {
         break;
       }
     }
-    robotGrid.moveAll(robotX.data(), robotY.data(), static_cast<int>(robotX.size()));
+    grid.moveRobots(robotX.data(), robotY.data(), static_cast<int>(robotX.size()), robotRadius);
     for (int i = 0; i < tokens; ++i) {
       for (int attempt = 0; attempt < 10000; ++attempt) {
         const float x = static_cast<float>(rng.uniform() * w);
@@ -58,6 +60,7 @@ struct RandomWorld {
         tokenY.push_back(y);
         tokenType.push_back(index % types);
         tokenGrid.insert(index, x, y);
+        grid.insert(RayGrid::tokenKey(index), x, y, tokenRadius);
         break;
       }
     }
@@ -69,13 +72,12 @@ struct RandomWorld {
     s.robotY = robotY.data();
     s.robotCount = static_cast<int>(robotX.size());
     s.robotRadius = robotRadius;
-    s.robotCells = &robotGrid;
     s.tokenX = tokenX.data();
     s.tokenY = tokenY.data();
     s.tokenType = tokenType.data();
     s.tokenCount = static_cast<int>(tokenX.size());
     s.tokenRadius = tokenRadius;
-    s.tokenCells = &tokenGrid;
+    s.grid = &grid;
     return s;
   }
 };

@@ -1,0 +1,120 @@
+#include "world/ray_grid.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <vector>
+
+#include "swarmsim/rng.h"
+
+namespace swarmsim {
+namespace {
+
+// the keys held by cell C, and a check that its unused lanes are empty (NaN, no key)
+std::set<int32_t> keysOf(const RayGrid& grid, int c) {
+  const RayGrid::CellView cell = grid.cell(c);
+  std::set<int32_t> keys(cell.key, cell.key + cell.count);
+  EXPECT_EQ(keys.size(), static_cast<size_t>(cell.count)) << "a key twice in cell " << c;
+  for (int lane = cell.count; lane < grid.capacity(); ++lane) {
+    EXPECT_TRUE(std::isnan(cell.x[lane]) && std::isnan(cell.y[lane])) << c << ":" << lane;
+    EXPECT_EQ(cell.key[lane], RayGrid::kNoKey);
+  }
+  return keys;
+}
+
+TEST(RayGrid, KeysNameKindAndIndex) {
+  EXPECT_EQ(RayGrid::rankOf(RayGrid::robotKey(5)), 1);
+  EXPECT_EQ(RayGrid::indexOf(RayGrid::robotKey(5)), 5);
+  EXPECT_EQ(RayGrid::rankOf(RayGrid::tokenKey(2299)), 2);
+  EXPECT_EQ(RayGrid::indexOf(RayGrid::tokenKey(2299)), 2299);
+}
+
+TEST(RayGrid, ADiscIsInEveryCellItsBoxOverlapsWithItsRadius) {
+  // token of radius 4 at (62, 10) in 64 px cells: cells x 0..1, y 0; robot of radius 16
+  // at (100, 100): cell (1, 1) only
+  RayGrid grid(256, 256, 64);
+  grid.insert(RayGrid::tokenKey(3), 62, 10, 4);
+  grid.insert(RayGrid::robotKey(0), 100, 100, 16);
+  EXPECT_EQ(keysOf(grid, 0), std::set<int32_t>{RayGrid::tokenKey(3)});
+  EXPECT_EQ(keysOf(grid, 1), std::set<int32_t>{RayGrid::tokenKey(3)});
+  EXPECT_EQ(keysOf(grid, 4 + 1), std::set<int32_t>{RayGrid::robotKey(0)});
+  EXPECT_TRUE(keysOf(grid, 4).empty());
+  const RayGrid::CellView cell = grid.cell(5);
+  EXPECT_FLOAT_EQ(cell.x[0], 100);
+  EXPECT_FLOAT_EQ(cell.y[0], 100);
+  EXPECT_FLOAT_EQ(cell.r[0], 16);
+  // removal leaves empty lanes behind
+  grid.remove(RayGrid::tokenKey(3));
+  EXPECT_FALSE(grid.contains(RayGrid::tokenKey(3)));
+  EXPECT_TRUE(grid.contains(RayGrid::robotKey(0)));
+  EXPECT_TRUE(keysOf(grid, 0).empty());
+  EXPECT_TRUE(keysOf(grid, 1).empty());
+}
+
+TEST(RayGrid, MatchesABruteForceModelThroughGrowthRemovalsAndMoves) {
+  // many discs in few cells: every cell overflows its first capacity several times
+  const float size = 200, cellSize = 50, tokenR = 4, robotR = 16;
+  RayGrid grid(size, size, cellSize);
+  Rng rng(12);
+  std::map<int32_t, std::pair<float, float>> live;  // key -> centre
+  std::vector<float> robotX(30), robotY(30);
+  auto place = [&](float& x, float& y) {
+    x = static_cast<float>(rng.uniform(0, size));
+    y = static_cast<float>(rng.uniform(0, size));
+  };
+  for (int i = 0; i < 30; ++i) place(robotX[i], robotY[i]);
+  grid.moveRobots(robotX.data(), robotY.data(), 30, robotR);
+  for (int step = 0; step < 400; ++step) {
+    // tokens come and go
+    const int32_t token = static_cast<int32_t>(rng.uniform(0, 120));
+    const int32_t key = RayGrid::tokenKey(token);
+    if (live.count(key)) {
+      grid.remove(key);
+      live.erase(key);
+    } else {
+      float x, y;
+      place(x, y);
+      grid.insert(key, x, y, tokenR);
+      live[key] = {x, y};
+    }
+    // robots move a little (most stay in their cells) or jump
+    for (int i = 0; i < 30; ++i) {
+      if (rng.uniform() < 0.1) {
+        place(robotX[i], robotY[i]);
+      } else {
+        robotX[i] = std::clamp(robotX[i] + static_cast<float>(rng.uniform(-2, 2)), 0.0f, size);
+        robotY[i] = std::clamp(robotY[i] + static_cast<float>(rng.uniform(-2, 2)), 0.0f, size);
+      }
+    }
+    grid.moveRobots(robotX.data(), robotY.data(), 30, robotR);
+  }
+  // every cell holds exactly the discs whose box overlaps it, at their current centres
+  std::map<int32_t, std::pair<float, float>> all = live;
+  for (int i = 0; i < 30; ++i) all[RayGrid::robotKey(i)] = {robotX[i], robotY[i]};
+  EXPECT_GT(grid.capacity(), 8);
+  for (int cy = 0; cy < grid.ny(); ++cy) {
+    for (int cx = 0; cx < grid.nx(); ++cx) {
+      std::set<int32_t> expected;
+      for (const auto& [key, at] : all) {
+        const float r = RayGrid::rankOf(key) == 1 ? robotR : tokenR;
+        if (grid.cellX(at.first - r) <= cx && cx <= grid.cellX(at.first + r) &&
+            grid.cellY(at.second - r) <= cy && cy <= grid.cellY(at.second + r)) {
+          expected.insert(key);
+        }
+      }
+      const int c = cy * grid.nx() + cx;
+      ASSERT_EQ(keysOf(grid, c), expected) << "cell " << cx << "," << cy;
+      const RayGrid::CellView cell = grid.cell(c);
+      for (int lane = 0; lane < cell.count; ++lane) {
+        EXPECT_EQ(cell.x[lane], all[cell.key[lane]].first);
+        EXPECT_EQ(cell.y[lane], all[cell.key[lane]].second);
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace swarmsim
