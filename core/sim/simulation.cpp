@@ -2,6 +2,7 @@
 #include "sim/simulation.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace swarmsim {
 
@@ -92,27 +93,71 @@ void Simulation::finish() {
   for (Observer* o : observers_) o->onEnd(*this);
 }
 
+void Simulation::rebuildNeighbourCells(float radius) const {
+  const auto& r = world_.robots();
+  const int robots = params_.robotCount;
+  NeighbourCells& cells = neighbourCells_;
+  // the cell layout follows the radius (cells at least a body wide)
+  if (neighbourCellsRadius_ != radius || cells.start.empty()) {
+    const float cell = std::max(radius, params_.robotRadius);
+    cells.inverseCell = 1.0f / cell;
+    cells.nx = std::max(1, static_cast<int>(std::ceil(static_cast<float>(params_.width) / cell)));
+    cells.ny = std::max(1, static_cast<int>(std::ceil(static_cast<float>(params_.height) / cell)));
+    cells.start.resize(static_cast<size_t>(cells.nx) * cells.ny + 1);
+    cells.binned.resize(static_cast<size_t>(robots));
+    cells.cellOf.resize(static_cast<size_t>(robots));
+    neighbourCellsRadius_ = radius;
+  }
+  // count the robots per cell, shifted by one so the prefix sums become the cell starts
+  std::fill(cells.start.begin(), cells.start.end(), 0);
+  for (int i = 0; i < robots; ++i) {
+    const int c = cells.cellY(r.y[i]) * cells.nx + cells.cellX(r.x[i]);
+    cells.cellOf[i] = c;
+    ++cells.start[c + 1];
+  }
+  for (size_t c = 1; c < cells.start.size(); ++c) cells.start[c] += cells.start[c - 1];
+  // scatter in ascending robot order (each cell's run ascends); start[c] ends at the next
+  // cell's start, so shift it back afterwards
+  for (int i = 0; i < robots; ++i) {
+    cells.binned[cells.start[cells.cellOf[i]]++] = BinnedRobot{r.x[i], r.y[i], i};
+  }
+  for (size_t c = cells.start.size() - 1; c > 0; --c) cells.start[c] = cells.start[c - 1];
+  cells.start[0] = 0;
+}
+
 void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const {
   out.clear();
-  const auto& r = world_.robots();
-  // the grid of this iteration's positions, in cells of the query radius
-  if (neighbourGridIteration_ != world_.iteration() || neighbourGridRadius_ != radius) {
-    if (neighbourGridRadius_ != radius) {
-      neighbourGrid_.reset(static_cast<float>(params_.width),
-                           static_cast<float>(params_.height),
-                           std::max(radius, params_.robotRadius));
-    }
-    neighbourGrid_.rebuild(r.x.data(), r.y.data(), params_.robotCount);
-    neighbourGridIteration_ = world_.iteration();
-    neighbourGridRadius_ = radius;
+  // the cells of this iteration's positions, in cells of the query radius
+  if (neighbourCellsIteration_ != world_.iteration() || neighbourCellsRadius_ != radius) {
+    rebuildNeighbourCells(radius);
+    neighbourCellsIteration_ = world_.iteration();
   }
+  // every robot in the rows of cells the square [x-r, x+r] x [y-r, y+r] touches, tested by
+  // distance
+  const NeighbourCells& cells = neighbourCells_;
+  const auto& r = world_.robots();
   const float x = r.x[robot], y = r.y[robot], r2 = radius * radius;
-  neighbourGrid_.forEachCandidate(x, y, radius, [&](int32_t j) {
-    if (j == robot) return;
-    const float dx = r.x[j] - x, dy = r.y[j] - y;
-    if (dx * dx + dy * dy <= r2) out.push_back(j);
-  });
-  std::sort(out.begin(), out.end());
+  const int x0 = cells.cellX(x - radius), x1 = cells.cellX(x + radius);
+  const int y0 = cells.cellY(y - radius), y1 = cells.cellY(y + radius);
+  for (int cy = y0; cy <= y1; ++cy) {
+    const BinnedRobot* first = cells.binned.data() + cells.start[cy * cells.nx + x0];
+    const BinnedRobot* last = cells.binned.data() + cells.start[cy * cells.nx + x1 + 1];
+    for (const BinnedRobot* b = first; b != last; ++b) {
+      const float dx = b->x - x, dy = b->y - y;
+      if (dx * dx + dy * dy <= r2 && b->robot != robot) out.push_back(b->robot);
+    }
+  }
+  // ascending: a few runs, each already ascending, so insertion sort for the usual handful
+  if (out.size() > 32) {
+    std::sort(out.begin(), out.end());
+    return;
+  }
+  for (size_t i = 1; i < out.size(); ++i) {
+    const int value = out[i];
+    size_t at = i;
+    for (; at > 0 && out[at - 1] > value; --at) out[at] = out[at - 1];
+    out[at] = value;
+  }
 }
 
 }  // namespace swarmsim

@@ -1,6 +1,8 @@
 // simulation.h — one run: the world, the plugin's controllers and observers, the step loop.
 #pragma once
 
+#include <algorithm>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -57,11 +59,27 @@ class Simulation final : public WorldView {
   std::vector<std::unique_ptr<Controller>> controllers_;
   std::vector<Observer*> observers_;
   ThreadPool pool_;
-  // robot centres in cells as large as the last neighbour query's radius (a communication
-  // range spans 3x3 cells instead of 9x9 body-sized ones), rebuilt once per iteration
-  mutable UniformGrid neighbourGrid_;
-  mutable int64_t neighbourGridIteration_ = -1;
-  mutable float neighbourGridRadius_ = 0;
+  // robot centres binned in cells as large as the last neighbour query's radius (a
+  // communication range spans 3x3 cells instead of 9x9 body-sized ones): one flat array in
+  // cell order, robots ascending within a cell, so a row of cells is one contiguous run.
+  // Rebuilt once per iteration by a counting sort (no per-cell containers to clear).
+  struct BinnedRobot {
+    float x, y;
+    int32_t robot;
+  };
+  struct NeighbourCells {
+    float inverseCell = 1;
+    int nx = 1, ny = 1;
+    std::vector<int32_t> start;  // cell c (row-major) holds binned[start[c], start[c + 1])
+    std::vector<BinnedRobot> binned;
+    std::vector<int32_t> cellOf;  // each robot's cell, kept between the count and the scatter
+    int cellX(float x) const { return std::clamp(static_cast<int>(x * inverseCell), 0, nx - 1); }
+    int cellY(float y) const { return std::clamp(static_cast<int>(y * inverseCell), 0, ny - 1); }
+  };
+  void rebuildNeighbourCells(float radius) const;
+  mutable NeighbourCells neighbourCells_;
+  mutable int64_t neighbourCellsIteration_ = -1;
+  mutable float neighbourCellsRadius_ = 0;
 };
 
 }  // namespace swarmsim
