@@ -133,8 +133,12 @@ void stepAny(const double* __restrict hiddenColumns, const double* __restrict ou
 
 void ElmanNetwork::step(const double* inputs, double* outputs) {
   // the column holds [inputs, 1, previous hidden]; only the inputs change here
+  std::copy(inputs, inputs + shape_.inputs, column_.data());
+  step(outputs);
+}
+
+void ElmanNetwork::step(double* outputs) {
   double* column = column_.data();
-  for (int i = 0; i < shape_.inputs; ++i) column[i] = inputs[i];
   if (shape_.hidden == 16) {
     step16(hiddenColumns_.data(), outputWeights_.data(), column, shape_.inputs, shape_.outputs,
            outputs);

@@ -39,6 +39,11 @@ class ElmanNetwork {
   void resetContext();
   // one step: shape().inputs values in, shape().outputs values out; allocates nothing
   void step(const double* inputs, double* outputs);
+  // the shape().inputs slots the next step(outputs) reads; a caller that fills them in place
+  // saves the copy (they keep their values between steps; load() sets them to 0)
+  double* inputSlots() { return column_.data(); }
+  // one step on the values in inputSlots()
+  void step(double* outputs);
   // the hidden activations of the last step (the next step's context)
   std::span<const double> hidden() const;
 

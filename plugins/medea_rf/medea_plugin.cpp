@@ -56,6 +56,7 @@ MedeaPlugin::MedeaPlugin(const PluginEnv& env)
   const size_t robots = static_cast<size_t>(p.robots);
   wasActive_.resize(robots);
   delta_.resize(robots);
+  ownId_.resize(robots);
   cost_.resize(robots);
   neighbours_.reserve(robots);
   neighbourDelta_.reserve(robots);
@@ -107,9 +108,12 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
   const bool payEveryone = p.communicationCost == CommunicationCost::EveryNeighbour;
 
   // the snapshot every broadcast of this step is computed from
+  // (with each robot's own genome id, which its inbox refuses; none while inactive)
   for (size_t robot = 0; robot < agents_.size(); ++robot) {
-    wasActive_[robot] = agents_[robot].active() ? 1 : 0;
-    delta_[robot] = wasActive_[robot] ? agents_[robot].deltaEnergy(energy[robot]) : 0.0;
+    const RobotAgent& a = agents_[robot];
+    wasActive_[robot] = a.active() ? 1 : 0;
+    delta_[robot] = a.active() ? a.deltaEnergy(energy[robot]) : 0.0;
+    ownId_[robot] = a.active() ? a.genome()->id : ~uint64_t{0};
     cost_[robot] = 0.0;
   }
 
@@ -129,9 +133,7 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
     const GenomePtr& genome = agents_[sender].genome();
     for (int other : neighbours_) {
       const size_t receiver = static_cast<size_t>(other);
-      RobotAgent& r = agents_[receiver];
-      const uint64_t own = r.active() ? r.genome()->id : ~uint64_t{0};
-      const bool stored = r.inbox().offer(genome, rf, own);
+      const bool stored = agents_[receiver].inbox().offer(genome, rf, ownId_[receiver]);
       if (!stored && !payEveryone) continue;
       const double dx = static_cast<double>(x[sender]) - static_cast<double>(x[receiver]);
       const double dy = static_cast<double>(y[sender]) - static_cast<double>(y[receiver]);

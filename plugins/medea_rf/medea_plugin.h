@@ -63,6 +63,7 @@ class MedeaPlugin : public Plugin {
   std::vector<double> neighbourDelta_;
   std::vector<uint8_t> wasActive_;
   std::vector<double> delta_;
+  std::vector<uint64_t> ownId_;
   std::vector<double> cost_;
 };
 

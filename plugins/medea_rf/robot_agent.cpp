@@ -23,8 +23,10 @@ RobotAgent::RobotAgent(const SwarmSetup& setup, GenomePtr genome, Rng rng)
       network_(setup.shape),
       learning_(setup.params.tokenTypes),
       rng_(rng),
-      inputs_(static_cast<size_t>(setup.shape.inputs), 0.0),
-      outputs_(static_cast<size_t>(setup.shape.outputs), 0.0) {
+      networkRays_(setup.shape.inputs / 2) {
+  if (setup.shape.outputs != 2) {
+    throw std::invalid_argument("RobotAgent: the network must have 2 outputs (the two speeds)");
+  }
   startLife(std::move(genome), setup.params.startEnergy);
 }
 
@@ -41,23 +43,26 @@ void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotConte
 
   // inputs, per ray r: [2r] proximity = distance / range (1 when nothing is hit),
   // [2r + 1] the hit token type's multiplier m_x (0 when the ray does not hit a token)
-  const int rays = std::min(sensors.count, setup_->shape.inputs / 2);
+  // (written straight into the network's input slots)
+  double* inputs = network_.inputSlots();
+  const int rays = std::min(sensors.count, networkRays_);
   for (int r = 0; r < rays; ++r) {
     const RayHit& hit = sensors[r];
     const double proximity = hit.kind == HitKind::Nothing
                                  ? 1.0
                                  : std::min(1.0, static_cast<double>(hit.distance / sensors.range));
-    inputs_[static_cast<size_t>(2 * r)] = proximity;
-    inputs_[static_cast<size_t>(2 * r + 1)] =
+    inputs[2 * r] = proximity;
+    inputs[2 * r + 1] =
         hit.kind == HitKind::Token ? learning_.multiplierSeen(hit.type, *ctx.rng) : 0.0;
   }
 
   // outputs scaled to the speeds, clamped as the engine will clamp them
-  network_.step(inputs_.data(), outputs_.data());
+  double outputs[2];
+  network_.step(outputs);
   const MedeaParams& p = setup_->params;
-  out.translation = std::clamp(static_cast<float>(outputs_[0] * p.maxTranslation),
-                               -p.maxTranslation, p.maxTranslation);
-  out.rotation = std::clamp(static_cast<float>(outputs_[1] * p.maxRotationDeg), -p.maxRotationDeg,
+  out.translation = std::clamp(static_cast<float>(outputs[0] * p.maxTranslation), -p.maxTranslation,
+                               p.maxTranslation);
+  out.rotation = std::clamp(static_cast<float>(outputs[1] * p.maxRotationDeg), -p.maxRotationDeg,
                             p.maxRotationDeg);
 
   // E_step on the commanded speeds

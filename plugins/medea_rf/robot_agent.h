@@ -71,8 +71,7 @@ class RobotAgent {
   uint64_t lives_ = 0;
   double energyAtLoad_ = 0;
   bool diedStarving_ = false;
-  std::vector<double> inputs_;
-  std::vector<double> outputs_;
+  int networkRays_ = 0;  // the rays the network reads (two inputs each)
 };
 
 }  // namespace swarmsim::medea

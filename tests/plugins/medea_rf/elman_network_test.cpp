@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -101,6 +102,28 @@ TEST(ElmanNetwork, HiddenLayerHasTheReferenceBits) {
 TEST(ElmanNetwork, MatchesReferenceForOtherShapes) {
   expectMatchesReference({16, 7, 2}, 11);
   expectMatchesReference({4, 32, 3}, 12);
+}
+
+TEST(ElmanNetwork, InputsWrittenInPlaceGiveTheSameBits) {
+  // filling inputSlots() and stepping is the copying step, bit for bit; load() zeroes the slots
+  const NetworkShape shape;
+  Rng rng(31);
+  std::vector<double> weights(shape.weightCount());
+  for (double& w : weights) w = rng.uniform(-1.0, 1.0);
+  ElmanNetwork copying(shape), inPlace(shape);
+  copying.load(weights);
+  inPlace.load(weights);
+  for (int i = 0; i < shape.inputs; ++i) EXPECT_EQ(inPlace.inputSlots()[i], 0.0);
+  std::vector<double> inputs(16);
+  double a[2], b[2];
+  for (int step = 0; step < 500; ++step) {
+    for (double& value : inputs) value = rng.uniform();
+    copying.step(inputs.data(), a);
+    std::copy(inputs.begin(), inputs.end(), inPlace.inputSlots());
+    inPlace.step(b);
+    ASSERT_EQ(a[0], b[0]) << "step " << step;
+    ASSERT_EQ(a[1], b[1]) << "step " << step;
+  }
 }
 
 TEST(ElmanNetwork, RejectsAWrongWeightCount) {
