@@ -17,6 +17,9 @@ namespace {
 constexpr float kInf = std::numeric_limits<float>::infinity();
 // sphere steps shorter than this many px are replaced by exact pixel steps
 constexpr int kShortestSphereStep = 2;
+// a cell counts as near a wall when a wall pixel lies within this many px of its square
+// (far more than the float error of the cell walk, which may cut a corner cell by 1e-4 px)
+constexpr int kWallCellMargin = 2;
 // block steps up to this many px are replaced by the pixel's own step
 constexpr int kSmallestBlockStep = 8;
 
@@ -131,8 +134,12 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
 
 // walks the cells the ray passes through, in order (Amanatides-Woo), testing the discs stored
 // in each; a disc is stored in every cell it overlaps, so the cell holding a hit point holds
-// the disc, and the walk ends in the first cell whose exit lies beyond the nearest hit
-void walkCells(const RayGrid& grid, const RayLanes& ray, Nearest& best) {
+// the disc, and the walk ends in the first cell whose exit lies beyond the nearest hit. The
+// ray up to that hit lies in the cells walked: returns whether one of them is near a wall
+// (per WALLCELLS, all of them when null) or the ray left the grid.
+bool walkCells(const RayGrid& grid, const RayLanes& ray, const uint8_t* wallCells,
+               Nearest& best) {
+  uint8_t nearWall = wallCells == nullptr ? 1 : 0;
   const float ox = ray.test.ox, oy = ray.test.oy, dx = ray.test.dx, dy = ray.test.dy;
   const float cell = grid.cellSize();
   const int nx = grid.nx(), ny = grid.ny();
@@ -144,10 +151,12 @@ void walkCells(const RayGrid& grid, const RayLanes& ray, Nearest& best) {
   const float stepY = dy == 0 ? kInf : cell / std::abs(dy);
   for (;;) {
     // the discs of this cell
-    offerCell(grid, cy * nx + cx, ray, best);
+    const int c = cy * nx + cx;
+    offerCell(grid, c, ray, best);
+    if (wallCells != nullptr) nearWall |= wallCells[c];
     // a hit no further than this cell's exit cannot be beaten by a later cell
     const float exit = std::min(nextX, nextY);
-    if (best.t <= exit) return;
+    if (best.t <= exit) return nearWall != 0;
     // the next cell, chosen without a branch (the choice is a coin flip to the predictor)
     const bool alongX = nextX < nextY;
     cx += alongX ? sx : 0;
@@ -156,14 +165,34 @@ void walkCells(const RayGrid& grid, const RayLanes& ray, Nearest& best) {
     nextY += alongX ? 0.0f : stepY;
     if (static_cast<unsigned>(cx) >= static_cast<unsigned>(nx) ||
         static_cast<unsigned>(cy) >= static_cast<unsigned>(ny)) {
-      return;
+      return true;
     }
   }
 }
 
 }  // namespace
 
-RayCaster::RayCaster(const Arena& arena, float maxRange) : arena_(arena), maxRange_(maxRange) {}
+RayCaster::RayCaster(const Arena& arena, float maxRange, float cellSize)
+    : arena_(arena), maxRange_(maxRange) {
+  if (cellSize <= 0) return;
+  // the cells near walls: a wall pixel (or the outside) within the margin of the square
+  wallCellSize_ = cellSize;
+  wallCellsX_ = std::max(1, static_cast<int>(std::ceil(static_cast<float>(arena.width()) / cellSize)));
+  wallCellsY_ = std::max(1, static_cast<int>(std::ceil(static_cast<float>(arena.height()) / cellSize)));
+  wallCells_.assign(static_cast<size_t>(wallCellsX_) * wallCellsY_, 0);
+  for (int cy = 0; cy < wallCellsY_; ++cy) {
+    for (int cx = 0; cx < wallCellsX_; ++cx) {
+      const int x0 = static_cast<int>(std::floor(static_cast<float>(cx) * cellSize)) - kWallCellMargin;
+      const int x1 = static_cast<int>(std::ceil(static_cast<float>(cx + 1) * cellSize)) + kWallCellMargin;
+      const int y0 = static_cast<int>(std::floor(static_cast<float>(cy) * cellSize)) - kWallCellMargin;
+      const int y1 = static_cast<int>(std::ceil(static_cast<float>(cy + 1) * cellSize)) + kWallCellMargin;
+      bool near = false;
+      for (int y = y0; y < y1 && !near; ++y)
+        for (int x = x0; x < x1 && !near; ++x) near = arena.wall(x, y);
+      wallCells_[static_cast<size_t>(cy) * wallCellsX_ + cx] = near ? 1 : 0;
+    }
+  }
+}
 
 float RayCaster::castWalls(float ox, float oy, float dx, float dy, float limit) const {
   const uint8_t* steps = arena_.stepMap();
@@ -219,6 +248,7 @@ RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, floa
   const float rt = scene.tokenRadius, rr = scene.robotRadius;
   const DiscTest tokens{ox, oy, dx, dy, rt, rt * rt, 2};
   const DiscTest robots{ox, oy, dx, dy, rr, rr * rr, 1};
+  bool nearWalls = true;
   if (scene.grid != nullptr) {
     // the cells along the ray, nearest first (on a local copy of the nearest hit, which the
     // compiler then keeps in registers: it cannot alias the grid)
@@ -232,8 +262,11 @@ RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, floa
 #endif
     ray.test = tokens;
     ray.ignoreKey = ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey;
+    const RayGrid& grid = *scene.grid;
+    const bool sameCells = wallCellSize_ == grid.cellSize() && wallCellsX_ == grid.nx() &&
+                           wallCellsY_ == grid.ny();
     Nearest nearest = best;
-    walkCells(*scene.grid, ray, nearest);
+    nearWalls = walkCells(grid, ray, sameCells ? wallCells_.data() : nullptr, nearest);
     best = nearest;
   } else {
     // no grids: every live token and every other robot
@@ -246,8 +279,8 @@ RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, floa
       if (i != ignoreRobot) robots(scene.robotX[i], scene.robotY[i], i, best);
     }
   }
-  // walls win ties
-  const float wallT = castWalls(ox, oy, dx, dy, best.t);
+  // walls win ties (a ray that stayed in cells far from walls cannot hit one)
+  const float wallT = nearWalls ? castWalls(ox, oy, dx, dy, best.t) : -1.0f;
   if (wallT >= 0) best = Nearest{wallT, 0, -1};
   // the reading
   RayHit hit;

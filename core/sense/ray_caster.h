@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "swarmsim/sensors.h"
 #include "world/arena.h"
@@ -34,8 +35,10 @@ struct RayScene {
 
 class RayCaster {
  public:
-  // ARENA must outlive the caster; MAXRANGE is the longest range cast() will be asked for
-  RayCaster(const Arena& arena, float maxRange);
+  // ARENA must outlive the caster; MAXRANGE is the longest range cast() will be asked for.
+  // With a CELLSIZE, the caster marks the cells of that size near a wall pixel, and a ray
+  // walking a RayGrid of that geometry only marches the walls when it passed such a cell.
+  RayCaster(const Arena& arena, float maxRange, float cellSize = 0);
   // the first hit along origin + t * (dx, dy), (dx, dy) a unit vector, 0 <= t <= range; circles
   // are solid discs (a disc holding the origin is hit at 0), robot IGNORE (the ray's own robot)
   // is skipped; ties go to walls, then robots, then tokens, then the lowest index
@@ -49,6 +52,11 @@ class RayCaster {
  private:
   const Arena& arena_;
   float maxRange_;
+  // per cell of wallCellSize_ px: 1 when a wall pixel or the image edge lies within
+  // kWallCellMargin px of the cell's square
+  float wallCellSize_ = 0;
+  int wallCellsX_ = 0, wallCellsY_ = 0;
+  std::vector<uint8_t> wallCells_;
 };
 
 // the exact reference: pixel-exact marching over the wall bitmap (the entry point of the first

@@ -19,13 +19,15 @@ constexpr double kMaxRobotAreaFraction = 0.5;
 // and 55, 48 px 5,000 and 40, 64 px 4,600 and 33, 96 px 4,300 and 32; 2x1150: 64 px 5,000,
 // 96 px 5,400; wall time 64 px ~20% faster than the scalar 32 px caster)
 constexpr float kRayCellSize = 64.0f;
+// the cell of the token grid for consumption and placement queries (reach 20 px), in px
+constexpr float kTokenCellSize = 32.0f;
 
 }  // namespace
 
 World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
     : params_(params),
       arena_(arena),
-      caster_(arena, params.sensorRange),
+      caster_(arena, params.sensorRange, kRayCellSize),
       placementRng_(Rng::stream(seed, StreamKind::RobotPlacement)),
       tokenRng_(Rng::stream(seed, StreamKind::TokenPlacement)) {
   const int n = params.robotCount;
@@ -54,7 +56,7 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
   robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));
   rayGrid_.reset(w, h, kRayCellSize);
-  tokenCells_.reset(w, h, kRayCellSize, params.tokenRadius);
+  tokenCells_.reset(w, h, kTokenCellSize, params.tokenRadius);
   placeRobots();
   robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
   rayGrid_.moveRobots(robots_.x.data(), robots_.y.data(), n, params.robotRadius);

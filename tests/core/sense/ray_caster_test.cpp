@@ -166,7 +166,9 @@ double referenceDistanceOf(const Arena& arena, const RayScene& scene, const RayH
 // casts COUNT random rays (from robot sensor points and from random free points) and checks the
 // fast caster against the reference; returns the number of accepted near-ties
 int compareRandomRays(const Arena& arena, const RayScene& scene, int count, uint64_t seed) {
-  const RayCaster caster(arena, 196);
+  // the caster that skips walls far from the cells walked, and one that always marches them
+  const RayCaster caster(arena, 196, scene.grid != nullptr ? scene.grid->cellSize() : 0.0f);
+  const RayCaster marching(arena, 196);
   Rng rng(seed);
   int nearTies = 0, hitsSeen = 0;
   for (int k = 0; k < count; ++k) {
@@ -187,6 +189,11 @@ int compareRandomRays(const Arena& arena, const RayScene& scene, int count, uint
     const float range = k % 8 == 5 ? static_cast<float>(rng.uniform(0, 196)) : 196.0f;
     const RayHit fast = caster.cast(scene, ox, oy, dx, dy, range, ignore);
     const RayHit ref = castReference(arena, scene, ox, oy, dx, dy, range, ignore);
+    const RayHit marched = marching.cast(scene, ox, oy, dx, dy, range, ignore);
+    // skipping walls changes nothing, to the bit
+    EXPECT_EQ(fast.distance, marched.distance) << k;
+    EXPECT_EQ(fast.kind, marched.kind) << k;
+    EXPECT_EQ(fast.index, marched.index) << k;
     hitsSeen += ref.kind != HitKind::Nothing;
     // distances agree within 1 px; the object is the same unless its exact distance is within
     // 1 px of the reference's nearest (a genuine near-tie)
@@ -214,7 +221,7 @@ int compareRandomRays(const Arena& arena, const RayScene& scene, int count, uint
 TEST(RayCaster, AgreesWithReferenceInClutteredObstacleArena) {
   const Arena arena = Arena::load(
       std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data/arena_obstacles.png", 1024, 1024);
-  const RandomWorld world(arena, 100, 2300, 2, 32, 17);
+  const RandomWorld world(arena, 100, 2300, 2, 64, 17);
   ASSERT_EQ(world.robotX.size(), 100u);
   ASSERT_GT(world.tokenX.size(), 2000u);
   const int nearTies = compareRandomRays(arena, world.scene(), 100000, 99);
