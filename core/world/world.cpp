@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <cstring>
+#include <limits>
 #include <string>
 
 namespace swarmsim {
@@ -48,6 +49,9 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
     rayCos_.push_back(static_cast<float>(std::cos(a)));
     raySin_.push_back(static_cast<float>(std::sin(a)));
   }
+  trigHeading_.assign(n, std::numeric_limits<float>::quiet_NaN());
+  cosHeading_.assign(n, 0.0f);
+  sinHeading_.assign(n, 0.0f);
   oldX_.resize(n);
   oldY_.resize(n);
   moved_.resize(n);

@@ -74,6 +74,8 @@ class World {
 
  private:
   void placeRobots();
+  // cos and sin of robot I's heading, computed once per heading
+  void headingTrig(int i, float& c, float& s);
   void placeToken(int32_t index);
   bool tokenSpotFree(float x, float y) const;
 
@@ -90,6 +92,8 @@ class World {
   UniformGrid robotGrid_;  // robot centres: overlaps while moving and placing tokens
   RayGrid rayGrid_;        // robot and live token discs in every cell they overlap: rays
   CircleGrid tokenCells_;  // live tokens likewise: consumption and placement
+  // per robot: the heading whose cos and sin are cached (NaN: none yet)
+  std::vector<float> trigHeading_, cosHeading_, sinHeading_;
   // per ray of the layout: cos and sin of its angle to the heading
   std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)

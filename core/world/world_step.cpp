@@ -13,14 +13,26 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 }  // namespace
 
+void World::headingTrig(int i, float& c, float& s) {
+  const float heading = robots_.headingDeg[i];
+  if (trigHeading_[i] != heading) {
+    const double h = heading * kDegToRad;
+    cosHeading_[i] = static_cast<float>(std::cos(h));
+    sinHeading_[i] = static_cast<float>(std::sin(h));
+    trigHeading_[i] = heading;
+  }
+  c = cosHeading_[i];
+  s = sinHeading_[i];
+}
+
 void World::sense(int begin, int end) {
   const RayScene scene = rayScene();
   const size_t rays = params_.rays.size();
   const float range = params_.sensorRange;
   for (int i = begin; i < end; ++i) {
     // the robot frame: heading direction (c, s), lateral direction (-s, c)
-    const double h = robots_.headingDeg[i] * kDegToRad;
-    const float c = static_cast<float>(std::cos(h)), s = static_cast<float>(std::sin(h));
+    float c = 0, s = 0;
+    headingTrig(i, c, s);
     RayHit* out = &robots_.hits[i * rays];
     for (size_t k = 0; k < rays; ++k) {
       // origin and direction: the layout's offsets and angle turned by the heading
@@ -49,9 +61,11 @@ void World::move() {
     moved_[i] = 0;
     const float v = robots_.translation[i];
     if (v == 0) continue;
-    const double h = heading * kDegToRad;
-    const float nx = robots_.x[i] + v * static_cast<float>(std::cos(h));
-    const float ny = robots_.y[i] + v * static_cast<float>(std::sin(h));
+    // (the heading's cos and sin, cached for the next sense phase)
+    float c = 0, s = 0;
+    headingTrig(i, c, s);
+    const float nx = robots_.x[i] + v * c;
+    const float ny = robots_.y[i] + v * s;
     if (!arena_.clearanceAtLeast(nx, ny, r)) continue;
     robots_.x[i] = nx;
     robots_.y[i] = ny;
