@@ -100,9 +100,14 @@ class CircleGrid {
   // more than once
   template <class F>
   void forEachCandidate(float x, float y, float r, F&& f) const {
+    forEachEntry(x, y, r, [&](const Entry& e) { f(e.id); });
+  }
+  // the same with the whole entry (centre beside the id)
+  template <class F>
+  void forEachEntry(float x, float y, float r, F&& f) const {
     for (int cy = cellY(y - r); cy <= cellY(y + r); ++cy)
       for (int cx = cellX(x - r); cx <= cellX(x + r); ++cx)
-        for (const Entry& e : cell(cx, cy)) f(e.id);
+        for (const Entry& e : cell(cx, cy)) f(e);
   }
 
  private:

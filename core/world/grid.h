@@ -56,9 +56,12 @@ class UniformGrid {
   bool contains(int32_t index) const {
     return static_cast<size_t>(index) < where_.size() && where_[index] >= 0;
   }
-  // rebuilds from scratch with items 0..count-1
+  // rebuilds from scratch with items 0..count-1 (emptying only the cells in use)
   void rebuild(const float* x, const float* y, int count) {
-    clear();
+    for (int& c : where_) {
+      if (c >= 0) cells_[c].clear();
+      c = -1;
+    }
     for (int i = 0; i < count; ++i) insert(i, x[i], y[i]);
   }
   // calls f(index) for every item whose cell intersects the square [x-r, x+r] x [y-r, y+r]

@@ -54,9 +54,12 @@ void World::move() {
   for (int i = 0; i < n; ++i) {
     oldX_[i] = robots_.x[i];
     oldY_[i] = robots_.y[i];
+    // (into [0, 360); fmod, exact, only when the turn left that range)
     float heading = robots_.headingDeg[i] + robots_.rotation[i];
-    heading = std::fmod(heading, 360.0f);
-    if (heading < 0) heading += 360.0f;
+    if (!(heading >= 0.0f && heading < 360.0f)) {
+      heading = std::fmod(heading, 360.0f);
+      if (heading < 0) heading += 360.0f;
+    }
     robots_.headingDeg[i] = heading;
     moved_[i] = 0;
     const float v = robots_.translation[i];
@@ -109,10 +112,10 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
     if (!moved_[i]) continue;
     const float x = robots_.x[i], y = robots_.y[i];
     // (a token may come from several cells: duplicate claims are merged below)
-    tokenCells_.forEachCandidate(x, y, reach, [&](int32_t t) {
-      const float dx = tokens_.x[t] - x, dy = tokens_.y[t] - y;
+    tokenCells_.forEachEntry(x, y, reach, [&](const CircleGrid::Entry& e) {
+      const float dx = e.x - x, dy = e.y - y;
       const float d2 = dx * dx + dy * dy;
-      if (d2 < reach * reach) claims_.push_back({t, d2, i});
+      if (d2 < reach * reach) claims_.push_back({e.id, d2, i});
     });
   }
   if (claims_.empty()) return;
