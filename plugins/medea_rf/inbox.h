@@ -3,8 +3,14 @@
 // One entry per distinct sender genome, identified by its unique id (never by comparing
 // genes); a repeat only updates the stored rf to the newest value; the robot's own genome is
 // never stored. Entries stay in the order they first arrived.
+//
+// Nearly every offer repeats a genome already held (a neighbour offers its genome every step),
+// so a small table of hints, indexed by a hash of the id, remembers which entry last held an
+// id of that hash. A hint is only a guess, checked against the entry; when it misses, the
+// entries are scanned as before. Hints never change which entry an offer reaches.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -19,18 +25,29 @@ class Inbox {
   // stores GENOME with RF and returns true, or updates the rf of the entry already holding it
   // (or ignores the robot's own genome, id OWN) and returns false
   bool offer(const GenomePtr& genome, double rf, uint64_t own) {
-    if (genome->id == own) return false;
+    const uint64_t id = genome->id;
+    if (id == own) return false;
+    // the hinted entry first (a stale hint points past the end or at another id)
+    uint32_t& hint = hints_[hintSlot(id)];
+    if (hint < ids_.size() && ids_[hint] == id) {
+      rf_[hint] = rf;
+      return false;
+    }
+    // else every entry; the hint now points at the one found, or at the new one
     for (size_t e = 0; e < ids_.size(); ++e) {
-      if (ids_[e] == genome->id) {
+      if (ids_[e] == id) {
         rf_[e] = rf;
+        hint = static_cast<uint32_t>(e);
         return false;
       }
     }
-    ids_.push_back(genome->id);
+    hint = static_cast<uint32_t>(ids_.size());
+    ids_.push_back(id);
     rf_.push_back(rf);
     genomes_.push_back(genome);
     return true;
   }
+  // empties the list (stale hints are harmless: each is checked before use)
   void clear() {
     ids_.clear();
     rf_.clear();
@@ -41,10 +58,18 @@ class Inbox {
   std::span<const double> rf() const { return rf_; }
   const GenomePtr& genome(size_t entry) const { return genomes_[entry]; }
 
+  static constexpr int kHintBits = 6;
+  // the hint slot of genome ID: the top bits of a multiplicative hash (ids differ in the
+  // robot, high bits, and the life, low bits; the product mixes both into the top)
+  static size_t hintSlot(uint64_t id) {
+    return static_cast<size_t>((id * 0x9E3779B97F4A7C15ull) >> (64 - kHintBits));
+  }
+
  private:
   std::vector<uint64_t> ids_;  // searched on every receipt: kept apart, contiguous
   std::vector<double> rf_;
   std::vector<GenomePtr> genomes_;
+  std::array<uint32_t, size_t{1} << kHintBits> hints_{};  // entry indices, maybe stale
 };
 
 }  // namespace swarmsim::medea
