@@ -73,11 +73,15 @@ inline void offerDisc(const RayLanes& ray, float x, float y, float r, int32_t ke
 }
 
 #if defined(__SSE2__)
-// the disc test of DiscTest on four lanes: the distance to each disc hit no further than
-// LIMIT, +inf for the others. The same single-precision operations in the same order, so
-// every lane's distance is the one DiscTest computes, to the bit.
-inline __m128 laneHits(const RayGrid::CellView& cell, int first, const RayLanes& ray,
-                       __m128 limit) {
+// the disc test of DiscTest on four lanes, in two halves: which lanes may hit (a cheap mask,
+// all clear for most groups), then the distances of those lanes. The same single-precision
+// operations in the same order, so every lane's distance is the one DiscTest computes.
+struct LaneTest {
+  __m128 inside, hit, outside, along, disc;
+};
+
+inline LaneTest laneTest(const RayGrid::CellView& cell, int first, const RayLanes& ray,
+                         __m128 limit) {
   const __m128 x = _mm_loadu_ps(cell.x + first), y = _mm_loadu_ps(cell.y + first);
   const __m128 r = _mm_loadu_ps(cell.r + first);
   const __m128i key = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cell.key + first));
@@ -85,22 +89,29 @@ inline __m128 laneHits(const RayGrid::CellView& cell, int first, const RayLanes&
   const __m128 fx = _mm_sub_ps(x, ray.ox), fy = _mm_sub_ps(y, ray.oy);
   const __m128 r2 = _mm_mul_ps(r, r);
   const __m128 across = _mm_sub_ps(_mm_mul_ps(fx, ray.dy), _mm_mul_ps(fy, ray.dx));
-  const __m128 disc = _mm_sub_ps(r2, _mm_mul_ps(across, across));
-  const __m128 outside = _mm_sub_ps(_mm_add_ps(_mm_mul_ps(fx, fx), _mm_mul_ps(fy, fy)), r2);
-  const __m128 along = _mm_add_ps(_mm_mul_ps(fx, ray.dx), _mm_mul_ps(fy, ray.dy));
+  LaneTest lanes;
+  lanes.disc = _mm_sub_ps(r2, _mm_mul_ps(across, across));
+  lanes.outside = _mm_sub_ps(_mm_add_ps(_mm_mul_ps(fx, fx), _mm_mul_ps(fy, fy)), r2);
+  lanes.along = _mm_add_ps(_mm_mul_ps(fx, ray.dx), _mm_mul_ps(fy, ray.dy));
   // a hit: origin inside, or the line crosses the disc ahead; within [0, limit]; not the
   // ignored robot (NaN lanes fail every comparison)
-  const __m128 inside = _mm_cmple_ps(outside, zero);
-  const __m128 ahead = _mm_and_ps(_mm_cmpgt_ps(along, zero), _mm_cmpge_ps(disc, zero));
-  const __m128 inRange = _mm_and_ps(_mm_cmpge_ps(_mm_add_ps(along, r), zero),
-                                    _mm_cmple_ps(_mm_sub_ps(along, r), limit));
+  lanes.inside = _mm_cmple_ps(lanes.outside, zero);
+  const __m128 ahead =
+      _mm_and_ps(_mm_cmpgt_ps(lanes.along, zero), _mm_cmpge_ps(lanes.disc, zero));
+  const __m128 inRange = _mm_and_ps(_mm_cmpge_ps(_mm_add_ps(lanes.along, r), zero),
+                                    _mm_cmple_ps(_mm_sub_ps(lanes.along, r), limit));
   const __m128 self = _mm_castsi128_ps(_mm_cmpeq_epi32(key, ray.ignore));
-  const __m128 hit = _mm_andnot_ps(self, _mm_and_ps(_mm_or_ps(inside, ahead), inRange));
+  lanes.hit = _mm_andnot_ps(self, _mm_and_ps(_mm_or_ps(lanes.inside, ahead), inRange));
+  return lanes;
+}
+
+// the distance to each lane's disc, +inf for lanes that miss
+inline __m128 laneDistances(const LaneTest& lanes) {
   // the entry distance, along - sqrt(disc) without cancellation; 0 from inside
-  const __m128 entry = _mm_div_ps(outside, _mm_add_ps(along, _mm_sqrt_ps(disc)));
-  const __m128 t = _mm_andnot_ps(inside, entry);
-  const __m128 inf = _mm_set1_ps(kInf);
-  return _mm_or_ps(_mm_and_ps(hit, t), _mm_andnot_ps(hit, inf));
+  const __m128 entry =
+      _mm_div_ps(lanes.outside, _mm_add_ps(lanes.along, _mm_sqrt_ps(lanes.disc)));
+  const __m128 t = _mm_andnot_ps(lanes.inside, entry);
+  return _mm_or_ps(_mm_and_ps(lanes.hit, t), _mm_andnot_ps(lanes.hit, _mm_set1_ps(kInf)));
 }
 #endif
 
@@ -109,7 +120,9 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
   const RayGrid::CellView cell = grid.cell(c);
 #if defined(__SSE2__)
   for (int first = 0; first < cell.count; first += RayGrid::kLanes) {
-    const __m128 t = laneHits(cell, first, ray, _mm_set1_ps(best.t));
+    const LaneTest lanes = laneTest(cell, first, ray, _mm_set1_ps(best.t));
+    if (_mm_movemask_ps(lanes.hit) == 0) continue;
+    const __m128 t = laneDistances(lanes);
     // the smallest distance of the four lanes
     __m128 least = _mm_min_ps(t, _mm_shuffle_ps(t, t, _MM_SHUFFLE(1, 0, 3, 2)));
     least = _mm_min_ps(least, _mm_shuffle_ps(least, least, _MM_SHUFFLE(2, 3, 0, 1)));
