@@ -55,7 +55,8 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   oldX_.resize(n);
   oldY_.resize(n);
   moved_.resize(n);
-  revert_.resize(n);
+  check_.resize(n);
+  reverted_.reserve(n);
   // grids: robot centres binned at a cell of one diameter; discs for rays at kRayCellSize
   const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
   robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));

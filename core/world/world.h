@@ -98,7 +98,8 @@ class World {
   std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)
   std::vector<float> oldX_, oldY_;
-  std::vector<uint8_t> moved_, revert_;
+  std::vector<uint8_t> moved_, check_;
+  std::vector<int> reverted_;
   struct Claim {
     int32_t token;
     float distance2;

@@ -75,32 +75,41 @@ void World::move() {
     moved_[i] = 1;
   }
   // robots that now overlap another robot go back, in rounds, until nobody overlaps: a round
-  // decides from one snapshot, so the outcome does not depend on robot order
+  // decides from one snapshot, so the outcome does not depend on robot order. The first round
+  // checks every robot that moved; a later one only the moved robots near a place a robot just
+  // went back to (nothing changed around the others)
+  robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
+  for (int i = 0; i < n; ++i) check_[i] = moved_[i];
   for (;;) {
-    robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
-    bool any = false;
+    reverted_.clear();
     for (int i = 0; i < n; ++i) {
-      revert_[i] = 0;
-      if (!moved_[i]) continue;
+      if (!check_[i]) continue;
+      check_[i] = 0;
       const float x = robots_.x[i], y = robots_.y[i];
+      bool overlaps = false;
       robotGrid_.forEachCandidate(x, y, 2 * r, [&](int32_t j) {
         if (j == i) return;
         const float dx = robots_.x[j] - x, dy = robots_.y[j] - y;
-        if (dx * dx + dy * dy < minDist2) revert_[i] = 1;
+        if (dx * dx + dy * dy < minDist2) overlaps = true;
       });
-      any |= revert_[i] != 0;
+      if (overlaps) reverted_.push_back(i);
     }
-    if (!any) {
-      rayGrid_.moveRobots(robots_.x.data(), robots_.y.data(), n, r);
-      break;
-    }
-    for (int i = 0; i < n; ++i) {
-      if (!revert_[i]) continue;
+    if (reverted_.empty()) break;
+    // back where they were, then the moved robots near those places are checked again
+    for (const int i : reverted_) {
       robots_.x[i] = oldX_[i];
       robots_.y[i] = oldY_[i];
       moved_[i] = 0;
+      robotGrid_.remove(i);
+      robotGrid_.insert(i, oldX_[i], oldY_[i]);
+    }
+    for (const int i : reverted_) {
+      robotGrid_.forEachCandidate(oldX_[i], oldY_[i], 2 * r, [&](int32_t j) {
+        if (moved_[j]) check_[j] = 1;
+      });
     }
   }
+  rayGrid_.moveRobots(robots_.x.data(), robots_.y.data(), n, r);
 }
 
 void World::consume(const std::function<void(const Consumption&)>& onEvent) {
