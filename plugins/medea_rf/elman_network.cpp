@@ -50,6 +50,8 @@ namespace {
 // (the build passes -ffp-contract=off), so both targets give the same bits.
 using Quad = double __attribute__((vector_size(32)));
 using QuadBits = int64_t __attribute__((vector_size(32)));
+// a Quad stored at any double's address (the context starts at column 17)
+using QuadUnaligned = double __attribute__((vector_size(32), aligned(8), may_alias));
 
 [[gnu::always_inline]] inline void loadQuad(const double* from, Quad& to) {
   __builtin_memcpy(&to, from, sizeof to);
@@ -66,15 +68,22 @@ __attribute__((target_clones("avx2", "default"))) void step16(
     double* __restrict column, int inputs, int outputs, double* __restrict result) {
   const int fed = inputs + 1;  // the inputs and the bias
   const int columns = fed + 16;
-  Quad fedSums[4] = {};
+  // (the four sums as named values, not an array: the compiler keeps them in registers
+  // instead of zeroing a copy on the stack)
+  Quad fed0 = {}, fed1 = {}, fed2 = {}, fed3 = {};
   for (int j = 0; j < fed; ++j, hiddenColumns += 16) {
     const double value = column[j];
-    for (int k = 0; k < 4; ++k) {
-      Quad weights;
-      loadQuad(hiddenColumns + 4 * k, weights);
-      fedSums[k] += weights * value;
-    }
+    Quad w0, w1, w2, w3;
+    loadQuad(hiddenColumns, w0);
+    loadQuad(hiddenColumns + 4, w1);
+    loadQuad(hiddenColumns + 8, w2);
+    loadQuad(hiddenColumns + 12, w3);
+    fed0 += w0 * value;
+    fed1 += w1 * value;
+    fed2 += w2 * value;
+    fed3 += w3 * value;
   }
+  const Quad fedSums[4] = {fed0, fed1, fed2, fed3};
   Quad contextSums[4] = {};
   for (int j = fed; j < columns; ++j, hiddenColumns += 16) {
     const double value = column[j];
@@ -86,11 +95,11 @@ __attribute__((target_clones("avx2", "default"))) void step16(
   }
   Quad sums[4];
   for (int k = 0; k < 4; ++k) sums[k] = fedSums[k] + contextSums[k];
-  // the new hidden activations overwrite the context
+  // the new hidden activations overwrite the context (all four computed, then stored)
   Quad hidden[4];
+  for (int k = 0; k < 4; ++k) tanhInto<Quad, QuadBits>(sums[k], hidden[k]);
   for (int k = 0; k < 4; ++k) {
-    tanhInto<Quad, QuadBits>(sums[k], hidden[k]);
-    __builtin_memcpy(column + inputs + 1 + 4 * k, &hidden[k], sizeof hidden[k]);
+    *reinterpret_cast<QuadUnaligned*>(column + inputs + 1 + 4 * k) = hidden[k];
   }
   // each output: four partial sums over the hidden units, added up, plus the bias
   for (int o = 0; o < outputs; ++o, outputWeights += 17) {
