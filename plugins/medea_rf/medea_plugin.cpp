@@ -89,7 +89,8 @@ void MedeaPlugin::onStep(WorldView& world) {
 
 void MedeaPlugin::endLives(double* energy) {
   const int64_t maxLifetime = setup_->params.maxLifetime;
-  for (size_t robot = 0; robot < agents_.size(); ++robot) {
+  const size_t robots = agents_.size();
+  for (size_t robot = 0; robot < robots; ++robot) {
     RobotAgent& a = agents_[robot];
     if (!a.active()) continue;
     const bool starved = energy[robot] <= 0;
@@ -106,10 +107,11 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
   double* energy = world.energy();
   const float range = static_cast<float>(p.communicationRange);
   const bool payEveryone = p.communicationCost == CommunicationCost::EveryNeighbour;
+  const size_t robots = agents_.size();
 
   // the snapshot every broadcast of this step is computed from
   // (with each robot's own genome id, which its inbox refuses; none while inactive)
-  for (size_t robot = 0; robot < agents_.size(); ++robot) {
+  for (size_t robot = 0; robot < robots; ++robot) {
     const RobotAgent& a = agents_[robot];
     wasActive_[robot] = a.active() ? 1 : 0;
     delta_[robot] = a.active() ? a.deltaEnergy(energy[robot]) : 0.0;
@@ -117,7 +119,7 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
     cost_[robot] = 0.0;
   }
 
-  for (size_t sender = 0; sender < agents_.size(); ++sender) {
+  for (size_t sender = 0; sender < robots; ++sender) {
     if (!wasActive_[sender]) continue;
     // the active robots in range form the rf neighbourhood; none: no broadcast
     world.neighbors(static_cast<int>(sender), range, neighbours_);
@@ -143,12 +145,13 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
   }
 
   // E_com, all at once
-  for (size_t robot = 0; robot < agents_.size(); ++robot) energy[robot] -= cost_[robot];
+  for (size_t robot = 0; robot < robots; ++robot) energy[robot] -= cost_[robot];
 }
 
 void MedeaPlugin::loadGenomes(double* energy) {
   const MedeaParams& p = setup_->params;
-  for (size_t robot = 0; robot < agents_.size(); ++robot) {
+  const size_t robots = agents_.size();
+  for (size_t robot = 0; robot < robots; ++robot) {
     RobotAgent& a = agents_[robot];
     if (a.active() || a.inbox().empty()) continue;
     // roulette wheel on rf, then Gaussian mutation with reflection
