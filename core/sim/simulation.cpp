@@ -65,8 +65,10 @@ void Simulation::step() {
     world_.sense(b, e);
     control(b, e);
   });
-  // move: collisions resolved in rounds, order-independent
+  // move: collisions resolved in rounds, order-independent (the neighbour cells of this
+  // iteration, if a controller asked already, now hold old positions)
   world_.move();
+  neighbourCellsIteration_ = -1;
   // consume: credit, then tell the controller and the observers
   world_.consume([this](const Consumption& c) {
     RobotContext ctx = context(c.robot);

@@ -101,6 +101,45 @@ TEST(Simulation, NeighboursMatchBruteForceAtAnyRadius) {
   }
 }
 
+// asks for every robot's neighbours in onStep and compares with brute force on the positions
+// the step left behind
+struct NeighbourChecker : Observer {
+  int checked = 0;
+  void onStep(WorldView& view) override {
+    auto& sim = static_cast<Simulation&>(view);
+    std::vector<int> got;
+    for (int i = 0; i < sim.robotCount(); ++i) {
+      sim.neighbors(i, 128, got);
+      std::vector<int> expected;
+      for (int j = 0; j < sim.robotCount(); ++j) {
+        const float dx = sim.x()[j] - sim.x()[i], dy = sim.y()[j] - sim.y()[i];
+        if (j != i && dx * dx + dy * dy <= 128 * 128) expected.push_back(j);
+      }
+      EXPECT_EQ(got, expected) << "robot " << i << " at iteration " << sim.iteration();
+    }
+    ++checked;
+  }
+};
+
+TEST(Simulation, NeighboursAfterMoveSeeTheNewPositionsInTheSameIteration) {
+  // a query before the first step (iteration 0, start positions), then queries in onStep of
+  // iteration 0 (after the robots moved): the second must not reuse the first one's cells
+  const PluginRegistry registry({SWARMSIM_PLUGIN_DIR});
+  const Experiment e = loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties",
+                                      {"gSnapshots=false", "gWanderCsv=false"}, registry);
+  const Arena arena = Arena::load(e.params.environmentImage, e.params.width, e.params.height);
+  TempDir dir;
+  RunDirectory out(dir.path);
+  Simulation sim(e.config, e.params, arena, *e.plugin.descriptor, out);
+  NeighbourChecker checker;
+  sim.addObserver(&checker);
+  sim.start();
+  std::vector<int> before;
+  for (int i = 0; i < sim.robotCount(); ++i) sim.neighbors(i, 128, before);
+  for (int it = 0; it < 3; ++it) sim.step();
+  EXPECT_EQ(checker.checked, 3);
+}
+
 TEST(Simulation, EpochHooksAndRunDirectoryFiles) {
   const PluginRegistry registry({SWARMSIM_PLUGIN_DIR});
   const Experiment e = loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties",
