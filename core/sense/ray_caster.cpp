@@ -4,6 +4,7 @@
 #include "sense/nearest_hit.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -128,13 +129,12 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
     least = _mm_min_ps(least, _mm_shuffle_ps(least, least, _MM_SHUFFLE(2, 3, 0, 1)));
     const float nearest = _mm_cvtss_f32(least);
     if (nearest <= best.t) {
-      // the lanes at that distance, ties broken by NearestHit
-      const int at = _mm_movemask_ps(_mm_cmpeq_ps(t, least));
-      for (int lane = 0; lane < RayGrid::kLanes; ++lane) {
-        if (at & (1 << lane)) {
-          const int32_t key = cell.key[first + lane];
-          best.offer(nearest, RayGrid::rankOf(key), RayGrid::indexOf(key));
-        }
+      // the lanes at that distance (nearly always one), ties broken by NearestHit
+      unsigned at = static_cast<unsigned>(_mm_movemask_ps(_mm_cmpeq_ps(t, least)));
+      while (at != 0) {
+        const int32_t key = cell.key[first + __builtin_ctz(at)];
+        at &= at - 1;
+        best.offer(nearest, RayGrid::rankOf(key), RayGrid::indexOf(key));
       }
     }
   }
@@ -170,12 +170,13 @@ bool walkCells(const RayGrid& grid, const RayLanes& ray, const uint8_t* wallCell
     // a hit no further than this cell's exit cannot be beaten by a later cell
     const float exit = std::min(nextX, nextY);
     if (best.t <= exit) return nearWall != 0;
-    // the next cell, chosen without a branch (the choice is a coin flip to the predictor)
-    const bool alongX = nextX < nextY;
-    cx += alongX ? sx : 0;
-    cy += alongX ? 0 : sy;
-    nextX += alongX ? stepX : 0.0f;
-    nextY += alongX ? 0.0f : stepY;
+    // the next cell, chosen without a branch (the choice is a coin flip to the predictor):
+    // all bits set when the ray leaves across x, masking the steps (a masked step adds +0)
+    const uint32_t alongX = 0u - static_cast<uint32_t>(nextX < nextY);
+    cx += static_cast<int>(static_cast<uint32_t>(sx) & alongX);
+    cy += static_cast<int>(static_cast<uint32_t>(sy) & ~alongX);
+    nextX += std::bit_cast<float>(std::bit_cast<uint32_t>(stepX) & alongX);
+    nextY += std::bit_cast<float>(std::bit_cast<uint32_t>(stepY) & ~alongX);
     if (static_cast<unsigned>(cx) >= static_cast<unsigned>(nx) ||
         static_cast<unsigned>(cy) >= static_cast<unsigned>(ny)) {
       return true;
