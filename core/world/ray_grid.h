@@ -1,11 +1,12 @@
-// ray_grid.h — robots and tokens by cell, laid out for the ray caster's 4-wide disc tests.
+// ray_grid.h — robots and tokens by cell, laid out for 4-wide disc tests: the ray caster's,
+// and the overlap queries of consumption and token placement.
 //
-// Like CircleGrid, a disc sits in every cell its bounding box overlaps, so a ray needs only
-// the cells it passes through. Here both kinds share one grid, and each cell keeps its discs
-// as structure of arrays (x, y, radius, key) in groups of kLanes, so the caster tests four at
-// a time. Every cell has the same capacity, a multiple of kLanes, grown for all cells when
-// one overflows; unused lanes hold NaN centres, which every comparison of the disc test
-// rejects.
+// A disc sits in every cell its bounding box overlaps, so a ray needs only the cells it
+// passes through (a 2D DDA), and an overlap query only the cells under its square. Both kinds
+// share one grid, and each cell keeps its discs as structure of arrays (x, y, radius, key) in
+// groups of kLanes, tested four at a time. Every cell has the same capacity, a multiple of
+// kLanes, grown for all cells when one overflows; unused lanes hold NaN centres, which every
+// comparison of a disc test rejects.
 //
 // A key names a disc and its kind: rank << 28 | index, rank 1 for robots and 2 for tokens
 // (the ranks of NearestHit, so walls 0 < robots 1 < tokens 2 break ties).
@@ -18,7 +19,15 @@
 #include <limits>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace swarmsim {
+
+// the ranks of RayGrid keys (and of NearestHit: walls 0 < robots 1 < tokens 2)
+inline constexpr int kRobotRank = 1;
+inline constexpr int kTokenRank = 2;
 
 class RayGrid {
  public:
@@ -39,8 +48,8 @@ class RayGrid {
     int count;
   };
 
-  static int32_t robotKey(int32_t robot) { return (1 << kRankShift) | robot; }
-  static int32_t tokenKey(int32_t token) { return (2 << kRankShift) | token; }
+  static int32_t robotKey(int32_t robot) { return (kRobotRank << kRankShift) | robot; }
+  static int32_t tokenKey(int32_t token) { return (kTokenRank << kRankShift) | token; }
   static int rankOf(int32_t key) { return key >> kRankShift; }
   static int32_t indexOf(int32_t key) { return key & kIndexMask; }
 
@@ -70,6 +79,49 @@ class RayGrid {
     const float* base = lanes_.data() + static_cast<size_t>(c) * 4 * capacity_;
     return {base, base + capacity_, base + 2 * capacity_,
             reinterpret_cast<const int32_t*>(base + 3 * capacity_), count_[c]};
+  }
+
+  // calls f(key, d2) for each disc of rank RANK (1 robots, 2 tokens) whose centre is closer
+  // than its radius + EXTRA to (x, y), d2 the squared distance, as dx * dx + dy * dy in
+  // float; a disc may come more than once (once per cell it shares with the query square)
+  template <class F>
+  void forEachOverlapping(float x, float y, float extra, int rank, F&& f) const {
+    // a disc reaching the circle of radius EXTRA overlaps the square around it with its box
+    for (int cy = cellY(y - extra); cy <= cellY(y + extra); ++cy) {
+      for (int cx = cellX(x - extra); cx <= cellX(x + extra); ++cx) {
+        const CellView cell = this->cell(cy * nx_ + cx);
+        for (int first = 0; first < cell.count; first += kLanes) {
+#if defined(__SSE2__)
+          // four at a time; the lanes that overlap, then each of those
+          const __m128 dx = _mm_sub_ps(_mm_loadu_ps(cell.x + first), _mm_set1_ps(x));
+          const __m128 dy = _mm_sub_ps(_mm_loadu_ps(cell.y + first), _mm_set1_ps(y));
+          const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+          const __m128 reach = _mm_add_ps(_mm_loadu_ps(cell.r + first), _mm_set1_ps(extra));
+          const __m128i keys = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cell.key + first));
+          const __m128i ranks = _mm_srai_epi32(keys, kRankShift);
+          const __m128 wanted = _mm_and_ps(_mm_cmplt_ps(d2, _mm_mul_ps(reach, reach)),
+                                           _mm_castsi128_ps(_mm_cmpeq_epi32(ranks, _mm_set1_epi32(rank))));
+          unsigned lanes = static_cast<unsigned>(_mm_movemask_ps(wanted));
+          if (lanes == 0) continue;
+          alignas(16) float distances[kLanes];
+          _mm_store_ps(distances, d2);
+          while (lanes != 0) {
+            const int lane = __builtin_ctz(lanes);
+            lanes &= lanes - 1;
+            f(cell.key[first + lane], distances[lane]);
+          }
+#else
+          for (int lane = first; lane < std::min(cell.count, first + kLanes); ++lane) {
+            if (rankOf(cell.key[lane]) != rank) continue;
+            const float dx = cell.x[lane] - x, dy = cell.y[lane] - y;
+            const float d2 = dx * dx + dy * dy;
+            const float reach = cell.r[lane] + extra;
+            if (d2 < reach * reach) f(cell.key[lane], d2);
+          }
+#endif
+        }
+      }
+    }
   }
 
   bool contains(int32_t key) const {

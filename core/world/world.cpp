@@ -20,8 +20,6 @@ constexpr double kMaxRobotAreaFraction = 0.5;
 // and 55, 48 px 5,000 and 40, 64 px 4,600 and 33, 96 px 4,300 and 32; 2x1150: 64 px 5,000,
 // 96 px 5,400; wall time 64 px ~20% faster than the scalar 32 px caster)
 constexpr float kRayCellSize = 64.0f;
-// the cell of the token grid for consumption and placement queries (reach 20 px), in px
-constexpr float kTokenCellSize = 32.0f;
 
 }  // namespace
 
@@ -61,7 +59,6 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
   robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));
   rayGrid_.reset(w, h, kRayCellSize);
-  tokenCells_.reset(w, h, kTokenCellSize, params.tokenRadius);
   placeRobots();
   robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
   rayGrid_.moveRobots(robots_.x.data(), robots_.y.data(), n, params.robotRadius);
@@ -124,18 +121,14 @@ void World::placeRobots() {
 
 bool World::tokenSpotFree(float x, float y) const {
   // not on a wall, not overlapping a live token, not under a robot
-  const float rt = params_.tokenRadius, rr = params_.robotRadius;
+  const float rt = params_.tokenRadius;
   if (!arena_.clearanceAtLeast(x, y, rt)) return false;
+  // (each disc's radius + the token's: 2 rt from tokens, rr + rt from robots)
   bool free = true;
-  tokenCells_.forEachCandidate(x, y, 2 * rt, [&](int32_t j) {
-    const float dx = tokens_.x[j] - x, dy = tokens_.y[j] - y;
-    if (dx * dx + dy * dy < 4 * rt * rt) free = false;
-  });
+  const auto taken = [&free](int32_t, float) { free = false; };
+  rayGrid_.forEachOverlapping(x, y, rt, kTokenRank, taken);
   if (!free) return false;
-  robotGrid_.forEachCandidate(x, y, rr + rt, [&](int32_t j) {
-    const float dx = robots_.x[j] - x, dy = robots_.y[j] - y;
-    if (dx * dx + dy * dy < (rr + rt) * (rr + rt)) free = false;
-  });
+  rayGrid_.forEachOverlapping(x, y, rt, kRobotRank, taken);
   return free;
 }
 
@@ -149,7 +142,6 @@ void World::placeToken(int32_t index) {
     tokens_.y[index] = y;
     tokens_.alive[index] = 1;
     ++liveByType_[tokens_.type[index]];
-    tokenCells_.insert(index, x, y);
     rayGrid_.insert(RayGrid::tokenKey(index), x, y, rt);
     return;
   }

@@ -13,7 +13,6 @@
 #include "sense/ray_caster.h"
 #include "swarmsim/plugin.h"
 #include "world/arena.h"
-#include "world/circle_grid.h"
 #include "world/grid.h"
 #include "world/ray_grid.h"
 
@@ -89,9 +88,9 @@ class World {
   TokenArrays tokens_;
   std::vector<int> liveByType_;
   std::deque<PendingRespawn> respawns_;
-  UniformGrid robotGrid_;  // robot centres: overlaps while moving and placing tokens
-  RayGrid rayGrid_;        // robot and live token discs in every cell they overlap: rays
-  CircleGrid tokenCells_;  // live tokens likewise: consumption and placement
+  UniformGrid robotGrid_;  // robot centres: overlaps while moving
+  // robot and live token discs in every cell they overlap: rays, consumption, placement
+  RayGrid rayGrid_;
   // per robot: the heading whose cos and sin are cached (NaN: none yet)
   std::vector<float> trigHeading_, cosHeading_, sinHeading_;
   // per ray of the layout: cos and sin of its angle to the heading

@@ -114,17 +114,14 @@ void World::move() {
 
 void World::consume(const std::function<void(const Consumption&)>& onEvent) {
   const int n = params_.robotCount;
-  const float reach = params_.robotRadius + params_.tokenRadius;
   // every (token, robot) overlap of a robot that moved (tokens never appear under a robot)
   claims_.clear();
   for (int i = 0; i < n; ++i) {
     if (!moved_[i]) continue;
     const float x = robots_.x[i], y = robots_.y[i];
     // (a token may come from several cells: duplicate claims are merged below)
-    tokenCells_.forEachEntry(x, y, reach, [&](const CircleGrid::Entry& e) {
-      const float dx = e.x - x, dy = e.y - y;
-      const float d2 = dx * dx + dy * dy;
-      if (d2 < reach * reach) claims_.push_back({e.id, d2, i});
+    rayGrid_.forEachOverlapping(x, y, params_.robotRadius, kTokenRank, [&](int32_t key, float d2) {
+      claims_.push_back({RayGrid::indexOf(key), d2, i});
     });
   }
   if (claims_.empty()) return;
@@ -146,7 +143,6 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
     const double value = params_.tokenValueAt(type, iteration_);
     tokens_.alive[c.token] = 0;
     --liveByType_[type];
-    tokenCells_.remove(c.token);
     rayGrid_.remove(RayGrid::tokenKey(c.token));
     respawns_.push_back({iteration_ + params_.respawnDelay, c.token});
     robots_.energy[c.robot] += value;

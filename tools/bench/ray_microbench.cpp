@@ -17,7 +17,6 @@
 #include "swarmsim/rng.h"
 #include "swarmsim/sensors.h"
 #include "world/arena.h"
-#include "world/circle_grid.h"
 #include "world/ray_grid.h"
 
 namespace swarmsim {
@@ -38,14 +37,11 @@ struct BenchWorld {
   Arena arena;
   std::vector<float> robotX, robotY, tokenX, tokenY;
   std::vector<int32_t> tokenType;
-  CircleGrid robotGrid, tokenGrid;  // for placement
-  RayGrid grid;                     // for the caster
+  RayGrid grid;  // robots and tokens, for the caster (and placement)
   std::vector<Ray> rays;
 
   BenchWorld(const std::string& image, int robots, int tokensPerType)
       : arena(Arena::load(std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / image, 1024, 1024)),
-        robotGrid(1024, 1024, kCellSize, 16),
-        tokenGrid(1024, 1024, kCellSize, 4),
         grid(1024, 1024, kCellSize) {
     Rng rng(2017);
     // free of walls and of everything placed before
@@ -55,12 +51,9 @@ struct BenchWorld {
         y = static_cast<float>(rng.uniform(0, 1024));
         if (arena.clearance(x, y) < r) continue;
         bool clash = false;
-        robotGrid.forEachCandidate(x, y, r + 16, [&](int32_t i) {
-          clash = clash || std::hypot(robotX[i] - x, robotY[i] - y) < r + 16;
-        });
-        tokenGrid.forEachCandidate(x, y, r + 4, [&](int32_t i) {
-          clash = clash || std::hypot(tokenX[i] - x, tokenY[i] - y) < r + 4;
-        });
+        const auto taken = [&clash](int32_t, float) { clash = true; };
+        grid.forEachOverlapping(x, y, r, kRobotRank, taken);
+        grid.forEachOverlapping(x, y, r, kTokenRank, taken);
         if (!clash) return;
       }
     };
@@ -69,7 +62,6 @@ struct BenchWorld {
       freeSpot(16, x, y);
       robotX.push_back(x);
       robotY.push_back(y);
-      robotGrid.insert(i, x, y);
       grid.insert(RayGrid::robotKey(i), x, y, 16);
     }
     for (int i = 0; i < 2 * tokensPerType; ++i) {
@@ -78,7 +70,6 @@ struct BenchWorld {
       tokenX.push_back(x);
       tokenY.push_back(y);
       tokenType.push_back(i % 2);
-      tokenGrid.insert(i, x, y);
       grid.insert(RayGrid::tokenKey(i), x, y, 4);
     }
     // the study's sensor layout at random headings

@@ -8,7 +8,6 @@
 #include "sense/ray_caster.h"
 #include "swarmsim/rng.h"
 #include "world/arena.h"
-#include "world/circle_grid.h"
 #include "world/ray_grid.h"
 
 namespace swarmsim::testing {
@@ -18,8 +17,7 @@ namespace swarmsim::testing {
 struct RandomWorld {
   std::vector<float> robotX, robotY, tokenX, tokenY;
   std::vector<int32_t> tokenType;
-  CircleGrid tokenGrid;  // for placement
-  RayGrid grid;          // robots and tokens, for the caster
+  RayGrid grid;  // robots and tokens, for the caster (and placement)
   float robotRadius = 16, tokenRadius = 4;
 
   RandomWorld(const Arena& arena, int robots, int tokens, int types, float cellSize,
@@ -27,15 +25,12 @@ struct RandomWorld {
     Rng rng(seed);
     const float w = static_cast<float>(arena.width()), h = static_cast<float>(arena.height());
     grid.reset(w, h, cellSize);
-    tokenGrid.reset(w, h, cellSize, tokenRadius);
     auto overlaps = [&](float x, float y, float r) {
       for (size_t i = 0; i < robotX.size(); ++i) {
         if (std::hypot(robotX[i] - x, robotY[i] - y) < robotRadius + r) return true;
       }
       bool hit = false;
-      tokenGrid.forEachCandidate(x, y, r + tokenRadius, [&](int32_t i) {
-        hit = hit || std::hypot(tokenX[i] - x, tokenY[i] - y) < tokenRadius + r;
-      });
+      grid.forEachOverlapping(x, y, r, kTokenRank, [&](int32_t, float) { hit = true; });
       return hit;
     };
     // robots first, then tokens, each at the first free random spot (bounded tries)
@@ -59,7 +54,6 @@ struct RandomWorld {
         tokenX.push_back(x);
         tokenY.push_back(y);
         tokenType.push_back(index % types);
-        tokenGrid.insert(index, x, y);
         grid.insert(RayGrid::tokenKey(index), x, y, tokenRadius);
         break;
       }

@@ -1,6 +1,5 @@
 #include "world/grid.h"
 
-#include "world/circle_grid.h"
 
 #include <gtest/gtest.h>
 
@@ -34,42 +33,6 @@ TEST(UniformGrid, CandidatesCoverEveryItemWithinTheRadius) {
   // the square [24, 36]^2 covers cells 3..4 on each axis: item 2 (33, 33) only; item 1
   // (20, 30) is in cell (2, 3)
   EXPECT_EQ(seen, std::vector<int32_t>{2});
-}
-
-// a disc of radius 4 at (30, 31) in 32 px cells overlaps cells x 0..1 and y 0..1
-TEST(CircleGrid, ADiscIsInEveryCellItsBoxOverlaps) {
-  CircleGrid grid(128, 128, 32, 4);
-  grid.insert(7, 30, 31);
-  for (int cy = 0; cy < 4; ++cy) {
-    for (int cx = 0; cx < 4; ++cx) {
-      const bool expected = cx <= 1 && cy <= 1;
-      EXPECT_EQ(grid.cell(cx, cy).size(), expected ? 1u : 0u) << cx << "," << cy;
-    }
-  }
-  EXPECT_FLOAT_EQ(grid.cell(1, 1)[0].x, 30);
-  EXPECT_EQ(grid.cell(1, 1)[0].id, 7);
-  // well inside one cell: only that cell
-  grid.insert(8, 80, 80);
-  EXPECT_EQ(grid.cell(2, 2).size(), 1u);
-  EXPECT_EQ(grid.cell(1, 2).size(), 0u);
-  // removal leaves no trace
-  grid.remove(7);
-  EXPECT_FALSE(grid.contains(7));
-  EXPECT_TRUE(grid.cell(0, 0).empty());
-  EXPECT_TRUE(grid.cell(1, 1).empty());
-}
-
-TEST(CircleGrid, MoveAllFollowsTheDiscs) {
-  CircleGrid grid(128, 128, 32, 16);
-  std::vector<float> x = {20, 100}, y = {20, 100};
-  grid.moveAll(x.data(), y.data(), 2);
-  EXPECT_EQ(grid.cell(0, 0).size(), 1u);
-  x[0] = 60;  // now spans cells 1..2 in x (44..76)
-  grid.moveAll(x.data(), y.data(), 2);
-  EXPECT_TRUE(grid.cell(0, 0).empty());
-  EXPECT_EQ(grid.cell(1, 0).size(), 1u);
-  EXPECT_EQ(grid.cell(2, 0).size(), 1u);
-  EXPECT_EQ(grid.cell(3, 3).size(), 1u);  // robot 1 untouched
 }
 
 }  // namespace

@@ -116,5 +116,51 @@ TEST(RayGrid, MatchesABruteForceModelThroughGrowthRemovalsAndMoves) {
   }
 }
 
+TEST(RayGrid, OverlapQueriesMatchBruteForceToTheBit) {
+  // robots (radius 16) and tokens (radius 4) at random in 64 px cells
+  RayGrid grid(300, 200, 64);
+  Rng rng(31);
+  std::vector<std::pair<float, float>> robots, tokens;
+  for (int i = 0; i < 40; ++i) {
+    robots.emplace_back(static_cast<float>(rng.uniform(0, 300)), static_cast<float>(rng.uniform(0, 200)));
+    grid.insert(RayGrid::robotKey(i), robots.back().first, robots.back().second, 16);
+  }
+  for (int i = 0; i < 400; ++i) {
+    tokens.emplace_back(static_cast<float>(rng.uniform(0, 300)), static_cast<float>(rng.uniform(0, 200)));
+    grid.insert(RayGrid::tokenKey(i), tokens.back().first, tokens.back().second, 4);
+  }
+  int found = 0;
+  for (int q = 0; q < 3000; ++q) {
+    const float x = static_cast<float>(rng.uniform(-10, 310)), y = static_cast<float>(rng.uniform(-10, 210));
+    const float extra = static_cast<float>(rng.uniform(0, 30));
+    const int rank = q % 2 == 0 ? kRobotRank : kTokenRank;
+    // what the grid reports, once per disc (the distance the same every time)
+    std::map<int32_t, float> got;
+    grid.forEachOverlapping(x, y, extra, rank, [&](int32_t key, float d2) {
+      EXPECT_EQ(RayGrid::rankOf(key), rank);
+      if (got.count(key)) {
+        EXPECT_EQ(got[key], d2);
+      }
+      got[key] = d2;
+    });
+    // every disc of that rank closer than its radius + extra, with dx * dx + dy * dy
+    std::map<int32_t, float> expected;
+    const auto& discs = rank == kRobotRank ? robots : tokens;
+    const float radius = rank == kRobotRank ? 16.0f : 4.0f;
+    for (size_t i = 0; i < discs.size(); ++i) {
+      const float dx = discs[i].first - x, dy = discs[i].second - y;
+      const float d2 = dx * dx + dy * dy;
+      const float reach = radius + extra;
+      if (d2 < reach * reach) {
+        const auto index = static_cast<int32_t>(i);
+        expected[rank == kRobotRank ? RayGrid::robotKey(index) : RayGrid::tokenKey(index)] = d2;
+      }
+    }
+    ASSERT_EQ(got, expected) << "query " << q << " at " << x << "," << y << " extra " << extra;
+    found += static_cast<int>(got.size());
+  }
+  EXPECT_GT(found, 1000);
+}
+
 }  // namespace
 }  // namespace swarmsim
