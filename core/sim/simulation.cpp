@@ -108,6 +108,7 @@ void Simulation::rebuildNeighbourCells(float radius) const {
     cells.start.resize(static_cast<size_t>(cells.nx) * cells.ny + 1);
     cells.binned.resize(static_cast<size_t>(robots));
     cells.cellOf.resize(static_cast<size_t>(robots));
+    cells.found.resize(static_cast<size_t>(robots));
     neighbourCellsRadius_ = radius;
   }
   // count the robots per cell, shifted by one so the prefix sums become the cell starts
@@ -136,19 +137,24 @@ void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const
   }
   // every robot in the rows of cells the square [x-r, x+r] x [y-r, y+r] touches, tested by
   // distance
-  const NeighbourCells& cells = neighbourCells_;
+  NeighbourCells& cells = neighbourCells_;
   const auto& r = world_.robots();
   const float x = r.x[robot], y = r.y[robot], r2 = radius * radius;
   const int x0 = cells.cellX(x - radius), x1 = cells.cellX(x + radius);
   const int y0 = cells.cellY(y - radius), y1 = cells.cellY(y + radius);
+  // (each candidate is written, and kept by advancing past it: no branch on the distance,
+  // which is a coin flip for the predictor)
+  int32_t* kept = cells.found.data();
   for (int cy = y0; cy <= y1; ++cy) {
     const BinnedRobot* first = cells.binned.data() + cells.start[cy * cells.nx + x0];
     const BinnedRobot* last = cells.binned.data() + cells.start[cy * cells.nx + x1 + 1];
     for (const BinnedRobot* b = first; b != last; ++b) {
       const float dx = b->x - x, dy = b->y - y;
-      if (dx * dx + dy * dy <= r2 && b->robot != robot) out.push_back(b->robot);
+      *kept = b->robot;
+      kept += (dx * dx + dy * dy <= r2) & (b->robot != robot);
     }
   }
+  out.assign(cells.found.data(), kept);
   // ascending: a few runs, each already ascending, so insertion sort for the usual handful
   if (out.size() > 32) {
     std::sort(out.begin(), out.end());

@@ -84,7 +84,9 @@ class WorldView {
   virtual const float* headingDeg() const = 0;
   virtual double* energy() = 0;
   virtual const RobotStatus* status() const = 0;
-  // robots other than ROBOT whose centre lies within RADIUS px of ROBOT's centre, ascending
+  // robots other than ROBOT whose centre lies within RADIUS px of ROBOT's centre, ascending.
+  // For the world-level hooks (onStep, onEpoch...), which run on one thread; not for
+  // Controller::control, which runs in parallel
   virtual void neighbors(int robot, float radius, std::vector<int>& out) const = 0;
   virtual int64_t season() const = 0;
   virtual int positiveType() const = 0;
