@@ -102,10 +102,8 @@ void Simulation::rebuildNeighbourCells(float radius) const {
   // the cell layout follows the radius (cells at least a body wide)
   if (neighbourCellsRadius_ != radius || cells.start.empty()) {
     const float cell = std::max(radius, params_.robotRadius);
-    cells.inverseCell = 1.0f / cell;
-    cells.nx = std::max(1, static_cast<int>(std::ceil(static_cast<float>(params_.width) / cell)));
-    cells.ny = std::max(1, static_cast<int>(std::ceil(static_cast<float>(params_.height) / cell)));
-    cells.start.resize(static_cast<size_t>(cells.nx) * cells.ny + 1);
+    cells.layout = CellLayout(static_cast<float>(params_.width), static_cast<float>(params_.height), cell);
+    cells.start.resize(static_cast<size_t>(cells.layout.cells()) + 1);
     cells.binned.resize(static_cast<size_t>(robots));
     cells.cellOf.resize(static_cast<size_t>(robots));
     cells.found.resize(static_cast<size_t>(robots));
@@ -114,7 +112,7 @@ void Simulation::rebuildNeighbourCells(float radius) const {
   // count the robots per cell, shifted by one so the prefix sums become the cell starts
   std::fill(cells.start.begin(), cells.start.end(), 0);
   for (int i = 0; i < robots; ++i) {
-    const int c = cells.cellY(r.y[i]) * cells.nx + cells.cellX(r.x[i]);
+    const int c = cells.layout.cellY(r.y[i]) * cells.layout.nx + cells.layout.cellX(r.x[i]);
     cells.cellOf[i] = c;
     ++cells.start[c + 1];
   }
@@ -140,14 +138,14 @@ void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const
   NeighbourCells& cells = neighbourCells_;
   const auto& r = world_.robots();
   const float x = r.x[robot], y = r.y[robot], r2 = radius * radius;
-  const int x0 = cells.cellX(x - radius), x1 = cells.cellX(x + radius);
-  const int y0 = cells.cellY(y - radius), y1 = cells.cellY(y + radius);
+  const int x0 = cells.layout.cellX(x - radius), x1 = cells.layout.cellX(x + radius);
+  const int y0 = cells.layout.cellY(y - radius), y1 = cells.layout.cellY(y + radius);
   // (each candidate is written, and kept by advancing past it: no branch on the distance,
   // which is a coin flip for the predictor)
   int32_t* kept = cells.found.data();
   for (int cy = y0; cy <= y1; ++cy) {
-    const BinnedRobot* first = cells.binned.data() + cells.start[cy * cells.nx + x0];
-    const BinnedRobot* last = cells.binned.data() + cells.start[cy * cells.nx + x1 + 1];
+    const BinnedRobot* first = cells.binned.data() + cells.start[cy * cells.layout.nx + x0];
+    const BinnedRobot* last = cells.binned.data() + cells.start[cy * cells.layout.nx + x1 + 1];
     for (const BinnedRobot* b = first; b != last; ++b) {
       const float dx = b->x - x, dy = b->y - y;
       *kept = b->robot;

@@ -8,6 +8,7 @@
 
 #include "sim/parallel.h"
 #include "swarmsim/plugin.h"
+#include "world/cell_layout.h"
 #include "world/world.h"
 
 namespace swarmsim {
@@ -68,14 +69,11 @@ class Simulation final : public WorldView {
     int32_t robot;
   };
   struct NeighbourCells {
-    float inverseCell = 1;
-    int nx = 1, ny = 1;
+    CellLayout layout;
     std::vector<int32_t> start;  // cell c (row-major) holds binned[start[c], start[c + 1])
     std::vector<BinnedRobot> binned;
     std::vector<int32_t> cellOf;  // each robot's cell, kept between the count and the scatter
     std::vector<int32_t> found;   // a query's neighbours before they are sorted
-    int cellX(float x) const { return std::clamp(static_cast<int>(x * inverseCell), 0, nx - 1); }
-    int cellY(float y) const { return std::clamp(static_cast<int>(y * inverseCell), 0, ny - 1); }
   };
   void rebuildNeighbourCells(float radius) const;
   mutable NeighbourCells neighbourCells_;

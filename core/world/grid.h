@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "world/cell_layout.h"
+
 namespace swarmsim {
 
 class UniformGrid {
@@ -19,20 +21,17 @@ class UniformGrid {
   UniformGrid(float width, float height, float cellSize) { reset(width, height, cellSize); }
 
   void reset(float width, float height, float cellSize) {
-    cell_ = cellSize;
-    inv_ = 1.0f / cellSize;
-    nx_ = std::max(1, static_cast<int>(std::ceil(width / cellSize)));
-    ny_ = std::max(1, static_cast<int>(std::ceil(height / cellSize)));
-    cells_.assign(static_cast<size_t>(nx_) * ny_, {});
+    layout_ = CellLayout(width, height, cellSize);
+    cells_.assign(static_cast<size_t>(layout_.cells()), {});
     where_.clear();
   }
 
-  int nx() const { return nx_; }
-  int ny() const { return ny_; }
-  float cellSize() const { return cell_; }
-  int cellX(float x) const { return std::clamp(static_cast<int>(x * inv_), 0, nx_ - 1); }
-  int cellY(float y) const { return std::clamp(static_cast<int>(y * inv_), 0, ny_ - 1); }
-  const std::vector<int32_t>& cell(int cx, int cy) const { return cells_[cy * nx_ + cx]; }
+  int nx() const { return layout_.nx; }
+  int ny() const { return layout_.ny; }
+  float cellSize() const { return layout_.size; }
+  int cellX(float x) const { return layout_.cellX(x); }
+  int cellY(float y) const { return layout_.cellY(y); }
+  const std::vector<int32_t>& cell(int cx, int cy) const { return cells_[cy * layout_.nx + cx]; }
 
   void clear() {
     for (auto& c : cells_) c.clear();
@@ -41,7 +40,7 @@ class UniformGrid {
   // puts item INDEX (centre x, y) into the grid; an item is in at most one cell
   void insert(int32_t index, float x, float y) {
     if (static_cast<size_t>(index) >= where_.size()) where_.resize(index + 1, -1);
-    const int c = cellY(y) * nx_ + cellX(x);
+    const int c = cellY(y) * layout_.nx + cellX(x);
     cells_[c].push_back(index);
     where_[index] = c;
   }
@@ -72,12 +71,11 @@ class UniformGrid {
     const int y0 = cellY(y - r), y1 = cellY(y + r);
     for (int cy = y0; cy <= y1; ++cy)
       for (int cx = x0; cx <= x1; ++cx)
-        for (int32_t i : cells_[cy * nx_ + cx]) f(i);
+        for (int32_t i : cells_[cy * layout_.nx + cx]) f(i);
   }
 
  private:
-  float cell_ = 1, inv_ = 1;
-  int nx_ = 1, ny_ = 1;
+  CellLayout layout_;
   std::vector<std::vector<int32_t>> cells_;
   std::vector<int> where_;
 };

@@ -19,6 +19,8 @@
 #include <limits>
 #include <vector>
 
+#include "world/cell_layout.h"
+
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -57,22 +59,19 @@ class RayGrid {
   RayGrid(float width, float height, float cellSize) { reset(width, height, cellSize); }
 
   void reset(float width, float height, float cellSize) {
-    cell_ = cellSize;
-    inv_ = 1.0f / cellSize;
-    nx_ = std::max(1, static_cast<int>(std::ceil(width / cellSize)));
-    ny_ = std::max(1, static_cast<int>(std::ceil(height / cellSize)));
-    count_.assign(static_cast<size_t>(nx_) * ny_, 0);
-    layout(kInitialCapacity);
+    cells_ = CellLayout(width, height, cellSize);
+    count_.assign(static_cast<size_t>(cells_.cells()), 0);
+    relayout(kInitialCapacity);
     where_[0].clear();
     where_[1].clear();
   }
 
-  int nx() const { return nx_; }
-  int ny() const { return ny_; }
-  float cellSize() const { return cell_; }
+  int nx() const { return cells_.nx; }
+  int ny() const { return cells_.ny; }
+  float cellSize() const { return cells_.size; }
   int capacity() const { return capacity_; }
-  int cellX(float x) const { return std::clamp(static_cast<int>(x * inv_), 0, nx_ - 1); }
-  int cellY(float y) const { return std::clamp(static_cast<int>(y * inv_), 0, ny_ - 1); }
+  int cellX(float x) const { return cells_.cellX(x); }
+  int cellY(float y) const { return cells_.cellY(y); }
   // cell c = cy * nx() + cx
   int count(int c) const { return count_[c]; }
   CellView cell(int c) const {
@@ -89,7 +88,7 @@ class RayGrid {
     // a disc reaching the circle of radius EXTRA overlaps the square around it with its box
     for (int cy = cellY(y - extra); cy <= cellY(y + extra); ++cy) {
       for (int cx = cellX(x - extra); cx <= cellX(x + extra); ++cx) {
-        const CellView cell = this->cell(cy * nx_ + cx);
+        const CellView cell = this->cell(cy * cells_.nx + cx);
         for (int first = 0; first < cell.count; first += kLanes) {
 #if defined(__SSE2__)
           // four at a time; the lanes that overlap, then each of those
@@ -176,7 +175,7 @@ class RayGrid {
     const int x0 = cellX(x - r), x1 = cellX(x + r);
     const int y0 = cellY(y - r), y1 = cellY(y + r);
     for (int cy = y0; cy <= y1; ++cy)
-      for (int cx = x0; cx <= x1; ++cx) f(cy * nx_ + cx);
+      for (int cx = x0; cx <= x1; ++cx) f(cy * cells_.nx + cx);
   }
   bool sameCells(float ax, float ay, float bx, float by, float r) const {
     return cellX(ax - r) == cellX(bx - r) && cellX(ax + r) == cellX(bx + r) &&
@@ -197,7 +196,7 @@ class RayGrid {
   }
   Entry get(int c, int lane) { return {x(c)[lane], y(c)[lane], r(c)[lane], key(c)[lane]}; }
   // every cell at CAPACITY lanes, keeping what they hold; the rest empty
-  void layout(int capacity) {
+  void relayout(int capacity) {
     const std::vector<float> old = lanes_;
     const int before = capacity_;
     capacity_ = capacity;
@@ -214,7 +213,7 @@ class RayGrid {
     }
   }
   void add(int c, const Entry& e) {
-    if (count_[c] == capacity_) layout(capacity_ + 2 * kLanes);
+    if (count_[c] == capacity_) relayout(capacity_ + 2 * kLanes);
     set(c, count_[c]++, e);
   }
   // the last disc of the cell fills the hole
@@ -235,8 +234,7 @@ class RayGrid {
   static constexpr Entry kEmpty{std::numeric_limits<float>::quiet_NaN(),
                                 std::numeric_limits<float>::quiet_NaN(), 0.0f, kNoKey};
 
-  float cell_ = 1, inv_ = 1;
-  int nx_ = 1, ny_ = 1;
+  CellLayout cells_;
   int capacity_ = 0;            // lanes per cell, a multiple of kLanes, the same for all
   std::vector<int> count_;      // discs in each cell
   // cell c: x, y, radius and key arrays of capacity_ lanes each, from 4 c capacity_

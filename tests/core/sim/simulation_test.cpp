@@ -49,6 +49,28 @@ uint64_t runWander(int64_t iterations, std::vector<std::string> overrides) {
   return sim.world().stateHash();
 }
 
+// a wander simulation of config/wander.properties without snapshots or CSV, ready to start
+struct WanderSim {
+  PluginRegistry registry{{SWARMSIM_PLUGIN_DIR}};
+  Experiment experiment = loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties",
+                                         {"gSnapshots=false", "gWanderCsv=false"}, registry);
+  Arena arena = Arena::load(experiment.params.environmentImage, experiment.params.width,
+                            experiment.params.height);
+  TempDir dir;
+  RunDirectory out{dir.path};
+  Simulation sim{experiment.config, experiment.params, arena, *experiment.plugin.descriptor, out};
+};
+
+// robots other than I within RADIUS of robot I, ascending, by testing every pair
+std::vector<int> bruteNeighbours(const Simulation& sim, int i, float radius) {
+  std::vector<int> expected;
+  for (int j = 0; j < sim.robotCount(); ++j) {
+    const float dx = sim.x()[j] - sim.x()[i], dy = sim.y()[j] - sim.y()[i];
+    if (j != i && dx * dx + dy * dy <= radius * radius) expected.push_back(j);
+  }
+  return expected;
+}
+
 TEST(Simulation, SameSeedSameStateAfter10000Iterations) {
   const std::vector<std::string> set = {"gRandomSeed=42", "gInitialNumberOfRobots=40"};
   const uint64_t a = runWander(10000, set);
@@ -74,13 +96,8 @@ TEST(Simulation, ThreadCountDoesNotChangeTheResult) {
 }
 
 TEST(Simulation, NeighboursMatchBruteForceAtAnyRadius) {
-  const PluginRegistry registry({SWARMSIM_PLUGIN_DIR});
-  const Experiment e = loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties",
-                                      {"gSnapshots=false", "gWanderCsv=false"}, registry);
-  const Arena arena = Arena::load(e.params.environmentImage, e.params.width, e.params.height);
-  TempDir dir;
-  RunDirectory out(dir.path);
-  Simulation sim(e.config, e.params, arena, *e.plugin.descriptor, out);
+  WanderSim w;
+  Simulation& sim = w.sim;
   sim.start();
   std::vector<int> got;
   for (int it = 0; it < 300; ++it) {
@@ -90,12 +107,7 @@ TEST(Simulation, NeighboursMatchBruteForceAtAnyRadius) {
     for (float radius : {128.0f, 40.0f, 300.0f}) {
       for (int i = 0; i < sim.robotCount(); ++i) {
         sim.neighbors(i, radius, got);
-        std::vector<int> expected;
-        for (int j = 0; j < sim.robotCount(); ++j) {
-          const float dx = sim.x()[j] - sim.x()[i], dy = sim.y()[j] - sim.y()[i];
-          if (j != i && dx * dx + dy * dy <= radius * radius) expected.push_back(j);
-        }
-        ASSERT_EQ(got, expected) << "robot " << i << " radius " << radius;
+        ASSERT_EQ(got, bruteNeighbours(sim, i, radius)) << "robot " << i << " radius " << radius;
       }
     }
   }
@@ -110,12 +122,7 @@ struct NeighbourChecker : Observer {
     std::vector<int> got;
     for (int i = 0; i < sim.robotCount(); ++i) {
       sim.neighbors(i, 128, got);
-      std::vector<int> expected;
-      for (int j = 0; j < sim.robotCount(); ++j) {
-        const float dx = sim.x()[j] - sim.x()[i], dy = sim.y()[j] - sim.y()[i];
-        if (j != i && dx * dx + dy * dy <= 128 * 128) expected.push_back(j);
-      }
-      EXPECT_EQ(got, expected) << "robot " << i << " at iteration " << sim.iteration();
+      EXPECT_EQ(got, bruteNeighbours(sim, i, 128)) << "robot " << i << " at " << sim.iteration();
     }
     ++checked;
   }
@@ -124,13 +131,8 @@ struct NeighbourChecker : Observer {
 TEST(Simulation, NeighboursAfterMoveSeeTheNewPositionsInTheSameIteration) {
   // a query before the first step (iteration 0, start positions), then queries in onStep of
   // iteration 0 (after the robots moved): the second must not reuse the first one's cells
-  const PluginRegistry registry({SWARMSIM_PLUGIN_DIR});
-  const Experiment e = loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties",
-                                      {"gSnapshots=false", "gWanderCsv=false"}, registry);
-  const Arena arena = Arena::load(e.params.environmentImage, e.params.width, e.params.height);
-  TempDir dir;
-  RunDirectory out(dir.path);
-  Simulation sim(e.config, e.params, arena, *e.plugin.descriptor, out);
+  WanderSim w;
+  Simulation& sim = w.sim;
   NeighbourChecker checker;
   sim.addObserver(&checker);
   sim.start();
