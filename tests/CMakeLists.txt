@@ -49,3 +49,11 @@ add_test(NAME slurm.campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run_
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm.campaign PROPERTIES LABELS "slurm;release-only" TIMEOUT 900
   SKIP_RETURN_CODE 77 ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")
+
+# the scalar fallbacks of the 4-wide disc tests (for targets without SSE2) keep compiling
+add_test(NAME build.scalar_fallback
+  COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -U__SSE2__ -Wall -Wextra -Wconversion
+    -Wno-sign-conversion -Wshadow -Werror -I${PROJECT_SOURCE_DIR}/core
+    -I${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/core/sense/ray_caster.cpp
+    ${PROJECT_SOURCE_DIR}/core/world/world.cpp ${PROJECT_SOURCE_DIR}/core/world/world_step.cpp)
+set_tests_properties(build.scalar_fallback PROPERTIES LABELS "release-only" TIMEOUT 120)

@@ -62,6 +62,7 @@ struct RayLanes {
   int32_t ignoreKey;
 };
 
+#if !defined(__SSE2__)
 // offers the disc KEY at (x, y) of radius R to BEST, as DiscTest does
 inline void offerDisc(const RayLanes& ray, float x, float y, float r, int32_t key,
                       Nearest& best) {
@@ -72,6 +73,7 @@ inline void offerDisc(const RayLanes& ray, float x, float y, float r, int32_t ke
   test.rank = RayGrid::rankOf(key);
   test(x, y, RayGrid::indexOf(key), best);
 }
+#endif
 
 #if defined(__SSE2__)
 // the disc test of DiscTest on four lanes, in two halves: which lanes may hit (a cheap mask,
