@@ -50,11 +50,13 @@ namespace {
 // (the build passes -ffp-contract=off), so both targets give the same bits.
 using Quad = double __attribute__((vector_size(32)));
 using QuadBits = int64_t __attribute__((vector_size(32)));
-// a Quad stored at any double's address (the context starts at column 17)
-using QuadUnaligned = double __attribute__((vector_size(32), aligned(8), may_alias));
-
+// a Quad from and to any double's address (the context starts at column 17); memcpy, because
+// clang emits aligned moves through a pointer to an under-aligned vector type
 [[gnu::always_inline]] inline void loadQuad(const double* from, Quad& to) {
   __builtin_memcpy(&to, from, sizeof to);
+}
+[[gnu::always_inline]] inline void storeQuad(const Quad& from, double* to) {
+  __builtin_memcpy(to, &from, sizeof from);
 }
 
 // the 16-unit network step. A hidden unit's sum is (inputs and bias) + (context), each part
@@ -99,7 +101,7 @@ __attribute__((target_clones("avx2", "default"))) void step16(
   Quad hidden[4];
   for (int k = 0; k < 4; ++k) tanhInto<Quad, QuadBits>(sums[k], hidden[k]);
   for (int k = 0; k < 4; ++k) {
-    *reinterpret_cast<QuadUnaligned*>(column + inputs + 1 + 4 * k) = hidden[k];
+    storeQuad(hidden[k], column + inputs + 1 + 4 * k);
   }
   // each output: four partial sums over the hidden units, added up, plus the bias
   for (int o = 0; o < outputs; ++o, outputWeights += 17) {
