@@ -1,9 +1,34 @@
 // parallel.cpp — the worker pool behind parallelFor.
 #include "sim/parallel.h"
 
+#include <chrono>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace swarmsim {
 
 namespace {
+
+// how long a thread spins on a condition before it sleeps on the condition variable (when
+// every thread has a core of its own; with fewer cores than threads, spinning only takes
+// time from the threads with work, so nobody spins)
+constexpr auto kSpin = std::chrono::microseconds(200);
+
+// true as soon as DONE() holds, false when SPIN passed first
+template <class Done>
+bool spinUntil(std::chrono::microseconds spin, Done&& done) {
+  if (spin.count() == 0) return done();
+  const auto until = std::chrono::steady_clock::now() + spin;
+  for (int round = 0;; ++round) {
+    if (done()) return true;
+#if defined(__SSE2__)
+    _mm_pause();
+#endif
+    if (round % 64 == 63 && std::chrono::steady_clock::now() > until) return done();
+  }
+}
 
 // the chunk [begin, end) of N items given to worker K of T
 std::pair<int, int> chunk(int n, int k, int t) {
@@ -14,7 +39,10 @@ std::pair<int, int> chunk(int n, int k, int t) {
 
 }  // namespace
 
-ThreadPool::ThreadPool(int threads) {
+ThreadPool::ThreadPool(int threads)
+    : spin_(static_cast<unsigned>(threads) <= std::thread::hardware_concurrency()
+                ? kSpin
+                : std::chrono::microseconds(0)) {
   for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
 }
 
@@ -38,35 +66,39 @@ void ThreadPool::parallelFor(int n, const std::function<void(int, int)>& f) {
     std::lock_guard lock(mutex_);
     job_ = &f;
     jobSize_ = n;
-    pending_ = t - 1;
-    ++generation_;
+    pending_.store(t - 1);
+    generation_.fetch_add(1);
   }
   start_.notify_all();
   const auto [b, e] = chunk(n, 0, t);
   f(b, e);
-  std::unique_lock lock(mutex_);
-  done_.wait(lock, [this] { return pending_ == 0; });
-  job_ = nullptr;
+  const auto finished = [this] { return pending_.load() == 0; };
+  if (!spinUntil(spin_, finished)) {
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, finished);
+  }
 }
 
 void ThreadPool::workerLoop(int index) {
   long seen = 0;
+  const auto news = [&] { return stop_.load() || generation_.load() != seen; };
   for (;;) {
-    const std::function<void(int, int)>* job;
-    int n;
-    {
+    // the next job: spin a little, then sleep (a worker that sleeps checks under the mutex
+    // the job is published under, so it cannot miss the notification)
+    if (!spinUntil(spin_, news)) {
       std::unique_lock lock(mutex_);
-      start_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
-      job = job_;
-      n = jobSize_;
+      start_.wait(lock, news);
     }
+    if (stop_.load()) return;
+    seen = generation_.load();
+    const std::function<void(int, int)>* job = job_;
+    const int n = jobSize_;
     const auto [b, e] = chunk(n, index, threads());
     (*job)(b, e);
-    {
+    // the last worker done wakes the caller if it sleeps (under the mutex, as above)
+    if (pending_.fetch_sub(1) == 1) {
       std::lock_guard lock(mutex_);
-      if (--pending_ == 0) done_.notify_one();
+      done_.notify_one();
     }
   }
 }

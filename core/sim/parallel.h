@@ -3,8 +3,13 @@
 // parallelFor(n, f) splits [0, n) into one contiguous chunk per thread and calls f(begin, end)
 // on each; it returns when all are done. With one thread it just calls f(0, n). Results are
 // independent of the thread count as long as f(begin, end) writes only items in its range.
+// A step's parallel phase takes tens of microseconds, about what waking a sleeping thread
+// costs, so the workers and the caller spin for a short while before they sleep (only when
+// the machine has a core for every thread).
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -31,9 +36,10 @@ class ThreadPool {
   std::condition_variable start_, done_;
   const std::function<void(int, int)>* job_ = nullptr;
   int jobSize_ = 0;
-  long generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  std::atomic<long> generation_{0};  // a new job when it changes (set under the mutex)
+  std::atomic<int> pending_{0};      // workers still on the job
+  std::atomic<bool> stop_{false};
+  std::chrono::microseconds spin_;  // how long to spin before sleeping
 };
 
 }  // namespace swarmsim
