@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -43,7 +42,7 @@ class RayGrid {
     float x, y, r;
     int32_t key;
   };
-  // one cell's discs: count of them, each array capacity() long (16-byte aligned)
+  // one cell's discs: count of them, each array capacity() long
   struct CellView {
     const float *x, *y, *r;
     const int32_t* key;
@@ -73,11 +72,10 @@ class RayGrid {
   int cellX(float x) const { return cells_.cellX(x); }
   int cellY(float y) const { return cells_.cellY(y); }
   // cell c = cy * nx() + cx
-  int count(int c) const { return count_[c]; }
   CellView cell(int c) const {
-    const float* base = lanes_.data() + static_cast<size_t>(c) * 4 * capacity_;
-    return {base, base + capacity_, base + 2 * capacity_,
-            reinterpret_cast<const int32_t*>(base + 3 * capacity_), count_[c]};
+    const float* base = lanes_.data() + laneBase(c, 3);
+    return {base, base + capacity_, base + 2 * capacity_, keys_.data() + laneBase(c, 1),
+            count_[c]};
   }
 
   // calls f(key, d2) for each disc of rank RANK (1 robots, 2 tokens) whose centre is closer
@@ -86,9 +84,8 @@ class RayGrid {
   template <class F>
   void forEachOverlapping(float x, float y, float extra, int rank, F&& f) const {
     // a disc reaching the circle of radius EXTRA overlaps the square around it with its box
-    for (int cy = cellY(y - extra); cy <= cellY(y + extra); ++cy) {
-      for (int cx = cellX(x - extra); cx <= cellX(x + extra); ++cx) {
-        const CellView cell = this->cell(cy * cells_.nx + cx);
+    forCells(x, y, extra, [&](int c) {
+        const CellView cell = this->cell(c);
         for (int first = 0; first < cell.count; first += kLanes) {
 #if defined(__SSE2__)
           // four at a time; the lanes that overlap, then each of those
@@ -119,8 +116,7 @@ class RayGrid {
           }
 #endif
         }
-      }
-    }
+    });
   }
 
   bool contains(int32_t key) const {
@@ -165,9 +161,9 @@ class RayGrid {
   }
 
  private:
-  std::vector<Entry>& whereOf(int32_t key) { return where_[rankOf(key) == 1 ? 0 : 1]; }
+  std::vector<Entry>& whereOf(int32_t key) { return where_[rankOf(key) == kRobotRank ? 0 : 1]; }
   const std::vector<Entry>& whereOf(int32_t key) const {
-    return where_[rankOf(key) == 1 ? 0 : 1];
+    return where_[rankOf(key) == kRobotRank ? 0 : 1];
   }
 
   template <class F>
@@ -184,10 +180,14 @@ class RayGrid {
 
   static constexpr int kInitialCapacity = 8;
 
-  float* x(int c) { return lanes_.data() + static_cast<size_t>(c) * 4 * capacity_; }
+  // where cell c starts in an array of ARRAYS arrays of capacity_ lanes per cell
+  size_t laneBase(int c, int arrays) const {
+    return static_cast<size_t>(c) * static_cast<size_t>(arrays) * static_cast<size_t>(capacity_);
+  }
+  float* x(int c) { return lanes_.data() + laneBase(c, 3); }
   float* y(int c) { return x(c) + capacity_; }
   float* r(int c) { return x(c) + 2 * capacity_; }
-  int32_t* key(int c) { return reinterpret_cast<int32_t*>(x(c) + 3 * capacity_); }
+  int32_t* key(int c) { return keys_.data() + laneBase(c, 1); }
   void set(int c, int lane, const Entry& e) {
     x(c)[lane] = e.x;
     y(c)[lane] = e.y;
@@ -197,18 +197,21 @@ class RayGrid {
   Entry get(int c, int lane) { return {x(c)[lane], y(c)[lane], r(c)[lane], key(c)[lane]}; }
   // every cell at CAPACITY lanes, keeping what they hold; the rest empty
   void relayout(int capacity) {
-    const std::vector<float> old = lanes_;
-    const int before = capacity_;
+    std::vector<float> oldLanes;
+    std::vector<int32_t> oldKeys;
+    oldLanes.swap(lanes_);
+    oldKeys.swap(keys_);
+    const size_t before = static_cast<size_t>(capacity_);
     capacity_ = capacity;
-    lanes_.assign(count_.size() * 4 * static_cast<size_t>(capacity), 0.0f);
+    lanes_.assign(laneBase(static_cast<int>(count_.size()), 3), 0.0f);
+    keys_.assign(laneBase(static_cast<int>(count_.size()), 1), kNoKey);
     for (size_t c = 0; c < count_.size(); ++c) {
-      for (int lane = 0; lane < capacity; ++lane) set(static_cast<int>(c), lane, kEmpty);
+      const int cell = static_cast<int>(c);
+      for (int lane = 0; lane < capacity; ++lane) set(cell, lane, kEmpty);
+      const float* base = oldLanes.data() + c * 3 * before;
       for (int lane = 0; lane < count_[c]; ++lane) {
-        const float* base = old.data() + c * 4 * before;
-        int32_t k;
-        std::memcpy(&k, base + 3 * before + lane, sizeof k);
-        set(static_cast<int>(c), lane,
-            Entry{base[lane], base[before + lane], base[2 * before + lane], k});
+        set(cell, lane, Entry{base[lane], base[before + lane], base[2 * before + lane],
+                              oldKeys[c * before + static_cast<size_t>(lane)]});
       }
     }
   }
@@ -237,8 +240,10 @@ class RayGrid {
   CellLayout cells_;
   int capacity_ = 0;            // lanes per cell, a multiple of kLanes, the same for all
   std::vector<int> count_;      // discs in each cell
-  // cell c: x, y, radius and key arrays of capacity_ lanes each, from 4 c capacity_
+  // cell c: x, y and radius arrays of capacity_ lanes each, from 3 c capacity_; its keys
+  // from c capacity_
   std::vector<float> lanes_;
+  std::vector<int32_t> keys_;
   std::vector<Entry> where_[2];  // robots, tokens: where each was inserted
 };
 
