@@ -192,12 +192,11 @@ RayCaster::RayCaster(const Arena& arena, float maxRange, float cellSize)
     : arena_(arena), maxRange_(maxRange) {
   if (cellSize <= 0) return;
   // the cells near walls: a wall pixel (or the outside) within the margin of the square
-  wallCellSize_ = cellSize;
-  wallCellsX_ = std::max(1, static_cast<int>(std::ceil(static_cast<float>(arena.width()) / cellSize)));
-  wallCellsY_ = std::max(1, static_cast<int>(std::ceil(static_cast<float>(arena.height()) / cellSize)));
-  wallCells_.assign(static_cast<size_t>(wallCellsX_) * wallCellsY_, 0);
-  for (int cy = 0; cy < wallCellsY_; ++cy) {
-    for (int cx = 0; cx < wallCellsX_; ++cx) {
+  wallLayout_ = CellLayout(static_cast<float>(arena.width()), static_cast<float>(arena.height()),
+                           cellSize);
+  wallCells_.assign(static_cast<size_t>(wallLayout_.cells()), 0);
+  for (int cy = 0; cy < wallLayout_.ny; ++cy) {
+    for (int cx = 0; cx < wallLayout_.nx; ++cx) {
       const int x0 = static_cast<int>(std::floor(static_cast<float>(cx) * cellSize)) - kWallCellMargin;
       const int x1 = static_cast<int>(std::ceil(static_cast<float>(cx + 1) * cellSize)) + kWallCellMargin;
       const int y0 = static_cast<int>(std::floor(static_cast<float>(cy) * cellSize)) - kWallCellMargin;
@@ -205,7 +204,7 @@ RayCaster::RayCaster(const Arena& arena, float maxRange, float cellSize)
       bool near = false;
       for (int y = y0; y < y1 && !near; ++y)
         for (int x = x0; x < x1 && !near; ++x) near = arena.wall(x, y);
-      wallCells_[static_cast<size_t>(cy) * wallCellsX_ + cx] = near ? 1 : 0;
+      wallCells_[static_cast<size_t>(cy) * wallLayout_.nx + cx] = near ? 1 : 0;
     }
   }
 }
@@ -262,25 +261,25 @@ RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, floa
                        int ignoreRobot) const {
   Nearest best{range};
   const float rt = scene.tokenRadius, rr = scene.robotRadius;
-  const DiscTest tokens{ox, oy, dx, dy, rt, rt * rt, 2};
-  const DiscTest robots{ox, oy, dx, dy, rr, rr * rr, 1};
+  const DiscTest tokens{ox, oy, dx, dy, rt, rt * rt, kTokenRank};
+  const DiscTest robots{ox, oy, dx, dy, rr, rr * rr, kRobotRank};
   bool nearWalls = true;
   if (scene.grid != nullptr) {
     // the cells along the ray, nearest first (on a local copy of the nearest hit, which the
     // compiler then keeps in registers: it cannot alias the grid)
     RayLanes ray;
+    ray.test = tokens;
+    ray.ignoreKey = ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey;
 #if defined(__SSE2__)
     ray.ox = _mm_set1_ps(ox);
     ray.oy = _mm_set1_ps(oy);
     ray.dx = _mm_set1_ps(dx);
     ray.dy = _mm_set1_ps(dy);
-    ray.ignore = _mm_set1_epi32(ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey);
+    ray.ignore = _mm_set1_epi32(ray.ignoreKey);
 #endif
-    ray.test = tokens;
-    ray.ignoreKey = ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey;
     const RayGrid& grid = *scene.grid;
-    const bool sameCells = wallCellSize_ == grid.cellSize() && wallCellsX_ == grid.nx() &&
-                           wallCellsY_ == grid.ny();
+    const bool sameCells = !wallCells_.empty() && wallLayout_.size == grid.cellSize() &&
+                           wallLayout_.nx == grid.nx() && wallLayout_.ny == grid.ny();
     Nearest nearest = best;
     nearWalls = walkCells(grid, ray, sameCells ? wallCells_.data() : nullptr, nearest);
     best = nearest;
@@ -303,10 +302,10 @@ RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, floa
   hit.distance = best.t;
   if (best.rank == 0) {
     hit.kind = HitKind::Wall;
-  } else if (best.rank == 1) {
+  } else if (best.rank == kRobotRank) {
     hit.kind = HitKind::Robot;
     hit.index = best.index;
-  } else if (best.rank == 2) {
+  } else if (best.rank == kTokenRank) {
     hit.kind = HitKind::Token;
     hit.index = best.index;
     hit.type = scene.tokenType[best.index];

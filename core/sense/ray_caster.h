@@ -13,6 +13,7 @@
 
 #include "swarmsim/sensors.h"
 #include "world/arena.h"
+#include "world/cell_layout.h"
 #include "world/ray_grid.h"
 
 namespace swarmsim {
@@ -52,10 +53,9 @@ class RayCaster {
  private:
   const Arena& arena_;
   float maxRange_;
-  // per cell of wallCellSize_ px: 1 when a wall pixel or the image edge lies within
-  // kWallCellMargin px of the cell's square
-  float wallCellSize_ = 0;
-  int wallCellsX_ = 0, wallCellsY_ = 0;
+  // per cell of wallLayout_ (none without a cell size): 1 when a wall pixel or the image
+  // edge lies within kWallCellMargin px of the cell's square
+  CellLayout wallLayout_;
   std::vector<uint8_t> wallCells_;
 };
 
