@@ -3,6 +3,8 @@ file(GLOB SWARMSIM_MICRO_BENCH CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_m
 if(SWARMSIM_MICRO_BENCH)
   add_executable(swarmsim_microbench ${SWARMSIM_MICRO_BENCH})
   target_link_libraries(swarmsim_microbench PRIVATE swarmsim_core_internal benchmark::benchmark_main)
+  # the random worlds of the caster tests (tests/core/sense/ray_scene_util.h)
+  target_include_directories(swarmsim_microbench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core/sense)
   # benchmarks read the arena images from data/
   target_compile_definitions(swarmsim_microbench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "ray_scene_util.h"
 #include "sense/ray_caster.h"
 #include "swarmsim/rng.h"
 #include "swarmsim/sensors.h"
 #include "world/arena.h"
-#include "world/ray_grid.h"
 
 namespace swarmsim {
 namespace {
@@ -32,74 +32,36 @@ struct Ray {
   int ignore;
 };
 
-// an arena, robots and tokens placed at random, and the rays of every robot
+// an arena, robots and tokens placed at random (the caster tests' RandomWorld), and the rays
+// of every robot
 struct BenchWorld {
   Arena arena;
-  std::vector<float> robotX, robotY, tokenX, tokenY;
-  std::vector<int32_t> tokenType;
-  RayGrid grid;  // robots and tokens, for the caster (and placement)
+  testing::RandomWorld discs;
   std::vector<Ray> rays;
 
   BenchWorld(const std::string& image, int robots, int tokensPerType)
       : arena(Arena::load(std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / image, 1024, 1024)),
-        grid(1024, 1024, kCellSize) {
-    Rng rng(2017);
-    // free of walls and of everything placed before
-    auto freeSpot = [&](float r, float& x, float& y) {
-      for (;;) {
-        x = static_cast<float>(rng.uniform(0, 1024));
-        y = static_cast<float>(rng.uniform(0, 1024));
-        if (arena.clearance(x, y) < r) continue;
-        bool clash = false;
-        const auto taken = [&clash](int32_t, float) { clash = true; };
-        grid.forEachOverlapping(x, y, r, kRobotRank, taken);
-        grid.forEachOverlapping(x, y, r, kTokenRank, taken);
-        if (!clash) return;
-      }
-    };
-    for (int i = 0; i < robots; ++i) {
-      float x = 0, y = 0;
-      freeSpot(16, x, y);
-      robotX.push_back(x);
-      robotY.push_back(y);
-      grid.insert(RayGrid::robotKey(i), x, y, 16);
-    }
-    for (int i = 0; i < 2 * tokensPerType; ++i) {
-      float x = 0, y = 0;
-      freeSpot(4, x, y);
-      tokenX.push_back(x);
-      tokenY.push_back(y);
-      tokenType.push_back(i % 2);
-      grid.insert(RayGrid::tokenKey(i), x, y, 4);
-    }
+        discs(arena, robots, 2 * tokensPerType, 2, kCellSize, 2017) {
     // the study's sensor layout at random headings
+    Rng rng(2018);
     const std::vector<RaySpec> layout = parseSensorLayout(kDefaultSensorLayout);
     for (int h = 0; h < kHeadingsPerRobot; ++h) {
-      for (int i = 0; i < robots; ++i) {
+      for (size_t i = 0; i < discs.robotX.size(); ++i) {
         const double heading = rng.uniform(0, 2 * M_PI);
         const double ch = std::cos(heading), sh = std::sin(heading);
         for (const RaySpec& spec : layout) {
           const double a = heading + spec.angleDeg * M_PI / 180;
-          rays.push_back({static_cast<float>(robotX[i] + spec.forward * ch - spec.lateral * sh),
-                          static_cast<float>(robotY[i] + spec.forward * sh + spec.lateral * ch),
-                          static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)), i});
+          rays.push_back(
+              {static_cast<float>(discs.robotX[i] + spec.forward * ch - spec.lateral * sh),
+               static_cast<float>(discs.robotY[i] + spec.forward * sh + spec.lateral * ch),
+               static_cast<float>(std::cos(a)), static_cast<float>(std::sin(a)),
+               static_cast<int>(i)});
         }
       }
     }
   }
 
-  RayScene scene() const {
-    RayScene s;
-    s.robotX = robotX.data();
-    s.robotY = robotY.data();
-    s.robotCount = static_cast<int>(robotX.size());
-    s.tokenX = tokenX.data();
-    s.tokenY = tokenY.data();
-    s.tokenType = tokenType.data();
-    s.tokenCount = static_cast<int>(tokenX.size());
-    s.grid = &grid;
-    return s;
-  }
+  RayScene scene() const { return discs.scene(); }
 };
 
 // worlds are built once per process, by name (Google Benchmark calls each case several times)
