@@ -64,8 +64,7 @@ struct RayLanes {
 
 #if !defined(__SSE2__)
 // offers the disc KEY at (x, y) of radius R to BEST, as DiscTest does
-inline void offerDisc(const RayLanes& ray, float x, float y, float r, int32_t key,
-                      Nearest& best) {
+inline void offerDisc(const RayLanes& ray, float x, float y, float r, int32_t key, Nearest& best) {
   if (key == ray.ignoreKey || key == RayGrid::kNoKey) return;
   DiscTest test = ray.test;
   test.radius = r;
@@ -99,8 +98,7 @@ inline LaneTest laneTest(const RayGrid::CellView& cell, int first, const RayLane
   // a hit: origin inside, or the line crosses the disc ahead; within [0, limit]; not the
   // ignored robot (NaN lanes fail every comparison)
   lanes.inside = _mm_cmple_ps(lanes.outside, zero);
-  const __m128 ahead =
-      _mm_and_ps(_mm_cmpgt_ps(lanes.along, zero), _mm_cmpge_ps(lanes.disc, zero));
+  const __m128 ahead = _mm_and_ps(_mm_cmpgt_ps(lanes.along, zero), _mm_cmpge_ps(lanes.disc, zero));
   const __m128 inRange = _mm_and_ps(_mm_cmpge_ps(_mm_add_ps(lanes.along, r), zero),
                                     _mm_cmple_ps(_mm_sub_ps(lanes.along, r), limit));
   const __m128 self = _mm_castsi128_ps(_mm_cmpeq_epi32(key, ray.ignore));
@@ -111,8 +109,7 @@ inline LaneTest laneTest(const RayGrid::CellView& cell, int first, const RayLane
 // the distance to each lane's disc, +inf for lanes that miss
 inline __m128 laneDistances(const LaneTest& lanes) {
   // the entry distance, along - sqrt(disc) without cancellation; 0 from inside
-  const __m128 entry =
-      _mm_div_ps(lanes.outside, _mm_add_ps(lanes.along, _mm_sqrt_ps(lanes.disc)));
+  const __m128 entry = _mm_div_ps(lanes.outside, _mm_add_ps(lanes.along, _mm_sqrt_ps(lanes.disc)));
   const __m128 t = _mm_andnot_ps(lanes.inside, entry);
   return _mm_or_ps(_mm_and_ps(lanes.hit, t), _mm_andnot_ps(lanes.hit, _mm_set1_ps(kInf)));
 }
@@ -152,8 +149,7 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
 // the disc, and the walk ends in the first cell whose exit lies beyond the nearest hit. The
 // ray up to that hit lies in the cells walked: returns whether one of them is near a wall
 // (per WALLCELLS, all of them when null) or the ray left the grid.
-bool walkCells(const RayGrid& grid, const RayLanes& ray, const uint8_t* wallCells,
-               Nearest& best) {
+bool walkCells(const RayGrid& grid, const RayLanes& ray, const uint8_t* wallCells, Nearest& best) {
   uint8_t nearWall = wallCells == nullptr ? 1 : 0;
   const float ox = ray.test.ox, oy = ray.test.oy, dx = ray.test.dx, dy = ray.test.dy;
   const float cell = grid.cellSize();
@@ -192,15 +188,19 @@ RayCaster::RayCaster(const Arena& arena, float maxRange, float cellSize)
     : arena_(arena), maxRange_(maxRange) {
   if (cellSize <= 0) return;
   // the cells near walls: a wall pixel (or the outside) within the margin of the square
-  wallLayout_ = CellLayout(static_cast<float>(arena.width()), static_cast<float>(arena.height()),
-                           cellSize);
+  wallLayout_ =
+      CellLayout(static_cast<float>(arena.width()), static_cast<float>(arena.height()), cellSize);
   wallCells_.assign(static_cast<size_t>(wallLayout_.cells()), 0);
   for (int cy = 0; cy < wallLayout_.ny; ++cy) {
     for (int cx = 0; cx < wallLayout_.nx; ++cx) {
-      const int x0 = static_cast<int>(std::floor(static_cast<float>(cx) * cellSize)) - kWallCellMargin;
-      const int x1 = static_cast<int>(std::ceil(static_cast<float>(cx + 1) * cellSize)) + kWallCellMargin;
-      const int y0 = static_cast<int>(std::floor(static_cast<float>(cy) * cellSize)) - kWallCellMargin;
-      const int y1 = static_cast<int>(std::ceil(static_cast<float>(cy + 1) * cellSize)) + kWallCellMargin;
+      const int x0 =
+          static_cast<int>(std::floor(static_cast<float>(cx) * cellSize)) - kWallCellMargin;
+      const int x1 =
+          static_cast<int>(std::ceil(static_cast<float>(cx + 1) * cellSize)) + kWallCellMargin;
+      const int y0 =
+          static_cast<int>(std::floor(static_cast<float>(cy) * cellSize)) - kWallCellMargin;
+      const int y1 =
+          static_cast<int>(std::ceil(static_cast<float>(cy + 1) * cellSize)) + kWallCellMargin;
       bool near = false;
       for (int y = y0; y < y1 && !near; ++y)
         for (int x = x0; x < x1 && !near; ++x) near = arena.wall(x, y);

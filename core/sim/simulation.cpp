@@ -52,8 +52,8 @@ void Simulation::control(int begin, int end) {
     RobotContext ctx = context(i);
     controllers_[i]->control(sensors, act, ctx);
     // the engine enforces the speed limits; NaN (a broken controller) means standing still
-    r.translation[i] = act.translation == act.translation ? std::clamp(act.translation, -vMax, vMax)
-                                                          : 0.0f;
+    r.translation[i] =
+        act.translation == act.translation ? std::clamp(act.translation, -vMax, vMax) : 0.0f;
     r.rotation[i] = act.rotation == act.rotation ? std::clamp(act.rotation, -wMax, wMax) : 0.0f;
   }
 }
@@ -102,7 +102,8 @@ void Simulation::rebuildNeighbourCells(float radius) const {
   // the cell layout follows the radius (cells at least a body wide)
   if (neighbourCellsRadius_ != radius || cells.start.empty()) {
     const float cell = std::max(radius, params_.robotRadius);
-    cells.layout = CellLayout(static_cast<float>(params_.width), static_cast<float>(params_.height), cell);
+    cells.layout =
+        CellLayout(static_cast<float>(params_.width), static_cast<float>(params_.height), cell);
     cells.start.resize(static_cast<size_t>(cells.layout.cells()) + 1);
     cells.binned.resize(static_cast<size_t>(robots));
     cells.cellOf.resize(static_cast<size_t>(robots));

@@ -214,7 +214,8 @@ void Arena::derive() {
       const int b0 = 2 * (by << kBlockShift), b1 = std::min(2 * height_, b0 + 2 * kBlockSize);
       float least = std::numeric_limits<float>::infinity();
       for (int b = b0; b <= b1; ++b)
-        for (int a = a0; a <= a1; ++a) least = std::min(least, lattice_[static_cast<size_t>(b) * nx + a]);
+        for (int a = a0; a <= a1; ++a)
+          least = std::min(least, lattice_[static_cast<size_t>(b) * nx + a]);
       const bool walled = blockSteps_[by * blocksX_ + bx] == 0;
       blockClearance_[by * blocksX_ + bx] =
           walled ? 0.0f : std::max(0.0f, least - 0.36f - 2 * kClearanceMargin);

@@ -40,8 +40,8 @@ class Arena {
   // enough (the common case, which then leaves the large lattice alone)
   bool clearanceAtLeast(float x, float y, float r) const {
     if (x >= 0 && y >= 0 && x < static_cast<float>(width_) && y < static_cast<float>(height_)) {
-      const int block = (static_cast<int>(y) >> kBlockShift) * blocksX_ +
-                        (static_cast<int>(x) >> kBlockShift);
+      const int block =
+          (static_cast<int>(y) >> kBlockShift) * blocksX_ + (static_cast<int>(x) >> kBlockShift);
       if (blockClearance_[block] >= r) return true;
     }
     return clearance(x, y) >= r;

@@ -74,8 +74,7 @@ class RayGrid {
   // cell c = cy * nx() + cx
   CellView cell(int c) const {
     const float* base = lanes_.data() + laneBase(c, 3);
-    return {base, base + capacity_, base + 2 * capacity_, keys_.data() + laneBase(c, 1),
-            count_[c]};
+    return {base, base + capacity_, base + 2 * capacity_, keys_.data() + laneBase(c, 1), count_[c]};
   }
 
   // calls f(key, d2) for each disc of rank RANK (1 robots, 2 tokens) whose centre is closer
@@ -85,27 +84,28 @@ class RayGrid {
   void forEachOverlapping(float x, float y, float extra, int rank, F&& f) const {
     // a disc reaching the circle of radius EXTRA overlaps the square around it with its box
     forCells(x, y, extra, [&](int c) {
-        const CellView cell = this->cell(c);
-        for (int first = 0; first < cell.count; first += kLanes) {
+      const CellView cell = this->cell(c);
+      for (int first = 0; first < cell.count; first += kLanes) {
 #if defined(__SSE2__)
-          // four at a time; the lanes that overlap, then each of those
-          const __m128 dx = _mm_sub_ps(_mm_loadu_ps(cell.x + first), _mm_set1_ps(x));
-          const __m128 dy = _mm_sub_ps(_mm_loadu_ps(cell.y + first), _mm_set1_ps(y));
-          const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
-          const __m128 reach = _mm_add_ps(_mm_loadu_ps(cell.r + first), _mm_set1_ps(extra));
-          const __m128i keys = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cell.key + first));
-          const __m128i ranks = _mm_srai_epi32(keys, kRankShift);
-          const __m128 wanted = _mm_and_ps(_mm_cmplt_ps(d2, _mm_mul_ps(reach, reach)),
-                                           _mm_castsi128_ps(_mm_cmpeq_epi32(ranks, _mm_set1_epi32(rank))));
-          unsigned lanes = static_cast<unsigned>(_mm_movemask_ps(wanted));
-          if (lanes == 0) continue;
-          alignas(16) float distances[kLanes];
-          _mm_store_ps(distances, d2);
-          while (lanes != 0) {
-            const int lane = __builtin_ctz(lanes);
-            lanes &= lanes - 1;
-            f(cell.key[first + lane], distances[lane]);
-          }
+        // four at a time; the lanes that overlap, then each of those
+        const __m128 dx = _mm_sub_ps(_mm_loadu_ps(cell.x + first), _mm_set1_ps(x));
+        const __m128 dy = _mm_sub_ps(_mm_loadu_ps(cell.y + first), _mm_set1_ps(y));
+        const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+        const __m128 reach = _mm_add_ps(_mm_loadu_ps(cell.r + first), _mm_set1_ps(extra));
+        const __m128i keys = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cell.key + first));
+        const __m128i ranks = _mm_srai_epi32(keys, kRankShift);
+        const __m128 wanted =
+            _mm_and_ps(_mm_cmplt_ps(d2, _mm_mul_ps(reach, reach)),
+                       _mm_castsi128_ps(_mm_cmpeq_epi32(ranks, _mm_set1_epi32(rank))));
+        unsigned lanes = static_cast<unsigned>(_mm_movemask_ps(wanted));
+        if (lanes == 0) continue;
+        alignas(16) float distances[kLanes];
+        _mm_store_ps(distances, d2);
+        while (lanes != 0) {
+          const int lane = __builtin_ctz(lanes);
+          lanes &= lanes - 1;
+          f(cell.key[first + lane], distances[lane]);
+        }
 #else
           for (int lane = first; lane < std::min(cell.count, first + kLanes); ++lane) {
             if (rankOf(cell.key[lane]) != rank) continue;
@@ -115,7 +115,7 @@ class RayGrid {
             if (d2 < reach * reach) f(cell.key[lane], d2);
           }
 #endif
-        }
+      }
     });
   }
 
@@ -161,7 +161,9 @@ class RayGrid {
   }
 
  private:
-  std::vector<Entry>& whereOf(int32_t key) { return where_[rankOf(key) == kRobotRank ? 0 : 1]; }
+  std::vector<Entry>& whereOf(int32_t key) {
+    return where_[rankOf(key) == kRobotRank ? 0 : 1];
+  }
   const std::vector<Entry>& whereOf(int32_t key) const {
     return where_[rankOf(key) == kRobotRank ? 0 : 1];
   }
@@ -184,17 +186,27 @@ class RayGrid {
   size_t laneBase(int c, int arrays) const {
     return static_cast<size_t>(c) * static_cast<size_t>(arrays) * static_cast<size_t>(capacity_);
   }
-  float* x(int c) { return lanes_.data() + laneBase(c, 3); }
-  float* y(int c) { return x(c) + capacity_; }
-  float* r(int c) { return x(c) + 2 * capacity_; }
-  int32_t* key(int c) { return keys_.data() + laneBase(c, 1); }
+  float* x(int c) {
+    return lanes_.data() + laneBase(c, 3);
+  }
+  float* y(int c) {
+    return x(c) + capacity_;
+  }
+  float* r(int c) {
+    return x(c) + 2 * capacity_;
+  }
+  int32_t* key(int c) {
+    return keys_.data() + laneBase(c, 1);
+  }
   void set(int c, int lane, const Entry& e) {
     x(c)[lane] = e.x;
     y(c)[lane] = e.y;
     r(c)[lane] = e.r;
     key(c)[lane] = e.key;
   }
-  Entry get(int c, int lane) { return {x(c)[lane], y(c)[lane], r(c)[lane], key(c)[lane]}; }
+  Entry get(int c, int lane) {
+    return {x(c)[lane], y(c)[lane], r(c)[lane], key(c)[lane]};
+  }
   // every cell at CAPACITY lanes, keeping what they hold; the rest empty
   void relayout(int capacity) {
     std::vector<float> oldLanes;
@@ -210,8 +222,9 @@ class RayGrid {
       for (int lane = 0; lane < capacity; ++lane) set(cell, lane, kEmpty);
       const float* base = oldLanes.data() + c * 3 * before;
       for (int lane = 0; lane < count_[c]; ++lane) {
-        set(cell, lane, Entry{base[lane], base[before + lane], base[2 * before + lane],
-                              oldKeys[c * before + static_cast<size_t>(lane)]});
+        set(cell, lane,
+            Entry{base[lane], base[before + lane], base[2 * before + lane],
+                  oldKeys[c * before + static_cast<size_t>(lane)]});
       }
     }
   }
@@ -238,8 +251,8 @@ class RayGrid {
                                 std::numeric_limits<float>::quiet_NaN(), 0.0f, kNoKey};
 
   CellLayout cells_;
-  int capacity_ = 0;            // lanes per cell, a multiple of kLanes, the same for all
-  std::vector<int> count_;      // discs in each cell
+  int capacity_ = 0;        // lanes per cell, a multiple of kLanes, the same for all
+  std::vector<int> count_;  // discs in each cell
   // cell c: x, y and radius arrays of capacity_ lanes each, from 3 c capacity_; its keys
   // from c capacity_
   std::vector<float> lanes_;

@@ -20,13 +20,18 @@ void expectEveryItemOnce(int threads, int jobs) {
     pool.parallelFor(n, [&](int begin, int end) {
       for (int i = begin; i < end; ++i) visits[static_cast<size_t>(i)].fetch_add(1);
     });
-    for (int i = 0; i < n; ++i) ASSERT_EQ(visits[static_cast<size_t>(i)].load(), 1) << job << ":" << i;
+    for (int i = 0; i < n; ++i)
+      ASSERT_EQ(visits[static_cast<size_t>(i)].load(), 1) << job << ":" << i;
   }
 }
 
-TEST(ThreadPool, OneThreadRunsTheWholeRangeInline) { expectEveryItemOnce(1, 50); }
+TEST(ThreadPool, OneThreadRunsTheWholeRangeInline) {
+  expectEveryItemOnce(1, 50);
+}
 
-TEST(ThreadPool, TwoThreadsVisitEveryItemOnceOverManyJobs) { expectEveryItemOnce(2, 3000); }
+TEST(ThreadPool, TwoThreadsVisitEveryItemOnceOverManyJobs) {
+  expectEveryItemOnce(2, 3000);
+}
 
 TEST(ThreadPool, MoreThreadsThanCoresStillVisitEveryItemOnce) {
   // (no spinning then: the workers sleep between jobs)

@@ -144,9 +144,9 @@ TEST(Simulation, NeighboursAfterMoveSeeTheNewPositionsInTheSameIteration) {
 
 TEST(Simulation, EpochHooksAndRunDirectoryFiles) {
   const PluginRegistry registry({SWARMSIM_PLUGIN_DIR});
-  const Experiment e = loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties",
-                                      {"gMaxIt=2500", "gLogEpoch=1000", "gSnapshots=false"},
-                                      registry);
+  const Experiment e =
+      loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties",
+                     {"gMaxIt=2500", "gLogEpoch=1000", "gSnapshots=false"}, registry);
   const Arena arena = Arena::load(e.params.environmentImage, e.params.width, e.params.height);
   TempDir dir;
   RunDirectory out(dir.path);

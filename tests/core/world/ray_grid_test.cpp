@@ -122,16 +122,19 @@ TEST(RayGrid, OverlapQueriesMatchBruteForceToTheBit) {
   Rng rng(31);
   std::vector<std::pair<float, float>> robots, tokens;
   for (int i = 0; i < 40; ++i) {
-    robots.emplace_back(static_cast<float>(rng.uniform(0, 300)), static_cast<float>(rng.uniform(0, 200)));
+    robots.emplace_back(static_cast<float>(rng.uniform(0, 300)),
+                        static_cast<float>(rng.uniform(0, 200)));
     grid.insert(RayGrid::robotKey(i), robots.back().first, robots.back().second, 16);
   }
   for (int i = 0; i < 400; ++i) {
-    tokens.emplace_back(static_cast<float>(rng.uniform(0, 300)), static_cast<float>(rng.uniform(0, 200)));
+    tokens.emplace_back(static_cast<float>(rng.uniform(0, 300)),
+                        static_cast<float>(rng.uniform(0, 200)));
     grid.insert(RayGrid::tokenKey(i), tokens.back().first, tokens.back().second, 4);
   }
   int found = 0;
   for (int q = 0; q < 3000; ++q) {
-    const float x = static_cast<float>(rng.uniform(-10, 310)), y = static_cast<float>(rng.uniform(-10, 210));
+    const float x = static_cast<float>(rng.uniform(-10, 310)),
+                y = static_cast<float>(rng.uniform(-10, 210));
     const float extra = static_cast<float>(rng.uniform(0, 30));
     const int rank = q % 2 == 0 ? kRobotRank : kTokenRank;
     // what the grid reports, once per disc (the distance the same every time)
