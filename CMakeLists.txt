@@ -24,6 +24,10 @@ add_library(swarmsim_warnings INTERFACE)
 target_compile_options(swarmsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion $<$<BOOL:${SWARMSIM_WERROR}>:-Werror>)
 
+# floating point is IEEE operation by operation: no fusing into multiply-adds, so a run gives
+# the same bits whatever instruction set the compiler targets
+add_compile_options(-ffp-contract=off)
+
 if(SWARMSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -155,11 +155,17 @@ bool walkCells(const RayGrid& grid, const RayLanes& ray, const uint8_t* wallCell
   const float cell = grid.cellSize();
   const int nx = grid.nx(), ny = grid.ny();
   int cx = grid.cellX(ox), cy = grid.cellY(oy);
-  const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
-  float nextX = dx == 0 ? kInf : (static_cast<float>(cx + (dx > 0)) * cell - ox) / dx;
-  float nextY = dy == 0 ? kInf : (static_cast<float>(cy + (dy > 0)) * cell - oy) / dy;
-  const float stepX = dx == 0 ? kInf : cell / std::abs(dx);
-  const float stepY = dy == 0 ? kInf : cell / std::abs(dy);
+  // (the signs as arithmetic and the zero cases as selects: which way a ray goes is a coin
+  // flip to the branch predictor)
+  const int ahead = static_cast<int>(dx > 0), below = static_cast<int>(dy > 0);
+  const int sx = 2 * ahead - 1, sy = 2 * below - 1;
+  const float crossX = (static_cast<float>(cx + ahead) * cell - ox) / dx;
+  const float crossY = (static_cast<float>(cy + below) * cell - oy) / dy;
+  float nextX = dx == 0 ? kInf : crossX;
+  float nextY = dy == 0 ? kInf : crossY;
+  const float spanX = cell / std::abs(dx), spanY = cell / std::abs(dy);
+  const float stepX = dx == 0 ? kInf : spanX;
+  const float stepY = dy == 0 ? kInf : spanY;
   for (;;) {
     // the discs of this cell
     const int c = cy * nx + cx;
@@ -294,24 +300,25 @@ RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, floa
       if (i != ignoreRobot) robots(scene.robotX[i], scene.robotY[i], i, best);
     }
   }
-  // walls win ties (a ray that stayed in cells far from walls cannot hit one)
+  // walls win ties (a ray that stayed in cells far from walls cannot hit one, nor one whose
+  // segment lies in a disc around its midpoint that the block map says is clear of walls)
+  if (nearWalls) {
+    const float half = 0.5f * best.t;
+    nearWalls = !(arena_.blockClearance(ox + half * dx, oy + half * dy) >= half + kWallCellMargin);
+  }
   const float wallT = nearWalls ? castWalls(ox, oy, dx, dy, best.t) : -1.0f;
   if (wallT >= 0) best = Nearest{wallT, 0, -1};
-  // the reading
+  // the reading, by rank without branches (the kind of hit is hard to predict)
+  static constexpr HitKind kKinds[4] = {HitKind::Wall, HitKind::Robot, HitKind::Token,
+                                        HitKind::Nothing};
+  static constexpr int32_t kNoType = -1;
+  const bool disc = best.rank == kRobotRank || best.rank == kTokenRank;
+  const int32_t* type = best.rank == kTokenRank ? scene.tokenType + best.index : &kNoType;
   RayHit hit;
-  hit.distance = best.t;
-  if (best.rank == 0) {
-    hit.kind = HitKind::Wall;
-  } else if (best.rank == kRobotRank) {
-    hit.kind = HitKind::Robot;
-    hit.index = best.index;
-  } else if (best.rank == kTokenRank) {
-    hit.kind = HitKind::Token;
-    hit.index = best.index;
-    hit.type = scene.tokenType[best.index];
-  } else {
-    hit.distance = range;
-  }
+  hit.distance = best.rank == 3 ? range : best.t;
+  hit.kind = kKinds[best.rank];
+  hit.index = disc ? best.index : -1;
+  hit.type = *type;
   return hit;
 }
 

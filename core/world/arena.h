@@ -51,6 +51,15 @@ class Arena {
   // disc of radius s around any point of the pixel square holds no wall (s capped at 254).
   // Row-major, width x height; index y * width + x for 0 <= x < width, 0 <= y < height.
   const uint8_t* stepMap() const { return steps_.data(); }
+  // a lower bound of clearance() over the block of kBlockSize px holding (x, y), from the
+  // small per-block map alone (0 outside the image)
+  float blockClearance(float x, float y) const {
+    if (!(x >= 0 && y >= 0 && x < static_cast<float>(width_) && y < static_cast<float>(height_))) {
+      return 0;
+    }
+    return blockClearance_[(static_cast<int>(y) >> kBlockShift) * blocksX_ +
+                           (static_cast<int>(x) >> kBlockShift)];
+  }
   // the same per block of kBlockSize x kBlockSize pixels: the smallest step of its pixels (so
   // the free radius valid at every point of the block), row-major with blocksX() per row
   static constexpr int kBlockShift = 4;
