@@ -84,9 +84,10 @@ struct LaneTest {
 
 inline LaneTest laneTest(const RayGrid::CellView& cell, int first, const RayLanes& ray,
                          __m128 limit) {
-  const __m128 x = _mm_loadu_ps(cell.x + first), y = _mm_loadu_ps(cell.y + first);
-  const __m128 r = _mm_loadu_ps(cell.r + first);
-  const __m128i key = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cell.key + first));
+  const RayGrid::Group& g = cell.groups[first / RayGrid::kLanes];
+  const __m128 x = _mm_load_ps(g.x), y = _mm_load_ps(g.y);
+  const __m128 r = _mm_load_ps(g.r);
+  const __m128i key = _mm_load_si128(reinterpret_cast<const __m128i*>(g.key));
   const __m128 zero = _mm_setzero_ps();
   const __m128 fx = _mm_sub_ps(x, ray.ox), fy = _mm_sub_ps(y, ray.oy);
   const __m128 r2 = _mm_mul_ps(r, r);
@@ -131,7 +132,7 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
       // the lanes at that distance (nearly always one), ties broken by NearestHit
       unsigned at = static_cast<unsigned>(_mm_movemask_ps(_mm_cmpeq_ps(t, least)));
       while (at != 0) {
-        const int32_t key = cell.key[first + __builtin_ctz(at)];
+        const int32_t key = cell.groups[first / RayGrid::kLanes].key[__builtin_ctz(at)];
         at &= at - 1;
         best.offer(nearest, RayGrid::rankOf(key), RayGrid::indexOf(key));
       }
@@ -139,7 +140,7 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
   }
 #else
   for (int lane = 0; lane < cell.count; ++lane) {
-    offerDisc(ray, cell.x[lane], cell.y[lane], cell.r[lane], cell.key[lane], best);
+    offerDisc(ray, cell.x(lane), cell.y(lane), cell.r(lane), cell.key(lane), best);
   }
 #endif
 }

@@ -3,10 +3,11 @@
 //
 // A disc sits in every cell its bounding box overlaps, so a ray needs only the cells it
 // passes through (a 2D DDA), and an overlap query only the cells under its square. Both kinds
-// share one grid, and each cell keeps its discs as structure of arrays (x, y, radius, key) in
-// groups of kLanes, tested four at a time. Every cell has the same capacity, a multiple of
-// kLanes, grown for all cells when one overflows; unused lanes hold NaN centres, which every
-// comparison of a disc test rejects.
+// share one grid, and each cell keeps its discs in groups of kLanes, each group one 64-byte
+// cache line holding the four discs' x, y, radius and key as arrays (so a cell of up to four
+// discs is one line, and the cells a ray walks stay in the first-level cache), tested four at
+// a time. Every cell has the same capacity, a multiple of kLanes, grown for all cells when
+// one overflows; unused lanes hold NaN centres, which every comparison of a disc test rejects.
 //
 // A key names a disc and its kind: rank << 28 | index, rank 1 for robots and 2 for tokens
 // (the ranks of NearestHit, so walls 0 < robots 1 < tokens 2 break ties).
@@ -42,11 +43,19 @@ class RayGrid {
     float x, y, r;
     int32_t key;
   };
-  // one cell's discs: count of them, each array capacity() long
+  // kLanes discs: one cache line (64 bytes)
+  struct alignas(64) Group {
+    float x[kLanes], y[kLanes], r[kLanes];
+    int32_t key[kLanes];
+  };
+  // one cell's discs: count of them, in capacity() / kLanes groups
   struct CellView {
-    const float *x, *y, *r;
-    const int32_t* key;
+    const Group* groups;
     int count;
+    float x(int lane) const { return groups[lane / kLanes].x[lane % kLanes]; }
+    float y(int lane) const { return groups[lane / kLanes].y[lane % kLanes]; }
+    float r(int lane) const { return groups[lane / kLanes].r[lane % kLanes]; }
+    int32_t key(int lane) const { return groups[lane / kLanes].key[lane % kLanes]; }
   };
 
   static int32_t robotKey(int32_t robot) { return (kRobotRank << kRankShift) | robot; }
@@ -72,10 +81,7 @@ class RayGrid {
   int cellX(float x) const { return cells_.cellX(x); }
   int cellY(float y) const { return cells_.cellY(y); }
   // cell c = cy * nx() + cx
-  CellView cell(int c) const {
-    const float* base = lanes_.data() + laneBase(c, 3);
-    return {base, base + capacity_, base + 2 * capacity_, keys_.data() + laneBase(c, 1), count_[c]};
-  }
+  CellView cell(int c) const { return {groups_.data() + groupBase(c), count_[c]}; }
 
   // calls f(key, d2) for each disc of rank RANK (1 robots, 2 tokens) whose centre is closer
   // than its radius + EXTRA to (x, y), d2 the squared distance, as dx * dx + dy * dy in
@@ -86,13 +92,14 @@ class RayGrid {
     forCells(x, y, extra, [&](int c) {
       const CellView cell = this->cell(c);
       for (int first = 0; first < cell.count; first += kLanes) {
+        const Group& g = cell.groups[first / kLanes];
 #if defined(__SSE2__)
         // four at a time; the lanes that overlap, then each of those
-        const __m128 dx = _mm_sub_ps(_mm_loadu_ps(cell.x + first), _mm_set1_ps(x));
-        const __m128 dy = _mm_sub_ps(_mm_loadu_ps(cell.y + first), _mm_set1_ps(y));
+        const __m128 dx = _mm_sub_ps(_mm_load_ps(g.x), _mm_set1_ps(x));
+        const __m128 dy = _mm_sub_ps(_mm_load_ps(g.y), _mm_set1_ps(y));
         const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
-        const __m128 reach = _mm_add_ps(_mm_loadu_ps(cell.r + first), _mm_set1_ps(extra));
-        const __m128i keys = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cell.key + first));
+        const __m128 reach = _mm_add_ps(_mm_load_ps(g.r), _mm_set1_ps(extra));
+        const __m128i keys = _mm_load_si128(reinterpret_cast<const __m128i*>(g.key));
         const __m128i ranks = _mm_srai_epi32(keys, kRankShift);
         const __m128 wanted =
             _mm_and_ps(_mm_cmplt_ps(d2, _mm_mul_ps(reach, reach)),
@@ -104,15 +111,15 @@ class RayGrid {
         while (lanes != 0) {
           const int lane = __builtin_ctz(lanes);
           lanes &= lanes - 1;
-          f(cell.key[first + lane], distances[lane]);
+          f(g.key[lane], distances[lane]);
         }
 #else
-          for (int lane = first; lane < std::min(cell.count, first + kLanes); ++lane) {
-            if (rankOf(cell.key[lane]) != rank) continue;
-            const float dx = cell.x[lane] - x, dy = cell.y[lane] - y;
+          for (int lane = 0; lane < std::min(kLanes, cell.count - first); ++lane) {
+            if (rankOf(g.key[lane]) != rank) continue;
+            const float dx = g.x[lane] - x, dy = g.y[lane] - y;
             const float d2 = dx * dx + dy * dy;
-            const float reach = cell.r[lane] + extra;
-            if (d2 < reach * reach) f(cell.key[lane], d2);
+            const float reach = g.r[lane] + extra;
+            if (d2 < reach * reach) f(g.key[lane], d2);
           }
 #endif
       }
@@ -182,49 +189,40 @@ class RayGrid {
 
   static constexpr int kInitialCapacity = 8;
 
-  // where cell c starts in an array of ARRAYS arrays of capacity_ lanes per cell
-  size_t laneBase(int c, int arrays) const {
-    return static_cast<size_t>(c) * static_cast<size_t>(arrays) * static_cast<size_t>(capacity_);
+  // where cell c's first group is
+  size_t groupBase(int c) const {
+    return static_cast<size_t>(c) * static_cast<size_t>(capacity_ / kLanes);
   }
-  float* x(int c) {
-    return lanes_.data() + laneBase(c, 3);
-  }
-  float* y(int c) {
-    return x(c) + capacity_;
-  }
-  float* r(int c) {
-    return x(c) + 2 * capacity_;
-  }
-  int32_t* key(int c) {
-    return keys_.data() + laneBase(c, 1);
-  }
+  Group& groupOf(int c, int lane) { return groups_[groupBase(c) + lane / kLanes]; }
   void set(int c, int lane, const Entry& e) {
-    x(c)[lane] = e.x;
-    y(c)[lane] = e.y;
-    r(c)[lane] = e.r;
-    key(c)[lane] = e.key;
+    Group& g = groupOf(c, lane);
+    const int l = lane % kLanes;
+    g.x[l] = e.x;
+    g.y[l] = e.y;
+    g.r[l] = e.r;
+    g.key[l] = e.key;
   }
   Entry get(int c, int lane) {
-    return {x(c)[lane], y(c)[lane], r(c)[lane], key(c)[lane]};
+    const Group& g = groupOf(c, lane);
+    const int l = lane % kLanes;
+    return {g.x[l], g.y[l], g.r[l], g.key[l]};
   }
+  int32_t keyAt(int c, int lane) { return groupOf(c, lane).key[lane % kLanes]; }
   // every cell at CAPACITY lanes, keeping what they hold; the rest empty
   void relayout(int capacity) {
-    std::vector<float> oldLanes;
-    std::vector<int32_t> oldKeys;
-    oldLanes.swap(lanes_);
-    oldKeys.swap(keys_);
-    const size_t before = static_cast<size_t>(capacity_);
+    std::vector<Group> old;
+    old.swap(groups_);
+    const int before = capacity_;
     capacity_ = capacity;
-    lanes_.assign(laneBase(static_cast<int>(count_.size()), 3), 0.0f);
-    keys_.assign(laneBase(static_cast<int>(count_.size()), 1), kNoKey);
+    groups_.assign(groupBase(static_cast<int>(count_.size())), Group{});
     for (size_t c = 0; c < count_.size(); ++c) {
       const int cell = static_cast<int>(c);
       for (int lane = 0; lane < capacity; ++lane) set(cell, lane, kEmpty);
-      const float* base = oldLanes.data() + c * 3 * before;
+      const Group* from = old.data() + c * static_cast<size_t>(before / kLanes);
       for (int lane = 0; lane < count_[c]; ++lane) {
-        set(cell, lane,
-            Entry{base[lane], base[before + lane], base[2 * before + lane],
-                  oldKeys[c * before + static_cast<size_t>(lane)]});
+        const Group& g = from[lane / kLanes];
+        const int l = lane % kLanes;
+        set(cell, lane, Entry{g.x[l], g.y[l], g.r[l], g.key[l]});
       }
     }
   }
@@ -236,15 +234,16 @@ class RayGrid {
   void drop(int c, int32_t k) {
     const int last = --count_[c];
     int lane = 0;
-    while (key(c)[lane] != k) ++lane;
+    while (keyAt(c, lane) != k) ++lane;
     set(c, lane, get(c, last));
     set(c, last, kEmpty);
   }
   void update(int c, int32_t k, float px, float py) {
     int lane = 0;
-    while (key(c)[lane] != k) ++lane;
-    x(c)[lane] = px;
-    y(c)[lane] = py;
+    while (keyAt(c, lane) != k) ++lane;
+    Group& g = groupOf(c, lane);
+    g.x[lane % kLanes] = px;
+    g.y[lane % kLanes] = py;
   }
 
   static constexpr Entry kEmpty{std::numeric_limits<float>::quiet_NaN(),
@@ -253,10 +252,8 @@ class RayGrid {
   CellLayout cells_;
   int capacity_ = 0;        // lanes per cell, a multiple of kLanes, the same for all
   std::vector<int> count_;  // discs in each cell
-  // cell c: x, y and radius arrays of capacity_ lanes each, from 3 c capacity_; its keys
-  // from c capacity_
-  std::vector<float> lanes_;
-  std::vector<int32_t> keys_;
+  // cell c: capacity_ / kLanes groups from groupBase(c)
+  std::vector<Group> groups_;
   std::vector<Entry> where_[2];  // robots, tokens: where each was inserted
 };
 

@@ -16,11 +16,12 @@ namespace {
 // the keys held by cell C, and a check that its unused lanes are empty (NaN, no key)
 std::set<int32_t> keysOf(const RayGrid& grid, int c) {
   const RayGrid::CellView cell = grid.cell(c);
-  std::set<int32_t> keys(cell.key, cell.key + cell.count);
+  std::set<int32_t> keys;
+  for (int lane = 0; lane < cell.count; ++lane) keys.insert(cell.key(lane));
   EXPECT_EQ(keys.size(), static_cast<size_t>(cell.count)) << "a key twice in cell " << c;
   for (int lane = cell.count; lane < grid.capacity(); ++lane) {
-    EXPECT_TRUE(std::isnan(cell.x[lane]) && std::isnan(cell.y[lane])) << c << ":" << lane;
-    EXPECT_EQ(cell.key[lane], RayGrid::kNoKey);
+    EXPECT_TRUE(std::isnan(cell.x(lane)) && std::isnan(cell.y(lane))) << c << ":" << lane;
+    EXPECT_EQ(cell.key(lane), RayGrid::kNoKey);
   }
   return keys;
 }
@@ -43,9 +44,9 @@ TEST(RayGrid, ADiscIsInEveryCellItsBoxOverlapsWithItsRadius) {
   EXPECT_EQ(keysOf(grid, 4 + 1), std::set<int32_t>{RayGrid::robotKey(0)});
   EXPECT_TRUE(keysOf(grid, 4).empty());
   const RayGrid::CellView cell = grid.cell(5);
-  EXPECT_FLOAT_EQ(cell.x[0], 100);
-  EXPECT_FLOAT_EQ(cell.y[0], 100);
-  EXPECT_FLOAT_EQ(cell.r[0], 16);
+  EXPECT_FLOAT_EQ(cell.x(0), 100);
+  EXPECT_FLOAT_EQ(cell.y(0), 100);
+  EXPECT_FLOAT_EQ(cell.r(0), 16);
   // removal leaves empty lanes behind
   grid.remove(RayGrid::tokenKey(3));
   EXPECT_FALSE(grid.contains(RayGrid::tokenKey(3)));
@@ -109,8 +110,8 @@ TEST(RayGrid, MatchesABruteForceModelThroughGrowthRemovalsAndMoves) {
       ASSERT_EQ(keysOf(grid, c), expected) << "cell " << cx << "," << cy;
       const RayGrid::CellView cell = grid.cell(c);
       for (int lane = 0; lane < cell.count; ++lane) {
-        EXPECT_EQ(cell.x[lane], all[cell.key[lane]].first);
-        EXPECT_EQ(cell.y[lane], all[cell.key[lane]].second);
+        EXPECT_EQ(cell.x(lane), all[cell.key(lane)].first);
+        EXPECT_EQ(cell.y(lane), all[cell.key(lane)].second);
       }
     }
   }
