@@ -116,26 +116,38 @@ inline __m128 laneDistances(const LaneTest& lanes) {
 }
 #endif
 
+#if defined(__SSE2__)
+// offers the nearest discs of group G of CELL to BEST
+inline void offerGroup(const RayGrid::CellView& cell, int first, const RayLanes& ray, Nearest& best) {
+  const LaneTest lanes = laneTest(cell, first, ray, _mm_set1_ps(best.t));
+  if (_mm_movemask_ps(lanes.hit) == 0) return;
+  const __m128 t = laneDistances(lanes);
+  // the smallest distance of the four lanes
+  __m128 least = _mm_min_ps(t, _mm_shuffle_ps(t, t, _MM_SHUFFLE(1, 0, 3, 2)));
+  least = _mm_min_ps(least, _mm_shuffle_ps(least, least, _MM_SHUFFLE(2, 3, 0, 1)));
+  const float nearest = _mm_cvtss_f32(least);
+  if (nearest <= best.t) {
+    // the lanes at that distance (nearly always one), ties broken by NearestHit
+    unsigned at = static_cast<unsigned>(_mm_movemask_ps(_mm_cmpeq_ps(t, least)));
+    while (at != 0) {
+      const int32_t key = cell.groups[first / RayGrid::kLanes].key[__builtin_ctz(at)];
+      at &= at - 1;
+      best.offer(nearest, RayGrid::rankOf(key), RayGrid::indexOf(key));
+    }
+  }
+}
+#endif
+
 // offers the nearest discs of cell C to BEST, four lanes at a time
 inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& best) {
   const RayGrid::CellView cell = grid.cell(c);
 #if defined(__SSE2__)
-  for (int first = 0; first < cell.count; first += RayGrid::kLanes) {
-    const LaneTest lanes = laneTest(cell, first, ray, _mm_set1_ps(best.t));
-    if (_mm_movemask_ps(lanes.hit) == 0) continue;
-    const __m128 t = laneDistances(lanes);
-    // the smallest distance of the four lanes
-    __m128 least = _mm_min_ps(t, _mm_shuffle_ps(t, t, _MM_SHUFFLE(1, 0, 3, 2)));
-    least = _mm_min_ps(least, _mm_shuffle_ps(least, least, _MM_SHUFFLE(2, 3, 0, 1)));
-    const float nearest = _mm_cvtss_f32(least);
-    if (nearest <= best.t) {
-      // the lanes at that distance (nearly always one), ties broken by NearestHit
-      unsigned at = static_cast<unsigned>(_mm_movemask_ps(_mm_cmpeq_ps(t, least)));
-      while (at != 0) {
-        const int32_t key = cell.groups[first / RayGrid::kLanes].key[__builtin_ctz(at)];
-        at &= at - 1;
-        best.offer(nearest, RayGrid::rankOf(key), RayGrid::indexOf(key));
-      }
+  // the first group whether or not the cell holds anything (its empty lanes are NaN, which
+  // no test accepts): a branch on "empty" would be a coin flip; further groups are rare
+  offerGroup(cell, 0, ray, best);
+  if (cell.count > RayGrid::kLanes) [[unlikely]] {
+    for (int first = RayGrid::kLanes; first < cell.count; first += RayGrid::kLanes) {
+      offerGroup(cell, first, ray, best);
     }
   }
 #else
