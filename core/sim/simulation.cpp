@@ -2,6 +2,7 @@
 #include "sim/simulation.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 namespace swarmsim {
@@ -107,7 +108,8 @@ void Simulation::rebuildNeighbourCells(float radius) const {
     cells.start.resize(static_cast<size_t>(cells.layout.cells()) + 1);
     cells.binned.resize(static_cast<size_t>(robots));
     cells.cellOf.resize(static_cast<size_t>(robots));
-    cells.found.resize(static_cast<size_t>(robots));
+    cells.found.assign(static_cast<size_t>(robots + 63) / 64, 0);
+    cells.ids.resize(static_cast<size_t>(robots));
     neighbourCellsRadius_ = radius;
   }
   // count the robots per cell, shifted by one so the prefix sums become the cell starts
@@ -141,30 +143,28 @@ void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const
   const float x = r.x[robot], y = r.y[robot], r2 = radius * radius;
   const int x0 = cells.layout.cellX(x - radius), x1 = cells.layout.cellX(x + radius);
   const int y0 = cells.layout.cellY(y - radius), y1 = cells.layout.cellY(y + radius);
-  // (each candidate is written, and kept by advancing past it: no branch on the distance,
-  // which is a coin flip for the predictor)
-  int32_t* kept = cells.found.data();
+  // (each candidate within range sets its bit, without a branch on the distance, which is a
+  // coin flip for the predictor; the bits then read out in ascending order, no sort needed)
+  uint64_t* found = cells.found.data();
   for (int cy = y0; cy <= y1; ++cy) {
     const BinnedRobot* first = cells.binned.data() + cells.start[cy * cells.layout.nx + x0];
     const BinnedRobot* last = cells.binned.data() + cells.start[cy * cells.layout.nx + x1 + 1];
     for (const BinnedRobot* b = first; b != last; ++b) {
       const float dx = b->x - x, dy = b->y - y;
-      *kept = b->robot;
-      kept += (dx * dx + dy * dy <= r2) & (b->robot != robot);
+      const uint64_t kept = (dx * dx + dy * dy <= r2) & (b->robot != robot);
+      found[b->robot >> 6] |= kept << (b->robot & 63);
     }
   }
-  out.assign(cells.found.data(), kept);
-  // ascending: a few runs, each already ascending, so insertion sort for the usual handful
-  if (out.size() > 32) {
-    std::sort(out.begin(), out.end());
-    return;
+  // every word (one per 64 robots, so a few), cleared for the next query
+  const int words = static_cast<int>(cells.found.size());
+  int32_t* next = cells.ids.data();
+  for (int w = 0; w < words; ++w) {
+    for (uint64_t bits = found[w]; bits != 0; bits &= bits - 1) {
+      *next++ = w * 64 + std::countr_zero(bits);
+    }
+    found[w] = 0;
   }
-  for (size_t i = 1; i < out.size(); ++i) {
-    const int value = out[i];
-    size_t at = i;
-    for (; at > 0 && out[at - 1] > value; --at) out[at] = out[at - 1];
-    out[at] = value;
-  }
+  out.assign(cells.ids.data(), next);
 }
 
 }  // namespace swarmsim

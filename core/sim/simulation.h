@@ -73,7 +73,8 @@ class Simulation final : public WorldView {
     std::vector<int32_t> start;  // cell c (row-major) holds binned[start[c], start[c + 1])
     std::vector<BinnedRobot> binned;
     std::vector<int32_t> cellOf;  // each robot's cell, kept between the count and the scatter
-    std::vector<int32_t> found;   // a query's neighbours before they are sorted
+    std::vector<uint64_t> found;  // a query's neighbours as bits, robot i bit i % 64 of word i / 64
+    std::vector<int32_t> ids;     // the same in ascending order
   };
   void rebuildNeighbourCells(float radius) const;
   mutable NeighbourCells neighbourCells_;
