@@ -118,7 +118,8 @@ inline __m128 laneDistances(const LaneTest& lanes) {
 
 #if defined(__SSE2__)
 // offers the nearest discs of group G of CELL to BEST
-inline void offerGroup(const RayGrid::CellView& cell, int first, const RayLanes& ray, Nearest& best) {
+inline void offerGroup(const RayGrid::CellView& cell, int first, const RayLanes& ray,
+                       Nearest& best) {
   const LaneTest lanes = laneTest(cell, first, ray, _mm_set1_ps(best.t));
   if (_mm_movemask_ps(lanes.hit) == 0) return;
   const __m128 t = laneDistances(lanes);
@@ -162,7 +163,8 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
 // the disc, and the walk ends in the first cell whose exit lies beyond the nearest hit. The
 // ray up to that hit lies in the cells walked: returns whether one of them is near a wall
 // (per WALLCELLS, all of them when null) or the ray left the grid.
-bool walkCells(const RayGrid& grid, const RayLanes& ray, const uint8_t* wallCells, Nearest& best) {
+[[gnu::always_inline]] inline bool walkCells(const RayGrid& grid, const RayLanes& ray,
+                                             const uint8_t* wallCells, Nearest& best) {
   uint8_t nearWall = wallCells == nullptr ? 1 : 0;
   const float ox = ray.test.ox, oy = ray.test.oy, dx = ray.test.dx, dy = ray.test.dy;
   const float cell = grid.cellSize();
@@ -278,6 +280,26 @@ float RayCaster::castWalls(float ox, float oy, float dx, float dy, float limit) 
 
 RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, float dy, float range,
                        int ignoreRobot) const {
+  return castInline(scene, ox, oy, dx, dy, range, ignoreRobot);
+}
+
+void RayCaster::castFan(const RayScene& scene, float x, float y, float c, float s,
+                        const RaySpec* rays, const float* rayCos, const float* raySin, int count,
+                        float range, int ignoreRobot, RayHit* out) const {
+  for (int k = 0; k < count; ++k) {
+    // origin and direction: the layout's offsets and angle turned by the heading
+    const RaySpec& ray = rays[k];
+    const float ox = x + ray.forward * c - ray.lateral * s;
+    const float oy = y + ray.forward * s + ray.lateral * c;
+    const float dx = c * rayCos[k] - s * raySin[k];
+    const float dy = s * rayCos[k] + c * raySin[k];
+    out[k] = castInline(scene, ox, oy, dx, dy, range, ignoreRobot);
+  }
+}
+
+[[gnu::always_inline]] inline RayHit RayCaster::castInline(const RayScene& scene, float ox,
+                                                           float oy, float dx, float dy,
+                                                           float range, int ignoreRobot) const {
   Nearest best{range};
   const float rt = scene.tokenRadius, rr = scene.robotRadius;
   const DiscTest tokens{ox, oy, dx, dy, rt, rt * rt, kTokenRank};

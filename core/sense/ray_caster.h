@@ -45,12 +45,20 @@ class RayCaster {
   // is skipped; ties go to walls, then robots, then tokens, then the lowest index
   RayHit cast(const RayScene& scene, float ox, float oy, float dx, float dy, float range,
               int ignoreRobot) const;
+  // a robot's rays: robot at (X, Y) with heading cos and sin (C, S), COUNT rays of RAYS (their
+  // angles' cos and sin in RAYCOS, RAYSIN) into OUT, each exactly as cast() gives it
+  void castFan(const RayScene& scene, float x, float y, float c, float s, const RaySpec* rays,
+               const float* rayCos, const float* raySin, int count, float range, int ignoreRobot,
+               RayHit* out) const;
   // the distance along the ray to the first wall pixel square within LIMIT, or a negative
   // number when there is none (exact to float rounding)
   float castWalls(float ox, float oy, float dx, float dy, float limit) const;
   float maxRange() const { return maxRange_; }
 
  private:
+  RayHit castInline(const RayScene& scene, float ox, float oy, float dx, float dy, float range,
+                    int ignoreRobot) const;
+
   const Arena& arena_;
   float maxRange_;
   // per cell of wallLayout_ (none without a cell size): 1 when a wall pixel or the image

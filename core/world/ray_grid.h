@@ -193,7 +193,9 @@ class RayGrid {
   size_t groupBase(int c) const {
     return static_cast<size_t>(c) * static_cast<size_t>(capacity_ / kLanes);
   }
-  Group& groupOf(int c, int lane) { return groups_[groupBase(c) + lane / kLanes]; }
+  Group& groupOf(int c, int lane) {
+    return groups_[groupBase(c) + lane / kLanes];
+  }
   void set(int c, int lane, const Entry& e) {
     Group& g = groupOf(c, lane);
     const int l = lane % kLanes;
@@ -207,7 +209,9 @@ class RayGrid {
     const int l = lane % kLanes;
     return {g.x[l], g.y[l], g.r[l], g.key[l]};
   }
-  int32_t keyAt(int c, int lane) { return groupOf(c, lane).key[lane % kLanes]; }
+  int32_t keyAt(int c, int lane) {
+    return groupOf(c, lane).key[lane % kLanes];
+  }
   // every cell at CAPACITY lanes, keeping what they hold; the rest empty
   void relayout(int capacity) {
     std::vector<Group> old;

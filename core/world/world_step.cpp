@@ -28,21 +28,13 @@ void World::headingTrig(int i, float& c, float& s) {
 void World::sense(int begin, int end) {
   const RayScene scene = rayScene();
   const size_t rays = params_.rays.size();
-  const float range = params_.sensorRange;
   for (int i = begin; i < end; ++i) {
     // the robot frame: heading direction (c, s), lateral direction (-s, c)
     float c = 0, s = 0;
     headingTrig(i, c, s);
-    RayHit* out = &robots_.hits[i * rays];
-    for (size_t k = 0; k < rays; ++k) {
-      // origin and direction: the layout's offsets and angle turned by the heading
-      const RaySpec& ray = params_.rays[k];
-      const float ox = robots_.x[i] + ray.forward * c - ray.lateral * s;
-      const float oy = robots_.y[i] + ray.forward * s + ray.lateral * c;
-      const float dx = c * rayCos_[k] - s * raySin_[k];
-      const float dy = s * rayCos_[k] + c * raySin_[k];
-      out[k] = caster_.cast(scene, ox, oy, dx, dy, range, i);
-    }
+    caster_.castFan(scene, robots_.x[i], robots_.y[i], c, s, params_.rays.data(), rayCos_.data(),
+                    raySin_.data(), static_cast<int>(rays), params_.sensorRange, i,
+                    &robots_.hits[i * rays]);
   }
 }
 
