@@ -250,10 +250,13 @@ float RayCaster::castWalls(float ox, float oy, float dx, float dy, float limit) 
     if (step <= kShortestSphereStep) {
       // near a wall: exact pixel steps, each crossing computed from the origin (so the answer
       // does not depend on where the sphere steps ended)
-      const int sx = dx > 0 ? 1 : -1, sy = dy > 0 ? 1 : -1;
-      const int ex = dx > 0 ? 1 : 0, ey = dy > 0 ? 1 : 0;
-      float nextX = dx == 0 ? kInf : (static_cast<float>(ix + ex) - ox) / dx;
-      float nextY = dy == 0 ? kInf : (static_cast<float>(iy + ey) - oy) / dy;
+      // (the signs as arithmetic, the zero cases as selects: coin flips to a predictor)
+      const int ex = static_cast<int>(dx > 0), ey = static_cast<int>(dy > 0);
+      const int sx = 2 * ex - 1, sy = 2 * ey - 1;
+      const float firstX = (static_cast<float>(ix + ex) - ox) / dx;
+      const float firstY = (static_cast<float>(iy + ey) - oy) / dy;
+      float nextX = dx == 0 ? kInf : firstX;
+      float nextY = dy == 0 ? kInf : firstY;
       do {
         if (nextX <= nextY) {
           t = nextX;
