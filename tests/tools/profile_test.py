@@ -26,11 +26,11 @@ class ProfileTest(unittest.TestCase):
         counts = {m.group(3): int(m.group(1)) for m in rows}
         # the total first, then the functions, largest first; ray casting leads
         self.assertEqual(rows[0].group(3), "total")
-        self.assertEqual(rows[1].group(3), "swarmsim::RayCaster::cast")
+        self.assertEqual(rows[1].group(3), "swarmsim::RayCaster::castFan")
         listed = [int(m.group(1)) for m in rows[1:]]
         self.assertEqual(listed, sorted(listed, reverse=True))
         self.assertLess(sum(listed), counts["total"] * 1.01)
-        self.assertGreater(counts["swarmsim::RayCaster::cast"], 100)
+        self.assertGreater(counts["swarmsim::RayCaster::castFan"], 100)
 
     def test_a_missing_file_is_a_usage_error(self):
         done = profile("w=config/no_such.properties", "4")
