@@ -15,6 +15,8 @@
 namespace swarmsim {
 namespace {
 
+// castFan's scratch: the origins and directions of the rays in flight
+constexpr int kMaxFan = 2;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 // sphere steps shorter than this many px are replaced by exact pixel steps
 constexpr int kShortestSphereStep = 2;
@@ -158,37 +160,48 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
 #endif
 }
 
-// walks the cells the ray passes through, in order (Amanatides-Woo), testing the discs stored
-// in each; a disc is stored in every cell it overlaps, so the cell holding a hit point holds
-// the disc, and the walk ends in the first cell whose exit lies beyond the nearest hit. The
-// ray up to that hit lies in the cells walked: returns whether one of them is near a wall
-// (per WALLCELLS, all of them when null) or the ray left the grid.
-[[gnu::always_inline]] inline bool walkCells(const RayGrid& grid, const RayLanes& ray,
-                                             const uint8_t* wallCells, Nearest& best) {
-  uint8_t nearWall = wallCells == nullptr ? 1 : 0;
-  const float ox = ray.test.ox, oy = ray.test.oy, dx = ray.test.dx, dy = ray.test.dy;
-  const float cell = grid.cellSize();
-  const int nx = grid.nx(), ny = grid.ny();
-  int cx = grid.cellX(ox), cy = grid.cellY(oy);
-  // (the signs as arithmetic and the zero cases as selects: which way a ray goes is a coin
-  // flip to the branch predictor)
-  const int ahead = static_cast<int>(dx > 0), below = static_cast<int>(dy > 0);
-  const int sx = 2 * ahead - 1, sy = 2 * below - 1;
-  const float crossX = (static_cast<float>(cx + ahead) * cell - ox) / dx;
-  const float crossY = (static_cast<float>(cy + below) * cell - oy) / dy;
-  float nextX = dx == 0 ? kInf : crossX;
-  float nextY = dy == 0 ? kInf : crossY;
-  const float spanX = cell / std::abs(dx), spanY = cell / std::abs(dy);
-  const float stepX = dx == 0 ? kInf : spanX;
-  const float stepY = dy == 0 ? kInf : spanY;
-  for (;;) {
-    // the discs of this cell
+// a walk through the cells the ray passes through, in order (Amanatides-Woo), testing the
+// discs stored in each; a disc is stored in every cell it overlaps, so the cell holding a hit
+// point holds the disc, and the walk ends in the first cell whose exit lies beyond the nearest
+// hit. The ray up to that hit lies in the cells walked: nearWall ends up set when one of them
+// is near a wall (per the wall cells, all of them when there are none) or the ray left the grid.
+struct Walk {
+  int cx, cy, sx, sy;
+  float nextX, nextY, stepX, stepY;
+  uint8_t nearWall;
+
+  static Walk start(const RayGrid& grid, const RayLanes& ray, const uint8_t* wallCells) {
+    const float ox = ray.test.ox, oy = ray.test.oy, dx = ray.test.dx, dy = ray.test.dy;
+    const float cell = grid.cellSize();
+    Walk w;
+    w.nearWall = wallCells == nullptr ? 1 : 0;
+    w.cx = grid.cellX(ox);
+    w.cy = grid.cellY(oy);
+    // (the signs as arithmetic and the zero cases as selects: which way a ray goes is a coin
+    // flip to the branch predictor)
+    const int ahead = static_cast<int>(dx > 0), below = static_cast<int>(dy > 0);
+    w.sx = 2 * ahead - 1;
+    w.sy = 2 * below - 1;
+    const float crossX = (static_cast<float>(w.cx + ahead) * cell - ox) / dx;
+    const float crossY = (static_cast<float>(w.cy + below) * cell - oy) / dy;
+    w.nextX = dx == 0 ? kInf : crossX;
+    w.nextY = dy == 0 ? kInf : crossY;
+    const float spanX = cell / std::abs(dx), spanY = cell / std::abs(dy);
+    w.stepX = dx == 0 ? kInf : spanX;
+    w.stepY = dy == 0 ? kInf : spanY;
+    return w;
+  }
+
+  // this cell's discs; then false when the walk is over, else on to the next cell
+  [[gnu::always_inline]] bool step(const RayGrid& grid, const RayLanes& ray,
+                                   const uint8_t* wallCells, Nearest& best) {
+    const int nx = grid.nx(), ny = grid.ny();
     const int c = cy * nx + cx;
     offerCell(grid, c, ray, best);
     if (wallCells != nullptr) nearWall |= wallCells[c];
     // a hit no further than this cell's exit cannot be beaten by a later cell
     const float exit = std::min(nextX, nextY);
-    if (best.t <= exit) return nearWall != 0;
+    if (best.t <= exit) return false;
     // the next cell, chosen without a branch (the choice is a coin flip to the predictor):
     // all bits set when the ray leaves across x, masking the steps (a masked step adds +0)
     const uint32_t alongX = 0u - static_cast<uint32_t>(nextX < nextY);
@@ -198,9 +211,27 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
     nextY += std::bit_cast<float>(std::bit_cast<uint32_t>(stepY) & ~alongX);
     if (static_cast<unsigned>(cx) >= static_cast<unsigned>(nx) ||
         static_cast<unsigned>(cy) >= static_cast<unsigned>(ny)) {
-      return true;
+      nearWall = 1;
+      return false;
     }
+    return true;
   }
+};
+
+// the ray's lanes: its test, and its origin, direction and ignored robot broadcast
+inline RayLanes rayLanes(float ox, float oy, float dx, float dy, float tokenRadius,
+                         int32_t ignoreKey) {
+  RayLanes ray;
+  ray.test = DiscTest{ox, oy, dx, dy, tokenRadius, tokenRadius * tokenRadius, kTokenRank};
+  ray.ignoreKey = ignoreKey;
+#if defined(__SSE2__)
+  ray.ox = _mm_set1_ps(ox);
+  ray.oy = _mm_set1_ps(oy);
+  ray.dx = _mm_set1_ps(dx);
+  ray.dy = _mm_set1_ps(dy);
+  ray.ignore = _mm_set1_epi32(ignoreKey);
+#endif
+  return ray;
 }
 
 }  // namespace
@@ -289,46 +320,78 @@ RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, floa
 void RayCaster::castFan(const RayScene& scene, float x, float y, float c, float s,
                         const RaySpec* rays, const float* rayCos, const float* raySin, int count,
                         float range, int ignoreRobot, RayHit* out) const {
-  for (int k = 0; k < count; ++k) {
-    // origin and direction: the layout's offsets and angle turned by the heading
+  // origin and direction of ray k: the layout's offsets and angle turned by the heading
+  float ox[kMaxFan], oy[kMaxFan], dx[kMaxFan], dy[kMaxFan];
+  const auto geometry = [&](int k, int j) {
     const RaySpec& ray = rays[k];
-    const float ox = x + ray.forward * c - ray.lateral * s;
-    const float oy = y + ray.forward * s + ray.lateral * c;
-    const float dx = c * rayCos[k] - s * raySin[k];
-    const float dy = s * rayCos[k] + c * raySin[k];
-    out[k] = castInline(scene, ox, oy, dx, dy, range, ignoreRobot);
+    ox[j] = x + ray.forward * c - ray.lateral * s;
+    oy[j] = y + ray.forward * s + ray.lateral * c;
+    dx[j] = c * rayCos[k] - s * raySin[k];
+    dy[j] = s * rayCos[k] + c * raySin[k];
+  };
+  int k = 0;
+  if (scene.grid != nullptr) {
+    // rays two at a time, their walks interleaved: two independent chains of loads and
+    // branches for the processor to overlap
+    const RayGrid& grid = *scene.grid;
+    const uint8_t* wallCells = wallCellsFor(grid);
+    const int32_t ignoreKey =
+        ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey;
+    for (; k + 1 < count; k += 2) {
+      geometry(k, 0);
+      geometry(k + 1, 1);
+      const RayLanes a = rayLanes(ox[0], oy[0], dx[0], dy[0], scene.tokenRadius, ignoreKey);
+      const RayLanes b = rayLanes(ox[1], oy[1], dx[1], dy[1], scene.tokenRadius, ignoreKey);
+      Walk wa = Walk::start(grid, a, wallCells), wb = Walk::start(grid, b, wallCells);
+      Nearest na{range}, nb{range};
+      bool goA = true, goB = true;
+      while (goA && goB) {
+        goA = wa.step(grid, a, wallCells, na);
+        goB = wb.step(grid, b, wallCells, nb);
+      }
+      while (goA) goA = wa.step(grid, a, wallCells, na);
+      while (goB) goB = wb.step(grid, b, wallCells, nb);
+      out[k] = finish(scene, ox[0], oy[0], dx[0], dy[0], range, na, wa.nearWall != 0);
+      out[k + 1] = finish(scene, ox[1], oy[1], dx[1], dy[1], range, nb, wb.nearWall != 0);
+    }
   }
+  // the rest one at a time
+  for (; k < count; ++k) {
+    geometry(k, 0);
+    out[k] = castInline(scene, ox[0], oy[0], dx[0], dy[0], range, ignoreRobot);
+  }
+}
+
+const uint8_t* RayCaster::wallCellsFor(const RayGrid& grid) const {
+  const bool sameCells = !wallCells_.empty() && wallLayout_.size == grid.cellSize() &&
+                         wallLayout_.nx == grid.nx() && wallLayout_.ny == grid.ny();
+  return sameCells ? wallCells_.data() : nullptr;
 }
 
 [[gnu::always_inline]] inline RayHit RayCaster::castInline(const RayScene& scene, float ox,
                                                            float oy, float dx, float dy,
                                                            float range, int ignoreRobot) const {
   Nearest best{range};
-  const float rt = scene.tokenRadius, rr = scene.robotRadius;
-  const DiscTest tokens{ox, oy, dx, dy, rt, rt * rt, kTokenRank};
-  const DiscTest robots{ox, oy, dx, dy, rr, rr * rr, kRobotRank};
   bool nearWalls = true;
   if (scene.grid != nullptr) {
-    // the cells along the ray, nearest first (on a local copy of the nearest hit, which the
-    // compiler then keeps in registers: it cannot alias the grid)
-    RayLanes ray;
-    ray.test = tokens;
-    ray.ignoreKey = ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey;
-#if defined(__SSE2__)
-    ray.ox = _mm_set1_ps(ox);
-    ray.oy = _mm_set1_ps(oy);
-    ray.dx = _mm_set1_ps(dx);
-    ray.dy = _mm_set1_ps(dy);
-    ray.ignore = _mm_set1_epi32(ray.ignoreKey);
-#endif
+    // the cells along the ray, nearest first (on a local nearest hit, which the compiler then
+    // keeps in registers: it cannot alias the grid)
     const RayGrid& grid = *scene.grid;
-    const bool sameCells = !wallCells_.empty() && wallLayout_.size == grid.cellSize() &&
-                           wallLayout_.nx == grid.nx() && wallLayout_.ny == grid.ny();
+    const uint8_t* wallCells = wallCellsFor(grid);
+    const RayLanes ray =
+        rayLanes(ox, oy, dx, dy, scene.tokenRadius,
+                 ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey);
+    Walk walk = Walk::start(grid, ray, wallCells);
     Nearest nearest = best;
-    nearWalls = walkCells(grid, ray, sameCells ? wallCells_.data() : nullptr, nearest);
+    while (walk.step(grid, ray, wallCells, nearest)) {
+    }
     best = nearest;
+    nearWalls = walk.nearWall != 0;
   } else {
     // no grids: every live token and every other robot
+    const float rt = scene.tokenRadius, rr = scene.robotRadius;
+    const DiscTest tokens{ox, oy, dx, dy, rt, rt * rt, kTokenRank};
+    const DiscTest robots{ox, oy, dx, dy, rr, rr * rr, kRobotRank};
     for (int i = 0; i < scene.tokenCount; ++i) {
       if (scene.tokenAlive == nullptr || scene.tokenAlive[i]) {
         tokens(scene.tokenX[i], scene.tokenY[i], i, best);
@@ -338,6 +401,13 @@ void RayCaster::castFan(const RayScene& scene, float x, float y, float c, float 
       if (i != ignoreRobot) robots(scene.robotX[i], scene.robotY[i], i, best);
     }
   }
+  return finish(scene, ox, oy, dx, dy, range, best, nearWalls);
+}
+
+[[gnu::always_inline]] inline RayHit RayCaster::finish(const RayScene& scene, float ox, float oy,
+                                                       float dx, float dy, float range,
+                                                       NearestHit<float> best,
+                                                       bool nearWalls) const {
   // walls win ties (a ray that stayed in cells far from walls cannot hit one, nor one whose
   // segment lies in a disc around its midpoint that the block map says is clear of walls)
   if (nearWalls) {

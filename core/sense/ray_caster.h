@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sense/nearest_hit.h"
 #include "swarmsim/sensors.h"
 #include "world/arena.h"
 #include "world/cell_layout.h"
@@ -58,6 +59,12 @@ class RayCaster {
  private:
   RayHit castInline(const RayScene& scene, float ox, float oy, float dx, float dy, float range,
                     int ignoreRobot) const;
+  // the walls up to the nearest disc BEST (marched unless NEARWALLS is false or the block map
+  // clears the segment), then the reading
+  RayHit finish(const RayScene& scene, float ox, float oy, float dx, float dy, float range,
+                NearestHit<float> best, bool nearWalls) const;
+  // the wall cells when they share GRID's geometry, else null (every ray marches the walls)
+  const uint8_t* wallCellsFor(const RayGrid& grid) const;
 
   const Arena& arena_;
   float maxRange_;
