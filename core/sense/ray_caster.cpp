@@ -218,6 +218,11 @@ struct Walk {
   }
 };
 
+// the key a ray skips: its own robot's (none for a negative index)
+inline int32_t ignoredKey(int ignoreRobot) {
+  return ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey;
+}
+
 // the ray's lanes: its test, and its origin, direction and ignored robot broadcast
 inline RayLanes rayLanes(float ox, float oy, float dx, float dy, float tokenRadius,
                          int32_t ignoreKey) {
@@ -335,8 +340,7 @@ void RayCaster::castFan(const RayScene& scene, float x, float y, float c, float 
     // branches for the processor to overlap
     const RayGrid& grid = *scene.grid;
     const uint8_t* wallCells = wallCellsFor(grid);
-    const int32_t ignoreKey =
-        ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey;
+    const int32_t ignoreKey = ignoredKey(ignoreRobot);
     for (; k + 1 < count; k += 2) {
       geometry(k, 0);
       geometry(k + 1, 1);
@@ -351,8 +355,8 @@ void RayCaster::castFan(const RayScene& scene, float x, float y, float c, float 
       }
       while (goA) goA = wa.step(grid, a, wallCells, na);
       while (goB) goB = wb.step(grid, b, wallCells, nb);
-      out[k] = finish(scene, ox[0], oy[0], dx[0], dy[0], range, na, wa.nearWall != 0);
-      out[k + 1] = finish(scene, ox[1], oy[1], dx[1], dy[1], range, nb, wb.nearWall != 0);
+      out[k] = finish(scene, ox[0], oy[0], dx[0], dy[0], na, wa.nearWall != 0);
+      out[k + 1] = finish(scene, ox[1], oy[1], dx[1], dy[1], nb, wb.nearWall != 0);
     }
   }
   // the rest one at a time
@@ -378,9 +382,7 @@ const uint8_t* RayCaster::wallCellsFor(const RayGrid& grid) const {
     // keeps in registers: it cannot alias the grid)
     const RayGrid& grid = *scene.grid;
     const uint8_t* wallCells = wallCellsFor(grid);
-    const RayLanes ray =
-        rayLanes(ox, oy, dx, dy, scene.tokenRadius,
-                 ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey);
+    const RayLanes ray = rayLanes(ox, oy, dx, dy, scene.tokenRadius, ignoredKey(ignoreRobot));
     Walk walk = Walk::start(grid, ray, wallCells);
     Nearest nearest = best;
     while (walk.step(grid, ray, wallCells, nearest)) {
@@ -401,12 +403,11 @@ const uint8_t* RayCaster::wallCellsFor(const RayGrid& grid) const {
       if (i != ignoreRobot) robots(scene.robotX[i], scene.robotY[i], i, best);
     }
   }
-  return finish(scene, ox, oy, dx, dy, range, best, nearWalls);
+  return finish(scene, ox, oy, dx, dy, best, nearWalls);
 }
 
 [[gnu::always_inline]] inline RayHit RayCaster::finish(const RayScene& scene, float ox, float oy,
-                                                       float dx, float dy, float range,
-                                                       NearestHit<float> best,
+                                                       float dx, float dy, NearestHit<float> best,
                                                        bool nearWalls) const {
   // walls win ties (a ray that stayed in cells far from walls cannot hit one, nor one whose
   // segment lies in a disc around its midpoint that the block map says is clear of walls)
@@ -419,13 +420,13 @@ const uint8_t* RayCaster::wallCellsFor(const RayGrid& grid) const {
   // the reading, by rank without branches (the kind of hit is hard to predict)
   static constexpr HitKind kKinds[4] = {HitKind::Wall, HitKind::Robot, HitKind::Token,
                                         HitKind::Nothing};
+  // (nothing hit leaves the nearest at the range with index -1, a wall has index -1 too)
   static constexpr int32_t kNoType = -1;
-  const bool disc = best.rank == kRobotRank || best.rank == kTokenRank;
   const int32_t* type = best.rank == kTokenRank ? scene.tokenType + best.index : &kNoType;
   RayHit hit;
-  hit.distance = best.rank == 3 ? range : best.t;
+  hit.distance = best.t;
   hit.kind = kKinds[best.rank];
-  hit.index = disc ? best.index : -1;
+  hit.index = best.index;
   hit.type = *type;
   return hit;
 }

@@ -61,7 +61,7 @@ class RayCaster {
                     int ignoreRobot) const;
   // the walls up to the nearest disc BEST (marched unless NEARWALLS is false or the block map
   // clears the segment), then the reading
-  RayHit finish(const RayScene& scene, float ox, float oy, float dx, float dy, float range,
+  RayHit finish(const RayScene& scene, float ox, float oy, float dx, float dy,
                 NearestHit<float> best, bool nearWalls) const;
   // the wall cells when they share GRID's geometry, else null (every ray marches the walls)
   const uint8_t* wallCellsFor(const RayGrid& grid) const;

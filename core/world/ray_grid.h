@@ -47,6 +47,7 @@ class RayGrid {
   struct alignas(64) Group {
     float x[kLanes], y[kLanes], r[kLanes];
     int32_t key[kLanes];
+    Entry entry(int lane) const { return {x[lane], y[lane], r[lane], key[lane]}; }
   };
   // one cell's discs: count of them, in capacity() / kLanes groups
   struct CellView {
@@ -114,13 +115,13 @@ class RayGrid {
           f(g.key[lane], distances[lane]);
         }
 #else
-          for (int lane = 0; lane < std::min(kLanes, cell.count - first); ++lane) {
-            if (rankOf(g.key[lane]) != rank) continue;
-            const float dx = g.x[lane] - x, dy = g.y[lane] - y;
-            const float d2 = dx * dx + dy * dy;
-            const float reach = g.r[lane] + extra;
-            if (d2 < reach * reach) f(g.key[lane], d2);
-          }
+        for (int lane = 0; lane < std::min(kLanes, cell.count - first); ++lane) {
+          if (rankOf(g.key[lane]) != rank) continue;
+          const float dx = g.x[lane] - x, dy = g.y[lane] - y;
+          const float d2 = dx * dx + dy * dy;
+          const float reach = g.r[lane] + extra;
+          if (d2 < reach * reach) f(g.key[lane], d2);
+        }
 #endif
       }
     });
@@ -205,9 +206,7 @@ class RayGrid {
     g.key[l] = e.key;
   }
   Entry get(int c, int lane) {
-    const Group& g = groupOf(c, lane);
-    const int l = lane % kLanes;
-    return {g.x[l], g.y[l], g.r[l], g.key[l]};
+    return groupOf(c, lane).entry(lane % kLanes);
   }
   int32_t keyAt(int c, int lane) {
     return groupOf(c, lane).key[lane % kLanes];
@@ -224,9 +223,7 @@ class RayGrid {
       for (int lane = 0; lane < capacity; ++lane) set(cell, lane, kEmpty);
       const Group* from = old.data() + c * static_cast<size_t>(before / kLanes);
       for (int lane = 0; lane < count_[c]; ++lane) {
-        const Group& g = from[lane / kLanes];
-        const int l = lane % kLanes;
-        set(cell, lane, Entry{g.x[l], g.y[l], g.r[l], g.key[l]});
+        set(cell, lane, from[lane / kLanes].entry(lane % kLanes));
       }
     }
   }

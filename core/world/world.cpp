@@ -18,7 +18,9 @@ constexpr double kMaxRobotAreaFraction = 0.5;
 // the cell of the ray-casting grid, in px (callgrind on wander with the 4-wide disc tests,
 // instructions and mispredicted branches per robot-step in cast(), 2x300 tokens: 32 px 5,600
 // and 55, 48 px 5,000 and 40, 64 px 4,600 and 33, 96 px 4,300 and 32; 2x1150: 64 px 5,000,
-// 96 px 5,400; wall time 64 px ~20% faster than the scalar 32 px caster)
+// 96 px 5,400; wall time 64 px ~20% faster than the scalar 32 px caster; re-measured with the
+// first group of every cell tested unconditionally: 32 px 10% slower, 48 px 3% faster with
+// mEDEA_rf balanced and abundant but 2-4% slower with wander)
 constexpr float kRayCellSize = 64.0f;
 
 }  // namespace
