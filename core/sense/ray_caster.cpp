@@ -242,7 +242,7 @@ inline RayLanes rayLanes(float ox, float oy, float dx, float dy, float tokenRadi
 }  // namespace
 
 RayCaster::RayCaster(const Arena& arena, float maxRange, float cellSize)
-    : arena_(arena), maxRange_(maxRange) {
+    : arena_(arena), maxRange_(maxRange), boxes_(arena) {
   if (cellSize <= 0) return;
   // the cells near walls: a wall pixel (or the outside) within the margin of the square
   wallLayout_ =
@@ -266,7 +266,7 @@ RayCaster::RayCaster(const Arena& arena, float maxRange, float cellSize)
   }
 }
 
-float RayCaster::castWalls(float ox, float oy, float dx, float dy, float limit) const {
+float RayCaster::marchWalls(float ox, float oy, float dx, float dy, float limit) const {
   const uint8_t* steps = arena_.stepMap();
   const uint8_t* blocks = arena_.blockStepMap();
   const int blocksX = arena_.blocksX();

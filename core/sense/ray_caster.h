@@ -2,16 +2,19 @@
 //
 // The fast caster first walks the cells the ray passes through (a DDA over a RayGrid that
 // holds each disc in every cell it overlaps, nearest cell first, testing a cell's discs four
-// at a time and stopping in the first cell whose exit lies beyond the nearest hit), then
-// marches the walls up to that hit: sphere steps on the arena's free-radius maps (per block
-// far from walls, per pixel near them), and exact pixel steps (Amanatides-Woo) where the map
-// says a wall is within 2 px.
+// at a time and stopping in the first cell whose exit lies beyond the nearest hit), then finds
+// the first wall up to that hit, unless the cells walked are all far from walls: where the
+// arena is a few wall boxes (the study's walled square is four), the nearest box the ray enters
+// (WallBoxes, a slab test per box); else a march of the wall bitmap: sphere steps on the arena's
+// free-radius maps (per block far from walls, per pixel near them), and exact pixel steps
+// (Amanatides-Woo) where the map says a wall is within 2 px. Both give the same distance.
 #pragma once
 
 #include <cstdint>
 #include <vector>
 
 #include "sense/nearest_hit.h"
+#include "sense/wall_boxes.h"
 #include "swarmsim/sensors.h"
 #include "world/arena.h"
 #include "world/cell_layout.h"
@@ -52,8 +55,15 @@ class RayCaster {
                const float* rayCos, const float* raySin, int count, float range, int ignoreRobot,
                RayHit* out) const;
   // the distance along the ray to the first wall pixel square within LIMIT, or a negative
-  // number when there is none (exact to float rounding)
-  float castWalls(float ox, float oy, float dx, float dy, float limit) const;
+  // number when there is none (exact to float rounding): from the wall boxes when the arena is
+  // few enough of them, else marched
+  float castWalls(float ox, float oy, float dx, float dy, float limit) const {
+    return boxes_.usable() ? boxes_.cast(ox, oy, dx, dy, limit) : marchWalls(ox, oy, dx, dy, limit);
+  }
+  // the same by marching the wall bitmap, whatever the arena
+  float marchWalls(float ox, float oy, float dx, float dy, float limit) const;
+  // the arena's walls as boxes (not usable() when there are too many)
+  const WallBoxes& wallBoxes() const { return boxes_; }
   float maxRange() const { return maxRange_; }
 
  private:
@@ -68,6 +78,7 @@ class RayCaster {
 
   const Arena& arena_;
   float maxRange_;
+  WallBoxes boxes_;
   // per cell of wallLayout_ (none without a cell size): 1 when a wall pixel or the image
   // edge lies within kWallCellMargin px of the cell's square
   CellLayout wallLayout_;

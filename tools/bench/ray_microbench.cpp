@@ -101,11 +101,21 @@ void castFast(benchmark::State& state, const std::string& name) {
   });
 }
 
+// castWalls: the wall boxes where the arena is few of them (the walled square), else the march
 void castWallsOnly(benchmark::State& state, const std::string& name) {
   const BenchWorld& w = world(name);
   const RayCaster caster(w.arena, kRange);
   runRays(state, w, [&](const RayScene&, const Ray& r) {
     return caster.castWalls(r.ox, r.oy, r.dx, r.dy, kRange);
+  });
+}
+
+// the march over the wall bitmap, which arenas of too many wall boxes use
+void marchWallsOnly(benchmark::State& state, const std::string& name) {
+  const BenchWorld& w = world(name);
+  const RayCaster caster(w.arena, kRange);
+  runRays(state, w, [&](const RayScene&, const Ray& r) {
+    return caster.marchWalls(r.ox, r.oy, r.dx, r.dy, kRange);
   });
 }
 
@@ -123,6 +133,7 @@ BENCHMARK_CAPTURE(castFast, tokens2x1150, std::string("tokens2x1150"));
 BENCHMARK_CAPTURE(castFast, obstacles2x625, std::string("obstacles2x625"));
 BENCHMARK_CAPTURE(castWallsOnly, empty, std::string("empty"));
 BENCHMARK_CAPTURE(castWallsOnly, obstacles, std::string("obstacles"));
+BENCHMARK_CAPTURE(marchWallsOnly, empty, std::string("empty"));
 BENCHMARK_CAPTURE(castReferenceRays, empty, std::string("empty"));
 BENCHMARK_CAPTURE(castReferenceRays, tokens2x300, std::string("tokens2x300"));
 BENCHMARK_CAPTURE(castReferenceRays, tokens2x1150, std::string("tokens2x1150"));

@@ -1,0 +1,149 @@
+// wall_boxes.cpp — the walls cut into boxes, and the slab test of a ray against them.
+#include "sense/wall_boxes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <utility>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace swarmsim {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+// far beyond any arena: the outer edges of the outside's boxes, and where unused lanes sit
+constexpr float kFar = 1.0e6f;
+
+}  // namespace
+
+std::vector<WallBoxes::Box> WallBoxes::decompose(const std::vector<uint8_t>& walls, int width,
+                                                 int height) {
+  std::vector<Box> boxes;
+  // the boxes still growing downwards, by the run [x0, x1) of their last row: their top row
+  std::map<std::pair<int, int>, int> open;
+  for (int y = 0; y <= height; ++y) {
+    // this row's runs of wall pixels (none below the last row, which closes every box)
+    std::map<std::pair<int, int>, int> next;
+    for (int x = 0; y < height && x < width;) {
+      if (walls[static_cast<size_t>(y) * width + x] == 0) {
+        ++x;
+        continue;
+      }
+      const int x0 = x;
+      while (x < width && walls[static_cast<size_t>(y) * width + x] != 0) ++x;
+      // a run the row above had too extends its box, another starts one
+      const auto run = std::make_pair(x0, x);
+      const auto above = open.find(run);
+      next[run] = above != open.end() ? above->second : y;
+      if (above != open.end()) open.erase(above);
+    }
+    // the boxes that did not go on end above this row
+    for (const auto& [run, top] : open) {
+      boxes.push_back({static_cast<float>(run.first), static_cast<float>(run.second),
+                       static_cast<float>(top), static_cast<float>(y)});
+    }
+    open = std::move(next);
+  }
+  return boxes;
+}
+
+WallBoxes::WallBoxes(const Arena& arena) {
+  std::vector<Box> boxes = decompose(arena.walls(), arena.width(), arena.height());
+  // the outside of the image is wall: left, right, above, below; a side needs no box when the
+  // image's edge on that side is all wall, since a ray from the image meets that edge first
+  // (a ray from outside the image is answered before the boxes)
+  const int width = arena.width(), height = arena.height();
+  const auto edgeIsWall = [&](int x0, int y0, int dx, int dy, int n) {
+    for (int i = 0; i < n; ++i)
+      if (!arena.wall(x0 + i * dx, y0 + i * dy)) return false;
+    return true;
+  };
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
+  if (!edgeIsWall(0, 0, 0, 1, height)) boxes.push_back({-kFar, 0, -kFar, kFar});
+  if (!edgeIsWall(width - 1, 0, 0, 1, height)) boxes.push_back({w, kFar, -kFar, kFar});
+  if (!edgeIsWall(0, 0, 1, 0, width)) boxes.push_back({0, w, -kFar, 0});
+  if (!edgeIsWall(0, height - 1, 1, 0, width)) boxes.push_back({0, w, h, kFar});
+  width_ = w;
+  height_ = h;
+  if (static_cast<int>(boxes.size()) > kMaxBoxes) return;
+  boxes_ = std::move(boxes);
+  groups_.assign((boxes_.size() + kLanes - 1) / kLanes, Group{});
+  for (size_t i = 0; i < groups_.size() * kLanes; ++i) {
+    // unused lanes: an empty box far away, which no ray enters
+    const Box b = i < boxes_.size() ? boxes_[i] : Box{kFar, kFar, kFar, kFar};
+    Group& g = groups_[i / kLanes];
+    g.x0[i % kLanes] = b.x0;
+    g.x1[i % kLanes] = b.x1;
+    g.y0[i % kLanes] = b.y0;
+    g.y1[i % kLanes] = b.y1;
+  }
+}
+
+float WallBoxes::cast(float ox, float oy, float dx, float dy, float limit) const {
+  // outside the image is wall
+  if (!(ox >= 0 && oy >= 0 && ox < width_ && oy < height_)) return 0;
+  float nearest = kInf;
+#if defined(__SSE2__)
+  // per axis: the edge crossed going in and the one going out (which depends on the sign of the
+  // direction), each crossing (edge - origin) / direction; along an axis the ray does not move
+  // on, the slab holds every t or none
+  const __m128 pointsX = _mm_castsi128_ps(_mm_set1_epi32(dx > 0 ? -1 : 0));
+  const __m128 pointsY = _mm_castsi128_ps(_mm_set1_epi32(dy > 0 ? -1 : 0));
+  const __m128 stillX = _mm_castsi128_ps(_mm_set1_epi32(dx == 0 ? -1 : 0));
+  const __m128 stillY = _mm_castsi128_ps(_mm_set1_epi32(dy == 0 ? -1 : 0));
+  const __m128 vox = _mm_set1_ps(ox), voy = _mm_set1_ps(oy);
+  const __m128 vdx = _mm_set1_ps(dx), vdy = _mm_set1_ps(dy);
+  const __m128 inf = _mm_set1_ps(kInf), minusInf = _mm_set1_ps(-kInf);
+  const __m128 zero = _mm_setzero_ps();
+  const auto select = [](__m128 mask, __m128 a, __m128 b) {
+    return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
+  };
+  // the slab of one axis: where the ray is in it, [enter, leave)
+  const auto slab = [&](__m128 lo, __m128 hi, __m128 o, __m128 d, __m128 points, __m128 still,
+                        __m128& enter, __m128& leave) {
+    const __m128 in = _mm_div_ps(_mm_sub_ps(select(points, lo, hi), o), d);
+    const __m128 out = _mm_div_ps(_mm_sub_ps(select(points, hi, lo), o), d);
+    const __m128 inside = _mm_and_ps(_mm_cmple_ps(lo, o), _mm_cmplt_ps(o, hi));
+    enter = select(still, select(inside, minusInf, inf), in);
+    leave = select(still, inf, out);
+  };
+  __m128 least = inf;
+  for (const Group& g : groups_) {
+    __m128 enterX, leaveX, enterY, leaveY;
+    slab(_mm_load_ps(g.x0), _mm_load_ps(g.x1), vox, vdx, pointsX, stillX, enterX, leaveX);
+    slab(_mm_load_ps(g.y0), _mm_load_ps(g.y1), voy, vdy, pointsY, stillY, enterY, leaveY);
+    // in the box from the later entry (0 when the origin is in it) until the earlier exit
+    const __m128 enter = _mm_max_ps(_mm_max_ps(enterX, enterY), zero);
+    const __m128 leave = _mm_min_ps(leaveX, leaveY);
+    const __m128 hit = _mm_cmplt_ps(enter, leave);
+    least = _mm_min_ps(least, select(hit, enter, inf));
+  }
+  least = _mm_min_ps(least, _mm_shuffle_ps(least, least, _MM_SHUFFLE(1, 0, 3, 2)));
+  least = _mm_min_ps(least, _mm_shuffle_ps(least, least, _MM_SHUFFLE(2, 3, 0, 1)));
+  nearest = _mm_cvtss_f32(least);
+#else
+  const auto slab = [](float lo, float hi, float o, float d, float& enter, float& leave) {
+    if (d == 0) {
+      enter = lo <= o && o < hi ? -kInf : kInf;
+      leave = kInf;
+    } else {
+      enter = ((d > 0 ? lo : hi) - o) / d;
+      leave = ((d > 0 ? hi : lo) - o) / d;
+    }
+  };
+  for (const Box& b : boxes_) {
+    float enterX, leaveX, enterY, leaveY;
+    slab(b.x0, b.x1, ox, dx, enterX, leaveX);
+    slab(b.y0, b.y1, oy, dy, enterY, leaveY);
+    const float enter = std::max(std::max(enterX, enterY), 0.0f);
+    if (enter < std::min(leaveX, leaveY)) nearest = std::min(nearest, enter);
+  }
+#endif
+  return nearest <= limit ? nearest : -1.0f;
+}
+
+}  // namespace swarmsim

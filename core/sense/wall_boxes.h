@@ -1,0 +1,55 @@
+// wall_boxes.h — an arena's walls as a few axis-aligned boxes, for rays that need no march.
+//
+// The wall pixels are cut into boxes of whole pixels (runs of a row merged with the same run of
+// the rows below), and the outside of the image into up to four more (none on a side whose edge
+// is all wall). A ray's first wall is then the
+// nearest box it enters: per box the slab test, with each face crossing computed from the origin
+// exactly as the pixel march computes it ((edge - origin) / direction in float), so the distance
+// is the march's own. The two differ only where a ray passes exactly through a box's corner
+// (a tie of two float crossings): the march counts the touch when it steps across x first, the
+// boxes never. The study's walled square is four boxes (its edges are wall); an arena that
+// needs more than kMaxBoxes has none, and its rays march.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "world/arena.h"
+
+namespace swarmsim {
+
+class WallBoxes {
+ public:
+  static constexpr int kMaxBoxes = 32;
+  static constexpr int kLanes = 4;
+
+  // a box of pixel squares: [x0, x1) x [y0, y1)
+  struct Box {
+    float x0, x1, y0, y1;
+  };
+
+  WallBoxes() = default;
+  explicit WallBoxes(const Arena& arena);
+
+  // the arena is few enough boxes (else cast() must not be called)
+  bool usable() const { return !groups_.empty(); }
+  // the boxes (the outside's included); empty when not usable
+  const std::vector<Box>& boxes() const { return boxes_; }
+  // the distance along origin + t * (dx, dy) to the first wall box entered within LIMIT, or a
+  // negative number when there is none; 0 from inside a wall
+  float cast(float ox, float oy, float dx, float dy, float limit) const;
+
+  // the walls of a W x H bitmap (row-major, nonzero = wall) as boxes of whole pixels
+  static std::vector<Box> decompose(const std::vector<uint8_t>& walls, int width, int height);
+
+ private:
+  // kLanes boxes as arrays of their edges (one cache line); unused lanes are empty boxes
+  struct alignas(64) Group {
+    float x0[kLanes], x1[kLanes], y0[kLanes], y1[kLanes];
+  };
+  std::vector<Box> boxes_;
+  std::vector<Group> groups_;
+  float width_ = 0, height_ = 0;  // the image's
+};
+
+}  // namespace swarmsim

@@ -1,0 +1,182 @@
+#include "sense/wall_boxes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <tuple>
+#include <vector>
+
+#include "sense/ray_caster.h"
+#include "swarmsim/rng.h"
+
+namespace swarmsim {
+namespace {
+
+using Box = WallBoxes::Box;
+
+bool sameBox(const Box& a, const Box& b) {
+  return a.x0 == b.x0 && a.x1 == b.x1 && a.y0 == b.y0 && a.y1 == b.y1;
+}
+
+std::vector<Box> sorted(std::vector<Box> boxes) {
+  std::sort(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) {
+    return std::tie(a.y0, a.x0, a.y1, a.x1) < std::tie(b.y0, b.x0, b.y1, b.x1);
+  });
+  return boxes;
+}
+
+// a W x H bitmap from rows of text, '#' = wall
+std::vector<uint8_t> bitmap(const std::vector<const char*>& rows) {
+  std::vector<uint8_t> walls;
+  for (const char* row : rows) {
+    for (const char* c = row; *c != 0; ++c) walls.push_back(*c == '#' ? 1 : 0);
+  }
+  return walls;
+}
+
+// a W x H arena walled by a border WALL px thick, plus the wall rectangles RECTS
+Arena borderArena(int width, int height, int wall, const std::vector<Box>& rects = {}) {
+  std::vector<uint8_t> walls(static_cast<size_t>(width) * height, 0);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      bool w = x < wall || y < wall || x >= width - wall || y >= height - wall;
+      for (const Box& b : rects) {
+        w = w || (static_cast<float>(x) >= b.x0 && static_cast<float>(x) < b.x1 &&
+                  static_cast<float>(y) >= b.y0 && static_cast<float>(y) < b.y1);
+      }
+      walls[static_cast<size_t>(y) * width + x] = w ? 1 : 0;
+    }
+  }
+  return Arena::fromWalls(width, height, std::move(walls));
+}
+
+TEST(WallBoxes, RunsOfRowsMergeIntoBoxes) {
+  // rows 0-1: one run across x 1..3; rows 1-2: a run at x 5; row 3: two runs
+  const std::vector<uint8_t> walls = bitmap({
+      ".###..",
+      ".###.#",
+      ".....#",
+      "##.##.",
+  });
+  const std::vector<Box> boxes = sorted(WallBoxes::decompose(walls, 6, 4));
+  const std::vector<Box> expected = sorted({{1, 4, 0, 2}, {5, 6, 1, 3}, {0, 2, 3, 4}, {3, 5, 3, 4}});
+  ASSERT_EQ(boxes.size(), expected.size());
+  for (size_t i = 0; i < boxes.size(); ++i) {
+    EXPECT_TRUE(sameBox(boxes[i], expected[i]))
+        << i << ": " << boxes[i].x0 << "," << boxes[i].x1 << "," << boxes[i].y0 << ","
+        << boxes[i].y1;
+  }
+}
+
+TEST(WallBoxes, TheStudysWalledSquareIsFourBoxes) {
+  const Arena arena = Arena::load(
+      std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / "arena_square.png", 1024, 1024);
+  const WallBoxes boxes(arena);
+  ASSERT_TRUE(boxes.usable());
+  // (its edges are all wall, so the outside needs no box)
+  EXPECT_EQ(boxes.boxes().size(), 4u);
+}
+
+TEST(WallBoxes, TooManyBoxesAreNotUsed) {
+  // a checkerboard: one box per wall pixel
+  std::vector<uint8_t> walls(64 * 64);
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) walls[static_cast<size_t>(y) * 64 + x] = (x + y) % 2 == 0;
+  const WallBoxes boxes(Arena::fromWalls(64, 64, std::move(walls)));
+  EXPECT_FALSE(boxes.usable());
+  EXPECT_TRUE(boxes.boxes().empty());
+}
+
+TEST(WallBoxes, HandWorkedRays) {
+  // a 100 x 80 arena with a 10 px border and a block [40, 60) x [30, 50)
+  const Arena arena = borderArena(100, 80, 10, {{40, 60, 30, 50}});
+  const WallBoxes boxes(arena);
+  ASSERT_TRUE(boxes.usable());
+  // east from (20, 40): the block's west face at x = 40
+  EXPECT_FLOAT_EQ(boxes.cast(20, 40, 1, 0, 100), 20);
+  // west from (20, 40): the border's inner face at x = 10
+  EXPECT_FLOAT_EQ(boxes.cast(20, 40, -1, 0, 100), 10);
+  // north from (50, 25): the border at y = 10 is 15 away (y grows downwards, dy < 0)
+  EXPECT_FLOAT_EQ(boxes.cast(50, 25, 0, -1, 100), 15);
+  // south from (50, 25): the block's top face at y = 30
+  EXPECT_FLOAT_EQ(boxes.cast(50, 25, 0, 1, 100), 5);
+  // beyond the limit: none
+  EXPECT_LT(boxes.cast(20, 40, 1, 0, 19.5f), 0);
+  // at the limit exactly: hit
+  EXPECT_FLOAT_EQ(boxes.cast(20, 40, 1, 0, 20), 20);
+  // from inside a wall: 0; from outside the image: 0
+  EXPECT_EQ(boxes.cast(45, 35, 1, 0, 100), 0);
+  EXPECT_EQ(boxes.cast(-5, 35, 1, 0, 100), 0);
+  // diagonal from (20, 20) along (0.6, 0.8): x = 40 at t = 33.33 (y = 46.67, inside the
+  // block's rows) comes after y = 30 at t = 12.5 (x = 27.5, left of the block)
+  EXPECT_FLOAT_EQ(boxes.cast(20, 20, 0.6f, 0.8f, 100), (40.0f - 20.0f) / 0.6f);
+  // along the block's top edge y = 30 exactly: the row y = 30 is wall, so it is hit at x = 40
+  EXPECT_FLOAT_EQ(boxes.cast(20, 30, 1, 0, 100), 20);
+  // along y = 50 (the row below the block, free): the border at x = 90
+  EXPECT_FLOAT_EQ(boxes.cast(20, 50, 1, 0, 100), 70);
+}
+
+// the boxes give the march's distance to the bit, over many random rays
+void expectSameAsMarch(const Arena& arena, uint64_t seed, int rays) {
+  const RayCaster caster(arena, 300);
+  ASSERT_TRUE(caster.wallBoxes().usable());
+  const WallBoxes& boxes = caster.wallBoxes();
+  Rng rng(seed);
+  const double w = arena.width(), h = arena.height();
+  int hits = 0;
+  for (int i = 0; i < rays; ++i) {
+    const auto ox = static_cast<float>(rng.uniform(-5, w + 5));
+    const auto oy = static_cast<float>(rng.uniform(-5, h + 5));
+    const double a = rng.uniform(0, 2 * std::numbers::pi);
+    // a few rays along the axes and the diagonals, the rest at random angles
+    const double angle = i % 16 == 0 ? (i / 16 % 8) * std::numbers::pi / 4 : a;
+    const auto dx = static_cast<float>(std::cos(angle)), dy = static_cast<float>(std::sin(angle));
+    const auto limit = static_cast<float>(rng.uniform(0, 300));
+    const float march = caster.marchWalls(ox, oy, dx, dy, limit);
+    const float box = boxes.cast(ox, oy, dx, dy, limit);
+    if (march >= 0) ++hits;
+    ASSERT_EQ(march < 0, box < 0) << "ray " << i << " from (" << ox << ", " << oy << ") along ("
+                                  << dx << ", " << dy << ") limit " << limit << ": march "
+                                  << march << ", boxes " << box;
+    if (march >= 0) {
+      ASSERT_EQ(march, box) << "ray " << i << " from (" << ox << ", " << oy << ") along (" << dx
+                            << ", " << dy << ")";
+    }
+  }
+  // (the rays test something: many of them hit a wall)
+  EXPECT_GT(hits, rays / 10);
+}
+
+TEST(WallBoxes, AgreeWithTheMarchInTheStudysSquare) {
+  const Arena arena = Arena::load(
+      std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / "arena_square.png", 1024, 1024);
+  expectSameAsMarch(arena, 1, 20000);
+}
+
+TEST(WallBoxes, AgreeWithTheMarchAmongRandomBlocks) {
+  // a small arena with random wall blocks, so that rays meet faces, edges and near-corners;
+  // every other one without a border, so that rays leave the image (the outside's boxes)
+  Rng rng(7);
+  for (int world = 0; world < 6; ++world) {
+    std::vector<Box> rects;
+    for (int i = 0; i < 5; ++i) {
+      const auto x = static_cast<float>(std::floor(rng.uniform(10, 200)));
+      const auto y = static_cast<float>(std::floor(rng.uniform(10, 200)));
+      rects.push_back({x, x + static_cast<float>(std::floor(rng.uniform(1, 40))), y,
+                       y + static_cast<float>(std::floor(rng.uniform(1, 40)))});
+    }
+    const Arena arena = borderArena(240, 240, world % 2 == 0 ? 6 : 0, rects);
+    const WallBoxes boxes(arena);
+    ASSERT_TRUE(boxes.usable());
+    const bool outside = std::any_of(boxes.boxes().begin(), boxes.boxes().end(),
+                                     [](const Box& b) { return b.x0 < 0; });
+    EXPECT_EQ(outside, world % 2 == 1);
+    expectSameAsMarch(arena, 100 + static_cast<uint64_t>(world), 20000);
+  }
+}
+
+}  // namespace
+}  // namespace swarmsim
