@@ -62,12 +62,12 @@ TEST(WallBoxes, RunsOfRowsMergeIntoBoxes) {
       "##.##.",
   });
   const std::vector<Box> boxes = sorted(WallBoxes::decompose(walls, 6, 4));
-  const std::vector<Box> expected = sorted({{1, 4, 0, 2}, {5, 6, 1, 3}, {0, 2, 3, 4}, {3, 5, 3, 4}});
+  const std::vector<Box> expected =
+      sorted({{1, 4, 0, 2}, {5, 6, 1, 3}, {0, 2, 3, 4}, {3, 5, 3, 4}});
   ASSERT_EQ(boxes.size(), expected.size());
   for (size_t i = 0; i < boxes.size(); ++i) {
-    EXPECT_TRUE(sameBox(boxes[i], expected[i]))
-        << i << ": " << boxes[i].x0 << "," << boxes[i].x1 << "," << boxes[i].y0 << ","
-        << boxes[i].y1;
+    EXPECT_TRUE(sameBox(boxes[i], expected[i])) << i << ": " << boxes[i].x0 << "," << boxes[i].x1
+                                                << "," << boxes[i].y0 << "," << boxes[i].y1;
   }
 }
 
@@ -139,8 +139,8 @@ void expectSameAsMarch(const Arena& arena, uint64_t seed, int rays) {
     const float box = boxes.cast(ox, oy, dx, dy, limit);
     if (march >= 0) ++hits;
     ASSERT_EQ(march < 0, box < 0) << "ray " << i << " from (" << ox << ", " << oy << ") along ("
-                                  << dx << ", " << dy << ") limit " << limit << ": march "
-                                  << march << ", boxes " << box;
+                                  << dx << ", " << dy << ") limit " << limit << ": march " << march
+                                  << ", boxes " << box;
     if (march >= 0) {
       ASSERT_EQ(march, box) << "ray " << i << " from (" << ox << ", " << oy << ") along (" << dx
                             << ", " << dy << ")";
