@@ -242,7 +242,7 @@ inline RayLanes rayLanes(float ox, float oy, float dx, float dy, float tokenRadi
 }  // namespace
 
 RayCaster::RayCaster(const Arena& arena, float maxRange, float cellSize)
-    : arena_(arena), maxRange_(maxRange), boxes_(arena) {
+    : arena_(arena), maxRange_(maxRange) {
   if (cellSize <= 0) return;
   // the cells near walls: a wall pixel (or the outside) within the margin of the square
   wallLayout_ =

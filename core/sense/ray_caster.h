@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "sense/nearest_hit.h"
-#include "sense/wall_boxes.h"
 #include "swarmsim/sensors.h"
 #include "world/arena.h"
 #include "world/cell_layout.h"
@@ -58,12 +57,11 @@ class RayCaster {
   // number when there is none (exact to float rounding): from the wall boxes when the arena is
   // few enough of them, else marched
   float castWalls(float ox, float oy, float dx, float dy, float limit) const {
-    return boxes_.usable() ? boxes_.cast(ox, oy, dx, dy, limit) : marchWalls(ox, oy, dx, dy, limit);
+    const WallBoxes& boxes = arena_.wallBoxes();
+    return boxes.usable() ? boxes.cast(ox, oy, dx, dy, limit) : marchWalls(ox, oy, dx, dy, limit);
   }
   // the same by marching the wall bitmap, whatever the arena
   float marchWalls(float ox, float oy, float dx, float dy, float limit) const;
-  // the arena's walls as boxes (not usable() when there are too many)
-  const WallBoxes& wallBoxes() const { return boxes_; }
   float maxRange() const { return maxRange_; }
 
  private:
@@ -78,7 +76,6 @@ class RayCaster {
 
   const Arena& arena_;
   float maxRange_;
-  WallBoxes boxes_;
   // per cell of wallLayout_ (none without a cell size): 1 when a wall pixel or the image
   // edge lies within kWallCellMargin px of the cell's square
   CellLayout wallLayout_;

@@ -141,6 +141,7 @@ Arena Arena::load(const std::filesystem::path& image, int width, int height) {
 }
 
 void Arena::derive() {
+  boxes_ = WallBoxes(walls_, width_, height_);
   // the half-pixel lattice: point (a, b) is (a/2, b/2) px, 0 <= a <= 2w, 0 <= b <= 2h. The
   // nearest point of a pixel square to a lattice point is itself a lattice point (clamping a
   // multiple of 1/2 to whole bounds), so the distance to the walls is the distance to the
@@ -224,6 +225,11 @@ void Arena::derive() {
 }
 
 float Arena::clearance(float x, float y) const {
+  if (boxes_.usable()) return boxes_.clearance(x, y, kClearanceMargin);
+  return latticeClearance(x, y);
+}
+
+float Arena::latticeClearance(float x, float y) const {
   // outside the image (or NaN) and inside walls: 0
   if (!(x >= 0 && y >= 0 && x < static_cast<float>(width_) && y < static_cast<float>(height_))) {
     return 0;

@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "world/wall_boxes.h"
+
 namespace swarmsim {
 
 class Arena {
@@ -35,7 +37,12 @@ class Arena {
   // distance from point (x, y) to the nearest point of any wall pixel square, within 1 px of
   // the exact value and never more than it (so clearance(p) >= r means a circle of radius r - 1
   // at p touches no wall). 0 inside a wall. Used for collisions and sphere-traced rays.
+  // From the wall boxes where the arena is few of them, else from the lattice: the same value.
   float clearance(float x, float y) const;
+  // the same from the lattice, whatever the arena
+  float latticeClearance(float x, float y) const;
+  // the walls as boxes (not usable() when there are too many)
+  const WallBoxes& wallBoxes() const { return boxes_; }
   // clearance(x, y) >= r, answered from a small per-block map where the whole block is clear
   // enough (the common case, which then leaves the large lattice alone)
   bool clearanceAtLeast(float x, float y, float r) const {
@@ -80,6 +87,7 @@ class Arena {
   int blocksX_ = 0, blocksY_ = 0;
   std::vector<uint8_t> blockSteps_;
   std::vector<float> blockClearance_;
+  WallBoxes boxes_;
 };
 
 }  // namespace swarmsim

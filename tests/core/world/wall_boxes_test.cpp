@@ -1,4 +1,4 @@
-#include "sense/wall_boxes.h"
+#include "world/wall_boxes.h"
 
 #include <gtest/gtest.h>
 
@@ -74,7 +74,7 @@ TEST(WallBoxes, RunsOfRowsMergeIntoBoxes) {
 TEST(WallBoxes, TheStudysWalledSquareIsFourBoxes) {
   const Arena arena = Arena::load(
       std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / "arena_square.png", 1024, 1024);
-  const WallBoxes boxes(arena);
+  const WallBoxes& boxes = arena.wallBoxes();
   ASSERT_TRUE(boxes.usable());
   // (its edges are all wall, so the outside needs no box)
   EXPECT_EQ(boxes.boxes().size(), 4u);
@@ -85,7 +85,8 @@ TEST(WallBoxes, TooManyBoxesAreNotUsed) {
   std::vector<uint8_t> walls(64 * 64);
   for (int y = 0; y < 64; ++y)
     for (int x = 0; x < 64; ++x) walls[static_cast<size_t>(y) * 64 + x] = (x + y) % 2 == 0;
-  const WallBoxes boxes(Arena::fromWalls(64, 64, std::move(walls)));
+  const Arena arena = Arena::fromWalls(64, 64, std::move(walls));
+  const WallBoxes& boxes = arena.wallBoxes();
   EXPECT_FALSE(boxes.usable());
   EXPECT_TRUE(boxes.boxes().empty());
 }
@@ -93,7 +94,7 @@ TEST(WallBoxes, TooManyBoxesAreNotUsed) {
 TEST(WallBoxes, HandWorkedRays) {
   // a 100 x 80 arena with a 10 px border and a block [40, 60) x [30, 50)
   const Arena arena = borderArena(100, 80, 10, {{40, 60, 30, 50}});
-  const WallBoxes boxes(arena);
+  const WallBoxes& boxes = arena.wallBoxes();
   ASSERT_TRUE(boxes.usable());
   // east from (20, 40): the block's west face at x = 40
   EXPECT_FLOAT_EQ(boxes.cast(20, 40, 1, 0, 100), 20);
@@ -122,8 +123,8 @@ TEST(WallBoxes, HandWorkedRays) {
 // the boxes give the march's distance to the bit, over many random rays
 void expectSameAsMarch(const Arena& arena, uint64_t seed, int rays) {
   const RayCaster caster(arena, 300);
-  ASSERT_TRUE(caster.wallBoxes().usable());
-  const WallBoxes& boxes = caster.wallBoxes();
+  const WallBoxes& boxes = arena.wallBoxes();
+  ASSERT_TRUE(boxes.usable());
   Rng rng(seed);
   const double w = arena.width(), h = arena.height();
   int hits = 0;
@@ -150,6 +151,48 @@ void expectSameAsMarch(const Arena& arena, uint64_t seed, int rays) {
   EXPECT_GT(hits, rays / 10);
 }
 
+// the boxes give the lattice's clearance to the bit, over many random points (some on the
+// lattice, some in walls, some outside the image)
+void expectSameClearance(const Arena& arena, uint64_t seed, int points) {
+  ASSERT_TRUE(arena.wallBoxes().usable());
+  Rng rng(seed);
+  const double w = arena.width(), h = arena.height();
+  int positive = 0;
+  for (int i = 0; i < points; ++i) {
+    auto x = static_cast<float>(rng.uniform(-2, w + 2));
+    auto y = static_cast<float>(rng.uniform(-2, h + 2));
+    if (i % 8 == 0) {
+      x = 0.5f * std::round(2 * x);
+      y = 0.5f * std::round(2 * y);
+    }
+    const float field = arena.latticeClearance(x, y);
+    if (field > 0) ++positive;
+    ASSERT_EQ(arena.clearance(x, y), field) << "at (" << x << ", " << y << ")";
+  }
+  EXPECT_GT(positive, points / 2);
+}
+
+TEST(WallBoxes, ClearanceIsTheLatticesInTheStudysSquare) {
+  const Arena arena = Arena::load(
+      std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / "arena_square.png", 1024, 1024);
+  expectSameClearance(arena, 3, 200000);
+}
+
+TEST(WallBoxes, ClearanceIsTheLatticesAmongRandomBlocks) {
+  Rng rng(11);
+  for (int world = 0; world < 6; ++world) {
+    std::vector<Box> rects;
+    for (int i = 0; i < 5; ++i) {
+      const auto x = static_cast<float>(std::floor(rng.uniform(10, 200)));
+      const auto y = static_cast<float>(std::floor(rng.uniform(10, 200)));
+      rects.push_back({x, x + static_cast<float>(std::floor(rng.uniform(1, 40))), y,
+                       y + static_cast<float>(std::floor(rng.uniform(1, 40)))});
+    }
+    expectSameClearance(borderArena(240, 240, world % 2 == 0 ? 6 : 0, rects),
+                        200 + static_cast<uint64_t>(world), 50000);
+  }
+}
+
 TEST(WallBoxes, AgreeWithTheMarchInTheStudysSquare) {
   const Arena arena = Arena::load(
       std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / "arena_square.png", 1024, 1024);
@@ -169,7 +212,7 @@ TEST(WallBoxes, AgreeWithTheMarchAmongRandomBlocks) {
                        y + static_cast<float>(std::floor(rng.uniform(1, 40)))});
     }
     const Arena arena = borderArena(240, 240, world % 2 == 0 ? 6 : 0, rects);
-    const WallBoxes boxes(arena);
+    const WallBoxes& boxes = arena.wallBoxes();
     ASSERT_TRUE(boxes.usable());
     const bool outside = std::any_of(boxes.boxes().begin(), boxes.boxes().end(),
                                      [](const Box& b) { return b.x0 < 0; });

@@ -1,4 +1,5 @@
-// wall_boxes.h — an arena's walls as a few axis-aligned boxes, for rays that need no march.
+// wall_boxes.h — an arena's walls as a few axis-aligned boxes: rays that need no march, and
+// clearances that need no distance field.
 //
 // The wall pixels are cut into boxes of whole pixels (runs of a row merged with the same run of
 // the rows below), and the outside of the image into up to four more (none on a side whose edge
@@ -7,14 +8,15 @@
 // exactly as the pixel march computes it ((edge - origin) / direction in float), so the distance
 // is the march's own. The two differ only where a ray passes exactly through a box's corner
 // (a tie of two float crossings): the march counts the touch when it steps across x first, the
-// boxes never. The study's walled square is four boxes (its edges are wall); an arena that
-// needs more than kMaxBoxes has none, and its rays march.
+// boxes never. The clearance of a point is the arena's own (Arena::clearance): the distance
+// from its nearest half-pixel lattice point to the nearest box, from the same whole squared
+// distance in lattice units, so the same float, without reading the large lattice. The study's
+// walled square is four boxes (its edges are wall); an arena that needs more than kMaxBoxes has
+// none, and its rays march and its clearances read the lattice.
 #pragma once
 
 #include <cstdint>
 #include <vector>
-
-#include "world/arena.h"
 
 namespace swarmsim {
 
@@ -29,7 +31,8 @@ class WallBoxes {
   };
 
   WallBoxes() = default;
-  explicit WallBoxes(const Arena& arena);
+  // the walls of a W x H bitmap (row-major, nonzero = wall; outside it is wall)
+  WallBoxes(const std::vector<uint8_t>& walls, int width, int height);
 
   // the arena is few enough boxes (else cast() must not be called)
   bool usable() const { return !groups_.empty(); }
@@ -38,6 +41,8 @@ class WallBoxes {
   // the distance along origin + t * (dx, dy) to the first wall box entered within LIMIT, or a
   // negative number when there is none; 0 from inside a wall
   float cast(float ox, float oy, float dx, float dy, float limit) const;
+  // Arena::clearance(x, y) with MARGIN subtracted as it does, from the boxes
+  float clearance(float x, float y, float margin) const;
 
   // the walls of a W x H bitmap (row-major, nonzero = wall) as boxes of whole pixels
   static std::vector<Box> decompose(const std::vector<uint8_t>& walls, int width, int height);
