@@ -322,13 +322,19 @@ RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, floa
   return castInline(scene, ox, oy, dx, dy, range, ignoreRobot);
 }
 
-// (also compiled for x86-64-v4, chosen at load time where the processor has it: 2-4% faster
-// with its three-operand forms and 32 vector registers; the same IEEE operations, so the same
-// bits, since nothing is fused into multiply-adds)
-__attribute__((target_clones("arch=x86-64-v4", "default"))) void RayCaster::castFan(
-    const RayScene& scene, float x, float y, float c, float s, const RaySpec* rays,
-    const float* rayCos, const float* raySin, int count, float range, int ignoreRobot,
-    RayHit* out) const {
+// (with GCC also compiled for x86-64-v4, chosen at load time where the processor has it: 2-4%
+// faster with its three-operand forms and 32 vector registers; the same IEEE operations, so the
+// same bits, since nothing is fused into multiply-adds. Clang 14 does not export a member
+// function's clones under its own name, so there it is one version.)
+#if defined(__GNUC__) && !defined(__clang__)
+#define SWARMSIM_FAN_CLONES __attribute__((target_clones("arch=x86-64-v4", "default")))
+#else
+#define SWARMSIM_FAN_CLONES
+#endif
+SWARMSIM_FAN_CLONES void RayCaster::castFan(const RayScene& scene, float x, float y, float c,
+                                            float s, const RaySpec* rays, const float* rayCos,
+                                            const float* raySin, int count, float range,
+                                            int ignoreRobot, RayHit* out) const {
   // origin and direction of ray k: the layout's offsets and angle turned by the heading
   float ox[kMaxFan], oy[kMaxFan], dx[kMaxFan], dy[kMaxFan];
   const auto geometry = [&](int k, int j) {
