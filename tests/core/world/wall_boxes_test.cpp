@@ -53,6 +53,25 @@ Arena borderArena(int width, int height, int wall, const std::vector<Box>& rects
   return Arena::fromWalls(width, height, std::move(walls));
 }
 
+// the study's walled square
+Arena studySquare() {
+  return Arena::load(std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / "arena_square.png", 1024,
+                     1024);
+}
+
+// a 240 x 240 arena with five random wall blocks (so that rays meet faces, edges and
+// near-corners), with a 6 px border or none (so that rays leave the image)
+Arena randomBlocks(Rng& rng, bool border) {
+  std::vector<Box> rects;
+  for (int i = 0; i < 5; ++i) {
+    const auto x = static_cast<float>(std::floor(rng.uniform(10, 200)));
+    const auto y = static_cast<float>(std::floor(rng.uniform(10, 200)));
+    rects.push_back({x, x + static_cast<float>(std::floor(rng.uniform(1, 40))), y,
+                     y + static_cast<float>(std::floor(rng.uniform(1, 40)))});
+  }
+  return borderArena(240, 240, border ? 6 : 0, rects);
+}
+
 TEST(WallBoxes, RunsOfRowsMergeIntoBoxes) {
   // rows 0-1: one run across x 1..3; rows 1-2: a run at x 5; row 3: two runs
   const std::vector<uint8_t> walls = bitmap({
@@ -72,8 +91,7 @@ TEST(WallBoxes, RunsOfRowsMergeIntoBoxes) {
 }
 
 TEST(WallBoxes, TheStudysWalledSquareIsFourBoxes) {
-  const Arena arena = Arena::load(
-      std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / "arena_square.png", 1024, 1024);
+  const Arena arena = studySquare();
   const WallBoxes& boxes = arena.wallBoxes();
   ASSERT_TRUE(boxes.usable());
   // (its edges are all wall, so the outside needs no box)
@@ -173,45 +191,28 @@ void expectSameClearance(const Arena& arena, uint64_t seed, int points) {
 }
 
 TEST(WallBoxes, ClearanceIsTheLatticesInTheStudysSquare) {
-  const Arena arena = Arena::load(
-      std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / "arena_square.png", 1024, 1024);
+  const Arena arena = studySquare();
   expectSameClearance(arena, 3, 200000);
 }
 
 TEST(WallBoxes, ClearanceIsTheLatticesAmongRandomBlocks) {
   Rng rng(11);
   for (int world = 0; world < 6; ++world) {
-    std::vector<Box> rects;
-    for (int i = 0; i < 5; ++i) {
-      const auto x = static_cast<float>(std::floor(rng.uniform(10, 200)));
-      const auto y = static_cast<float>(std::floor(rng.uniform(10, 200)));
-      rects.push_back({x, x + static_cast<float>(std::floor(rng.uniform(1, 40))), y,
-                       y + static_cast<float>(std::floor(rng.uniform(1, 40)))});
-    }
-    expectSameClearance(borderArena(240, 240, world % 2 == 0 ? 6 : 0, rects),
-                        200 + static_cast<uint64_t>(world), 50000);
+    expectSameClearance(randomBlocks(rng, world % 2 == 0), 200 + static_cast<uint64_t>(world),
+                        50000);
   }
 }
 
 TEST(WallBoxes, AgreeWithTheMarchInTheStudysSquare) {
-  const Arena arena = Arena::load(
-      std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / "arena_square.png", 1024, 1024);
+  const Arena arena = studySquare();
   expectSameAsMarch(arena, 1, 20000);
 }
 
 TEST(WallBoxes, AgreeWithTheMarchAmongRandomBlocks) {
-  // a small arena with random wall blocks, so that rays meet faces, edges and near-corners;
-  // every other one without a border, so that rays leave the image (the outside's boxes)
+  // every other one without a border (the outside's boxes)
   Rng rng(7);
   for (int world = 0; world < 6; ++world) {
-    std::vector<Box> rects;
-    for (int i = 0; i < 5; ++i) {
-      const auto x = static_cast<float>(std::floor(rng.uniform(10, 200)));
-      const auto y = static_cast<float>(std::floor(rng.uniform(10, 200)));
-      rects.push_back({x, x + static_cast<float>(std::floor(rng.uniform(1, 40))), y,
-                       y + static_cast<float>(std::floor(rng.uniform(1, 40)))});
-    }
-    const Arena arena = borderArena(240, 240, world % 2 == 0 ? 6 : 0, rects);
+    const Arena arena = randomBlocks(rng, world % 2 == 0);
     const WallBoxes& boxes = arena.wallBoxes();
     ASSERT_TRUE(boxes.usable());
     const bool outside = std::any_of(boxes.boxes().begin(), boxes.boxes().end(),
