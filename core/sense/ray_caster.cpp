@@ -167,7 +167,13 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
 // is near a wall (per the wall cells, all of them when there are none) or the ray left the grid.
 struct Walk {
   int cx, cy, sx, sy;
+#if defined(__SSE2__)
+  // the ray parameters of the next x and y cell borders, and the steps between borders, as
+  // [x, y, 0, 0]: the chain from one cell to the next stays in vector registers
+  __m128 next, span;
+#else
   float nextX, nextY, stepX, stepY;
+#endif
   uint8_t nearWall;
 
   static Walk start(const RayGrid& grid, const RayLanes& ray, const uint8_t* wallCells) {
@@ -184,11 +190,20 @@ struct Walk {
     w.sy = 2 * below - 1;
     const float crossX = (static_cast<float>(w.cx + ahead) * cell - ox) / dx;
     const float crossY = (static_cast<float>(w.cy + below) * cell - oy) / dy;
-    w.nextX = dx == 0 ? kInf : crossX;
-    w.nextY = dy == 0 ? kInf : crossY;
+    const float nextX = dx == 0 ? kInf : crossX;
+    const float nextY = dy == 0 ? kInf : crossY;
     const float spanX = cell / std::abs(dx), spanY = cell / std::abs(dy);
-    w.stepX = dx == 0 ? kInf : spanX;
-    w.stepY = dy == 0 ? kInf : spanY;
+    const float stepX = dx == 0 ? kInf : spanX;
+    const float stepY = dy == 0 ? kInf : spanY;
+#if defined(__SSE2__)
+    w.next = _mm_setr_ps(nextX, nextY, 0, 0);
+    w.span = _mm_setr_ps(stepX, stepY, 0, 0);
+#else
+    w.nextX = nextX;
+    w.nextY = nextY;
+    w.stepX = stepX;
+    w.stepY = stepY;
+#endif
     return w;
   }
 
@@ -199,16 +214,31 @@ struct Walk {
     const int c = cy * nx + cx;
     offerCell(grid, c, ray, best);
     if (wallCells != nullptr) nearWall |= wallCells[c];
+#if defined(__SSE2__)
+    // a hit no further than this cell's exit cannot be beaten by a later cell
+    const __m128 swapped = _mm_shuffle_ps(next, next, _MM_SHUFFLE(3, 2, 0, 1));
+    const float exit = _mm_cvtss_f32(_mm_min_ss(next, swapped));
+    if (best.t <= exit) return false;
+    // the next cell, chosen without a branch (the choice is a coin flip to the predictor):
+    // lane 0 all bits set when the ray leaves across x; the steps masked to [x, not x] (a masked
+    // step adds +0)
+    const __m128 acrossX = _mm_cmplt_ss(next, swapped);
+    const __m128 flipY = _mm_castsi128_ps(_mm_setr_epi32(0, -1, 0, 0));
+    next =
+        _mm_add_ps(next, _mm_and_ps(span, _mm_xor_ps(_mm_shuffle_ps(acrossX, acrossX, 0), flipY)));
+    const uint32_t alongX = 0u - static_cast<uint32_t>(_mm_movemask_ps(acrossX) & 1);
+#else
     // a hit no further than this cell's exit cannot be beaten by a later cell
     const float exit = std::min(nextX, nextY);
     if (best.t <= exit) return false;
     // the next cell, chosen without a branch (the choice is a coin flip to the predictor):
     // all bits set when the ray leaves across x, masking the steps (a masked step adds +0)
     const uint32_t alongX = 0u - static_cast<uint32_t>(nextX < nextY);
-    cx += static_cast<int>(static_cast<uint32_t>(sx) & alongX);
-    cy += static_cast<int>(static_cast<uint32_t>(sy) & ~alongX);
     nextX += std::bit_cast<float>(std::bit_cast<uint32_t>(stepX) & alongX);
     nextY += std::bit_cast<float>(std::bit_cast<uint32_t>(stepY) & ~alongX);
+#endif
+    cx += static_cast<int>(static_cast<uint32_t>(sx) & alongX);
+    cy += static_cast<int>(static_cast<uint32_t>(sy) & ~alongX);
     if (static_cast<unsigned>(cx) >= static_cast<unsigned>(nx) ||
         static_cast<unsigned>(cy) >= static_cast<unsigned>(ny)) {
       nearWall = 1;
