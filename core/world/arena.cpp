@@ -225,23 +225,26 @@ void Arena::derive() {
 }
 
 float Arena::clearance(float x, float y) const {
-  if (boxes_.usable()) return boxes_.clearance(x, y, kClearanceMargin);
-  return latticeClearance(x, y);
+  return clearanceFrom(x, y, boxes_.usable());
 }
 
 float Arena::latticeClearance(float x, float y) const {
-  // outside the image (or NaN) and inside walls: 0
+  return clearanceFrom(x, y, false);
+}
+
+float Arena::clearanceFrom(float x, float y, bool fromBoxes) const {
+  // outside the image (or NaN): 0
   if (!(x >= 0 && y >= 0 && x < static_cast<float>(width_) && y < static_cast<float>(height_))) {
     return 0;
   }
-  const int ix = static_cast<int>(x), iy = static_cast<int>(y);
-  if (walls_[static_cast<size_t>(iy) * width_ + ix] != 0) return 0;
   // the nearest lattice point q is within sqrt(2)/4 px; the field is 1-Lipschitz, so
-  // field(q) - |p - q| is a lower bound at most 2 |p - q| < 0.71 px below the exact value
+  // field(q) - |p - q| is a lower bound at most 2 |p - q| < 0.71 px below the exact value.
+  // (Inside a wall pixel q lies on that pixel's closed square, where the field is 0: so 0.)
   const int a = static_cast<int>(2 * x + 0.5f), b = static_cast<int>(2 * y + 0.5f);
   const float qx = 0.5f * static_cast<float>(a), qy = 0.5f * static_cast<float>(b);
   const float offset = std::sqrt((x - qx) * (x - qx) + (y - qy) * (y - qy));
-  const float field = lattice_[static_cast<size_t>(b) * (2 * width_ + 1) + a];
+  const float field =
+      fromBoxes ? boxes_.field(a, b) : lattice_[static_cast<size_t>(b) * (2 * width_ + 1) + a];
   return std::max(0.0f, field - offset - kClearanceMargin);
 }
 

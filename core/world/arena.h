@@ -37,9 +37,10 @@ class Arena {
   // distance from point (x, y) to the nearest point of any wall pixel square, within 1 px of
   // the exact value and never more than it (so clearance(p) >= r means a circle of radius r - 1
   // at p touches no wall). 0 inside a wall. Used for collisions and sphere-traced rays.
-  // From the wall boxes where the arena is few of them, else from the lattice: the same value.
+  // The field from the wall boxes where the arena is few of them, else from the lattice: the
+  // same value.
   float clearance(float x, float y) const;
-  // the same from the lattice, whatever the arena
+  // the same with the field from the lattice, whatever the arena
   float latticeClearance(float x, float y) const;
   // the walls as boxes (not usable() when there are too many)
   const WallBoxes& wallBoxes() const { return boxes_; }
@@ -76,6 +77,8 @@ class Arena {
 
  private:
   void derive();  // fills lattice_ and steps_ from walls_
+  // clearance() with the field at the nearest lattice point from the boxes or the lattice
+  float clearanceFrom(float x, float y, bool fromBoxes) const;
 
   int width_ = 0, height_ = 0;
   std::vector<uint8_t> walls_;

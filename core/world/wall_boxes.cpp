@@ -146,56 +146,38 @@ float WallBoxes::cast(float ox, float oy, float dx, float dy, float limit) const
   return nearest <= limit ? nearest : -1.0f;
 }
 
-float WallBoxes::clearance(float x, float y, float margin) const {
-  // outside the image (or NaN): 0
-  if (!(x >= 0 && y >= 0 && x < width_ && y < height_)) return 0;
-  // in a wall pixel: 0
-  const auto px = static_cast<float>(static_cast<int>(x)),
-             py = static_cast<float>(static_cast<int>(y));
-  // the nearest lattice point (a/2, b/2), as Arena::clearance takes it
-  const int a = static_cast<int>(2 * x + 0.5f), b = static_cast<int>(2 * y + 0.5f);
-  const float qx = 0.5f * static_cast<float>(a), qy = 0.5f * static_cast<float>(b);
-  const float offset = std::sqrt((x - qx) * (x - qx) + (y - qy) * (y - qy));
-  // its squared distance to each box in lattice units (whole numbers, exact in float: the
+float WallBoxes::field(int a, int b) const {
+  // the squared distance to each box in lattice units (whole numbers, exact in float: the
   // image's are below 2^24, and an outside box's far edges never count), the least of them
   float least = kInf;
-  bool inWall = false;
 #if defined(__SSE2__)
   const __m128 va = _mm_set1_ps(static_cast<float>(a)), vb = _mm_set1_ps(static_cast<float>(b));
-  const __m128 vpx = _mm_set1_ps(px), vpy = _mm_set1_ps(py);
   const __m128 two = _mm_set1_ps(2.0f), zero = _mm_setzero_ps();
-  __m128 leastLanes = _mm_set1_ps(kInf), walled = zero;
+  __m128 leastLanes = _mm_set1_ps(kInf);
   for (const Group& g : groups_) {
-    const __m128 x0 = _mm_load_ps(g.x0), x1 = _mm_load_ps(g.x1);
-    const __m128 y0 = _mm_load_ps(g.y0), y1 = _mm_load_ps(g.y1);
-    const __m128 gx = _mm_max_ps(
-        _mm_max_ps(_mm_sub_ps(_mm_mul_ps(two, x0), va), _mm_sub_ps(va, _mm_mul_ps(two, x1))), zero);
-    const __m128 gy = _mm_max_ps(
-        _mm_max_ps(_mm_sub_ps(_mm_mul_ps(two, y0), vb), _mm_sub_ps(vb, _mm_mul_ps(two, y1))), zero);
+    const __m128 gx = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_mul_ps(two, _mm_load_ps(g.x0)), va),
+                                            _mm_sub_ps(va, _mm_mul_ps(two, _mm_load_ps(g.x1)))),
+                                 zero);
+    const __m128 gy = _mm_max_ps(_mm_max_ps(_mm_sub_ps(_mm_mul_ps(two, _mm_load_ps(g.y0)), vb),
+                                            _mm_sub_ps(vb, _mm_mul_ps(two, _mm_load_ps(g.y1)))),
+                                 zero);
     leastLanes = _mm_min_ps(leastLanes, _mm_add_ps(_mm_mul_ps(gx, gx), _mm_mul_ps(gy, gy)));
-    walled =
-        _mm_or_ps(walled, _mm_and_ps(_mm_and_ps(_mm_cmple_ps(x0, vpx), _mm_cmplt_ps(vpx, x1)),
-                                     _mm_and_ps(_mm_cmple_ps(y0, vpy), _mm_cmplt_ps(vpy, y1))));
   }
   leastLanes =
       _mm_min_ps(leastLanes, _mm_shuffle_ps(leastLanes, leastLanes, _MM_SHUFFLE(1, 0, 3, 2)));
   leastLanes =
       _mm_min_ps(leastLanes, _mm_shuffle_ps(leastLanes, leastLanes, _MM_SHUFFLE(2, 3, 0, 1)));
   least = _mm_cvtss_f32(leastLanes);
-  inWall = _mm_movemask_ps(walled) != 0;
 #else
   const auto fa = static_cast<float>(a), fb = static_cast<float>(b);
   for (const Box& box : boxes_) {
     const float gx = std::max(std::max(2 * box.x0 - fa, fa - 2 * box.x1), 0.0f);
     const float gy = std::max(std::max(2 * box.y0 - fb, fb - 2 * box.y1), 0.0f);
     least = std::min(least, gx * gx + gy * gy);
-    inWall = inWall || (box.x0 <= px && px < box.x1 && box.y0 <= py && py < box.y1);
   }
 #endif
-  if (inWall) return 0;
   // px = sqrt / 2, as the lattice holds it
-  const auto field = static_cast<float>(std::sqrt(static_cast<double>(least)) * 0.5);
-  return std::max(0.0f, field - offset - margin);
+  return static_cast<float>(std::sqrt(static_cast<double>(least)) * 0.5);
 }
 
 }  // namespace swarmsim

@@ -8,9 +8,9 @@
 // exactly as the pixel march computes it ((edge - origin) / direction in float), so the distance
 // is the march's own. The two differ only where a ray passes exactly through a box's corner
 // (a tie of two float crossings): the march counts the touch when it steps across x first, the
-// boxes never. The clearance of a point is the arena's own (Arena::clearance): the distance
-// from its nearest half-pixel lattice point to the nearest box, from the same whole squared
-// distance in lattice units, so the same float, without reading the large lattice. The study's
+// boxes never. The distance field at a half-pixel lattice point (what Arena::clearance reads)
+// is the lattice's own: the distance to the nearest box from the same whole squared distance in
+// lattice units, so the same float, without reading the large lattice. The study's
 // walled square is four boxes (its edges are wall); an arena that needs more than kMaxBoxes has
 // none, and its rays march and its clearances read the lattice.
 #pragma once
@@ -41,8 +41,9 @@ class WallBoxes {
   // the distance along origin + t * (dx, dy) to the first wall box entered within LIMIT, or a
   // negative number when there is none; 0 from inside a wall
   float cast(float ox, float oy, float dx, float dy, float limit) const;
-  // Arena::clearance(x, y) with MARGIN subtracted as it does, from the boxes
-  float clearance(float x, float y, float margin) const;
+  // the distance field at the half-pixel lattice point (a/2, b/2), 0 <= a <= 2 width,
+  // 0 <= b <= 2 height, as the arena's lattice holds it: px to the nearest wall square
+  float field(int a, int b) const;
 
   // the walls of a W x H bitmap (row-major, nonzero = wall) as boxes of whole pixels
   static std::vector<Box> decompose(const std::vector<uint8_t>& walls, int width, int height);
