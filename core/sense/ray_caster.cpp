@@ -1,6 +1,7 @@
 // ray_caster.cpp — the fast ray caster: grid walks for circles, sphere tracing for walls.
 #include "sense/ray_caster.h"
 
+#include "sense/lane_walk.h"
 #include "sense/nearest_hit.h"
 
 #include <algorithm>
@@ -160,6 +161,33 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
 #endif
 }
 
+// where a walk starts: the cell holding the origin, the step signs, the ray parameters of the
+// first x and y cell borders and the steps between borders (+inf along an axis not moved on)
+struct WalkStart {
+  int cx, cy, sx, sy;
+  float nextX, nextY, stepX, stepY;
+};
+
+inline WalkStart walkStart(const RayGrid& grid, float ox, float oy, float dx, float dy) {
+  const float cell = grid.cellSize();
+  WalkStart w;
+  w.cx = grid.cellX(ox);
+  w.cy = grid.cellY(oy);
+  // (the signs as arithmetic and the zero cases as selects: which way a ray goes is a coin
+  // flip to the branch predictor)
+  const int ahead = static_cast<int>(dx > 0), below = static_cast<int>(dy > 0);
+  w.sx = 2 * ahead - 1;
+  w.sy = 2 * below - 1;
+  const float crossX = (static_cast<float>(w.cx + ahead) * cell - ox) / dx;
+  const float crossY = (static_cast<float>(w.cy + below) * cell - oy) / dy;
+  w.nextX = dx == 0 ? kInf : crossX;
+  w.nextY = dy == 0 ? kInf : crossY;
+  const float spanX = cell / std::abs(dx), spanY = cell / std::abs(dy);
+  w.stepX = dx == 0 ? kInf : spanX;
+  w.stepY = dy == 0 ? kInf : spanY;
+  return w;
+}
+
 // a walk through the cells the ray passes through, in order (Amanatides-Woo), testing the
 // discs stored in each; a disc is stored in every cell it overlaps, so the cell holding a hit
 // point holds the disc, and the walk ends in the first cell whose exit lies beyond the nearest
@@ -177,32 +205,21 @@ struct Walk {
   uint8_t nearWall;
 
   static Walk start(const RayGrid& grid, const RayLanes& ray, const uint8_t* wallCells) {
-    const float ox = ray.test.ox, oy = ray.test.oy, dx = ray.test.dx, dy = ray.test.dy;
-    const float cell = grid.cellSize();
+    const WalkStart at = walkStart(grid, ray.test.ox, ray.test.oy, ray.test.dx, ray.test.dy);
     Walk w;
     w.nearWall = wallCells == nullptr ? 1 : 0;
-    w.cx = grid.cellX(ox);
-    w.cy = grid.cellY(oy);
-    // (the signs as arithmetic and the zero cases as selects: which way a ray goes is a coin
-    // flip to the branch predictor)
-    const int ahead = static_cast<int>(dx > 0), below = static_cast<int>(dy > 0);
-    w.sx = 2 * ahead - 1;
-    w.sy = 2 * below - 1;
-    const float crossX = (static_cast<float>(w.cx + ahead) * cell - ox) / dx;
-    const float crossY = (static_cast<float>(w.cy + below) * cell - oy) / dy;
-    const float nextX = dx == 0 ? kInf : crossX;
-    const float nextY = dy == 0 ? kInf : crossY;
-    const float spanX = cell / std::abs(dx), spanY = cell / std::abs(dy);
-    const float stepX = dx == 0 ? kInf : spanX;
-    const float stepY = dy == 0 ? kInf : spanY;
+    w.cx = at.cx;
+    w.cy = at.cy;
+    w.sx = at.sx;
+    w.sy = at.sy;
 #if defined(__SSE2__)
-    w.next = _mm_setr_ps(nextX, nextY, 0, 0);
-    w.span = _mm_setr_ps(stepX, stepY, 0, 0);
+    w.next = _mm_setr_ps(at.nextX, at.nextY, 0, 0);
+    w.span = _mm_setr_ps(at.stepX, at.stepY, 0, 0);
 #else
-    w.nextX = nextX;
-    w.nextY = nextY;
-    w.stepX = stepX;
-    w.stepY = stepY;
+    w.nextX = at.nextX;
+    w.nextY = at.nextY;
+    w.stepX = at.stepX;
+    w.stepY = at.stepY;
 #endif
     return w;
   }
@@ -403,6 +420,76 @@ SWARMSIM_FAN_CLONES void RayCaster::castFan(const RayScene& scene, float x, floa
   for (; k < count; ++k) {
     geometry(k, 0);
     out[k] = castInline(scene, ox[0], oy[0], dx[0], dy[0], range, ignoreRobot);
+  }
+}
+
+void RayCaster::castFans(const RayScene& scene, int begin, int end, const float* x,
+                         const float* y, const float* c, const float* s, const RaySpec* rays,
+                         const float* rayCos, const float* raySin, int count, float range,
+                         RayHit* out) const {
+  if (scene.grid == nullptr || count <= 0 || !laneWalkSupported()) {
+    for (int i = begin; i < end; ++i) {
+      castFan(scene, x[i], y[i], c[i], s[i], rays, rayCos, raySin, count, range, i,
+              out + static_cast<size_t>(i - begin) * static_cast<size_t>(count));
+    }
+    return;
+  }
+  // the rays in streams of up to kStream, each ray's geometry and walk start as castFan's
+  constexpr int kStream = 512;
+  constexpr int kSlots = kStream + kLaneWalkPad;
+  alignas(64) float ox[kSlots], oy[kSlots], dx[kSlots], dy[kSlots];
+  alignas(64) float nextX[kSlots], nextY[kSlots], stepX[kSlots], stepY[kSlots];
+  alignas(64) int32_t ignore[kSlots], cx[kSlots], cy[kSlots], sx[kSlots], sy[kSlots];
+  alignas(64) float hitT[kStream];
+  alignas(64) int32_t hitKey[kStream];
+  alignas(64) uint8_t nearWall[kStream];
+  const RayGrid& grid = *scene.grid;
+  const LaneGrid lanes{grid.groups(), grid.groupsPerCell(), grid.counts(), grid.nx(), grid.ny(),
+                       wallCellsFor(grid)};
+  const LaneRays stream{ox, oy, dx, dy, ignore, cx, cy, sx, sy, nextX, nextY, stepX, stepY};
+  const LaneHits hits{hitT, hitKey, nearWall};
+  const size_t total = static_cast<size_t>(end - begin) * static_cast<size_t>(count);
+  for (size_t first = 0; first < total; first += kStream) {
+    const int n = static_cast<int>(std::min(total - first, static_cast<size_t>(kStream)));
+    for (int q = 0; q < n; ++q) {
+      const size_t ray = first + static_cast<size_t>(q);
+      const int i = begin + static_cast<int>(ray / static_cast<size_t>(count));
+      const int k = static_cast<int>(ray % static_cast<size_t>(count));
+      const RaySpec& spec = rays[k];
+      ox[q] = x[i] + spec.forward * c[i] - spec.lateral * s[i];
+      oy[q] = y[i] + spec.forward * s[i] + spec.lateral * c[i];
+      dx[q] = c[i] * rayCos[k] - s[i] * raySin[k];
+      dy[q] = s[i] * rayCos[k] + c[i] * raySin[k];
+      ignore[q] = ignoredKey(i);
+      const WalkStart at = walkStart(grid, ox[q], oy[q], dx[q], dy[q]);
+      cx[q] = at.cx;
+      cy[q] = at.cy;
+      sx[q] = at.sx;
+      sy[q] = at.sy;
+      nextX[q] = at.nextX;
+      nextY[q] = at.nextY;
+      stepX[q] = at.stepX;
+      stepY[q] = at.stepY;
+    }
+    // past the end: no ray (NaN origins hit nothing, the first cell keeps loads in bounds)
+    for (int q = n; q < n + kLaneWalkPad; ++q) {
+      ox[q] = oy[q] = std::numeric_limits<float>::quiet_NaN();
+      dx[q] = dy[q] = 0;
+      ignore[q] = RayGrid::kNoKey;
+      cx[q] = cy[q] = sx[q] = sy[q] = 0;
+      nextX[q] = nextY[q] = stepX[q] = stepY[q] = kInf;
+    }
+    laneWalk(lanes, stream, n, range, hits);
+    // the walls up to each ray's nearest disc, and the readings
+    for (int q = 0; q < n; ++q) {
+      Nearest best{hitT[q]};
+      if (hitKey[q] != kNothingKey) {
+        best.rank = RayGrid::rankOf(hitKey[q]);
+        best.index = RayGrid::indexOf(hitKey[q]);
+      }
+      out[first + static_cast<size_t>(q)] =
+          finish(scene, ox[q], oy[q], dx[q], dy[q], best, nearWall[q] != 0);
+    }
   }
 }
 

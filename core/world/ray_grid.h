@@ -83,6 +83,11 @@ class RayGrid {
   int cellY(float y) const { return cells_.cellY(y); }
   // cell c = cy * nx() + cx
   CellView cell(int c) const { return {groups_.data() + groupBase(c), count_[c]}; }
+  // the same as flat arrays: cell c's groups from groups() + c * groupsPerCell(), its count
+  // at counts()[c]
+  const Group* groups() const { return groups_.data(); }
+  int groupsPerCell() const { return capacity_ / kLanes; }
+  const int* counts() const { return count_.data(); }
 
   // calls f(key, d2) for each disc of rank RANK (1 robots, 2 tokens) whose centre is closer
   // than its radius + EXTRA to (x, y), d2 the squared distance, as dx * dx + dy * dy in

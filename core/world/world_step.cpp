@@ -26,16 +26,16 @@ void World::headingTrig(int i, float& c, float& s) {
 }
 
 void World::sense(int begin, int end) {
-  const RayScene scene = rayScene();
-  const size_t rays = params_.rays.size();
+  // the robot frames: heading direction (c, s), lateral direction (-s, c)
   for (int i = begin; i < end; ++i) {
-    // the robot frame: heading direction (c, s), lateral direction (-s, c)
     float c = 0, s = 0;
     headingTrig(i, c, s);
-    caster_.castFan(scene, robots_.x[i], robots_.y[i], c, s, params_.rays.data(), rayCos_.data(),
-                    raySin_.data(), static_cast<int>(rays), params_.sensorRange, i,
-                    &robots_.hits[i * rays]);
   }
+  const size_t rays = params_.rays.size();
+  caster_.castFans(rayScene(), begin, end, robots_.x.data(), robots_.y.data(), cosHeading_.data(),
+                   sinHeading_.data(), params_.rays.data(), rayCos_.data(), raySin_.data(),
+                   static_cast<int>(rays), params_.sensorRange,
+                   &robots_.hits[static_cast<size_t>(begin) * rays]);
 }
 
 void World::move() {

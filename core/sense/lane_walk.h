@@ -1,0 +1,58 @@
+// lane_walk.h — the grid walks of many rays at once: four rays in flight, the four discs of
+// each ray's current group tested in one 16-lane vector (AVX-512, where the processor has it).
+//
+// It is RayCaster's walk (Walk in ray_caster.cpp) done for a stream of rays: the same cells in
+// the same order, the same single-precision operations on each disc, the same stop rule, so
+// each ray ends with the nearest disc the one-ray walk finds, to the bit. What it saves is the
+// one-ray walk's branches: how far a ray goes is a coin flip to the branch predictor, and a
+// miss costs more than testing a cell. Here a ray that stops hands its lanes to the next ray
+// of the stream (a permutation and a blend), so the only branch left is "did any ray stop".
+#pragma once
+
+#include <cstdint>
+
+#include "world/ray_grid.h"
+
+namespace swarmsim {
+
+// every array of LaneRays holds the stream's rays and then this many more entries, which
+// laneWalk reads (and ignores) when the stream runs dry
+inline constexpr int kLaneWalkPad = 4;
+// the key of "no disc hit": above every disc key (ranks 1 and 2), at the rank of nothing (3)
+inline constexpr int32_t kNothingKey = (3 << RayGrid::kRankShift) | RayGrid::kIndexMask;
+
+// the rays, structure of arrays: origin, unit direction, the key a ray skips (its own robot's,
+// or RayGrid::kNoKey), and the walk's start (RayCaster's Walk::start): cell, step signs, the
+// ray parameters of the first x and y borders and the steps between borders (+inf along an
+// axis the ray does not move on)
+struct LaneRays {
+  const float *ox, *oy, *dx, *dy;
+  const int32_t* ignoreKey;
+  const int32_t *cx, *cy, *sx, *sy;
+  const float *nextX, *nextY, *stepX, *stepY;
+};
+
+// the grid the rays walk: RayGrid's groups and counts, and the caster's wall cells (per cell,
+// 1 near a wall; null when they do not share the grid's cells: then every ray is near walls)
+struct LaneGrid {
+  const RayGrid::Group* groups;  // cell c's groups from groups + c * groupsPerCell
+  int groupsPerCell;
+  const int* counts;
+  int nx, ny;
+  const uint8_t* wallCells;
+};
+
+// per ray: the nearest disc hit no further than the range (its distance and key; the range and
+// kNothingKey when none), and whether a cell walked is near a wall or the ray left the grid
+struct LaneHits {
+  float* t;
+  int32_t* key;
+  uint8_t* nearWall;
+};
+
+// true when laneWalk can run here (built for x86-64 and the processor has AVX-512F)
+bool laneWalkSupported();
+// walks the N rays of RAYS through GRID up to RANGE into OUT; only where laneWalkSupported()
+void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n, float range, const LaneHits& out);
+
+}  // namespace swarmsim
