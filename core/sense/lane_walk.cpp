@@ -293,6 +293,48 @@ struct Flight {
 
 }  // namespace
 
+SWARMSIM_AVX512 void laneStarts(float cell, float inverse, int nx, int ny, const float* ox,
+                                const float* oy, const float* dx, const float* dy, int n,
+                                const LaneStarts& out) {
+  const __m512 zero = _mm512_setzero_ps(), inf = _mm512_set1_ps(__builtin_inff());
+  const __m512 side = _mm512_set1_ps(cell), inv = _mm512_set1_ps(inverse);
+  const __m512i lastX = _mm512_set1_epi32(nx - 1), lastY = _mm512_set1_epi32(ny - 1);
+  const __m512i none = _mm512_setzero_si512(), up = _mm512_set1_epi32(1);
+  const __m512i down = _mm512_set1_epi32(-1);
+  for (int q = 0; q < n; q += 16) {
+    const __mmask16 m = n - q >= 16 ? static_cast<__mmask16>(0xFFFF)
+                                    : static_cast<__mmask16>((1u << (n - q)) - 1u);
+    const __m512 x = _mm512_maskz_loadu_ps(m, ox + q), y = _mm512_maskz_loadu_ps(m, oy + q);
+    const __m512 ux = _mm512_maskz_loadu_ps(m, dx + q), uy = _mm512_maskz_loadu_ps(m, dy + q);
+    // the cell holding the origin, clamped to the grid (CellLayout::cellX, cellY)
+    const __m512i cx =
+        _mm512_min_epi32(_mm512_max_epi32(_mm512_cvttps_epi32(_mm512_mul_ps(x, inv)), none), lastX);
+    const __m512i cy =
+        _mm512_min_epi32(_mm512_max_epi32(_mm512_cvttps_epi32(_mm512_mul_ps(y, inv)), none), lastY);
+    // the signs, the first borders and the steps (+inf along an axis not moved on)
+    const __mmask16 ahead = _mm512_cmp_ps_mask(ux, zero, _CMP_GT_OS);
+    const __mmask16 below = _mm512_cmp_ps_mask(uy, zero, _CMP_GT_OS);
+    const __m512i borderX = _mm512_mask_add_epi32(cx, ahead, cx, up);
+    const __m512i borderY = _mm512_mask_add_epi32(cy, below, cy, up);
+    const __m512 crossX =
+        _mm512_div_ps(_mm512_sub_ps(_mm512_mul_ps(_mm512_cvtepi32_ps(borderX), side), x), ux);
+    const __m512 crossY =
+        _mm512_div_ps(_mm512_sub_ps(_mm512_mul_ps(_mm512_cvtepi32_ps(borderY), side), y), uy);
+    const __m512 spanX = _mm512_div_ps(side, _mm512_abs_ps(ux));
+    const __m512 spanY = _mm512_div_ps(side, _mm512_abs_ps(uy));
+    const __mmask16 stillX = _mm512_cmp_ps_mask(ux, zero, _CMP_EQ_OQ);
+    const __mmask16 stillY = _mm512_cmp_ps_mask(uy, zero, _CMP_EQ_OQ);
+    _mm512_mask_storeu_epi32(out.cx + q, m, cx);
+    _mm512_mask_storeu_epi32(out.cy + q, m, cy);
+    _mm512_mask_storeu_epi32(out.sx + q, m, _mm512_mask_mov_epi32(down, ahead, up));
+    _mm512_mask_storeu_epi32(out.sy + q, m, _mm512_mask_mov_epi32(down, below, up));
+    _mm512_mask_storeu_ps(out.nextX + q, m, _mm512_mask_mov_ps(crossX, stillX, inf));
+    _mm512_mask_storeu_ps(out.nextY + q, m, _mm512_mask_mov_ps(crossY, stillY, inf));
+    _mm512_mask_storeu_ps(out.stepX + q, m, _mm512_mask_mov_ps(spanX, stillX, inf));
+    _mm512_mask_storeu_ps(out.stepY + q, m, _mm512_mask_mov_ps(spanY, stillY, inf));
+  }
+}
+
 SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n, float range,
                               const LaneHits& out) {
   // two flights of four rays, their steps interleaved: two independent chains of loads and
@@ -314,6 +356,8 @@ SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n,
 #else
 
 bool laneWalkSupported() { return false; }
+void laneStarts(float, float, int, int, const float*, const float*, const float*, const float*,
+                int, const LaneStarts&) {}
 void laneWalk(const LaneGrid&, const LaneRays&, int, float, const LaneHits&) {}
 
 #endif

@@ -50,8 +50,19 @@ struct LaneHits {
   uint8_t* nearWall;
 };
 
+// where the walks start, written by laneStarts
+struct LaneStarts {
+  int32_t *cx, *cy, *sx, *sy;
+  float *nextX, *nextY, *stepX, *stepY;
+};
+
 // true when laneWalk can run here (built for x86-64 and the processor has AVX-512F)
 bool laneWalkSupported();
+// the walk starts of N rays from origins OX, OY and directions DX, DY (RayCaster's walkStart,
+// sixteen at a time) through a grid of NX x NY cells of side CELL (INVERSE = 1.0f / CELL);
+// only where laneWalkSupported()
+void laneStarts(float cell, float inverse, int nx, int ny, const float* ox, const float* oy,
+                const float* dx, const float* dy, int n, const LaneStarts& out);
 // walks the N rays of RAYS through GRID up to RANGE into OUT; only where laneWalkSupported()
 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n, float range, const LaneHits& out);
 

@@ -448,29 +448,33 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
                        wallCellsFor(grid)};
   const LaneRays stream{ox, oy, dx, dy, ignore, cx, cy, sx, sy, nextX, nextY, stepX, stepY};
   const LaneHits hits{hitT, hitKey, nearWall};
-  const size_t total = static_cast<size_t>(end - begin) * static_cast<size_t>(count);
-  for (size_t first = 0; first < total; first += kStream) {
-    const int n = static_cast<int>(std::min(total - first, static_cast<size_t>(kStream)));
-    for (int q = 0; q < n; ++q) {
-      const size_t ray = first + static_cast<size_t>(q);
-      const int i = begin + static_cast<int>(ray / static_cast<size_t>(count));
-      const int k = static_cast<int>(ray % static_cast<size_t>(count));
-      const RaySpec& spec = rays[k];
-      ox[q] = x[i] + spec.forward * c[i] - spec.lateral * s[i];
-      oy[q] = y[i] + spec.forward * s[i] + spec.lateral * c[i];
-      dx[q] = c[i] * rayCos[k] - s[i] * raySin[k];
-      dy[q] = s[i] * rayCos[k] + c[i] * raySin[k];
-      ignore[q] = ignoredKey(i);
-      const WalkStart at = walkStart(grid, ox[q], oy[q], dx[q], dy[q]);
-      cx[q] = at.cx;
-      cy[q] = at.cy;
-      sx[q] = at.sx;
-      sy[q] = at.sy;
-      nextX[q] = at.nextX;
-      nextY[q] = at.nextY;
-      stepX[q] = at.stepX;
-      stepY[q] = at.stepY;
+  const LaneStarts starts{cx, cy, sx, sy, nextX, nextY, stepX, stepY};
+  const int robotsPerStream = kStream / count;
+  if (robotsPerStream == 0) {
+    for (int i = begin; i < end; ++i) {
+      castFan(scene, x[i], y[i], c[i], s[i], rays, rayCos, raySin, count, range, i,
+              out + static_cast<size_t>(i - begin) * static_cast<size_t>(count));
     }
+    return;
+  }
+  for (int from = begin; from < end; from += robotsPerStream) {
+    const int to = std::min(end, from + robotsPerStream);
+    const int n = (to - from) * count;
+    const size_t first = static_cast<size_t>(from - begin) * static_cast<size_t>(count);
+    // the rays' origins and directions, robot by robot, as castFan's
+    for (int i = from, q = 0; i < to; ++i) {
+      for (int k = 0; k < count; ++k, ++q) {
+        const RaySpec& spec = rays[k];
+        ox[q] = x[i] + spec.forward * c[i] - spec.lateral * s[i];
+        oy[q] = y[i] + spec.forward * s[i] + spec.lateral * c[i];
+        dx[q] = c[i] * rayCos[k] - s[i] * raySin[k];
+        dy[q] = s[i] * rayCos[k] + c[i] * raySin[k];
+        ignore[q] = ignoredKey(i);
+      }
+    }
+    // and their walks' starts (walkStart's, sixteen at a time)
+    laneStarts(grid.cellSize(), 1.0f / grid.cellSize(), grid.nx(), grid.ny(), ox, oy, dx, dy, n,
+               starts);
     // past the end: no ray (NaN origins hit nothing, the first cell keeps loads in bounds)
     for (int q = n; q < n + kLaneWalkPad; ++q) {
       ox[q] = oy[q] = std::numeric_limits<float>::quiet_NaN();
