@@ -68,6 +68,14 @@ SWARMSIM_AVX512 inline __m128i takeInts(__m128i old, const int32_t* stream, int 
       _mm_blendv_ps(_mm_castsi128_ps(old), fresh, _mm_castsi128_ps(take)));
 }
 
+// the same for values spread over blocks: block b takes entry NEXT + at[b] (AT16 holding at[b]
+// in block b) where BLOCKS says, the others keep OLD
+SWARMSIM_AVX512 inline __m512 takeSpread(__m512 old, const float* stream, int next, __m512i at16,
+                                         __mmask16 blocks) {
+  return _mm512_mask_permutexvar_ps(old, blocks, at16,
+                                    _mm512_castps128_ps512(_mm_loadu_ps(stream + next)));
+}
+
 // each ray's value in all four lanes of its block
 SWARMSIM_AVX512 inline __m512 spread(__m128 v) {
   const __m512i rep = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
@@ -111,19 +119,20 @@ struct Stream {
 // four rays in flight: ray b's state in lane b of the 4-lane vectors, and spread over block b
 // of the 16-lane ones
 struct Flight {
-  // which ray of the stream (-1: none), the walk (cell, signs, group within the cell, borders,
-  // steps, near a wall), and origin, direction, skipped key
-  __m128i ray, cx, cy, sx, sy, group, nearWall, ignore;
-  __m128 nextX, nextY, stepX, stepY, ox, oy, dx, dy;
-  // the same spread over each ray's block, and each ray's nearest disc so far (in its block)
+  // which ray of the stream (-1: none), and the walk (cell, signs, group within the cell,
+  // borders, steps, near a wall)
+  __m128i ray, cx, cy, sx, sy, group, nearWall;
+  __m128 nextX, nextY, stepX, stepY;
+  // origin, direction and skipped key spread over each ray's block, and each ray's nearest
+  // disc so far (in its block)
   __m512 OX, OY, DX, DY, BEST;
   __m512i IGNORE, BESTKEY;
   unsigned stopped;  // rays whose walk is over (at first: none in flight)
 
   SWARMSIM_AVX512 void start() {
     ray = _mm_set1_epi32(-1);
-    cx = cy = sx = sy = group = nearWall = ignore = _mm_setzero_si128();
-    nextX = nextY = stepX = stepY = ox = oy = dx = dy = _mm_setzero_ps();
+    cx = cy = sx = sy = group = nearWall = _mm_setzero_si128();
+    nextX = nextY = stepX = stepY = _mm_setzero_ps();
     OX = OY = DX = DY = _mm512_setzero_ps();
     BEST = _mm512_set1_ps(__builtin_inff());
     IGNORE = _mm512_setzero_si512();
@@ -160,11 +169,6 @@ struct Flight {
     const __m128i fresh = _mm_add_epi32(_mm_set1_epi32(next), at);
     const __m128i none = _mm_cmpgt_epi32(fresh, _mm_set1_epi32(stream.n - 1));
     ray = _mm_blendv_epi8(ray, _mm_blendv_epi8(fresh, _mm_set1_epi32(-1), none), take);
-    ox = takeFloats(ox, rays.ox, next, at, take);
-    oy = takeFloats(oy, rays.oy, next, at, take);
-    dx = takeFloats(dx, rays.dx, next, at, take);
-    dy = takeFloats(dy, rays.dy, next, at, take);
-    ignore = takeInts(ignore, rays.ignoreKey, next, at, take);
     cx = takeInts(cx, rays.cx, next, at, take);
     cy = takeInts(cy, rays.cy, next, at, take);
     sx = takeInts(sx, rays.sx, next, at, take);
@@ -180,11 +184,14 @@ struct Flight {
                       ? stream.n
                       : next + __builtin_popcount(stopped);
     const __mmask16 blocks = blocksOf(stopped);
-    OX = spread(ox);
-    OY = spread(oy);
-    DX = spread(dx);
-    DY = spread(dy);
-    IGNORE = _mm512_castps_si512(spread(_mm_castsi128_ps(ignore)));
+    const __m512i at16 = _mm512_castps_si512(spread(_mm_castsi128_ps(at)));
+    OX = takeSpread(OX, rays.ox, next, at16, blocks);
+    OY = takeSpread(OY, rays.oy, next, at16, blocks);
+    DX = takeSpread(DX, rays.dx, next, at16, blocks);
+    DY = takeSpread(DY, rays.dy, next, at16, blocks);
+    IGNORE = _mm512_castps_si512(takeSpread(_mm512_castsi512_ps(IGNORE),
+                                            reinterpret_cast<const float*>(rays.ignoreKey), next,
+                                            at16, blocks));
     BEST = _mm512_mask_mov_ps(BEST, blocks, _mm512_set1_ps(stream.range));
     BESTKEY = _mm512_mask_mov_epi32(BESTKEY, blocks, _mm512_set1_epi32(kNothingKey));
     stopped = 0;
