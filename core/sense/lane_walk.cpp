@@ -23,7 +23,7 @@ namespace swarmsim {
 namespace {
 
 constexpr int kRays = 4;
-constexpr int kFlights = 3;  // rays in flight: ray b owns the 128-bit block b of a 16-lane vector
+constexpr int kFlights = 4;  // rays in flight: ray b owns the 128-bit block b of a 16-lane vector
 
 // the lanes a refill hands out: for a 4-bit mask of free lanes, the position of each free
 // lane among them (lane b takes the stream's next ray + this)
