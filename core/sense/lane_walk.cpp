@@ -19,6 +19,7 @@ namespace swarmsim {
 // (every function here is compiled for AVX-512F alone and called only after the processor
 // said it has it; nothing here is inline code shared with the rest of the program)
 #define SWARMSIM_AVX512 __attribute__((target("avx512f")))
+#define SWARMSIM_AVX512_INLINE __attribute__((target("avx512f"), always_inline)) inline
 
 namespace {
 
@@ -64,8 +65,7 @@ SWARMSIM_AVX512 inline __m128i takeInts(__m128i old, const int32_t* stream, int 
                                         __m128i take) {
   const __m128 fresh =
       _mm_permutevar_ps(_mm_loadu_ps(reinterpret_cast<const float*>(stream + next)), at);
-  return _mm_castps_si128(
-      _mm_blendv_ps(_mm_castsi128_ps(old), fresh, _mm_castsi128_ps(take)));
+  return _mm_castps_si128(_mm_blendv_ps(_mm_castsi128_ps(old), fresh, _mm_castsi128_ps(take)));
 }
 
 // the same for values spread over blocks: block b takes entry NEXT + at[b] (AT16 holding at[b]
@@ -146,7 +146,7 @@ struct Flight {
 
   // the rays that stopped give their answers and their lanes to the stream's next rays (past
   // its end: the padding, no ray)
-  SWARMSIM_AVX512 [[gnu::always_inline]] inline void land(Stream& stream) {
+  SWARMSIM_AVX512_INLINE void land(Stream& stream) {
     alignas(16) int32_t laneRay[kRays], laneKey[kRays], laneNear[kRays];
     alignas(16) float laneBest[kRays];
     _mm_store_si128(reinterpret_cast<__m128i*>(laneRay), ray);
@@ -178,8 +178,8 @@ struct Flight {
     stepX = takeFloats(stepX, rays.stepX, next, at, take);
     stepY = takeFloats(stepY, rays.stepY, next, at, take);
     group = _mm_andnot_si128(take, group);
-    nearWall = _mm_blendv_epi8(nearWall, _mm_set1_epi32(stream.grid.wallCells == nullptr ? 1 : 0),
-                               take);
+    nearWall =
+        _mm_blendv_epi8(nearWall, _mm_set1_epi32(stream.grid.wallCells == nullptr ? 1 : 0), take);
     stream.next = next + __builtin_popcount(stopped) > stream.n
                       ? stream.n
                       : next + __builtin_popcount(stopped);
@@ -198,7 +198,7 @@ struct Flight {
   }
 
   // each ray's current group tested, then its walk one group on
-  SWARMSIM_AVX512 [[gnu::always_inline]] inline void step(const LaneGrid& grid) {
+  SWARMSIM_AVX512_INLINE void step(const LaneGrid& grid) {
     const __m512 zero = _mm512_setzero_ps();
     const __m512 inf = _mm512_set1_ps(__builtin_inff());
     const __m128i nx = _mm_set1_epi32(grid.nx), ny = _mm_set1_epi32(grid.ny);
@@ -218,11 +218,10 @@ struct Flight {
     const __m512 line3 = _mm512_load_ps(grid.groups[c3 * per + g3].x);
     const __m128i counts =
         _mm_setr_epi32(grid.counts[c0], grid.counts[c1], grid.counts[c2], grid.counts[c3]);
-    const __m128i walls =
-        grid.wallCells == nullptr
-            ? one
-            : _mm_setr_epi32(grid.wallCells[c0], grid.wallCells[c1], grid.wallCells[c2],
-                             grid.wallCells[c3]);
+    const __m128i walls = grid.wallCells == nullptr
+                              ? one
+                              : _mm_setr_epi32(grid.wallCells[c0], grid.wallCells[c1],
+                                               grid.wallCells[c2], grid.wallCells[c3]);
     // as x, y, r and key vectors: lanes 4b..4b+3 the discs of ray b's group
     const __m512 xy01 = _mm512_shuffle_f32x4(line0, line1, _MM_SHUFFLE(1, 0, 1, 0));
     const __m512 xy23 = _mm512_shuffle_f32x4(line2, line3, _MM_SHUFFLE(1, 0, 1, 0));
@@ -243,16 +242,14 @@ struct Flight {
         _mm512_sub_ps(_mm512_add_ps(_mm512_mul_ps(fx, fx), _mm512_mul_ps(fy, fy)), r2);
     const __m512 along = _mm512_add_ps(_mm512_mul_ps(fx, DX), _mm512_mul_ps(fy, DY));
     const __mmask16 inside = _mm512_cmp_ps_mask(outside, zero, _CMP_LE_OS);
-    const __mmask16 ahead = _mm512_cmp_ps_mask(along, zero, _CMP_GT_OS) &
-                            _mm512_cmp_ps_mask(disc, zero, _CMP_GE_OS);
-    const __mmask16 inRange =
-        _mm512_cmp_ps_mask(_mm512_add_ps(along, R), zero, _CMP_GE_OS) &
-        _mm512_cmp_ps_mask(_mm512_sub_ps(along, R), BEST, _CMP_LE_OS);
+    const __mmask16 ahead =
+        _mm512_cmp_ps_mask(along, zero, _CMP_GT_OS) & _mm512_cmp_ps_mask(disc, zero, _CMP_GE_OS);
+    const __mmask16 inRange = _mm512_cmp_ps_mask(_mm512_add_ps(along, R), zero, _CMP_GE_OS) &
+                              _mm512_cmp_ps_mask(_mm512_sub_ps(along, R), BEST, _CMP_LE_OS);
     const __mmask16 self = _mm512_cmpeq_epi32_mask(KEY, IGNORE);
     const __mmask16 hit = static_cast<__mmask16>(~self & (inside | ahead) & inRange);
     // the entry distance (0 from inside), +inf for the discs missed
-    const __m512 entry =
-        _mm512_div_ps(outside, _mm512_add_ps(along, _mm512_sqrt_ps(disc)));
+    const __m512 entry = _mm512_div_ps(outside, _mm512_add_ps(along, _mm512_sqrt_ps(disc)));
     const __m512 t = _mm512_mask_mov_ps(inf, hit, _mm512_mask_mov_ps(entry, inside, zero));
     // each ray's nearest of its four, ties to the lowest key, offered to its nearest so far
     const __m512 least = blockMin(t);
@@ -261,8 +258,7 @@ struct Flight {
         blockMin(_mm512_mask_mov_epi32(_mm512_set1_epi32(0x7FFFFFFF), atLeast, KEY));
     const __mmask16 better = static_cast<__mmask16>(
         _mm512_cmp_ps_mask(least, BEST, _CMP_LT_OS) |
-        (_mm512_cmp_ps_mask(least, BEST, _CMP_EQ_OQ) &
-         _mm512_cmplt_epi32_mask(leastKey, BESTKEY)));
+        (_mm512_cmp_ps_mask(least, BEST, _CMP_EQ_OQ) & _mm512_cmplt_epi32_mask(leastKey, BESTKEY)));
     BEST = _mm512_mask_mov_ps(BEST, better, least);
     BESTKEY = _mm512_mask_mov_epi32(BESTKEY, better, leastKey);
 
@@ -271,8 +267,7 @@ struct Flight {
     // when the cell is done and the nearest hit comes no later than its exit, or on leaving
     // the grid (near a wall). A ray that stopped is replaced before its next cell is read.
     nearWall = _mm_or_si128(nearWall, walls);
-    const __m128i more =
-        _mm_cmplt_epi32(_mm_slli_epi32(_mm_add_epi32(group, one), 2), counts);
+    const __m128i more = _mm_cmplt_epi32(_mm_slli_epi32(_mm_add_epi32(group, one), 2), counts);
     const __m128 exit = _mm_min_ps(nextX, nextY);
     const __m128i acrossX = _mm_andnot_si128(more, _mm_castps_si128(_mm_cmplt_ps(nextX, nextY)));
     const __m128i acrossY = _mm_andnot_si128(_mm_or_si128(more, acrossX), live);
@@ -281,11 +276,10 @@ struct Flight {
     cx = _mm_add_epi32(cx, _mm_and_si128(sx, acrossX));
     cy = _mm_add_epi32(cy, _mm_and_si128(sy, acrossY));
     group = _mm_and_si128(_mm_add_epi32(group, one), more);
-    const __m128i beyond = _mm_or_si128(
-        _mm_or_si128(_mm_cmplt_epi32(cx, _mm_setzero_si128()),
-                     _mm_cmpgt_epi32(cx, _mm_sub_epi32(nx, one))),
-        _mm_or_si128(_mm_cmplt_epi32(cy, _mm_setzero_si128()),
-                     _mm_cmpgt_epi32(cy, _mm_sub_epi32(ny, one))));
+    const __m128i beyond = _mm_or_si128(_mm_or_si128(_mm_cmplt_epi32(cx, _mm_setzero_si128()),
+                                                     _mm_cmpgt_epi32(cx, _mm_sub_epi32(nx, one))),
+                                        _mm_or_si128(_mm_cmplt_epi32(cy, _mm_setzero_si128()),
+                                                     _mm_cmpgt_epi32(cy, _mm_sub_epi32(ny, one))));
     // (a ray outside the grid is put back at a cell of it, so the loads stay in bounds)
     cx = _mm_andnot_si128(beyond, cx);
     cy = _mm_andnot_si128(beyond, cy);
@@ -309,8 +303,8 @@ SWARMSIM_AVX512 void laneStarts(float cell, float inverse, int nx, int ny, const
   const __m512i none = _mm512_setzero_si512(), up = _mm512_set1_epi32(1);
   const __m512i down = _mm512_set1_epi32(-1);
   for (int q = 0; q < n; q += 16) {
-    const __mmask16 m = n - q >= 16 ? static_cast<__mmask16>(0xFFFF)
-                                    : static_cast<__mmask16>((1u << (n - q)) - 1u);
+    const __mmask16 m =
+        n - q >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << (n - q)) - 1u);
     const __m512 x = _mm512_maskz_loadu_ps(m, ox + q), y = _mm512_maskz_loadu_ps(m, oy + q);
     const __m512 ux = _mm512_maskz_loadu_ps(m, dx + q), uy = _mm512_maskz_loadu_ps(m, dy + q);
     // the cell holding the origin, clamped to the grid (CellLayout::cellX, cellY)
@@ -362,9 +356,11 @@ SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n,
 
 #else
 
-bool laneWalkSupported() { return false; }
-void laneStarts(float, float, int, int, const float*, const float*, const float*, const float*,
-                int, const LaneStarts&) {}
+bool laneWalkSupported() {
+  return false;
+}
+void laneStarts(float, float, int, int, const float*, const float*, const float*, const float*, int,
+                const LaneStarts&) {}
 void laneWalk(const LaneGrid&, const LaneRays&, int, float, const LaneHits&) {}
 
 #endif

@@ -423,10 +423,9 @@ SWARMSIM_FAN_CLONES void RayCaster::castFan(const RayScene& scene, float x, floa
   }
 }
 
-void RayCaster::castFans(const RayScene& scene, int begin, int end, const float* x,
-                         const float* y, const float* c, const float* s, const RaySpec* rays,
-                         const float* rayCos, const float* raySin, int count, float range,
-                         RayHit* out) const {
+void RayCaster::castFans(const RayScene& scene, int begin, int end, const float* x, const float* y,
+                         const float* c, const float* s, const RaySpec* rays, const float* rayCos,
+                         const float* raySin, int count, float range, RayHit* out) const {
   if (scene.grid == nullptr || count <= 0 || !laneWalkSupported()) {
     for (int i = begin; i < end; ++i) {
       castFan(scene, x[i], y[i], c[i], s[i], rays, rayCos, raySin, count, range, i,
@@ -444,8 +443,8 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
   alignas(64) int32_t hitKey[kStream];
   alignas(64) uint8_t nearWall[kStream];
   const RayGrid& grid = *scene.grid;
-  const LaneGrid lanes{grid.groups(), grid.groupsPerCell(), grid.counts(), grid.nx(), grid.ny(),
-                       wallCellsFor(grid)};
+  const LaneGrid lanes{grid.groups(), grid.groupsPerCell(), grid.counts(), grid.nx(),
+                       grid.ny(),     wallCellsFor(grid)};
   const LaneRays stream{ox, oy, dx, dy, ignore, cx, cy, sx, sy, nextX, nextY, stepX, stepY};
   const LaneHits hits{hitT, hitKey, nearWall};
   const LaneStarts starts{cx, cy, sx, sy, nextX, nextY, stepX, stepY};

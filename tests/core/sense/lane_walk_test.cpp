@@ -1,0 +1,187 @@
+// lane_walk_test.cpp — the fans cast in lanes (RayCaster::castFans, laneWalk) are the one-ray
+// fans (castFan) to the bit: the same hit, kind, index and type for every ray.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "ray_scene_util.h"
+#include "sense/lane_walk.h"
+#include "sense/ray_caster.h"
+#include "swarmsim/rng.h"
+#include "swarmsim/sensors.h"
+
+namespace swarmsim {
+namespace {
+
+using testing::RandomWorld;
+
+// robots' poses and the layout's angles, for castFan and castFans alike
+struct Fans {
+  std::vector<RaySpec> rays;
+  std::vector<float> rayCos, raySin;
+  std::vector<float> x, y, c, s;
+
+  Fans(const std::string& layout, const RandomWorld& world, uint64_t seed, bool rightAngles)
+      : rays(parseSensorLayout(layout)) {
+    for (const RaySpec& ray : rays) {
+      const double a = ray.angleDeg * std::numbers::pi / 180.0;
+      rayCos.push_back(static_cast<float>(std::cos(a)));
+      raySin.push_back(static_cast<float>(std::sin(a)));
+    }
+    Rng rng(seed);
+    for (size_t i = 0; i < world.robotX.size(); ++i) {
+      x.push_back(world.robotX[i]);
+      y.push_back(world.robotY[i]);
+      // some headings along the axes, so that some rays have a direction component of 0
+      const double h = rightAngles && i % 3 == 0
+                           ? static_cast<double>(i % 4) * std::numbers::pi / 2.0
+                           : rng.uniform() * 2.0 * std::numbers::pi;
+      c.push_back(i % 3 == 0 && rightAngles ? std::round(static_cast<float>(std::cos(h)))
+                                            : static_cast<float>(std::cos(h)));
+      s.push_back(i % 3 == 0 && rightAngles ? std::round(static_cast<float>(std::sin(h)))
+                                            : static_cast<float>(std::sin(h)));
+    }
+  }
+  int count() const { return static_cast<int>(rays.size()); }
+};
+
+// every robot's fan both ways; returns how many rays hit something other than nothing
+int expectSameFans(const Arena& arena, const RandomWorld& world, const Fans& fans, float range,
+                   float casterCell) {
+  const RayCaster caster(arena, range, casterCell);
+  const RayScene scene = world.scene();
+  const int robots = static_cast<int>(fans.x.size()), count = fans.count();
+  std::vector<RayHit> lanes(static_cast<size_t>(robots * count));
+  caster.castFans(scene, 0, robots, fans.x.data(), fans.y.data(), fans.c.data(), fans.s.data(),
+                  fans.rays.data(), fans.rayCos.data(), fans.raySin.data(), count, range,
+                  lanes.data());
+  int hits = 0;
+  std::vector<RayHit> one(static_cast<size_t>(count));
+  for (int i = 0; i < robots; ++i) {
+    caster.castFan(scene, fans.x[i], fans.y[i], fans.c[i], fans.s[i], fans.rays.data(),
+                   fans.rayCos.data(), fans.raySin.data(), count, range, i, one.data());
+    for (int k = 0; k < count; ++k) {
+      const RayHit& a = lanes[static_cast<size_t>(i * count + k)];
+      const RayHit& b = one[static_cast<size_t>(k)];
+      SCOPED_TRACE("robot " + std::to_string(i) + " ray " + std::to_string(k));
+      EXPECT_EQ(std::bit_cast<uint32_t>(a.distance), std::bit_cast<uint32_t>(b.distance))
+          << a.distance << " vs " << b.distance;
+      EXPECT_EQ(a.kind, b.kind);
+      EXPECT_EQ(a.index, b.index);
+      EXPECT_EQ(a.type, b.type);
+      if (b.kind != HitKind::Nothing) ++hits;
+    }
+  }
+  return hits;
+}
+
+Arena dataArena(const char* name, int w, int h) {
+  return Arena::load(std::filesystem::path(SWARMSIM_SOURCE_DIR) / "data" / name, w, h);
+}
+
+TEST(LaneWalk, ReportsWhetherItRunsHere) {
+  // (on a processor without AVX-512 castFans is castFan robot by robot, and the tests below
+  // still check that)
+  RecordProperty("laneWalkSupported", laneWalkSupported() ? "yes" : "no");
+  if (!laneWalkSupported()) GTEST_SKIP() << "no AVX-512 here: castFans runs castFan per robot";
+}
+
+TEST(LaneWalk, StudySquareMatchesOneRayWalksToTheBit) {
+  // the study's world: 100 robots, 2 x 1150 tokens, 64 px cells shared with the wall cells;
+  // 800 rays, so two streams of 512 and 288
+  const Arena arena = dataArena("arena_square.png", 1024, 1024);
+  const RandomWorld world(arena, 100, 2300, 2, 64, 5);
+  const Fans fans(kDefaultSensorLayout, world, 11, true);
+  const int hits = expectSameFans(arena, world, fans, 196, 64);
+  EXPECT_GT(hits, 300);
+}
+
+TEST(LaneWalk, ObstacleArenaAndOtherLayoutsMatch) {
+  // the cluttered arena (no wall boxes: the march), and layouts of 7, 3 and 1 rays (streams
+  // that do not end on a whole flight, fans across two streams)
+  const Arena arena = dataArena("arena_obstacles.png", 1024, 1024);
+  const RandomWorld world(arena, 100, 2300, 2, 64, 7);
+  for (const char* layout : {"0,-8,0; 0,8,0; 0,-8,180; 0,8,180; 0,0,-90; 0,0,-45; 0,0,45",
+                             "16,0,0; 0,16,90; -16,0,180", "0,0,30"}) {
+    SCOPED_TRACE(layout);
+    const Fans fans(layout, world, 13, true);
+    expectSameFans(arena, world, fans, 196, 64);
+  }
+}
+
+TEST(LaneWalk, CellSizesWallCellsAndRangesMatch) {
+  // cells smaller than a token, cells holding dozens of discs (several groups per cell), a
+  // caster whose wall cells do not match the grid (every ray near walls), long rays that
+  // leave the grid
+  const Arena arena = dataArena("arena_small.png", 256, 256);
+  for (const float cellSize : {5.0f, 17.0f, 64.0f, 300.0f}) {
+    const RandomWorld world(arena, 12, 200, 3, cellSize, 23);
+    for (const float casterCell : {cellSize, 0.0f}) {
+      for (const float range : {40.0f, 196.0f, 600.0f}) {
+        SCOPED_TRACE("cell " + std::to_string(cellSize) + " caster cell " +
+                     std::to_string(casterCell) + " range " + std::to_string(range));
+        const Fans fans(kDefaultSensorLayout, world, 17, true);
+        expectSameFans(arena, world, fans, range, casterCell);
+      }
+    }
+  }
+}
+
+TEST(LaneWalk, RobotSubrangesWriteOnlyTheirRays) {
+  // castFans over robots [begin, end) writes end - begin fans from OUT, each robot skipping
+  // itself
+  const Arena arena = dataArena("arena_square.png", 1024, 1024);
+  const RandomWorld world(arena, 40, 600, 2, 64, 3);
+  const Fans fans(kDefaultSensorLayout, world, 19, false);
+  const RayCaster caster(arena, 196, 64);
+  const int count = fans.count();
+  const RayHit sentinel{-1.0f, HitKind::Wall, 99, 99};
+  std::vector<RayHit> out(static_cast<size_t>(12 * count + 1), sentinel);
+  caster.castFans(world.scene(), 10, 22, fans.x.data(), fans.y.data(), fans.c.data(), fans.s.data(),
+                  fans.rays.data(), fans.rayCos.data(), fans.raySin.data(), count, 196, out.data());
+  EXPECT_EQ(out.back().distance, -1.0f);
+  std::vector<RayHit> one(static_cast<size_t>(count));
+  for (int i = 10; i < 22; ++i) {
+    caster.castFan(world.scene(), fans.x[i], fans.y[i], fans.c[i], fans.s[i], fans.rays.data(),
+                   fans.rayCos.data(), fans.raySin.data(), count, 196, i, one.data());
+    for (int k = 0; k < count; ++k) {
+      const RayHit& a = out[static_cast<size_t>((i - 10) * count + k)];
+      EXPECT_EQ(std::bit_cast<uint32_t>(a.distance),
+                std::bit_cast<uint32_t>(one[static_cast<size_t>(k)].distance));
+      EXPECT_EQ(a.index, one[static_cast<size_t>(k)].index);
+      // a robot never sees itself
+      EXPECT_FALSE(a.kind == HitKind::Robot && a.index == i);
+    }
+  }
+}
+
+TEST(LaneWalk, RobotsInsideTheirNeighboursAndTokensUnderOrigins) {
+  // a hand scene: a ray starting inside a token (hit at 0), two robots overlapping (each sees
+  // the other at 0 from its centre rays)
+  const Arena arena = dataArena("arena_small.png", 256, 256);
+  RandomWorld world(arena, 0, 0, 1, 32, 1);
+  world.robotX = {100, 110};
+  world.robotY = {100, 100};
+  world.tokenX = {140};
+  world.tokenY = {100};
+  world.tokenType = {0};
+  world.grid.moveRobots(world.robotX.data(), world.robotY.data(), 2, world.robotRadius);
+  world.grid.insert(RayGrid::tokenKey(0), 140, 100, world.tokenRadius);
+  Fans fans("0,0,0; 40,0,0; 0,0,180", world, 1, false);
+  fans.c = {1, 1};
+  fans.s = {0, 0};
+  const int hits = expectSameFans(arena, world, fans, 196, 32);
+  EXPECT_GT(hits, 3);
+  // one robot and no tokens: the walls alone
+  const RandomWorld lone(arena, 1, 0, 1, 32, 2);
+  const Fans loneFans(kDefaultSensorLayout, lone, 3, true);
+  expectSameFans(arena, lone, loneFans, 196, 32);
+}
+
+}  // namespace
+}  // namespace swarmsim
