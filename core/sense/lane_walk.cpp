@@ -81,20 +81,22 @@ SWARMSIM_AVX512 inline __m512 spread(__m128 v) {
   const __m512i rep = _mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
   return _mm512_permutexvar_ps(rep, _mm512_castps128_ps512(v));
 }
-// the first lane of each block, as a 4-lane vector
-SWARMSIM_AVX512 inline __m128 firstOfBlocks(__m512 v) {
+// a nearest hit as one 64-bit number: the distance's bits above the key. Distances are >= 0,
+// whose bits order as the floats do, so the smallest number is the nearest hit, ties to the
+// lowest key (walls 0 < robots 1 < tokens 2 < nothing 3, then the index: NearestHit's rule)
+inline int64_t nearestOf(float distance) {
+  return static_cast<int64_t>(
+      (static_cast<uint64_t>(__builtin_bit_cast(uint32_t, distance)) << 32) |
+      static_cast<uint32_t>(kNothingKey));
+}
+// each ray's nearest distance and key, from its block's numbers
+SWARMSIM_AVX512 inline __m128 nearestDistances(__m512i nearest) {
+  const __m512i pick = _mm512_setr_epi32(1, 5, 9, 13, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
+  return _mm512_castps512_ps128(_mm512_permutexvar_ps(pick, _mm512_castsi512_ps(nearest)));
+}
+SWARMSIM_AVX512 inline __m128i nearestKeys(__m512i nearest) {
   const __m512i pick = _mm512_setr_epi32(0, 4, 8, 12, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0);
-  return _mm512_castps512_ps128(_mm512_permutexvar_ps(pick, v));
-}
-
-// the smallest value within each block, in all its lanes
-SWARMSIM_AVX512 inline __m512 blockMin(__m512 v) {
-  v = _mm512_min_ps(v, _mm512_permute_ps(v, _MM_SHUFFLE(1, 0, 3, 2)));
-  return _mm512_min_ps(v, _mm512_permute_ps(v, _MM_SHUFFLE(2, 3, 0, 1)));
-}
-SWARMSIM_AVX512 inline __m512i blockMin(__m512i v) {
-  v = _mm512_min_epi32(v, _mm512_shuffle_epi32(v, _MM_PERM_BADC));
-  return _mm512_min_epi32(v, _mm512_shuffle_epi32(v, _MM_PERM_CDAB));
+  return _mm512_castsi512_si128(_mm512_permutexvar_epi32(pick, nearest));
 }
 
 }  // namespace
@@ -123,10 +125,10 @@ struct Flight {
   // borders, steps, near a wall)
   __m128i ray, cx, cy, sx, sy, group, nearWall;
   __m128 nextX, nextY, stepX, stepY;
-  // origin, direction and skipped key spread over each ray's block, and each ray's nearest
-  // disc so far (in its block)
-  __m512 OX, OY, DX, DY, BEST;
-  __m512i IGNORE, BESTKEY;
+  // origin, direction and skipped key spread over each ray's block; each ray's nearest disc
+  // so far as one 64-bit number (nearestOf), in both halves of its block
+  __m512 OX, OY, DX, DY;
+  __m512i IGNORE, NEAREST;
   unsigned stopped;  // rays whose walk is over (at first: none in flight)
 
   SWARMSIM_AVX512 void start() {
@@ -134,9 +136,8 @@ struct Flight {
     cx = cy = sx = sy = group = nearWall = _mm_setzero_si128();
     nextX = nextY = stepX = stepY = _mm_setzero_ps();
     OX = OY = DX = DY = _mm512_setzero_ps();
-    BEST = _mm512_set1_ps(__builtin_inff());
     IGNORE = _mm512_setzero_si512();
-    BESTKEY = _mm512_set1_epi32(kNothingKey);
+    NEAREST = _mm512_set1_epi64(-1);
     stopped = 0xF;
   }
 
@@ -150,9 +151,8 @@ struct Flight {
     alignas(16) int32_t laneRay[kRays], laneKey[kRays], laneNear[kRays];
     alignas(16) float laneBest[kRays];
     _mm_store_si128(reinterpret_cast<__m128i*>(laneRay), ray);
-    _mm_store_ps(laneBest, firstOfBlocks(BEST));
-    _mm_store_si128(reinterpret_cast<__m128i*>(laneKey),
-                    _mm_castps_si128(firstOfBlocks(_mm512_castsi512_ps(BESTKEY))));
+    _mm_store_ps(laneBest, nearestDistances(NEAREST));
+    _mm_store_si128(reinterpret_cast<__m128i*>(laneKey), nearestKeys(NEAREST));
     _mm_store_si128(reinterpret_cast<__m128i*>(laneNear), nearWall);
     for (unsigned s = stopped; s != 0; s &= s - 1) {
       const int b = __builtin_ctz(s);
@@ -192,8 +192,7 @@ struct Flight {
     IGNORE = _mm512_castps_si512(takeSpread(_mm512_castsi512_ps(IGNORE),
                                             reinterpret_cast<const float*>(rays.ignoreKey), next,
                                             at16, blocks));
-    BEST = _mm512_mask_mov_ps(BEST, blocks, _mm512_set1_ps(stream.range));
-    BESTKEY = _mm512_mask_mov_epi32(BESTKEY, blocks, _mm512_set1_epi32(kNothingKey));
+    NEAREST = _mm512_mask_mov_epi32(NEAREST, blocks, _mm512_set1_epi64(nearestOf(stream.range)));
     stopped = 0;
   }
 
@@ -233,7 +232,9 @@ struct Flight {
     const __m512i KEY =
         _mm512_castps_si512(_mm512_shuffle_f32x4(rk01, rk23, _MM_SHUFFLE(3, 1, 3, 1)));
 
-    // the disc test of RayCaster's laneTest, operation for operation
+    // the disc test of RayCaster's laneTest, operation for operation (LIMIT: each ray's nearest
+    // distance so far, in all lanes of its block)
+    const __m512 limit = _mm512_castsi512_ps(_mm512_shuffle_epi32(NEAREST, _MM_PERM_DDBB));
     const __m512 fx = _mm512_sub_ps(X, OX), fy = _mm512_sub_ps(Y, OY);
     const __m512 r2 = _mm512_mul_ps(R, R);
     const __m512 across = _mm512_sub_ps(_mm512_mul_ps(fx, DY), _mm512_mul_ps(fy, DX));
@@ -245,22 +246,19 @@ struct Flight {
     const __mmask16 ahead =
         _mm512_cmp_ps_mask(along, zero, _CMP_GT_OS) & _mm512_cmp_ps_mask(disc, zero, _CMP_GE_OS);
     const __mmask16 inRange = _mm512_cmp_ps_mask(_mm512_add_ps(along, R), zero, _CMP_GE_OS) &
-                              _mm512_cmp_ps_mask(_mm512_sub_ps(along, R), BEST, _CMP_LE_OS);
+                              _mm512_cmp_ps_mask(_mm512_sub_ps(along, R), limit, _CMP_LE_OS);
     const __mmask16 self = _mm512_cmpeq_epi32_mask(KEY, IGNORE);
     const __mmask16 hit = static_cast<__mmask16>(~self & (inside | ahead) & inRange);
     // the entry distance (0 from inside), +inf for the discs missed
     const __m512 entry = _mm512_div_ps(outside, _mm512_add_ps(along, _mm512_sqrt_ps(disc)));
     const __m512 t = _mm512_mask_mov_ps(inf, hit, _mm512_mask_mov_ps(entry, inside, zero));
-    // each ray's nearest of its four, ties to the lowest key, offered to its nearest so far
-    const __m512 least = blockMin(t);
-    const __mmask16 atLeast = _mm512_cmp_ps_mask(t, least, _CMP_EQ_OQ);
-    const __m512i leastKey =
-        blockMin(_mm512_mask_mov_epi32(_mm512_set1_epi32(0x7FFFFFFF), atLeast, KEY));
-    const __mmask16 better = static_cast<__mmask16>(
-        _mm512_cmp_ps_mask(least, BEST, _CMP_LT_OS) |
-        (_mm512_cmp_ps_mask(least, BEST, _CMP_EQ_OQ) & _mm512_cmplt_epi32_mask(leastKey, BESTKEY)));
-    BEST = _mm512_mask_mov_ps(BEST, better, least);
-    BESTKEY = _mm512_mask_mov_epi32(BESTKEY, better, leastKey);
+    // each ray's nearest of its four and of what it met before, ties to the lowest key: the
+    // smallest (distance bits, key) pair as one 64-bit number
+    const __m512i tBits = _mm512_castps_si512(t);
+    __m512i pairs = _mm512_min_epu64(_mm512_unpacklo_epi32(KEY, tBits),   // discs 0, 1
+                                     _mm512_unpackhi_epi32(KEY, tBits));  // discs 2, 3
+    pairs = _mm512_min_epu64(pairs, _mm512_shuffle_epi32(pairs, _MM_PERM_BADC));
+    NEAREST = _mm512_min_epu64(NEAREST, pairs);
 
     // the walk (Walk::step): the cell's next group, else the next cell, found without the
     // nearest hit (so the next loads need not wait for this group's test); then the stop:
@@ -283,7 +281,7 @@ struct Flight {
     // (a ray outside the grid is put back at a cell of it, so the loads stay in bounds)
     cx = _mm_andnot_si128(beyond, cx);
     cy = _mm_andnot_si128(beyond, cy);
-    const __m128 best = firstOfBlocks(BEST);
+    const __m128 best = nearestDistances(NEAREST);
     const __m128i done = _mm_andnot_si128(more, _mm_castps_si128(_mm_cmple_ps(best, exit)));
     const __m128i left = _mm_andnot_si128(done, beyond);
     nearWall = _mm_or_si128(nearWall, _mm_and_si128(left, one));
