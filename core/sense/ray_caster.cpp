@@ -485,11 +485,11 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
     laneWalk(lanes, stream, n, range, hits);
     // the walls up to each ray's nearest disc, and the readings
     for (int q = 0; q < n; ++q) {
+      // (kNothingKey is rank 3, the rank of nothing, with index -1; as selects, not a branch:
+      // whether a ray hit a disc is a coin flip)
       Nearest best{hitT[q]};
-      if (hitKey[q] != kNothingKey) {
-        best.rank = RayGrid::rankOf(hitKey[q]);
-        best.index = RayGrid::indexOf(hitKey[q]);
-      }
+      best.rank = RayGrid::rankOf(hitKey[q]);
+      best.index = hitKey[q] == kNothingKey ? -1 : RayGrid::indexOf(hitKey[q]);
       out[first + static_cast<size_t>(q)] =
           finish(scene, ox[q], oy[q], dx[q], dy[q], best, nearWall[q] != 0);
     }
@@ -541,11 +541,13 @@ const uint8_t* RayCaster::wallCellsFor(const RayGrid& grid) const {
                                                        bool nearWalls) const {
   // walls win ties (a ray that stayed in cells far from walls cannot hit one, nor one whose
   // segment lies in a disc around its midpoint that the block map says is clear of walls)
-  if (nearWalls) {
-    const float half = 0.5f * best.t;
-    nearWalls = !(arena_.blockClearance(ox + half * dx, oy + half * dy) >= half + kWallCellMargin);
-  }
-  const float wallT = nearWalls ? castWalls(ox, oy, dx, dy, best.t) : -1.0f;
+  // (the block map read for every ray and the two tests combined without a branch: one branch
+  // on "near a wall" alone would be mispredicted for one ray in six)
+  const float half = 0.5f * best.t;
+  const bool clear =
+      arena_.blockClearance(ox + half * dx, oy + half * dy) >= half + kWallCellMargin;
+  const bool wallsAhead = static_cast<bool>(static_cast<int>(nearWalls) & static_cast<int>(!clear));
+  const float wallT = wallsAhead ? castWalls(ox, oy, dx, dy, best.t) : -1.0f;
   if (wallT >= 0) best = Nearest{wallT, 0, -1};
   // the reading, by rank without branches (the kind of hit is hard to predict)
   static constexpr HitKind kKinds[4] = {HitKind::Wall, HitKind::Robot, HitKind::Token,
