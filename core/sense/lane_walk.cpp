@@ -178,8 +178,7 @@ struct Flight {
     stepX = takeFloats(stepX, rays.stepX, next, at, take);
     stepY = takeFloats(stepY, rays.stepY, next, at, take);
     group = _mm_andnot_si128(take, group);
-    nearWall =
-        _mm_blendv_epi8(nearWall, _mm_set1_epi32(stream.grid.wallCells == nullptr ? 1 : 0), take);
+    nearWall = _mm_andnot_si128(take, nearWall);
     stream.next = next + __builtin_popcount(stopped) > stream.n
                       ? stream.n
                       : next + __builtin_popcount(stopped);
@@ -203,8 +202,8 @@ struct Flight {
     const __m128i nx = _mm_set1_epi32(grid.nx), ny = _mm_set1_epi32(grid.ny);
     const __m128i one = _mm_set1_epi32(1);
     const __m128i live = _mm_cmpgt_epi32(ray, _mm_set1_epi32(-1));
-    // each ray's current group of four discs (one cache line each), its cell's count and
-    // whether the cell is near a wall (read lane by lane: a gather costs more here)
+    // each ray's current group of four discs (one cache line each) and its cell's last group
+    // and wall flag (read lane by lane: a gather costs more here)
     const __m128i cell = _mm_add_epi32(_mm_mullo_epi32(cy, nx), cx);
     const int c0 = _mm_cvtsi128_si32(cell), c1 = _mm_extract_epi32(cell, 1),
               c2 = _mm_extract_epi32(cell, 2), c3 = _mm_extract_epi32(cell, 3);
@@ -215,12 +214,8 @@ struct Flight {
     const __m512 line1 = _mm512_load_ps(grid.groups[c1 * per + g1].x);
     const __m512 line2 = _mm512_load_ps(grid.groups[c2 * per + g2].x);
     const __m512 line3 = _mm512_load_ps(grid.groups[c3 * per + g3].x);
-    const __m128i counts =
-        _mm_setr_epi32(grid.counts[c0], grid.counts[c1], grid.counts[c2], grid.counts[c3]);
-    const __m128i walls = grid.wallCells == nullptr
-                              ? one
-                              : _mm_setr_epi32(grid.wallCells[c0], grid.wallCells[c1],
-                                               grid.wallCells[c2], grid.wallCells[c3]);
+    const __m128i cells =
+        _mm_setr_epi32(grid.cells[c0], grid.cells[c1], grid.cells[c2], grid.cells[c3]);
     // as x, y, r and key vectors: lanes 4b..4b+3 the discs of ray b's group
     const __m512 xy01 = _mm512_shuffle_f32x4(line0, line1, _MM_SHUFFLE(1, 0, 1, 0));
     const __m512 xy23 = _mm512_shuffle_f32x4(line2, line3, _MM_SHUFFLE(1, 0, 1, 0));
@@ -264,8 +259,8 @@ struct Flight {
     // nearest hit (so the next loads need not wait for this group's test); then the stop:
     // when the cell is done and the nearest hit comes no later than its exit, or on leaving
     // the grid (near a wall). A ray that stopped is replaced before its next cell is read.
-    nearWall = _mm_or_si128(nearWall, walls);
-    const __m128i more = _mm_cmplt_epi32(_mm_slli_epi32(_mm_add_epi32(group, one), 2), counts);
+    nearWall = _mm_or_si128(nearWall, _mm_srli_epi32(cells, 16));
+    const __m128i more = _mm_cmplt_epi32(group, _mm_and_si128(cells, _mm_set1_epi32(0xFFFF)));
     const __m128 exit = _mm_min_ps(nextX, nextY);
     const __m128i acrossX = _mm_andnot_si128(more, _mm_castps_si128(_mm_cmplt_ps(nextX, nextY)));
     const __m128i acrossY = _mm_andnot_si128(_mm_or_si128(more, acrossX), live);

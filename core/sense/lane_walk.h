@@ -32,15 +32,20 @@ struct LaneRays {
   const float *nextX, *nextY, *stepX, *stepY;
 };
 
-// the grid the rays walk: RayGrid's groups and counts, and the caster's wall cells (per cell,
-// 1 near a wall; null when they do not share the grid's cells: then every ray is near walls)
+// the grid the rays walk: RayGrid's groups, and per cell what laneCell() packs
 struct LaneGrid {
   const RayGrid::Group* groups;  // cell c's groups from groups + c * groupsPerCell
   int groupsPerCell;
-  const int* counts;
+  const int32_t* cells;  // per cell, laneCell(its disc count, near a wall)
   int nx, ny;
-  const uint8_t* wallCells;
 };
+
+// a cell for laneWalk: the index of its last group of four discs (0 when it holds none) and,
+// above, 1 when a wall lies near (the caster's wall cells; every cell when they do not share
+// the grid's cells)
+inline int32_t laneCell(int count, bool nearWall) {
+  return (count > 0 ? (count - 1) / RayGrid::kLanes : 0) | (nearWall ? 1 << 16 : 0);
+}
 
 // per ray: the nearest disc hit no further than the range (its distance and key; the range and
 // kNothingKey when none), and whether a cell walked is near a wall or the ray left the grid
