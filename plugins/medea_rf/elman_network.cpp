@@ -103,16 +103,23 @@ __attribute__((target_clones("avx2", "default"))) void step16(
   for (int k = 0; k < 4; ++k) {
     storeQuad(hidden[k], column + inputs + 1 + 4 * k);
   }
-  // each output: four partial sums over the hidden units, added up, plus the bias
-  for (int o = 0; o < outputs; ++o, outputWeights += 17) {
-    Quad partial = {};
-    for (int k = 0; k < 4; ++k) {
-      Quad weights;
-      loadQuad(outputWeights + 4 * k, weights);
-      partial += weights * hidden[k];
+  // each output: four partial sums over the hidden units, added up, plus the bias; then the
+  // activations of up to four outputs at once (the same operations per lane as activation())
+  for (int first = 0; first < outputs; first += 4) {
+    Quad sums4 = {};
+    const int here = std::min(4, outputs - first);
+    for (int o = 0; o < here; ++o, outputWeights += 17) {
+      Quad partial = {};
+      for (int k = 0; k < 4; ++k) {
+        Quad weights;
+        loadQuad(outputWeights + 4 * k, weights);
+        partial += weights * hidden[k];
+      }
+      sums4[o] = ((partial[0] + partial[1]) + (partial[2] + partial[3])) + outputWeights[16];
     }
-    const double sum = ((partial[0] + partial[1]) + (partial[2] + partial[3])) + outputWeights[16];
-    result[o] = activation(sum);
+    Quad activations;
+    tanhInto<Quad, QuadBits>(sums4, activations);
+    for (int o = 0; o < here; ++o) result[first + o] = activations[o];
   }
 }
 
