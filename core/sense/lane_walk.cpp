@@ -121,9 +121,9 @@ struct Stream {
 // four rays in flight: ray b's state in lane b of the 4-lane vectors, and spread over block b
 // of the 16-lane ones
 struct Flight {
-  // which ray of the stream (-1: none), and the walk (cell, signs, group within the cell,
+  // which ray of the stream (-1: none), and the walk (cell, signs, the group's line,
   // borders, steps, near a wall)
-  __m128i ray, cx, cy, sx, sy, group, nearWall;
+  __m128i ray, cx, cy, sx, sy, line, nearWall;
   __m128 nextX, nextY, stepX, stepY;
   // origin, direction and skipped key spread over each ray's block; each ray's nearest disc
   // so far as one 64-bit number (nearestOf), in both halves of its block
@@ -133,7 +133,7 @@ struct Flight {
 
   SWARMSIM_AVX512 void start() {
     ray = _mm_set1_epi32(-1);
-    cx = cy = sx = sy = group = nearWall = _mm_setzero_si128();
+    cx = cy = sx = sy = line = nearWall = _mm_setzero_si128();
     nextX = nextY = stepX = stepY = _mm_setzero_ps();
     OX = OY = DX = DY = _mm512_setzero_ps();
     IGNORE = _mm512_setzero_si512();
@@ -177,7 +177,10 @@ struct Flight {
     nextY = takeFloats(nextY, rays.nextY, next, at, take);
     stepX = takeFloats(stepX, rays.stepX, next, at, take);
     stepY = takeFloats(stepY, rays.stepY, next, at, take);
-    group = _mm_andnot_si128(take, group);
+    const __m128i first =
+        _mm_mullo_epi32(_mm_add_epi32(_mm_mullo_epi32(cy, _mm_set1_epi32(stream.grid.nx)), cx),
+                        _mm_set1_epi32(stream.grid.groupsPerCell));
+    line = _mm_blendv_epi8(line, first, take);
     nearWall = _mm_andnot_si128(take, nearWall);
     stream.next = next + __builtin_popcount(stopped) > stream.n
                       ? stream.n
@@ -202,20 +205,16 @@ struct Flight {
     const __m128i nx = _mm_set1_epi32(grid.nx), ny = _mm_set1_epi32(grid.ny);
     const __m128i one = _mm_set1_epi32(1);
     const __m128i live = _mm_cmpgt_epi32(ray, _mm_set1_epi32(-1));
-    // each ray's current group of four discs (one cache line each) and its cell's last group
-    // and wall flag (read lane by lane: a gather costs more here)
-    const __m128i cell = _mm_add_epi32(_mm_mullo_epi32(cy, nx), cx);
-    const int c0 = _mm_cvtsi128_si32(cell), c1 = _mm_extract_epi32(cell, 1),
-              c2 = _mm_extract_epi32(cell, 2), c3 = _mm_extract_epi32(cell, 3);
-    const int g0 = _mm_cvtsi128_si32(group), g1 = _mm_extract_epi32(group, 1),
-              g2 = _mm_extract_epi32(group, 2), g3 = _mm_extract_epi32(group, 3);
-    const int per = grid.groupsPerCell;
-    const __m512 line0 = _mm512_load_ps(grid.groups[c0 * per + g0].x);
-    const __m512 line1 = _mm512_load_ps(grid.groups[c1 * per + g1].x);
-    const __m512 line2 = _mm512_load_ps(grid.groups[c2 * per + g2].x);
-    const __m512 line3 = _mm512_load_ps(grid.groups[c3 * per + g3].x);
-    const __m128i cells =
-        _mm_setr_epi32(grid.cells[c0], grid.cells[c1], grid.cells[c2], grid.cells[c3]);
+    // each ray's current group of four discs (one cache line each) and what laneLine() says
+    // of it (read lane by lane: a gather costs more here)
+    const int l0 = _mm_cvtsi128_si32(line), l1 = _mm_extract_epi32(line, 1),
+              l2 = _mm_extract_epi32(line, 2), l3 = _mm_extract_epi32(line, 3);
+    const __m512 line0 = _mm512_load_ps(grid.groups[l0].x);
+    const __m512 line1 = _mm512_load_ps(grid.groups[l1].x);
+    const __m512 line2 = _mm512_load_ps(grid.groups[l2].x);
+    const __m512 line3 = _mm512_load_ps(grid.groups[l3].x);
+    const __m128i lines =
+        _mm_setr_epi32(grid.lines[l0], grid.lines[l1], grid.lines[l2], grid.lines[l3]);
     // as x, y, r and key vectors: lanes 4b..4b+3 the discs of ray b's group
     const __m512 xy01 = _mm512_shuffle_f32x4(line0, line1, _MM_SHUFFLE(1, 0, 1, 0));
     const __m512 xy23 = _mm512_shuffle_f32x4(line2, line3, _MM_SHUFFLE(1, 0, 1, 0));
@@ -259,8 +258,8 @@ struct Flight {
     // nearest hit (so the next loads need not wait for this group's test); then the stop:
     // when the cell is done and the nearest hit comes no later than its exit, or on leaving
     // the grid (near a wall). A ray that stopped is replaced before its next cell is read.
-    nearWall = _mm_or_si128(nearWall, _mm_srli_epi32(cells, 16));
-    const __m128i more = _mm_cmplt_epi32(group, _mm_and_si128(cells, _mm_set1_epi32(0xFFFF)));
+    nearWall = _mm_or_si128(nearWall, _mm_srli_epi32(lines, 16));
+    const __m128i more = _mm_cmpeq_epi32(_mm_and_si128(lines, one), one);
     const __m128 exit = _mm_min_ps(nextX, nextY);
     const __m128i acrossX = _mm_andnot_si128(more, _mm_castps_si128(_mm_cmplt_ps(nextX, nextY)));
     const __m128i acrossY = _mm_andnot_si128(_mm_or_si128(more, acrossX), live);
@@ -268,7 +267,6 @@ struct Flight {
     nextY = _mm_blendv_ps(nextY, _mm_add_ps(nextY, stepY), _mm_castsi128_ps(acrossY));
     cx = _mm_add_epi32(cx, _mm_and_si128(sx, acrossX));
     cy = _mm_add_epi32(cy, _mm_and_si128(sy, acrossY));
-    group = _mm_and_si128(_mm_add_epi32(group, one), more);
     const __m128i beyond = _mm_or_si128(_mm_or_si128(_mm_cmplt_epi32(cx, _mm_setzero_si128()),
                                                      _mm_cmpgt_epi32(cx, _mm_sub_epi32(nx, one))),
                                         _mm_or_si128(_mm_cmplt_epi32(cy, _mm_setzero_si128()),
@@ -276,6 +274,9 @@ struct Flight {
     // (a ray outside the grid is put back at a cell of it, so the loads stay in bounds)
     cx = _mm_andnot_si128(beyond, cx);
     cy = _mm_andnot_si128(beyond, cy);
+    line = _mm_blendv_epi8(_mm_mullo_epi32(_mm_add_epi32(_mm_mullo_epi32(cy, nx), cx),
+                                           _mm_set1_epi32(grid.groupsPerCell)),
+                           _mm_add_epi32(line, one), more);
     const __m128 best = nearestDistances(NEAREST);
     const __m128i done = _mm_andnot_si128(more, _mm_castps_si128(_mm_cmple_ps(best, exit)));
     const __m128i left = _mm_andnot_si128(done, beyond);

@@ -32,19 +32,19 @@ struct LaneRays {
   const float *nextX, *nextY, *stepX, *stepY;
 };
 
-// the grid the rays walk: RayGrid's groups, and per cell what laneCell() packs
+// the grid the rays walk: RayGrid's groups, and per group what laneLine() packs
 struct LaneGrid {
   const RayGrid::Group* groups;  // cell c's groups from groups + c * groupsPerCell
   int groupsPerCell;
-  const int32_t* cells;  // per cell, laneCell(its disc count, near a wall)
+  const int32_t* lines;  // per group (the same index), laneLine(...)
   int nx, ny;
 };
 
-// a cell for laneWalk: the index of its last group of four discs (0 when it holds none) and,
-// above, 1 when a wall lies near (the caster's wall cells; every cell when they do not share
-// the grid's cells)
-inline int32_t laneCell(int count, bool nearWall) {
-  return (count > 0 ? (count - 1) / RayGrid::kLanes : 0) | (nearWall ? 1 << 16 : 0);
+// a group (a cache line of four discs) for laneWalk: 1 when its cell has a further group with
+// discs in it, and, above, 1 when a wall lies near the cell (the caster's wall cells; every
+// cell when they do not share the grid's cells)
+inline int32_t laneLine(int group, int count, bool nearWall) {
+  return ((group + 1) * RayGrid::kLanes < count ? 1 : 0) | (nearWall ? 1 << 16 : 0);
 }
 
 // per ray: the nearest disc hit no further than the range (its distance and key; the range and
