@@ -1,12 +1,13 @@
-// lane_walk.h — the grid walks of many rays at once: four rays in flight, the four discs of
-// each ray's current group tested in one 16-lane vector (AVX-512, where the processor has it).
+// lane_walk.h — the grid walks of many rays at once: two flights of sixteen rays, each step of
+// a flight testing four rays' current groups of four discs per 16-lane vector (AVX-512, where
+// the processor has it).
 //
 // It is RayCaster's walk (Walk in ray_caster.cpp) done for a stream of rays: the same cells in
 // the same order, the same single-precision operations on each disc, the same stop rule, so
 // each ray ends with the nearest disc the one-ray walk finds, to the bit. What it saves is the
 // one-ray walk's branches: how far a ray goes is a coin flip to the branch predictor, and a
-// miss costs more than testing a cell. Here a ray that stops hands its lanes to the next ray
-// of the stream (a permutation and a blend), so the only branch left is "did any ray stop".
+// miss costs more than testing a cell. Here a ray that stops hands its slot to the next ray of
+// the stream (an expansion and a blend), so the only branch left is "did any ray stop".
 #pragma once
 
 #include <cstdint>
@@ -17,7 +18,7 @@ namespace swarmsim {
 
 // every array of LaneRays holds the stream's rays and then this many more entries, which
 // laneWalk reads (and ignores) when the stream runs dry
-inline constexpr int kLaneWalkPad = 4;
+inline constexpr int kLaneWalkPad = 16;
 // the key of "no disc hit": above every disc key (ranks 1 and 2), at the rank of nothing (3)
 inline constexpr int32_t kNothingKey = (3 << RayGrid::kRankShift) | RayGrid::kIndexMask;
 
