@@ -236,17 +236,32 @@ class RayGrid {
     if (count_[c] == capacity_) relayout(capacity_ + 2 * kLanes);
     set(c, count_[c]++, e);
   }
+  // the lane of cell C holding key K (which it holds), four keys at a time
+  int laneOf(int c, int32_t k) {
+#if defined(__SSE2__)
+    const Group* g = groups_.data() + groupBase(c);
+    const __m128i key = _mm_set1_epi32(k);
+    for (int first = 0;; first += kLanes, ++g) {
+      const __m128i keys = _mm_load_si128(reinterpret_cast<const __m128i*>(g->key));
+      const unsigned at =
+          static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(keys, key))));
+      if (at != 0) return first + __builtin_ctz(at);
+    }
+#else
+    int lane = 0;
+    while (keyAt(c, lane) != k) ++lane;
+    return lane;
+#endif
+  }
   // the last disc of the cell fills the hole
   void drop(int c, int32_t k) {
     const int last = --count_[c];
-    int lane = 0;
-    while (keyAt(c, lane) != k) ++lane;
+    const int lane = laneOf(c, k);
     set(c, lane, get(c, last));
     set(c, last, kEmpty);
   }
   void update(int c, int32_t k, float px, float py) {
-    int lane = 0;
-    while (keyAt(c, lane) != k) ++lane;
+    const int lane = laneOf(c, k);
     Group& g = groupOf(c, lane);
     g.x[lane % kLanes] = px;
     g.y[lane % kLanes] = py;
