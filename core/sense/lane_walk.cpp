@@ -26,6 +26,38 @@ bool laneWalkSupported() {
   return supported;
 }
 
+SWARMSIM_AVX512 void laneGeometry(const LaneLayout& layout, int from, int to, const float* x,
+                                  const float* y, const float* c, const float* s, float* ox,
+                                  float* oy, float* dx, float* dy, int32_t* ignore) {
+  for (int first = 0; first < layout.count; first += 16) {
+    // sixteen rays of the layout at a time, each robot's in turn
+    const int left = layout.count - first;
+    const __mmask16 m =
+        left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1u);
+    const __m512 forward = _mm512_maskz_loadu_ps(m, layout.forward + first);
+    const __m512 lateral = _mm512_maskz_loadu_ps(m, layout.lateral + first);
+    const __m512 rayCos = _mm512_maskz_loadu_ps(m, layout.rayCos + first);
+    const __m512 raySin = _mm512_maskz_loadu_ps(m, layout.raySin + first);
+    for (int i = from; i < to; ++i) {
+      const int q = (i - from) * layout.count + first;
+      const __m512 px = _mm512_set1_ps(x[i]), py = _mm512_set1_ps(y[i]);
+      const __m512 hc = _mm512_set1_ps(c[i]), hs = _mm512_set1_ps(s[i]);
+      // castFan's geometry, operation for operation
+      _mm512_mask_storeu_ps(
+          ox + q, m,
+          _mm512_sub_ps(_mm512_add_ps(px, _mm512_mul_ps(forward, hc)), _mm512_mul_ps(lateral, hs)));
+      _mm512_mask_storeu_ps(
+          oy + q, m,
+          _mm512_add_ps(_mm512_add_ps(py, _mm512_mul_ps(forward, hs)), _mm512_mul_ps(lateral, hc)));
+      _mm512_mask_storeu_ps(dx + q, m,
+                            _mm512_sub_ps(_mm512_mul_ps(hc, rayCos), _mm512_mul_ps(hs, raySin)));
+      _mm512_mask_storeu_ps(dy + q, m,
+                            _mm512_add_ps(_mm512_mul_ps(hs, rayCos), _mm512_mul_ps(hc, raySin)));
+      _mm512_mask_storeu_epi32(ignore + q, m, _mm512_set1_epi32(RayGrid::robotKey(i)));
+    }
+  }
+}
+
 SWARMSIM_AVX512 void laneStarts(float cell, float inverse, int nx, int ny, const float* ox,
                                 const float* oy, const float* dx, const float* dy, int n,
                                 const LaneStarts& out) {
@@ -314,6 +346,8 @@ SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n,
 bool laneWalkSupported() {
   return false;
 }
+void laneGeometry(const LaneLayout&, int, int, const float*, const float*, const float*,
+                  const float*, float*, float*, float*, float*, int32_t*) {}
 void laneStarts(float, float, int, int, const float*, const float*, const float*, const float*, int,
                 const LaneStarts&) {}
 void laneWalk(const LaneGrid&, const LaneRays&, int, float, const LaneHits&) {}

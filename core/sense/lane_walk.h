@@ -62,6 +62,18 @@ struct LaneStarts {
   float *nextX, *nextY, *stepX, *stepY;
 };
 
+// a layout's rays as arrays (origin offsets in the robot frame, direction's cos and sin)
+struct LaneLayout {
+  const float *forward, *lateral, *rayCos, *raySin;
+  int count;
+};
+// the rays of robots [FROM, TO) (robot i at X[i], Y[i], heading cos and sin C[i], S[i]) as
+// castFan computes them, robot by robot, the layout's rays in lanes: origin OX, OY,
+// direction DX, DY and the robot's own key IGNORE, from entry 0; only where laneWalkSupported()
+void laneGeometry(const LaneLayout& layout, int from, int to, const float* x, const float* y,
+                  const float* c, const float* s, float* ox, float* oy, float* dx, float* dy,
+                  int32_t* ignore);
+
 // true when laneWalk can run here (built for x86-64 and the processor has AVX-512F)
 bool laneWalkSupported();
 // the walk starts of N rays from origins OX, OY and directions DX, DY (RayCaster's walkStart,

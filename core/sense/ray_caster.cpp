@@ -461,6 +461,14 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
   const LaneRays stream{ox, oy, dx, dy, ignore, cx, cy, sx, sy, nextX, nextY, stepX, stepY};
   const LaneHits hits{hitT, hitKey, nearWall};
   const LaneStarts starts{cx, cy, sx, sy, nextX, nextY, stepX, stepY};
+  // the layout as arrays (at most kStream rays, as checked below)
+  alignas(64) float forward[kStream], lateral[kStream];
+  const int layoutRays = std::min(count, kStream);
+  for (int k = 0; k < layoutRays; ++k) {
+    forward[k] = rays[k].forward;
+    lateral[k] = rays[k].lateral;
+  }
+  const LaneLayout layout{forward, lateral, rayCos, raySin, count};
   const int robotsPerStream = kStream / count;
   if (robotsPerStream == 0) {
     for (int i = begin; i < end; ++i) {
@@ -474,16 +482,7 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
     const int n = (to - from) * count;
     const size_t first = static_cast<size_t>(from - begin) * static_cast<size_t>(count);
     // the rays' origins and directions, robot by robot, as castFan's
-    for (int i = from, q = 0; i < to; ++i) {
-      for (int k = 0; k < count; ++k, ++q) {
-        const RaySpec& spec = rays[k];
-        ox[q] = x[i] + spec.forward * c[i] - spec.lateral * s[i];
-        oy[q] = y[i] + spec.forward * s[i] + spec.lateral * c[i];
-        dx[q] = c[i] * rayCos[k] - s[i] * raySin[k];
-        dy[q] = s[i] * rayCos[k] + c[i] * raySin[k];
-        ignore[q] = ignoredKey(i);
-      }
-    }
+    laneGeometry(layout, from, to, x, y, c, s, ox, oy, dx, dy, ignore);
     // and their walks' starts (walkStart's, sixteen at a time)
     laneStarts(grid.cellSize(), 1.0f / grid.cellSize(), grid.nx(), grid.ny(), ox, oy, dx, dy, n,
                starts);
