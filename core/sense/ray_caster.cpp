@@ -426,15 +426,16 @@ SWARMSIM_FAN_CLONES void RayCaster::castFan(const RayScene& scene, float x, floa
 void RayCaster::castFans(const RayScene& scene, int begin, int end, const float* x, const float* y,
                          const float* c, const float* s, const RaySpec* rays, const float* rayCos,
                          const float* raySin, int count, float range, RayHit* out) const {
-  if (scene.grid == nullptr || count <= 0 || !laneWalkSupported()) {
+  // the rays in streams of whole fans, up to kStream rays, each ray's geometry and walk start
+  // as castFan's; robot by robot without a grid, without AVX-512, or for a fan over kStream
+  constexpr int kStream = 512;
+  if (scene.grid == nullptr || count <= 0 || count > kStream || !laneWalkSupported()) {
     for (int i = begin; i < end; ++i) {
       castFan(scene, x[i], y[i], c[i], s[i], rays, rayCos, raySin, count, range, i,
               out + static_cast<size_t>(i - begin) * static_cast<size_t>(count));
     }
     return;
   }
-  // the rays in streams of up to kStream, each ray's geometry and walk start as castFan's
-  constexpr int kStream = 512;
   constexpr int kSlots = kStream + kLaneWalkPad;
   alignas(64) float ox[kSlots], oy[kSlots], dx[kSlots], dy[kSlots];
   alignas(64) float nextX[kSlots], nextY[kSlots], stepX[kSlots], stepY[kSlots];
@@ -461,22 +462,14 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
   const LaneRays stream{ox, oy, dx, dy, ignore, cx, cy, sx, sy, nextX, nextY, stepX, stepY};
   const LaneHits hits{hitT, hitKey, nearWall};
   const LaneStarts starts{cx, cy, sx, sy, nextX, nextY, stepX, stepY};
-  // the layout as arrays (at most kStream rays, as checked below)
+  // the layout as arrays
   alignas(64) float forward[kStream], lateral[kStream];
-  const int layoutRays = std::min(count, kStream);
-  for (int k = 0; k < layoutRays; ++k) {
+  for (int k = 0; k < count; ++k) {
     forward[k] = rays[k].forward;
     lateral[k] = rays[k].lateral;
   }
   const LaneLayout layout{forward, lateral, rayCos, raySin, count};
   const int robotsPerStream = kStream / count;
-  if (robotsPerStream == 0) {
-    for (int i = begin; i < end; ++i) {
-      castFan(scene, x[i], y[i], c[i], s[i], rays, rayCos, raySin, count, range, i,
-              out + static_cast<size_t>(i - begin) * static_cast<size_t>(count));
-    }
-    return;
-  }
   for (int from = begin; from < end; from += robotsPerStream) {
     const int to = std::min(end, from + robotsPerStream);
     const int n = (to - from) * count;

@@ -56,7 +56,7 @@ class RayCaster {
   // the fans of robots [BEGIN, END) of the scene, robot i at (X[i], Y[i]) with heading cos and
   // sin (C[i], S[i]), skipping itself: its COUNT rays into OUT[(i - BEGIN) * COUNT ...], each
   // exactly as castFan() gives it. With a grid, on a processor with AVX-512, the rays' grid
-  // walks run four at a time (laneWalk); else robot by robot.
+  // walks run in lanes, two flights of sixteen rays (laneWalk); else robot by robot.
   void castFans(const RayScene& scene, int begin, int end, const float* x, const float* y,
                 const float* c, const float* s, const RaySpec* rays, const float* rayCos,
                 const float* raySin, int count, float range, RayHit* out) const;
