@@ -37,14 +37,14 @@ struct Fans {
     for (size_t i = 0; i < world.robotX.size(); ++i) {
       x.push_back(world.robotX[i]);
       y.push_back(world.robotY[i]);
-      // some headings along the axes, so that some rays have a direction component of 0
-      const double h = rightAngles && i % 3 == 0
-                           ? static_cast<double>(i % 4) * std::numbers::pi / 2.0
-                           : rng.uniform() * 2.0 * std::numbers::pi;
-      c.push_back(i % 3 == 0 && rightAngles ? std::round(static_cast<float>(std::cos(h)))
-                                            : static_cast<float>(std::cos(h)));
-      s.push_back(i % 3 == 0 && rightAngles ? std::round(static_cast<float>(std::sin(h)))
-                                            : static_cast<float>(std::sin(h)));
+      // some headings along the axes (cos and sin exactly 0 or +-1), so that some rays have a
+      // direction component of 0
+      const bool alongAxis = rightAngles && i % 3 == 0;
+      const double h = alongAxis ? static_cast<double>(i % 4) * std::numbers::pi / 2.0
+                                 : rng.uniform() * 2.0 * std::numbers::pi;
+      const float cosine = static_cast<float>(std::cos(h)), sine = static_cast<float>(std::sin(h));
+      c.push_back(alongAxis ? std::round(cosine) : cosine);
+      s.push_back(alongAxis ? std::round(sine) : sine);
     }
   }
   int count() const { return static_cast<int>(rays.size()); }
