@@ -45,64 +45,70 @@ void ElmanNetwork::resetContext() {
 
 namespace {
 
-// four doubles as one vector (GCC/Clang vector extension): one AVX register, or two SSE
-// registers on the baseline target. Plain IEEE arithmetic per lane and no fused multiply-add
-// (the build passes -ffp-contract=off), so both targets give the same bits.
+// four and eight doubles as one vector (GCC/Clang vector extension): one AVX-512 register, two
+// AVX registers or four SSE registers, whichever target the clone is built for. Plain IEEE
+// arithmetic per lane and no fused multiply-add (the build passes -ffp-contract=off), so every
+// target gives the same bits.
 using Quad = double __attribute__((vector_size(32)));
 using QuadBits = int64_t __attribute__((vector_size(32)));
-// a Quad from and to any double's address (the context starts at column 17); memcpy, because
+using Oct = double __attribute__((vector_size(64)));
+using OctBits = int64_t __attribute__((vector_size(64)));
+// a vector from and to any double's address (the context starts at column 17); memcpy, because
 // clang emits aligned moves through a pointer to an under-aligned vector type
-[[gnu::always_inline]] inline void loadQuad(const double* from, Quad& to) {
+template <class V>
+[[gnu::always_inline]] inline void loadVector(const double* from, V& to) {
   __builtin_memcpy(&to, from, sizeof to);
 }
-[[gnu::always_inline]] inline void storeQuad(const Quad& from, double* to) {
+template <class V>
+[[gnu::always_inline]] inline void storeVector(const V& from, double* to) {
   __builtin_memcpy(to, &from, sizeof from);
+}
+// the low and high four lanes of an Oct
+[[gnu::always_inline]] inline Quad lowHalf(const Oct& v) {
+  return Quad{v[0], v[1], v[2], v[3]};
+}
+[[gnu::always_inline]] inline Quad highHalf(const Oct& v) {
+  return Quad{v[4], v[5], v[6], v[7]};
 }
 
 // the 16-unit network step. A hidden unit's sum is (inputs and bias) + (context), each part
 // added in genome order, exactly as the reference does; the two parts are independent chains
-// the processor overlaps. The sums (4 vectors per part) stay in registers while the columns
-// stream past. The two outputs are summed four lanes at a time and then across the lanes (an
-// order the reference does not share; outputs are not fed back, so that difference stays
-// ~1e-16). Built for AVX2 and for the x86-64 baseline, picked when the plugin loads.
-__attribute__((target_clones("avx2", "default"))) void step16(
+// the processor overlaps. The sums (2 vectors of 8 per part) stay in registers while the
+// columns stream past. The two outputs are summed four lanes at a time and then across the
+// lanes (an order the reference does not share; outputs are not fed back, so that difference
+// stays ~1e-16). Built for AVX-512, AVX2 and the x86-64 baseline, picked when the plugin loads.
+__attribute__((target_clones("avx512f", "avx2", "default"))) void step16(
     const double* __restrict hiddenColumns, const double* __restrict outputWeights,
     double* __restrict column, int inputs, int outputs, double* __restrict result) {
   const int fed = inputs + 1;  // the inputs and the bias
   const int columns = fed + 16;
-  // (the four sums as named values, not an array: the compiler keeps them in registers
-  // instead of zeroing a copy on the stack)
-  Quad fed0 = {}, fed1 = {}, fed2 = {}, fed3 = {};
+  // (the sums as named values, not an array: the compiler keeps them in registers instead of
+  // zeroing a copy on the stack)
+  Oct fed0 = {}, fed1 = {};
   for (int j = 0; j < fed; ++j, hiddenColumns += 16) {
     const double value = column[j];
-    Quad w0, w1, w2, w3;
-    loadQuad(hiddenColumns, w0);
-    loadQuad(hiddenColumns + 4, w1);
-    loadQuad(hiddenColumns + 8, w2);
-    loadQuad(hiddenColumns + 12, w3);
+    Oct w0, w1;
+    loadVector(hiddenColumns, w0);
+    loadVector(hiddenColumns + 8, w1);
     fed0 += w0 * value;
     fed1 += w1 * value;
-    fed2 += w2 * value;
-    fed3 += w3 * value;
   }
-  const Quad fedSums[4] = {fed0, fed1, fed2, fed3};
-  Quad contextSums[4] = {};
+  Oct context0 = {}, context1 = {};
   for (int j = fed; j < columns; ++j, hiddenColumns += 16) {
     const double value = column[j];
-    for (int k = 0; k < 4; ++k) {
-      Quad weights;
-      loadQuad(hiddenColumns + 4 * k, weights);
-      contextSums[k] += weights * value;
-    }
+    Oct w0, w1;
+    loadVector(hiddenColumns, w0);
+    loadVector(hiddenColumns + 8, w1);
+    context0 += w0 * value;
+    context1 += w1 * value;
   }
-  Quad sums[4];
-  for (int k = 0; k < 4; ++k) sums[k] = fedSums[k] + contextSums[k];
-  // the new hidden activations overwrite the context (all four computed, then stored)
-  Quad hidden[4];
-  for (int k = 0; k < 4; ++k) tanhInto<Quad, QuadBits>(sums[k], hidden[k]);
-  for (int k = 0; k < 4; ++k) {
-    storeQuad(hidden[k], column + inputs + 1 + 4 * k);
-  }
+  // the new hidden activations overwrite the context (both halves computed, then stored)
+  Oct hidden0, hidden1;
+  tanhInto<Oct, OctBits>(fed0 + context0, hidden0);
+  tanhInto<Oct, OctBits>(fed1 + context1, hidden1);
+  storeVector(hidden0, column + inputs + 1);
+  storeVector(hidden1, column + inputs + 1 + 8);
+  const Quad hidden[4] = {lowHalf(hidden0), highHalf(hidden0), lowHalf(hidden1), highHalf(hidden1)};
   // each output: four partial sums over the hidden units, added up, plus the bias; then the
   // activations of up to four outputs at once (the same operations per lane as activation())
   for (int first = 0; first < outputs; first += 4) {
@@ -112,7 +118,7 @@ __attribute__((target_clones("avx2", "default"))) void step16(
       Quad partial = {};
       for (int k = 0; k < 4; ++k) {
         Quad weights;
-        loadQuad(outputWeights + 4 * k, weights);
+        loadVector(outputWeights + 4 * k, weights);
         partial += weights * hidden[k];
       }
       sums4[o] = ((partial[0] + partial[1]) + (partial[2] + partial[3])) + outputWeights[16];
