@@ -1,25 +1,11 @@
 // lane_walk.cpp — sixteen ray walks in one set of 16-lane vectors (AVX-512), two sets in flight.
 #include "sense/lane_walk.h"
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define SWARMSIM_LANE_WALK 1
-#include <immintrin.h>
-// (GCC 12's AVX-512 intrinsics start from _mm512_undefined_*(), which its uninitialised-use
-// warnings flag at every call)
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#endif
+#include "sense/lane_target.h"
 
 namespace swarmsim {
 
 #if defined(SWARMSIM_LANE_WALK)
-
-// (every function here is compiled for AVX-512F alone and called only after the processor
-// said it has it; nothing here is inline code shared with the rest of the program)
-#define SWARMSIM_AVX512 __attribute__((target("avx512f")))
-#define SWARMSIM_AVX512_INLINE __attribute__((target("avx512f"), always_inline)) inline
 
 bool laneWalkSupported() {
   static const bool supported = __builtin_cpu_supports("avx512f");
@@ -351,6 +337,10 @@ void laneGeometry(const LaneLayout&, int, int, const float*, const float*, const
 void laneStarts(float, float, int, int, const float*, const float*, const float*, const float*, int,
                 const LaneStarts&) {}
 void laneWalk(const LaneGrid&, const LaneRays&, int, float, const LaneHits&) {}
+int laneFinish(const LaneWalls&, const float*, const float*, const float*, const float*,
+               const LaneHits&, const int32_t*, int, RayHit*, int32_t*) {
+  return 0;
+}
 
 #endif
 

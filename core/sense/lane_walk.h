@@ -12,7 +12,9 @@
 
 #include <cstdint>
 
+#include "swarmsim/sensors.h"
 #include "world/ray_grid.h"
+#include "world/wall_boxes.h"
 
 namespace swarmsim {
 
@@ -83,5 +85,25 @@ void laneStarts(float cell, float inverse, int nx, int ny, const float* ox, cons
                 const float* dx, const float* dy, int n, const LaneStarts& out);
 // walks the N rays of RAYS through GRID up to RANGE into OUT; only where laneWalkSupported()
 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n, float range, const LaneHits& out);
+
+// the walls as laneFinish reads them: the arena's block map (RayCaster::finish's gate: a ray
+// whose segment lies in a disc around its midpoint that the map clears meets no wall) and its
+// wall boxes (WallBoxes::cast), when it has them
+struct LaneWalls {
+  const float* blockClearance;  // per block of 1 << blockShift px, row-major, blocksX a row
+  int blocksX, blockShift;
+  float width, height;          // the image's
+  float margin;                 // px the block map must clear beyond the segment's half
+  const WallBoxes::Box* boxes;  // nullptr: the arena's walls must be marched
+  int boxCount;
+};
+// the readings OUT of the N rays from OX, OY along DX, DY whose nearest discs laneWalk left in
+// HITS: RayCaster::finish's, sixteen rays at a time, token types from TOKENTYPE. A ray whose
+// walls the gate does not clear meets the nearest wall box up to its disc; without boxes its
+// number is listed in MARCH instead (room for N), its reading left at its disc's for the
+// caller to march. Returns how many were listed; only where laneWalkSupported()
+int laneFinish(const LaneWalls& walls, const float* ox, const float* oy, const float* dx,
+               const float* dy, const LaneHits& hits, const int32_t* tokenType, int n, RayHit* out,
+               int32_t* march);
 
 }  // namespace swarmsim

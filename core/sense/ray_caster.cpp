@@ -415,6 +415,17 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
     lateral[k] = rays[k].lateral;
   }
   const LaneLayout layout{forward, lateral, rayCos, raySin, count};
+  // the walls as RayCaster::finish reads them
+  const WallBoxes& boxes = arena_.wallBoxes();
+  const LaneWalls walls{arena_.blockClearanceMap(),
+                        arena_.blocksX(),
+                        Arena::kBlockShift,
+                        static_cast<float>(arena_.width()),
+                        static_cast<float>(arena_.height()),
+                        static_cast<float>(kWallCellMargin),
+                        boxes.usable() ? boxes.boxes().data() : nullptr,
+                        static_cast<int>(boxes.boxes().size())};
+  alignas(64) int32_t march[kStream];
   const int robotsPerStream = kStream / count;
   for (int from = begin; from < end; from += robotsPerStream) {
     const int to = std::min(end, from + robotsPerStream);
@@ -434,15 +445,14 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
       nextX[q] = nextY[q] = stepX[q] = stepY[q] = kInf;
     }
     laneWalk(lanes, stream, n, range, hits);
-    // the walls up to each ray's nearest disc, and the readings
-    for (int q = 0; q < n; ++q) {
-      // (kNothingKey is rank 3, the rank of nothing, with index -1; as selects, not a branch:
-      // whether a ray hit a disc is a coin flip)
-      Nearest best{hitT[q]};
-      best.rank = RayGrid::rankOf(hitKey[q]);
-      best.index = hitKey[q] == kNothingKey ? -1 : RayGrid::indexOf(hitKey[q]);
-      out[first + static_cast<size_t>(q)] =
-          finish(scene, ox[q], oy[q], dx[q], dy[q], best, nearWall[q] != 0);
+    // the walls up to each ray's nearest disc, and the readings (the rays the gate does not
+    // clear in an arena without wall boxes are marched here)
+    RayHit* readings = out + first;
+    const int marched = laneFinish(walls, ox, oy, dx, dy, hits, scene.tokenType, n, readings, march);
+    for (int k = 0; k < marched; ++k) {
+      const int q = march[k];
+      const float wallT = marchWalls(ox[q], oy[q], dx[q], dy[q], readings[q].distance);
+      if (wallT >= 0) readings[q] = RayHit{wallT, HitKind::Wall, -1, -1};
     }
   }
 }

@@ -68,6 +68,8 @@ class Arena {
     return blockClearance_[(static_cast<int>(y) >> kBlockShift) * blocksX_ +
                            (static_cast<int>(x) >> kBlockShift)];
   }
+  // blockClearance()'s map itself, per block, row-major with blocksX() per row
+  const float* blockClearanceMap() const { return blockClearance_.data(); }
   // the same per block of kBlockSize x kBlockSize pixels: the smallest step of its pixels (so
   // the free radius valid at every point of the block), row-major with blocksX() per row
   static constexpr int kBlockShift = 4;

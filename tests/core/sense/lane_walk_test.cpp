@@ -183,5 +183,37 @@ TEST(LaneWalk, RobotsInsideTheirNeighboursAndTokensUnderOrigins) {
   expectSameFans(arena, lone, loneFans, 196, 32);
 }
 
+// robots at the edges of ARENA (256 x 256), the first ray of the first four starting outside
+// the image: castFans is castFan, and those rays read a wall at 0
+void expectOutsideOriginsMatch(const Arena& arena) {
+  RandomWorld world(arena, 0, 0, 1, 32, 1);
+  world.robotX = {20, 236, 100, 128, 40};
+  world.robotY = {100, 50, 20, 236, 40};
+  world.grid.moveRobots(world.robotX.data(), world.robotY.data(), 5, world.robotRadius);
+  Fans fans("30,0,0; 0,0,0; 30,0,90; 10,0,-60; 30,5,180", world, 1, false);
+  fans.c = {-1, 1, 0, 0, -0.6f};
+  fans.s = {0, 0, -1, 1, -0.8f};
+  expectSameFans(arena, world, fans, 196, 32);
+  const RayCaster caster(arena, 196, 32);
+  std::vector<RayHit> out(static_cast<size_t>(5 * fans.count()));
+  caster.castFans(world.scene(), 0, 5, fans.x.data(), fans.y.data(), fans.c.data(), fans.s.data(),
+                  fans.rays.data(), fans.rayCos.data(), fans.raySin.data(), fans.count(), 196,
+                  out.data());
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ(out[static_cast<size_t>(i * fans.count())].kind, HitKind::Wall);
+    EXPECT_EQ(out[static_cast<size_t>(i * fans.count())].distance, 0.0f);
+  }
+}
+
+TEST(LaneWalk, OriginsOutsideTheImageMeetTheOutsideWall) {
+  // an arena without wall pixels (only the outside's boxes) and one whose edges are wall (no
+  // box outside), rays starting beyond the image or inside it, some along the axes
+  for (const Arena& arena : {Arena::fromWalls(256, 256, std::vector<uint8_t>(256 * 256, 0)),
+                             dataArena("arena_small.png", 256, 256)}) {
+    ASSERT_TRUE(arena.wallBoxes().usable());
+    expectOutsideOriginsMatch(arena);
+  }
+}
+
 }  // namespace
 }  // namespace swarmsim
