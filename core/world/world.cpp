@@ -2,10 +2,12 @@
 #include "world/world.h"
 
 #include <cmath>
-#include <numbers>
 #include <cstring>
 #include <limits>
+#include <numbers>
 #include <string>
+
+#include "world/heading_trig.h"
 
 namespace swarmsim {
 
@@ -44,12 +46,13 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   robots_.hits.resize(static_cast<size_t>(n) * rays);
   robots_.rng.reserve(n);
   for (int i = 0; i < n; ++i) robots_.rng.push_back(Rng::stream(seed, StreamKind::Robot, i));
+  // (the rays' angles to the heading as the headings: headingCosSin, the same on every machine)
   for (const RaySpec& ray : params.rays) {
-    const double a = ray.angleDeg * std::numbers::pi / 180.0;
-    rayCos_.push_back(static_cast<float>(std::cos(a)));
-    raySin_.push_back(static_cast<float>(std::sin(a)));
+    float c = 0, s = 0;
+    headingCosSin(ray.angleDeg, c, s);
+    rayCos_.push_back(c);
+    raySin_.push_back(s);
   }
-  trigHeading_.assign(n, std::numeric_limits<float>::quiet_NaN());
   cosHeading_.assign(n, 0.0f);
   sinHeading_.assign(n, 0.0f);
   oldX_.resize(n);

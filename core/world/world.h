@@ -73,8 +73,6 @@ class World {
 
  private:
   void placeRobots();
-  // cos and sin of robot I's heading, computed once per heading
-  void headingTrig(int i, float& c, float& s);
   void placeToken(int32_t index);
   bool tokenSpotFree(float x, float y) const;
 
@@ -91,8 +89,8 @@ class World {
   UniformGrid robotGrid_;  // robot centres: overlaps while moving
   // robot and live token discs in every cell they overlap: rays, consumption, placement
   RayGrid rayGrid_;
-  // per robot: the heading whose cos and sin are cached (NaN: none yet)
-  std::vector<float> trigHeading_, cosHeading_, sinHeading_;
+  // per robot: its heading's cos and sin (headingCosSin), written by sense and by move
+  std::vector<float> cosHeading_, sinHeading_;
   // per ray of the layout: cos and sin of its angle to the heading
   std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)

@@ -3,34 +3,15 @@
 #include <cmath>
 #include <numbers>
 
+#include "world/heading_trig.h"
 #include "world/world.h"
 
 namespace swarmsim {
 
-namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-}  // namespace
-
-void World::headingTrig(int i, float& c, float& s) {
-  const float heading = robots_.headingDeg[i];
-  if (trigHeading_[i] != heading) {
-    const double h = heading * kDegToRad;
-    cosHeading_[i] = static_cast<float>(std::cos(h));
-    sinHeading_[i] = static_cast<float>(std::sin(h));
-    trigHeading_[i] = heading;
-  }
-  c = cosHeading_[i];
-  s = sinHeading_[i];
-}
-
 void World::sense(int begin, int end) {
   // the robot frames: heading direction (c, s), lateral direction (-s, c)
-  for (int i = begin; i < end; ++i) {
-    float c = 0, s = 0;
-    headingTrig(i, c, s);
-  }
+  headingCosSin(robots_.headingDeg.data() + begin, end - begin, cosHeading_.data() + begin,
+                sinHeading_.data() + begin);
   const size_t rays = params_.rays.size();
   caster_.castFans(rayScene(), begin, end, robots_.x.data(), robots_.y.data(), cosHeading_.data(),
                    sinHeading_.data(), params_.rays.data(), rayCos_.data(), raySin_.data(),
@@ -42,25 +23,25 @@ void World::move() {
   const int n = params_.robotCount;
   const float r = params_.robotRadius;
   const float minDist2 = 4 * r * r;
-  // rotate, then propose the translated position; a move into a wall is refused outright
+  // rotate (into [0, 360); fmod, exact, only when the turn left that range)
   for (int i = 0; i < n; ++i) {
-    oldX_[i] = robots_.x[i];
-    oldY_[i] = robots_.y[i];
-    // (into [0, 360); fmod, exact, only when the turn left that range)
     float heading = robots_.headingDeg[i] + robots_.rotation[i];
     if (!(heading >= 0.0f && heading < 360.0f)) {
       heading = std::fmod(heading, 360.0f);
       if (heading < 0) heading += 360.0f;
     }
     robots_.headingDeg[i] = heading;
+  }
+  headingCosSin(robots_.headingDeg.data(), n, cosHeading_.data(), sinHeading_.data());
+  // then propose the translated position; a move into a wall is refused outright
+  for (int i = 0; i < n; ++i) {
+    oldX_[i] = robots_.x[i];
+    oldY_[i] = robots_.y[i];
     moved_[i] = 0;
     const float v = robots_.translation[i];
     if (v == 0) continue;
-    // (the heading's cos and sin, cached for the next sense phase)
-    float c = 0, s = 0;
-    headingTrig(i, c, s);
-    const float nx = robots_.x[i] + v * c;
-    const float ny = robots_.y[i] + v * s;
+    const float nx = robots_.x[i] + v * cosHeading_[i];
+    const float ny = robots_.y[i] + v * sinHeading_[i];
     if (!arena_.clearanceAtLeast(nx, ny, r)) continue;
     robots_.x[i] = nx;
     robots_.y[i] = ny;
