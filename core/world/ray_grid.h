@@ -73,6 +73,7 @@ class RayGrid {
     relayout(kInitialCapacity);
     where_[0].clear();
     where_[1].clear();
+    robotSlots_.clear();
   }
 
   int nx() const { return cells_.nx; }
@@ -163,7 +164,17 @@ class RayGrid {
       Entry& at = where_[0][static_cast<size_t>(i)];
       if (at.x == x[i] && at.y == y[i]) continue;
       if (sameCells(at.x, at.y, x[i], y[i], r)) {
-        forCells(x[i], y[i], r, [&](int c) { update(c, key, x[i], y[i]); });
+        // (where the robot sits in its cells is known, unless it spans more than kSlots)
+        const RobotSlots& slots = robotSlots_[static_cast<size_t>(i)];
+        if (slots.count >= 0) {
+          for (int k = 0; k < slots.count; ++k) {
+            Group& g = groupOf(slots.cell[k], slots.lane[k]);
+            g.x[slots.lane[k] % kLanes] = x[i];
+            g.y[slots.lane[k] % kLanes] = y[i];
+          }
+        } else {
+          forCells(x[i], y[i], r, [&](int c) { update(c, key, x[i], y[i]); });
+        }
         at.x = x[i];
         at.y = y[i];
       } else {
@@ -234,6 +245,7 @@ class RayGrid {
   }
   void add(int c, const Entry& e) {
     if (count_[c] == capacity_) relayout(capacity_ + 2 * kLanes);
+    if (rankOf(e.key) == kRobotRank) slotsOf(e.key).add(c, count_[c]);
     set(c, count_[c]++, e);
   }
   // the lane of cell C holding key K (which it holds), four keys at a time
@@ -253,18 +265,49 @@ class RayGrid {
     return lane;
 #endif
   }
-  // the last disc of the cell fills the hole
+  // the last disc of the cell fills the hole (a robot moved so is told its new lane)
   void drop(int c, int32_t k) {
     const int last = --count_[c];
     const int lane = laneOf(c, k);
-    set(c, lane, get(c, last));
+    const Entry moved = get(c, last);
+    set(c, lane, moved);
     set(c, last, kEmpty);
+    if (rankOf(k) == kRobotRank) slotsOf(k).count = 0;  // (remove() drops it from all its cells)
+    if (lane != last && rankOf(moved.key) == kRobotRank) slotsOf(moved.key).moved(c, last, lane);
   }
   void update(int c, int32_t k, float px, float py) {
     const int lane = laneOf(c, k);
     Group& g = groupOf(c, lane);
     g.x[lane % kLanes] = px;
     g.y[lane % kLanes] = py;
+  }
+
+  // where a robot sits: up to kSlots (cell, lane) pairs, one per cell of its box; count -1 when
+  // the box spans more cells (then its lanes are searched). Lanes survive relayout().
+  struct RobotSlots {
+    static constexpr int kSlots = 4;
+    int32_t cell[kSlots], lane[kSlots];
+    int count = 0;
+    void add(int c, int l) {
+      if (count < 0) return;
+      if (count == kSlots) {
+        count = -1;
+        return;
+      }
+      cell[count] = c;
+      lane[count] = l;
+      ++count;
+    }
+    void moved(int c, int from, int to) {
+      for (int k = 0; k < count; ++k) {
+        if (cell[k] == c && lane[k] == from) lane[k] = to;
+      }
+    }
+  };
+  RobotSlots& slotsOf(int32_t key) {
+    const size_t i = static_cast<size_t>(indexOf(key));
+    if (i >= robotSlots_.size()) robotSlots_.resize(i + 1);
+    return robotSlots_[i];
   }
 
   static constexpr Entry kEmpty{std::numeric_limits<float>::quiet_NaN(),
@@ -275,7 +318,8 @@ class RayGrid {
   std::vector<int> count_;  // discs in each cell
   // cell c: capacity_ / kLanes groups from groupBase(c)
   std::vector<Group> groups_;
-  std::vector<Entry> where_[2];  // robots, tokens: where each was inserted
+  std::vector<Entry> where_[2];         // robots, tokens: where each was inserted
+  std::vector<RobotSlots> robotSlots_;  // per robot index
 };
 
 }  // namespace swarmsim

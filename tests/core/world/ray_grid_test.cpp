@@ -55,9 +55,11 @@ TEST(RayGrid, ADiscIsInEveryCellItsBoxOverlapsWithItsRadius) {
   EXPECT_TRUE(keysOf(grid, 1).empty());
 }
 
-TEST(RayGrid, MatchesABruteForceModelThroughGrowthRemovalsAndMoves) {
-  // many discs in few cells: every cell overflows its first capacity several times
-  const float size = 200, cellSize = 50, tokenR = 4, robotR = 16;
+// many discs in few cells of side CELLSIZE (every cell overflows its first capacity several
+// times), tokens coming and going and robots moving for 400 steps, then every cell compared
+// with a brute-force model
+void expectModelThroughGrowthRemovalsAndMoves(float cellSize) {
+  const float size = 200, tokenR = 4, robotR = 16;
   RayGrid grid(size, size, cellSize);
   Rng rng(12);
   std::map<int32_t, std::pair<float, float>> live;  // key -> centre
@@ -114,6 +116,15 @@ TEST(RayGrid, MatchesABruteForceModelThroughGrowthRemovalsAndMoves) {
         EXPECT_EQ(cell.y(lane), all[cell.key(lane)].second);
       }
     }
+  }
+}
+
+TEST(RayGrid, MatchesABruteForceModelThroughGrowthRemovalsAndMoves) {
+  // 50 px cells: a robot in one to four cells, its lanes remembered; 12 px cells: a robot in
+  // up to 16, more than the lanes remembered (its lanes are searched)
+  for (const float cellSize : {50.0f, 12.0f}) {
+    SCOPED_TRACE(cellSize);
+    expectModelThroughGrowthRemovalsAndMoves(cellSize);
   }
 }
 
