@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "world/heading_trig.h"
+#include "world/robot_overlap.h"
 #include "world/world.h"
 
 namespace swarmsim {
@@ -49,23 +50,29 @@ void World::move() {
   }
   // robots that now overlap another robot go back, in rounds, until nobody overlaps: a round
   // decides from one snapshot, so the outcome does not depend on robot order. The first round
-  // checks every robot that moved; a later one only the moved robots near a place a robot just
-  // went back to (nothing changed around the others)
-  robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
+  // checks every robot that moved; a later one the moved robots near a place a robot just went
+  // back to (nothing changed around the others). A small swarm is tested robot against robot,
+  // and a later round simply checks every moved robot again (the others find nothing new)
+  const bool pairwise = n <= pairwiseOverlapRobots_;
+  if (!pairwise) robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
+  const auto overlaps = [&](int i) {
+    if (pairwise) return overlapsAnyRobot(robots_.x.data(), robots_.y.data(), n, i, minDist2);
+    const float x = robots_.x[i], y = robots_.y[i];
+    bool any = false;
+    robotGrid_.forEachCandidate(x, y, 2 * r, [&](int32_t j) {
+      if (j == i) return;
+      const float dx = robots_.x[j] - x, dy = robots_.y[j] - y;
+      if (dx * dx + dy * dy < minDist2) any = true;
+    });
+    return any;
+  };
   for (int i = 0; i < n; ++i) check_[i] = moved_[i];
   for (;;) {
     reverted_.clear();
     for (int i = 0; i < n; ++i) {
       if (!check_[i]) continue;
       check_[i] = 0;
-      const float x = robots_.x[i], y = robots_.y[i];
-      bool overlaps = false;
-      robotGrid_.forEachCandidate(x, y, 2 * r, [&](int32_t j) {
-        if (j == i) return;
-        const float dx = robots_.x[j] - x, dy = robots_.y[j] - y;
-        if (dx * dx + dy * dy < minDist2) overlaps = true;
-      });
-      if (overlaps) reverted_.push_back(i);
+      if (overlaps(i)) reverted_.push_back(i);
     }
     if (reverted_.empty()) break;
     // back where they were, then the moved robots near those places are checked again
@@ -73,8 +80,13 @@ void World::move() {
       robots_.x[i] = oldX_[i];
       robots_.y[i] = oldY_[i];
       moved_[i] = 0;
+      if (pairwise) continue;
       robotGrid_.remove(i);
       robotGrid_.insert(i, oldX_[i], oldY_[i]);
+    }
+    if (pairwise) {
+      for (int j = 0; j < n; ++j) check_[j] = moved_[j];
+      continue;
     }
     for (const int i : reverted_) {
       robotGrid_.forEachCandidate(oldX_[i], oldY_[i], 2 * r, [&](int32_t j) {

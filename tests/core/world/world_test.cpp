@@ -11,7 +11,9 @@
 namespace swarmsim {
 namespace {
 
-float distance(float ax, float ay, float bx, float by) { return std::hypot(ax - bx, ay - by); }
+float distance(float ax, float ay, float bx, float by) {
+  return std::hypot(ax - bx, ay - by);
+}
 
 // no two robots overlap and no robot touches a wall
 void expectNoOverlap(const World& w) {
@@ -74,6 +76,36 @@ TEST(World, RobotsNeverOverlapAfter10000RandomSteps) {
     w.advance();
     if (it % 500 == 0 || it == 9999) expectNoOverlap(w);
   }
+}
+
+TEST(World, PairwiseAndGridOverlapTestsMoveTheSame) {
+  // the same crowded world moved with robot-against-robot tests and with the grid: the same
+  // state after every step (reverts included: 40 robots in a 400 px box collide all the time)
+  const Arena arena = test::walledSquare(400, 4);
+  WorldParams p = test::smallParams(400, 40, 0);
+  World pairwise(p, arena, 4), grid(p, arena, 4);
+  grid.setPairwiseOverlapRobots(0);
+  Rng rng(17);
+  int blocked = 0;
+  for (int it = 0; it < 1500; ++it) {
+    for (int i = 0; i < p.robotCount; ++i) {
+      const float v = static_cast<float>(rng.uniform(-2.0, 2.0));
+      const float w = static_cast<float>(rng.uniform(-30.0, 30.0));
+      pairwise.robots().translation[i] = grid.robots().translation[i] = v;
+      pairwise.robots().rotation[i] = grid.robots().rotation[i] = w;
+    }
+    const std::vector<float> before = pairwise.robots().x;
+    pairwise.move();
+    grid.move();
+    for (int i = 0; i < p.robotCount; ++i) {
+      blocked += pairwise.robots().x[i] == before[i] ? 1 : 0;
+    }
+    ASSERT_EQ(pairwise.stateHash(), grid.stateHash()) << "iteration " << it;
+    pairwise.advance();
+    grid.advance();
+  }
+  expectNoOverlap(pairwise);
+  EXPECT_GT(blocked, 1500);  // robots stopped by others or walls many times
 }
 
 TEST(World, CrowdedRobotsStayApart) {
