@@ -15,7 +15,7 @@
 #include "world/arena.h"
 #include "world/grid.h"
 #include "world/ray_grid.h"
-#include "world/robot_overlap.h"
+#include "world/robot_proximity.h"
 
 namespace swarmsim {
 
@@ -72,7 +72,7 @@ class World {
   // FNV-1a over the whole mutable state, for determinism tests
   uint64_t stateHash() const;
   // swarms up to this size test overlaps robot against robot, larger ones through a grid
-  // (kPairwiseOverlapRobots; the same moves either way, which the tests check by changing it)
+  // (kPairwiseRobots; the same moves either way, which the tests check by changing it)
   void setPairwiseOverlapRobots(int robots) { pairwiseOverlapRobots_ = robots; }
 
  private:
@@ -91,7 +91,7 @@ class World {
   std::vector<int> liveByType_;
   std::deque<PendingRespawn> respawns_;
   UniformGrid robotGrid_;  // robot centres: overlaps while moving
-  int pairwiseOverlapRobots_ = kPairwiseOverlapRobots;
+  int pairwiseOverlapRobots_ = kPairwiseRobots;
   // robot and live token discs in every cell they overlap: rays, consumption, placement
   RayGrid rayGrid_;
   // per robot: its heading's cos and sin (headingCosSin), written by sense and by move

@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "world/heading_trig.h"
-#include "world/robot_overlap.h"
+#include "world/robot_proximity.h"
 #include "world/world.h"
 
 namespace swarmsim {
@@ -52,7 +52,7 @@ void World::move() {
   // decides from one snapshot, so the outcome does not depend on robot order. The first round
   // checks every robot that moved; a later one the moved robots near a place a robot just went
   // back to (nothing changed around the others). A small swarm is tested robot against robot,
-  // and a later round simply checks every moved robot again (the others find nothing new)
+  // and a later round checks the moved robots that overlap a place a robot went back to
   const bool pairwise = n <= pairwiseOverlapRobots_;
   if (!pairwise) robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
   const auto overlaps = [&](int i) {
@@ -85,7 +85,14 @@ void World::move() {
       robotGrid_.insert(i, oldX_[i], oldY_[i]);
     }
     if (pairwise) {
-      for (int j = 0; j < n; ++j) check_[j] = moved_[j];
+      // (the moved robots that overlap a place a robot went back to)
+      for (const int i : reverted_) {
+        const float x = oldX_[i], y = oldY_[i];
+        for (int j = 0; j < n; ++j) {
+          const float dx = robots_.x[j] - x, dy = robots_.y[j] - y;
+          check_[j] |= static_cast<uint8_t>(moved_[j] & (dx * dx + dy * dy < minDist2 ? 1 : 0));
+        }
+      }
       continue;
     }
     for (const int i : reverted_) {

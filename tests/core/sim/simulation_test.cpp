@@ -51,9 +51,13 @@ uint64_t runWander(int64_t iterations, std::vector<std::string> overrides) {
 
 // a wander simulation of config/wander.properties without snapshots or CSV, ready to start
 struct WanderSim {
+  explicit WanderSim(int robotCount = 100) : robots(robotCount) {}
+  int robots;
   PluginRegistry registry{{SWARMSIM_PLUGIN_DIR}};
-  Experiment experiment = loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties",
-                                         {"gSnapshots=false", "gWanderCsv=false"}, registry);
+  Experiment experiment = loadExperiment(
+      SWARMSIM_SOURCE_DIR "/config/wander.properties",
+      {"gSnapshots=false", "gWanderCsv=false", "gInitialNumberOfRobots=" + std::to_string(robots)},
+      registry);
   Arena arena = Arena::load(experiment.params.environmentImage, experiment.params.width,
                             experiment.params.height);
   TempDir dir;
@@ -96,18 +100,22 @@ TEST(Simulation, ThreadCountDoesNotChangeTheResult) {
 }
 
 TEST(Simulation, NeighboursMatchBruteForceAtAnyRadius) {
-  WanderSim w;
-  Simulation& sim = w.sim;
-  sim.start();
-  std::vector<int> got;
-  for (int it = 0; it < 300; ++it) {
-    sim.step();
-    if (it % 100 != 0) continue;
-    // the radii alternate so the grid is rebuilt for each
-    for (float radius : {128.0f, 40.0f, 300.0f}) {
-      for (int i = 0; i < sim.robotCount(); ++i) {
-        sim.neighbors(i, radius, got);
-        ASSERT_EQ(got, bruteNeighbours(sim, i, radius)) << "robot " << i << " radius " << radius;
+  // 100 robots (tested robot against robot) and 300 (through the grid, whose cells are
+  // rebuilt for each radius)
+  for (const int robots : {100, 300}) {
+    WanderSim w(robots);
+    Simulation& sim = w.sim;
+    sim.start();
+    std::vector<int> got;
+    for (int it = 0; it < 300; ++it) {
+      sim.step();
+      if (it % 100 != 0) continue;
+      for (float radius : {128.0f, 40.0f, 300.0f}) {
+        for (int i = 0; i < sim.robotCount(); ++i) {
+          sim.neighbors(i, radius, got);
+          ASSERT_EQ(got, bruteNeighbours(sim, i, radius))
+              << robots << " robots, robot " << i << " radius " << radius;
+        }
       }
     }
   }

@@ -1,0 +1,125 @@
+// robot_proximity.cpp — one robot against all others, sixteen at a time or one by one.
+#include "world/robot_proximity.h"
+
+#include <algorithm>
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define SWARMSIM_PROXIMITY_AVX512 1
+// (GCC 12's AVX-512 intrinsics start from _mm512_undefined_*(), which its uninitialised-use
+// warnings flag at every call)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#endif
+
+namespace swarmsim {
+
+namespace {
+
+bool overlapsScalar(const float* x, const float* y, int n, int i, float minDist2) {
+  const float px = x[i], py = y[i];
+  bool any = false;
+  for (int j = 0; j < n; ++j) {
+    const float dx = x[j] - px, dy = y[j] - py;
+    any |= j != i && dx * dx + dy * dy < minDist2;
+  }
+  return any;
+}
+
+int withinScalar(const float* x, const float* y, int n, int i, float radius2, int32_t* out) {
+  const float px = x[i], py = y[i];
+  int found = 0;
+  for (int j = 0; j < n; ++j) {
+    const float dx = x[j] - px, dy = y[j] - py;
+    out[found] = j;
+    found += j != i && dx * dx + dy * dy <= radius2 ? 1 : 0;
+  }
+  return found;
+}
+
+#if defined(SWARMSIM_PROXIMITY_AVX512)
+// (compiled for AVX-512F alone, called only where the processor has it)
+#define SWARMSIM_AVX512 __attribute__((target("avx512f")))
+#define SWARMSIM_AVX512_INLINE __attribute__((target("avx512f"), always_inline)) inline
+
+// the robots J..J+15 (those below N) other than I, as a mask, their squared distances in D2
+SWARMSIM_AVX512_INLINE __mmask16 othersFrom(const float* x, const float* y, int n, int i, int j,
+                                            __m512 px, __m512 py, __m512& d2) {
+  const __m512i lanes = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+  const __mmask16 m =
+      n - j >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << (n - j)) - 1u);
+  const __m512 dx = _mm512_sub_ps(_mm512_maskz_loadu_ps(m, x + j), px);
+  const __m512 dy = _mm512_sub_ps(_mm512_maskz_loadu_ps(m, y + j), py);
+  d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
+  return static_cast<__mmask16>(
+      m & ~_mm512_cmpeq_epi32_mask(_mm512_add_epi32(lanes, _mm512_set1_epi32(j)),
+                                   _mm512_set1_epi32(i)));
+}
+
+SWARMSIM_AVX512 bool overlapsAvx512(const float* x, const float* y, int n, int i, float minDist2) {
+  const __m512 px = _mm512_set1_ps(x[i]), py = _mm512_set1_ps(y[i]);
+  const __m512 limit = _mm512_set1_ps(minDist2);
+  __mmask16 any = 0;
+  for (int j = 0; j < n; j += 16) {
+    __m512 d2;
+    const __mmask16 others = othersFrom(x, y, n, i, j, px, py, d2);
+    any = static_cast<__mmask16>(any | _mm512_mask_cmp_ps_mask(others, d2, limit, _CMP_LT_OQ));
+  }
+  return any != 0;
+}
+
+SWARMSIM_AVX512 int withinAvx512(const float* x, const float* y, int n, int i, float radius2,
+                                 int32_t* out) {
+  const __m512 px = _mm512_set1_ps(x[i]), py = _mm512_set1_ps(y[i]);
+  const __m512 limit = _mm512_set1_ps(radius2);
+  const __m512i lanes = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+  // the masks of sixteen robots at a time first (independent of each other), then the
+  // robots' numbers packed in ascending order in a register and stored (a compressing store
+  // to memory is slow on some processors)
+  // (kBlocks vectors of robots at a time)
+  constexpr int kBlocks = 16;
+  int found = 0;
+  for (int first = 0; first < n; first += 16 * kBlocks) {
+    __mmask16 near[kBlocks];
+    const int blocks = std::min(kBlocks, (n - first + 15) / 16);
+    for (int b = 0; b < blocks; ++b) {
+      __m512 d2;
+      const __mmask16 others = othersFrom(x, y, n, i, first + 16 * b, px, py, d2);
+      near[b] = _mm512_mask_cmp_ps_mask(others, d2, limit, _CMP_LE_OQ);
+    }
+    for (int b = 0; b < blocks; ++b) {
+      const int count = __builtin_popcount(near[b]);
+      const __m512i packed = _mm512_maskz_compress_epi32(
+          near[b], _mm512_add_epi32(lanes, _mm512_set1_epi32(first + 16 * b)));
+      _mm512_mask_storeu_epi32(out + found, static_cast<__mmask16>((1u << count) - 1u), packed);
+      found += count;
+    }
+  }
+  return found;
+}
+
+bool avx512Here() {
+  static const bool here = __builtin_cpu_supports("avx512f");
+  return here;
+}
+#endif
+
+}  // namespace
+
+bool overlapsAnyRobot(const float* x, const float* y, int n, int i, float minDist2) {
+#if defined(SWARMSIM_PROXIMITY_AVX512)
+  if (avx512Here()) return overlapsAvx512(x, y, n, i, minDist2);
+#endif
+  return overlapsScalar(x, y, n, i, minDist2);
+}
+
+int robotsWithin(const float* x, const float* y, int n, int i, float radius2, int32_t* out) {
+#if defined(SWARMSIM_PROXIMITY_AVX512)
+  if (avx512Here()) return withinAvx512(x, y, n, i, radius2, out);
+#endif
+  return withinScalar(x, y, n, i, radius2, out);
+}
+
+}  // namespace swarmsim

@@ -1,0 +1,86 @@
+// robot_proximity_test.cpp — one robot against all others: touching is not overlapping, a
+// robot never overlaps itself, the robots past a whole vector count, and the neighbours within a
+// radius (its edge included) come in ascending order.
+#include "world/robot_proximity.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+namespace swarmsim {
+namespace {
+
+TEST(RobotProximity, TouchingIsNotOverlappingAndSelfDoesNotCount) {
+  // radius 16: centres 32 px apart touch (32^2 = 1024 is not below 1024), 31.5 px overlap
+  const float minDist2 = 4 * 16.0f * 16.0f;
+  std::vector<float> x = {100, 132, 300}, y = {100, 100, 300};
+  EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 3, 0, minDist2));
+  EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 3, 2, minDist2));
+  x[1] = 131.5f;
+  EXPECT_TRUE(overlapsAnyRobot(x.data(), y.data(), 3, 0, minDist2));
+  EXPECT_TRUE(overlapsAnyRobot(x.data(), y.data(), 3, 1, minDist2));
+  EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 3, 2, minDist2));
+  // a lone robot
+  EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 1, 0, minDist2));
+}
+
+TEST(RobotProximity, EveryRobotOfALongRowCounts) {
+  // 37 robots 40 px apart on a row (two whole vectors and five more); one more, 20 px right of
+  // and 20 px below the k-th, overlaps it and its right neighbour (dx = dy = 20: 800 < 1024)
+  // and nobody further (dx = 60)
+  const float minDist2 = 1024;
+  std::vector<float> x, y;
+  for (int i = 0; i < 37; ++i) {
+    x.push_back(40.0f * static_cast<float>(i));
+    y.push_back(0);
+  }
+  for (int i = 0; i < 37; ++i) EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 37, i, minDist2));
+  x.push_back(0);
+  y.push_back(20);
+  for (const int k : {0, 15, 16, 31, 32, 36}) {
+    x.back() = x[static_cast<size_t>(k)] + 20;
+    EXPECT_TRUE(overlapsAnyRobot(x.data(), y.data(), 38, 37, minDist2)) << k;
+    EXPECT_TRUE(overlapsAnyRobot(x.data(), y.data(), 38, k, minDist2)) << k;
+    if (k + 1 < 37) {
+      EXPECT_TRUE(overlapsAnyRobot(x.data(), y.data(), 38, k + 1, minDist2)) << k;
+    }
+    if (k + 2 < 37) {
+      EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 38, k + 2, minDist2)) << k;
+    }
+  }
+}
+
+TEST(RobotProximity, NeighboursWithinTheRadiusAscendingEdgeIncluded) {
+  // robot 0 at the origin; others at 3-4-5 distances: 5 px (radius 5: on the edge, counted),
+  // 5.01 px (not), and a row of 40 robots 1 px apart along x from x = 1 (1..4 px are in)
+  std::vector<float> x = {0, 3, 3.01f}, y = {0, 4, 4};
+  for (int i = 0; i < 40; ++i) {
+    x.push_back(static_cast<float>(i + 1));
+    y.push_back(0);
+  }
+  const int n = static_cast<int>(x.size());
+  std::vector<int32_t> out(static_cast<size_t>(n), -7);
+  const int found = robotsWithin(x.data(), y.data(), n, 0, 25.0f, out.data());
+  ASSERT_EQ(found, 6);
+  EXPECT_EQ(std::vector<int32_t>(out.begin(), out.begin() + found),
+            (std::vector<int32_t>{1, 3, 4, 5, 6, 7}));
+  // robot 20 (x = 18): its row neighbours 14..22 (|dx| <= 4, itself excluded), ascending
+  const int around = robotsWithin(x.data(), y.data(), n, 20, 16.0f, out.data());
+  EXPECT_EQ(std::vector<int32_t>(out.begin(), out.begin() + around),
+            (std::vector<int32_t>{16, 17, 18, 19, 21, 22, 23, 24}));
+  // a swarm larger than one batch of vectors (600 robots on a row, 1 px apart)
+  std::vector<float> rowX, rowY(600, 0.0f);
+  for (int i = 0; i < 600; ++i) rowX.push_back(static_cast<float>(i));
+  std::vector<int32_t> rowOut(600);
+  const int many = robotsWithin(rowX.data(), rowY.data(), 600, 300, 290.0f * 290.0f, rowOut.data());
+  ASSERT_EQ(many, 580);
+  EXPECT_EQ(rowOut[0], 10);
+  EXPECT_EQ(rowOut[289], 299);
+  EXPECT_EQ(rowOut[290], 301);
+  EXPECT_EQ(rowOut[579], 590);
+  // a lone robot has none
+  EXPECT_EQ(robotsWithin(x.data(), y.data(), 1, 0, 100.0f, out.data()), 0);
+}
+
+}  // namespace
+}  // namespace swarmsim
