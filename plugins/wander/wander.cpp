@@ -62,22 +62,21 @@ class WanderController : public Controller {
     // each obstacle pushes left or right by its closeness, weighted by how far ahead it is
     float pushRight = 0, pushLeft = 0, ahead = 0;
     const int rays = std::min(sensors.count, static_cast<int>(settings_->rays.size()));
+    // (as selects, not branches: what a ray hits is a coin flip for the branch predictor; a
+    // ray that hit no obstacle adds +0, which changes no sum, since none is ever -0)
     for (int k = 0; k < rays; ++k) {
       const RayHit& hit = sensors[k];
-      if (hit.kind != HitKind::Wall && hit.kind != HitKind::Robot) continue;
+      const bool obstacle = hit.kind == HitKind::Wall || hit.kind == HitKind::Robot;
       const float nearness = std::clamp(1.0f - hit.distance / sensors.range, 0.0f, 1.0f);
-      const float closeness = nearness * nearness;
+      const float closeness = obstacle ? nearness * nearness : 0.0f;
       const RayGeometry& ray = settings_->rays[k];
       // how far ahead the ray looks: 1 straight ahead, 0.5 sideways, 0 backwards
       const float frontness = 0.5f * (1.0f + ray.cosAngle);
       const float push = closeness * frontness;
       // which side the hit lies on (positive lateral = right of the heading): turn the other way
       const float hitLateral = ray.lateral + hit.distance * ray.sinAngle;
-      if (hitLateral > 0) {
-        pushLeft += push;
-      } else if (hitLateral < 0) {
-        pushRight += push;
-      }
+      pushLeft += hitLateral > 0 ? push : 0.0f;
+      pushRight += hitLateral < 0 ? push : 0.0f;
       if (ray.cosAngle > 0.5f) ahead = std::max(ahead, closeness);
     }
 
