@@ -1,6 +1,7 @@
 // world.cpp — building the initial state: robot and token placement, and the state hash.
 #include "world/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -60,6 +61,10 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   moved_.resize(n);
   check_.resize(n);
   reverted_.reserve(n);
+  nearAnchorX_.assign(n, 0.0f);
+  nearAnchorY_.assign(n, 0.0f);
+  nearCount_.assign(n, -1);
+  nearTokens_.assign(static_cast<size_t>(n) * kNearTokens, -1);
   // grids: robot centres binned at a cell of one diameter; discs for rays at kRayCellSize
   const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
   robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));
@@ -124,6 +129,25 @@ void World::placeRobots() {
   }
 }
 
+void World::addNearToken(int32_t token, float x, float y) {
+  // onto the list of every robot whose anchor it is near (the grid query's own test), once
+  const float reach = params_.tokenRadius + (params_.robotRadius + kNearMargin);
+  for (int i = 0; i < params_.robotCount; ++i) {
+    if (nearCount_[i] < 0) continue;
+    const float dx = x - nearAnchorX_[i], dy = y - nearAnchorY_[i];
+    if (!(dx * dx + dy * dy < reach * reach)) continue;
+    int32_t* list = &nearTokens_[static_cast<size_t>(i) * kNearTokens];
+    const int count = nearCount_[i];
+    if (std::find(list, list + count, token) != list + count) continue;
+    if (count == kNearTokens) {
+      nearCount_[i] = -1;
+      continue;
+    }
+    list[count] = token;
+    nearCount_[i] = count + 1;
+  }
+}
+
 bool World::tokenSpotFree(float x, float y) const {
   // not on a wall, not overlapping a live token, not under a robot
   const float rt = params_.tokenRadius;
@@ -148,6 +172,7 @@ void World::placeToken(int32_t index) {
     tokens_.alive[index] = 1;
     ++liveByType_[tokens_.type[index]];
     rayGrid_.insert(RayGrid::tokenKey(index), x, y, rt);
+    addNearToken(index, x, y);
     return;
   }
   throw ConfigError(params_.environmentImage.string() + ": cannot place token " +

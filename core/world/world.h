@@ -102,6 +102,17 @@ class World {
   std::vector<float> oldX_, oldY_;
   std::vector<uint8_t> moved_, check_;
   std::vector<int> reverted_;
+  // consumption: per robot, the live and dead tokens whose centres were within the body, a
+  // token radius and kNearMargin px of where the list was made (its anchor). While the robot
+  // stays within kNearDrift px of the anchor, every token its body can overlap is on the list
+  // (a respawned token near the anchor is added to it), so a step tests the list instead of the
+  // grid's cells. A count of -1: no list (made at the next step that needs one)
+  static constexpr int kNearTokens = 24;
+  static constexpr float kNearMargin = 8.0f, kNearDrift = 6.0f;
+  std::vector<float> nearAnchorX_, nearAnchorY_;
+  std::vector<int32_t> nearCount_;
+  std::vector<int32_t> nearTokens_;  // robot i's list from i * kNearTokens
+  void addNearToken(int32_t token, float x, float y);
   struct Claim {
     int32_t token;
     float distance2;

@@ -106,15 +106,45 @@ void World::move() {
 
 void World::consume(const std::function<void(const Consumption&)>& onEvent) {
   const int n = params_.robotCount;
-  // every (token, robot) overlap of a robot that moved (tokens never appear under a robot)
+  // every (token, robot) overlap of a robot that moved (tokens never appear under a robot):
+  // the tokens of its near list, or, when it has none or drifted too far from its anchor, those
+  // of the grid's cells, which make a new list
   claims_.clear();
+  const float reach = params_.tokenRadius + params_.robotRadius;
+  const float drift2 = kNearDrift * kNearDrift;
   for (int i = 0; i < n; ++i) {
     if (!moved_[i]) continue;
     const float x = robots_.x[i], y = robots_.y[i];
-    // (a token may come from several cells: duplicate claims are merged below)
-    rayGrid_.forEachOverlapping(x, y, params_.robotRadius, kTokenRank, [&](int32_t key, float d2) {
-      claims_.push_back({RayGrid::indexOf(key), d2, i});
-    });
+    const float ax = x - nearAnchorX_[i], ay = y - nearAnchorY_[i];
+    int32_t* list = &nearTokens_[static_cast<size_t>(i) * kNearTokens];
+    if (nearCount_[i] >= 0 && ax * ax + ay * ay <= drift2) {
+      // (each as the grid tests it: dx * dx + dy * dy below (token radius + body)^2)
+      for (int k = 0; k < nearCount_[i]; ++k) {
+        const int32_t t = list[k];
+        const float dx = tokens_.x[t] - x, dy = tokens_.y[t] - y;
+        const float d2 = dx * dx + dy * dy;
+        if (tokens_.alive[t] && d2 < reach * reach) claims_.push_back({t, d2, i});
+      }
+      continue;
+    }
+    // (a token may come from several cells: duplicate claims are merged below, the list
+    // holds it once; a list that does not fit is none)
+    int count = 0;
+    rayGrid_.forEachOverlapping(x, y, params_.robotRadius + kNearMargin, kTokenRank,
+                                [&](int32_t key, float d2) {
+                                  const int32_t t = RayGrid::indexOf(key);
+                                  if (d2 < reach * reach) claims_.push_back({t, d2, i});
+                                  if (count < 0 || std::find(list, list + count, t) != list + count)
+                                    return;
+                                  if (count == kNearTokens) {
+                                    count = -1;
+                                    return;
+                                  }
+                                  list[count++] = t;
+                                });
+    nearCount_[i] = count;
+    nearAnchorX_[i] = x;
+    nearAnchorY_[i] = y;
   }
   if (claims_.empty()) return;
   // a token under several robots goes to the nearest one (ties: the lowest index)

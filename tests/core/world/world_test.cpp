@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "swarmsim/config.h"
@@ -106,6 +108,53 @@ TEST(World, PairwiseAndGridOverlapTestsMoveTheSame) {
   }
   expectNoOverlap(pairwise);
   EXPECT_GT(blocked, 1500);  // robots stopped by others or walls many times
+}
+
+TEST(World, ConsumptionMatchesBruteForceThroughRespawnsAndDrift) {
+  // 30 robots driving at random through 2 x 150 tokens that come back after 3 iterations (so
+  // they often reappear next to robots, onto their near lists): every step's consumptions are
+  // exactly the brute-force ones, each live token overlapped by a body going to the nearest
+  // robot (ties: the lowest index), whether the robot tested its near list or made a new one
+  const Arena arena = test::walledSquare(400, 4);
+  WorldParams p = test::smallParams(400, 30, 150);
+  p.respawnDelay = 3;
+  World w(p, arena, 21);
+  Rng rng(8);
+  auto& r = w.robots();
+  const float reach = p.tokenRadius + p.robotRadius;
+  int64_t consumed = 0;
+  for (int it = 0; it < 3000; ++it) {
+    for (int i = 0; i < p.robotCount; ++i) {
+      r.translation[i] = static_cast<float>(rng.uniform(0.5, 2.0));
+      r.rotation[i] = static_cast<float>(rng.uniform(-30.0, 30.0));
+    }
+    w.move();
+    // the expected events: robot order, then token order
+    std::vector<std::pair<int, int>> expected;
+    const TokenArrays& tokens = w.tokens();
+    for (int t = 0; t < static_cast<int>(tokens.x.size()); ++t) {
+      if (!tokens.alive[t]) continue;
+      int best = -1;
+      float bestD2 = 0;
+      for (int i = 0; i < p.robotCount; ++i) {
+        const float dx = tokens.x[t] - r.x[i], dy = tokens.y[t] - r.y[i];
+        const float d2 = dx * dx + dy * dy;
+        if (d2 < reach * reach && (best < 0 || d2 < bestD2)) {
+          best = i;
+          bestD2 = d2;
+        }
+      }
+      if (best >= 0) expected.emplace_back(best, t);
+    }
+    std::sort(expected.begin(), expected.end());
+    std::vector<std::pair<int, int>> got;
+    w.consume([&](const Consumption& c) { got.emplace_back(c.robot, c.tokenIndex); });
+    ASSERT_EQ(got, expected) << "iteration " << it;
+    consumed += static_cast<int64_t>(got.size());
+    w.respawn();
+    w.advance();
+  }
+  EXPECT_GT(consumed, 500);
 }
 
 TEST(World, CrowdedRobotsStayApart) {
