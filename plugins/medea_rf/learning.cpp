@@ -47,6 +47,7 @@ void LearningState::startLife(const LearningRule& rule, const GenomeLayout& layo
   genes_ = &genes;
   // nothing met yet; every counter and the value bounds at 0
   std::fill(known_.begin(), known_.end(), uint8_t{0});
+  unknown_ = static_cast<int>(known_.size());
   std::fill(multiplier_.begin(), multiplier_.end(), 0.0);
   std::fill(count_.begin(), count_.end(), 0.0);
   std::fill(lastValue_.begin(), lastValue_.end(), 0.0);
@@ -63,11 +64,13 @@ void LearningState::startLife(const LearningRule& rule, const GenomeLayout& layo
       multiplier_[x] =
           rule.initial == LearningRule::Initial::Gene ? genes[layout.multiplierIndex + x] : 1.0;
     }
+    unknown_ = 0;
   }
 }
 
 void LearningState::meet(int type, Rng& rng) {
   const size_t x = static_cast<size_t>(type);
+  unknown_ -= known_[x] ? 0 : 1;
   known_[x] = 1;
   count_[x] = 0;
   lastValue_[x] = 0;

@@ -50,6 +50,9 @@ class LearningState {
   void consume(int type, double value, Rng& rng);
 
   bool known(int type) const { return known_[static_cast<size_t>(type)] != 0; }
+  // every type met already (multiplierSeen then draws nothing), and the multipliers by type
+  bool knowsAll() const { return unknown_ == 0; }
+  const double* multipliers() const { return multiplier_.data(); }
   double multiplier(int type) const { return multiplier_[static_cast<size_t>(type)]; }
   double count(int type) const { return count_[static_cast<size_t>(type)]; }
   double lastValue(int type) const { return lastValue_[static_cast<size_t>(type)]; }
@@ -66,6 +69,7 @@ class LearningState {
   const GenomeLayout* layout_ = nullptr;
   const std::vector<double>* genes_ = nullptr;
   std::vector<uint8_t> known_;
+  int unknown_ = 0;  // types not met yet
   std::vector<double> multiplier_;
   std::vector<double> count_;
   std::vector<double> lastValue_;

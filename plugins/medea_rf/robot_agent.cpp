@@ -2,11 +2,24 @@
 #include "robot_agent.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <stdexcept>
 
 #include "energy.h"
 
 namespace swarmsim::medea {
+
+namespace {
+
+// A if C else B, by the bits (compilers turn a ?: on doubles into a branch here)
+inline double select(bool c, double a, double b) {
+  const uint64_t mask = uint64_t{0} - static_cast<uint64_t>(c);
+  return std::bit_cast<double>((std::bit_cast<uint64_t>(a) & mask) |
+                               (std::bit_cast<uint64_t>(b) & ~mask));
+}
+
+}  // namespace
 
 SwarmSetup SwarmSetup::make(const MedeaParams& params) {
   SwarmSetup setup;
@@ -46,14 +59,30 @@ void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotConte
   // (written straight into the network's input slots)
   double* inputs = network_.inputSlots();
   const int rays = std::min(sensors.count, networkRays_);
-  for (int r = 0; r < rays; ++r) {
-    const RayHit& hit = sensors[r];
-    const double proximity = hit.kind == HitKind::Nothing
-                                 ? 1.0
-                                 : std::min(1.0, static_cast<double>(hit.distance / sensors.range));
-    inputs[2 * r] = proximity;
-    inputs[2 * r + 1] =
-        hit.kind == HitKind::Token ? learning_.multiplierSeen(hit.type, *ctx.rng) : 0.0;
+  if (learning_.knowsAll()) {
+    // (every type met: the same values as selects, without a branch on what each ray hit,
+    // which is a coin flip for the branch predictor; a ray off a token reads type 0's slot)
+    const double* multiplier = learning_.multipliers();
+    for (int r = 0; r < rays; ++r) {
+      const RayHit& hit = sensors[r];
+      const double quotient = static_cast<double>(hit.distance / sensors.range);
+      const double ratio = select(quotient < 1.0, quotient, 1.0);  // std::min(1.0, quotient)
+      const bool token = hit.kind == HitKind::Token;
+      const double seen = multiplier[hit.type & -static_cast<int32_t>(token)];
+      inputs[2 * r] = select(hit.kind == HitKind::Nothing, 1.0, ratio);
+      inputs[2 * r + 1] = select(token, seen, 0.0);
+    }
+  } else {
+    for (int r = 0; r < rays; ++r) {
+      const RayHit& hit = sensors[r];
+      const double proximity =
+          hit.kind == HitKind::Nothing
+              ? 1.0
+              : std::min(1.0, static_cast<double>(hit.distance / sensors.range));
+      inputs[2 * r] = proximity;
+      inputs[2 * r + 1] =
+          hit.kind == HitKind::Token ? learning_.multiplierSeen(hit.type, *ctx.rng) : 0.0;
+    }
   }
 
   // outputs scaled to the speeds, clamped as the engine will clamp them
