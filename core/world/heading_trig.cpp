@@ -10,7 +10,7 @@
 #endif
 // (the 64-byte vectors never cross a function boundary outside this file, so the ABI GCC
 // warns about is never used)
-#if defined(__GNUC__) && !defined(__clang__)
+#if defined(__GNUC__)
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 

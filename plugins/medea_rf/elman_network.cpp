@@ -63,12 +63,11 @@ template <class V>
 [[gnu::always_inline]] inline void storeVector(const V& from, double* to) {
   __builtin_memcpy(to, &from, sizeof from);
 }
-// the low and high four lanes of an Oct
-[[gnu::always_inline]] inline Quad lowHalf(const Oct& v) {
-  return Quad{v[0], v[1], v[2], v[3]};
-}
-[[gnu::always_inline]] inline Quad highHalf(const Oct& v) {
-  return Quad{v[4], v[5], v[6], v[7]};
+// the low and high four lanes of an Oct (out-parameters: clang refuses a function returning a
+// 32-byte vector in the clone built without AVX, even inlined)
+[[gnu::always_inline]] inline void halves(const Oct& v, Quad& low, Quad& high) {
+  low = Quad{v[0], v[1], v[2], v[3]};
+  high = Quad{v[4], v[5], v[6], v[7]};
 }
 
 // the 16-unit network step. A hidden unit's sum is (inputs and bias) + (context), each part
@@ -108,7 +107,9 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void step16(
   tanhInto<Oct, OctBits>(fed1 + context1, hidden1);
   storeVector(hidden0, column + inputs + 1);
   storeVector(hidden1, column + inputs + 1 + 8);
-  const Quad hidden[4] = {lowHalf(hidden0), highHalf(hidden0), lowHalf(hidden1), highHalf(hidden1)};
+  Quad hidden[4];
+  halves(hidden0, hidden[0], hidden[1]);
+  halves(hidden1, hidden[2], hidden[3]);
   // each output: four partial sums over the hidden units, added up, plus the bias; then the
   // activations of up to four outputs at once (the same operations per lane as activation())
   for (int first = 0; first < outputs; first += 4) {
