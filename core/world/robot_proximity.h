@@ -14,6 +14,10 @@ inline constexpr int kPairwiseRobots = 256;
 // true when some robot j != I of the N at X, Y has (X[j] - X[I])^2 + (Y[j] - Y[I])^2 below
 // MINDIST2 (each as dx * dx + dy * dy in float, exactly as the grid's test computes it)
 bool overlapsAnyRobot(const float* x, const float* y, int n, int i, float minDist2);
+// the same for every robot i with CHECK[i] != 0 at once, into OVERLAPS[i] (0 or 1; 0 for the
+// others): each pair is tested once, its squared distance the same float both ways
+void overlappingRobots(const float* x, const float* y, int n, float minDist2, const uint8_t* check,
+                       uint8_t* overlaps);
 // the robots j != I of the N at X, Y with (X[j] - X[I])^2 + (Y[j] - Y[I])^2 <= RADIUS2 (the
 // same float operations), in ascending order into OUT (room for N); returns how many
 int robotsWithin(const float* x, const float* y, int n, int i, float radius2, int32_t* out);

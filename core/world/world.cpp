@@ -60,6 +60,7 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   oldY_.resize(n);
   moved_.resize(n);
   check_.resize(n);
+  overlapping_.resize(n);
   reverted_.reserve(n);
   nearAnchorX_.assign(n, 0.0f);
   nearAnchorY_.assign(n, 0.0f);

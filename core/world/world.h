@@ -100,7 +100,7 @@ class World {
   std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)
   std::vector<float> oldX_, oldY_;
-  std::vector<uint8_t> moved_, check_;
+  std::vector<uint8_t> moved_, check_, overlapping_;
   std::vector<int> reverted_;
   // consumption: per robot, the live and dead tokens whose centres were within the body, a
   // token radius and kNearMargin px of where the list was made (its anchor). While the robot

@@ -67,8 +67,17 @@ void World::move() {
     return any;
   };
   for (int i = 0; i < n; ++i) check_[i] = moved_[i];
-  for (;;) {
+  for (bool first = true;; first = false) {
     reverted_.clear();
+    // (the first round of a small swarm tests each pair once, for all moved robots at once)
+    if (first && pairwise) {
+      overlappingRobots(robots_.x.data(), robots_.y.data(), n, minDist2, check_.data(),
+                        overlapping_.data());
+      for (int i = 0; i < n; ++i) {
+        check_[i] = 0;
+        if (overlapping_[i]) reverted_.push_back(i);
+      }
+    }
     for (int i = 0; i < n; ++i) {
       if (!check_[i]) continue;
       check_[i] = 0;

@@ -7,6 +7,8 @@
 
 #include <vector>
 
+#include "swarmsim/rng.h"
+
 namespace swarmsim {
 namespace {
 
@@ -46,6 +48,34 @@ TEST(RobotProximity, EveryRobotOfALongRowCounts) {
     }
     if (k + 2 < 37) {
       EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 38, k + 2, minDist2)) << k;
+    }
+  }
+}
+
+TEST(RobotProximity, AllAtOnceEqualsOneByOne) {
+  // crowded random swarms (many pairs overlap) of sizes that do and do not fill whole vectors,
+  // above the pairwise limit too, each with a random set of robots to check
+  Rng rng(41);
+  const float minDist2 = 1024;
+  for (const int n : {1, 2, 17, 37, 100, 256, 300}) {
+    std::vector<float> x, y;
+    std::vector<uint8_t> check;
+    for (int i = 0; i < n; ++i) {
+      x.push_back(static_cast<float>(rng.uniform(0, 400)));
+      y.push_back(static_cast<float>(rng.uniform(0, 400)));
+      check.push_back(rng.uniform() < 0.7 ? 1 : 0);
+    }
+    std::vector<uint8_t> overlaps(static_cast<size_t>(n), 7);
+    overlappingRobots(x.data(), y.data(), n, minDist2, check.data(), overlaps.data());
+    int flagged = 0;
+    for (int i = 0; i < n; ++i) {
+      const bool expected = check[static_cast<size_t>(i)] != 0 &&
+                            overlapsAnyRobot(x.data(), y.data(), n, i, minDist2);
+      EXPECT_EQ(overlaps[static_cast<size_t>(i)], expected ? 1 : 0) << n << " robots, robot " << i;
+      flagged += expected ? 1 : 0;
+    }
+    if (n >= 100) {
+      EXPECT_GT(flagged, n / 10) << n;
     }
   }
 }
