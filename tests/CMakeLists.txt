@@ -56,6 +56,6 @@ add_test(NAME build.scalar_fallback
     -Wno-sign-conversion -Wshadow -Werror -I${PROJECT_SOURCE_DIR}/core
     -I${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/core/sense/ray_caster.cpp
     ${PROJECT_SOURCE_DIR}/core/world/wall_boxes.cpp ${PROJECT_SOURCE_DIR}/core/sense/lane_walk.cpp
-    ${PROJECT_SOURCE_DIR}/core/sense/lane_finish.cpp
+    ${PROJECT_SOURCE_DIR}/core/sense/lane_finish.cpp ${PROJECT_SOURCE_DIR}/core/sense/cast_fans.cpp
     ${PROJECT_SOURCE_DIR}/core/world/world.cpp ${PROJECT_SOURCE_DIR}/core/world/world_step.cpp)
 set_tests_properties(build.scalar_fallback PROPERTIES LABELS "release-only" TIMEOUT 120)

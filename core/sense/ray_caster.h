@@ -72,6 +72,9 @@ class RayCaster {
   float maxRange() const { return maxRange_; }
 
  private:
+  // a cell counts as near a wall when a wall pixel lies within this many px of its square
+  // (far more than the float error of the cell walk, which may cut a corner cell by 1e-4 px)
+  static constexpr int kWallCellMargin = 2;
   RayHit castInline(const RayScene& scene, float ox, float oy, float dx, float dy, float range,
                     int ignoreRobot) const;
   // the walls up to the nearest disc BEST (marched unless NEARWALLS is false or the block map

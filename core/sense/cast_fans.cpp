@@ -1,0 +1,108 @@
+// cast_fans.cpp — RayCaster::castFans: every robot's rays as streams of the lane walks, or
+// castFan robot by robot where the lanes do not run.
+#include <algorithm>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "sense/lane_walk.h"
+#include "sense/ray_caster.h"
+
+namespace swarmsim {
+
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+}  // namespace
+
+void RayCaster::castFans(const RayScene& scene, int begin, int end, const float* x, const float* y,
+                         const float* c, const float* s, const RaySpec* rays, const float* rayCos,
+                         const float* raySin, int count, float range, RayHit* out) const {
+  // the rays in streams of whole fans, up to kStream rays, each ray's geometry and walk start
+  // as castFan's; robot by robot without a grid, without AVX-512, or for a fan over kStream
+  constexpr int kStream = 512;
+  if (scene.grid == nullptr || count <= 0 || count > kStream || !laneWalkSupported()) {
+    for (int i = begin; i < end; ++i) {
+      castFan(scene, x[i], y[i], c[i], s[i], rays, rayCos, raySin, count, range, i,
+              out + static_cast<size_t>(i - begin) * static_cast<size_t>(count));
+    }
+    return;
+  }
+  constexpr int kSlots = kStream + kLaneWalkPad;
+  alignas(64) float ox[kSlots], oy[kSlots], dx[kSlots], dy[kSlots];
+  alignas(64) float nextX[kSlots], nextY[kSlots], stepX[kSlots], stepY[kSlots];
+  alignas(64) int32_t ignore[kSlots], cx[kSlots], cy[kSlots], sx[kSlots], sy[kSlots];
+  alignas(64) float hitT[kStream];
+  alignas(64) int32_t hitKey[kStream];
+  alignas(64) uint8_t nearWall[kStream];
+  const RayGrid& grid = *scene.grid;
+  // the groups as laneWalk reads them: a further group in the cell, near a wall, in one word
+  // (built per call, since the counts change from step to step; a few hundred groups)
+  thread_local std::vector<int32_t> lines;
+  const int cellCount = grid.nx() * grid.ny(), per = grid.groupsPerCell();
+  lines.resize(static_cast<size_t>(cellCount) * static_cast<size_t>(per));
+  const int* counts = grid.counts();
+  const uint8_t* wallCells = wallCellsFor(grid);
+  for (int cell = 0; cell < cellCount; ++cell) {
+    const bool near = wallCells == nullptr || wallCells[cell] != 0;
+    for (int group = 0; group < per; ++group) {
+      lines[static_cast<size_t>(cell) * static_cast<size_t>(per) + static_cast<size_t>(group)] =
+          laneLine(group, counts[cell], near);
+    }
+  }
+  const LaneGrid lanes{grid.groups(), per, lines.data(), grid.nx(), grid.ny()};
+  const LaneRays stream{ox, oy, dx, dy, ignore, cx, cy, sx, sy, nextX, nextY, stepX, stepY};
+  const LaneHits hits{hitT, hitKey, nearWall};
+  const LaneStarts starts{cx, cy, sx, sy, nextX, nextY, stepX, stepY};
+  // the layout as arrays
+  alignas(64) float forward[kStream], lateral[kStream];
+  for (int k = 0; k < count; ++k) {
+    forward[k] = rays[k].forward;
+    lateral[k] = rays[k].lateral;
+  }
+  const LaneLayout layout{forward, lateral, rayCos, raySin, count};
+  // the walls as RayCaster::finish reads them
+  const WallBoxes& boxes = arena_.wallBoxes();
+  const LaneWalls walls{arena_.blockClearanceMap(),
+                        arena_.blocksX(),
+                        Arena::kBlockShift,
+                        static_cast<float>(arena_.width()),
+                        static_cast<float>(arena_.height()),
+                        static_cast<float>(kWallCellMargin),
+                        boxes.usable() ? boxes.boxes().data() : nullptr,
+                        static_cast<int>(boxes.boxes().size())};
+  alignas(64) int32_t march[kStream];
+  const int robotsPerStream = kStream / count;
+  for (int from = begin; from < end; from += robotsPerStream) {
+    const int to = std::min(end, from + robotsPerStream);
+    const int n = (to - from) * count;
+    const size_t first = static_cast<size_t>(from - begin) * static_cast<size_t>(count);
+    // the rays' origins and directions, robot by robot, as castFan's
+    laneGeometry(layout, from, to, x, y, c, s, ox, oy, dx, dy, ignore);
+    // and their walks' starts (walkStart's, sixteen at a time)
+    laneStarts(grid.cellSize(), 1.0f / grid.cellSize(), grid.nx(), grid.ny(), ox, oy, dx, dy, n,
+               starts);
+    // past the end: no ray (NaN origins hit nothing, the first cell keeps loads in bounds)
+    for (int q = n; q < n + kLaneWalkPad; ++q) {
+      ox[q] = oy[q] = std::numeric_limits<float>::quiet_NaN();
+      dx[q] = dy[q] = 0;
+      ignore[q] = RayGrid::kNoKey;
+      cx[q] = cy[q] = sx[q] = sy[q] = 0;
+      nextX[q] = nextY[q] = stepX[q] = stepY[q] = kInf;
+    }
+    laneWalk(lanes, stream, n, range, hits);
+    // the walls up to each ray's nearest disc, and the readings (the rays the gate does not
+    // clear in an arena without wall boxes are marched here)
+    RayHit* readings = out + first;
+    const int marched =
+        laneFinish(walls, ox, oy, dx, dy, hits, scene.tokenType, n, readings, march);
+    for (int k = 0; k < marched; ++k) {
+      const int q = march[k];
+      const float wallT = marchWalls(ox[q], oy[q], dx[q], dy[q], readings[q].distance);
+      if (wallT >= 0) readings[q] = RayHit{wallT, HitKind::Wall, -1, -1};
+    }
+  }
+}
+
+}  // namespace swarmsim
