@@ -3,7 +3,10 @@
 // Worlds: 100 robots (radius 16) placed at random on free space of data/arena_square.png or
 // data/arena_obstacles.png, with 0, 2 x 300 or 2 x 1150 tokens (radius 4), a grid of 64 px cells
 // (as the engine uses). Rays: the study's 8-ray layout (range 196) of every robot at several
-// random headings. One iteration is one cast, so the reported time is ns per ray.
+// random headings. One iteration is one cast, so the reported time is ns per ray; for
+// castFansAll (the engine's sense phase: every robot's fan in one call, AVX-512 lanes where the
+// processor has them) one iteration is all 800 rays of one set of headings, and the items per
+// second are rays per second.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -119,6 +122,41 @@ void marchWallsOnly(benchmark::State& state, const std::string& name) {
   });
 }
 
+void castFansAll(benchmark::State& state, const std::string& name) {
+  const BenchWorld& w = world(name);
+  // (a caster with the grid's wall cells, as the engine builds it)
+  const RayCaster caster(w.arena, kRange, kCellSize);
+  const RayScene scene = w.scene();
+  const std::vector<RaySpec> layout = parseSensorLayout(kDefaultSensorLayout);
+  const int count = static_cast<int>(layout.size());
+  std::vector<float> rayCos, raySin;
+  for (const RaySpec& spec : layout) {
+    rayCos.push_back(static_cast<float>(std::cos(spec.angleDeg * M_PI / 180)));
+    raySin.push_back(static_cast<float>(std::sin(spec.angleDeg * M_PI / 180)));
+  }
+  const int robots = static_cast<int>(w.discs.robotX.size());
+  // kHeadingsPerRobot sets of random headings
+  Rng rng(2019);
+  std::vector<std::vector<float>> c(kHeadingsPerRobot), s(kHeadingsPerRobot);
+  for (int h = 0; h < kHeadingsPerRobot; ++h) {
+    for (int i = 0; i < robots; ++i) {
+      const double heading = rng.uniform(0, 2 * M_PI);
+      c[static_cast<size_t>(h)].push_back(static_cast<float>(std::cos(heading)));
+      s[static_cast<size_t>(h)].push_back(static_cast<float>(std::sin(heading)));
+    }
+  }
+  std::vector<RayHit> out(static_cast<size_t>(robots * count));
+  size_t h = 0;
+  for (auto _ : state) {
+    caster.castFans(scene, 0, robots, w.discs.robotX.data(), w.discs.robotY.data(), c[h].data(),
+                    s[h].data(), layout.data(), rayCos.data(), raySin.data(), count, kRange,
+                    out.data());
+    benchmark::DoNotOptimize(out.data());
+    h = h + 1 == c.size() ? 0 : h + 1;
+  }
+  state.SetItemsProcessed(state.iterations() * robots * count);
+}
+
 void castReferenceRays(benchmark::State& state, const std::string& name) {
   const BenchWorld& w = world(name);
   runRays(state, w, [&](const RayScene& scene, const Ray& r) {
@@ -131,6 +169,10 @@ BENCHMARK_CAPTURE(castFast, obstacles, std::string("obstacles"));
 BENCHMARK_CAPTURE(castFast, tokens2x300, std::string("tokens2x300"));
 BENCHMARK_CAPTURE(castFast, tokens2x1150, std::string("tokens2x1150"));
 BENCHMARK_CAPTURE(castFast, obstacles2x625, std::string("obstacles2x625"));
+BENCHMARK_CAPTURE(castFansAll, empty, std::string("empty"));
+BENCHMARK_CAPTURE(castFansAll, obstacles, std::string("obstacles"));
+BENCHMARK_CAPTURE(castFansAll, tokens2x300, std::string("tokens2x300"));
+BENCHMARK_CAPTURE(castFansAll, tokens2x1150, std::string("tokens2x1150"));
 BENCHMARK_CAPTURE(castWallsOnly, empty, std::string("empty"));
 BENCHMARK_CAPTURE(castWallsOnly, obstacles, std::string("obstacles"));
 BENCHMARK_CAPTURE(marchWallsOnly, empty, std::string("empty"));
