@@ -8,12 +8,12 @@
 // six.
 #include <limits>
 
-#include "sense/lane_target.h"
 #include "sense/lane_walk.h"
+#include "world/avx512_target.h"
 
 namespace swarmsim {
 
-#if defined(SWARMSIM_LANE_WALK)
+#if defined(SWARMSIM_AVX512_KERNELS)
 
 namespace {
 

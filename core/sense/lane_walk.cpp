@@ -1,16 +1,15 @@
 // lane_walk.cpp — sixteen ray walks in one set of 16-lane vectors (AVX-512), two sets in flight.
 #include "sense/lane_walk.h"
 
-#include "sense/lane_target.h"
+#include "world/avx512_target.h"
 
 namespace swarmsim {
 
-#if defined(SWARMSIM_LANE_WALK)
-
 bool laneWalkSupported() {
-  static const bool supported = __builtin_cpu_supports("avx512f");
-  return supported;
+  return avx512Supported();
 }
+
+#if defined(SWARMSIM_AVX512_KERNELS)
 
 SWARMSIM_AVX512 void laneGeometry(const LaneLayout& layout, int from, int to, const float* x,
                                   const float* y, const float* c, const float* s, float* ox,
@@ -329,9 +328,6 @@ SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n,
 
 #else
 
-bool laneWalkSupported() {
-  return false;
-}
 void laneGeometry(const LaneLayout&, int, int, const float*, const float*, const float*,
                   const float*, float*, float*, float*, float*, int32_t*) {}
 void laneStarts(float, float, int, int, const float*, const float*, const float*, const float*, int,

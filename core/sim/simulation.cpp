@@ -134,12 +134,11 @@ void Simulation::rebuildNeighbourCells(float radius) const {
 void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const {
   out.clear();
   // a small swarm: every robot tested (the same distances, the same ascending order)
-  const auto& robots = world_.robots();
   if (params_.robotCount <= kPairwiseRobots) {
-    neighbourCells_.ids.resize(static_cast<size_t>(params_.robotCount));
-    const int found = robotsWithin(robots.x.data(), robots.y.data(), params_.robotCount, robot,
-                                   radius * radius, neighbourCells_.ids.data());
-    out.assign(neighbourCells_.ids.data(), neighbourCells_.ids.data() + found);
+    const auto& robots = world_.robots();
+    out.resize(static_cast<size_t>(params_.robotCount));
+    out.resize(static_cast<size_t>(robotsWithin(
+        robots.x.data(), robots.y.data(), params_.robotCount, robot, radius * radius, out.data())));
     return;
   }
   // the cells of this iteration's positions, in cells of the query radius

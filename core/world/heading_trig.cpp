@@ -5,9 +5,8 @@
 #include <cstdint>
 #include <numbers>
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#define SWARMSIM_HEADING_AVX512 1
-#endif
+#include "world/avx512_target.h"
+
 // (the 64-byte vectors never cross a function boundary outside this file, so the ABI GCC
 // warns about is never used)
 #if defined(__GNUC__)
@@ -66,10 +65,9 @@ template <class V, class Bits>
   s = std::bit_cast<V>(sinPart ^ negateSin) + 0.0;
 }
 
-#if defined(SWARMSIM_HEADING_AVX512)
-// eight headings per vector; compiled for AVX-512F alone, called only where the processor has it
-__attribute__((target("avx512f"))) void cosSinAvx512(const float* headingDeg, int n, float* c,
-                                                     float* s) {
+#if defined(SWARMSIM_AVX512_KERNELS)
+// eight headings per vector
+SWARMSIM_AVX512 void cosSinAvx512(const float* headingDeg, int n, float* c, float* s) {
   int i = 0;
   for (; i + 8 <= n; i += 8) {
     Oct d, cosV, sinV;
@@ -81,11 +79,6 @@ __attribute__((target("avx512f"))) void cosSinAvx512(const float* headingDeg, in
     }
   }
   for (; i < n; ++i) headingCosSin(headingDeg[i], c[i], s[i]);
-}
-
-bool avx512Here() {
-  static const bool here = __builtin_cpu_supports("avx512f");
-  return here;
 }
 #endif
 
@@ -99,8 +92,8 @@ void headingCosSin(float headingDeg, float& c, float& s) {
 }
 
 void headingCosSin(const float* headingDeg, int n, float* c, float* s) {
-#if defined(SWARMSIM_HEADING_AVX512)
-  if (avx512Here()) {
+#if defined(SWARMSIM_AVX512_KERNELS)
+  if (avx512Supported()) {
     cosSinAvx512(headingDeg, n, c, s);
     return;
   }

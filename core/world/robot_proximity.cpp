@@ -3,16 +3,7 @@
 
 #include <algorithm>
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-#define SWARMSIM_PROXIMITY_AVX512 1
-// (GCC 12's AVX-512 intrinsics start from _mm512_undefined_*(), which its uninitialised-use
-// warnings flag at every call)
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wuninitialized"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#endif
+#include "world/avx512_target.h"
 
 namespace swarmsim {
 
@@ -53,10 +44,7 @@ int withinScalar(const float* x, const float* y, int n, int i, float radius2, in
   return found;
 }
 
-#if defined(SWARMSIM_PROXIMITY_AVX512)
-// (compiled for AVX-512F alone, called only where the processor has it)
-#define SWARMSIM_AVX512 __attribute__((target("avx512f")))
-#define SWARMSIM_AVX512_INLINE __attribute__((target("avx512f"), always_inline)) inline
+#if defined(SWARMSIM_AVX512_KERNELS)
 
 // the robots J..J+15 (those below N) other than I, as a mask, their squared distances in D2
 SWARMSIM_AVX512_INLINE __mmask16 othersFrom(const float* x, const float* y, int n, int i, int j,
@@ -149,25 +137,21 @@ SWARMSIM_AVX512 int withinAvx512(const float* x, const float* y, int n, int i, f
   return found;
 }
 
-bool avx512Here() {
-  static const bool here = __builtin_cpu_supports("avx512f");
-  return here;
-}
 #endif
 
 }  // namespace
 
 bool overlapsAnyRobot(const float* x, const float* y, int n, int i, float minDist2) {
-#if defined(SWARMSIM_PROXIMITY_AVX512)
-  if (avx512Here()) return overlapsAvx512(x, y, n, i, minDist2);
+#if defined(SWARMSIM_AVX512_KERNELS)
+  if (avx512Supported()) return overlapsAvx512(x, y, n, i, minDist2);
 #endif
   return overlapsScalar(x, y, n, i, minDist2);
 }
 
 void overlappingRobots(const float* x, const float* y, int n, float minDist2, const uint8_t* check,
                        uint8_t* overlaps) {
-#if defined(SWARMSIM_PROXIMITY_AVX512)
-  if (n <= kPairwiseRobots && avx512Here()) {
+#if defined(SWARMSIM_AVX512_KERNELS)
+  if (n <= kPairwiseRobots && avx512Supported()) {
     overlappingAvx512(x, y, n, minDist2, check, overlaps);
     return;
   }
@@ -176,8 +160,8 @@ void overlappingRobots(const float* x, const float* y, int n, float minDist2, co
 }
 
 int robotsWithin(const float* x, const float* y, int n, int i, float radius2, int32_t* out) {
-#if defined(SWARMSIM_PROXIMITY_AVX512)
-  if (avx512Here()) return withinAvx512(x, y, n, i, radius2, out);
+#if defined(SWARMSIM_AVX512_KERNELS)
+  if (avx512Supported()) return withinAvx512(x, y, n, i, radius2, out);
 #endif
   return withinScalar(x, y, n, i, radius2, out);
 }

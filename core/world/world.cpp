@@ -137,16 +137,16 @@ void World::addNearToken(int32_t token, float x, float y) {
     if (nearCount_[i] < 0) continue;
     const float dx = x - nearAnchorX_[i], dy = y - nearAnchorY_[i];
     if (!(dx * dx + dy * dy < reach * reach)) continue;
-    int32_t* list = &nearTokens_[static_cast<size_t>(i) * kNearTokens];
-    const int count = nearCount_[i];
-    if (std::find(list, list + count, token) != list + count) continue;
-    if (count == kNearTokens) {
-      nearCount_[i] = -1;
-      continue;
-    }
-    list[count] = token;
-    nearCount_[i] = count + 1;
+    nearCount_[i] =
+        addToNearList(&nearTokens_[static_cast<size_t>(i) * kNearTokens], nearCount_[i], token);
   }
+}
+
+int World::addToNearList(int32_t* list, int count, int32_t token) {
+  if (std::find(list, list + count, token) != list + count) return count;
+  if (count == kNearTokens) return -1;
+  list[count] = token;
+  return count + 1;
 }
 
 bool World::tokenSpotFree(float x, float y) const {

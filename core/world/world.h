@@ -113,6 +113,8 @@ class World {
   std::vector<int32_t> nearCount_;
   std::vector<int32_t> nearTokens_;  // robot i's list from i * kNearTokens
   void addNearToken(int32_t token, float x, float y);
+  // TOKEN onto the near list LIST of COUNT tokens, once: the new count, or -1 when it is full
+  static int addToNearList(int32_t* list, int count, int32_t token);
   struct Claim {
     int32_t token;
     float distance2;

@@ -1,7 +1,6 @@
 // world_step.cpp — the engine's phases of one iteration: sense, move, consume, world.
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "world/heading_trig.h"
 #include "world/robot_proximity.h"
@@ -50,9 +49,9 @@ void World::move() {
   }
   // robots that now overlap another robot go back, in rounds, until nobody overlaps: a round
   // decides from one snapshot, so the outcome does not depend on robot order. The first round
-  // checks every robot that moved; a later one the moved robots near a place a robot just went
-  // back to (nothing changed around the others). A small swarm is tested robot against robot,
-  // and a later round checks the moved robots that overlap a place a robot went back to
+  // checks every robot that moved; a later one only the moved robots near a place a robot just
+  // went back to (nothing changed around the others). A small swarm is tested robot against
+  // robot (its first round each pair once), a larger one through the robot grid
   const bool pairwise = n <= pairwiseOverlapRobots_;
   if (!pairwise) robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
   const auto overlaps = [&](int i) {
@@ -69,7 +68,6 @@ void World::move() {
   for (int i = 0; i < n; ++i) check_[i] = moved_[i];
   for (bool first = true;; first = false) {
     reverted_.clear();
-    // (the first round of a small swarm tests each pair once, for all moved robots at once)
     if (first && pairwise) {
       overlappingRobots(robots_.x.data(), robots_.y.data(), n, minDist2, check_.data(),
                         overlapping_.data());
@@ -143,13 +141,7 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
                                 [&](int32_t key, float d2) {
                                   const int32_t t = RayGrid::indexOf(key);
                                   if (d2 < reach * reach) claims_.push_back({t, d2, i});
-                                  if (count < 0 || std::find(list, list + count, t) != list + count)
-                                    return;
-                                  if (count == kNearTokens) {
-                                    count = -1;
-                                    return;
-                                  }
-                                  list[count++] = t;
+                                  if (count >= 0) count = addToNearList(list, count, t);
                                 });
     nearCount_[i] = count;
     nearAnchorX_[i] = x;
