@@ -52,6 +52,7 @@ class CompareTest(unittest.TestCase):
                  (("--build", "/no/such/build"), "/no/such/build/swarmsim is missing"),
                  (("--rev", "no-such-revision-xyz"), "no such revision"),
                  (("--build", str(BUILD), "--rounds", "0"), "positive whole number"),
+                 (("--build", str(BUILD), "--cpu", "999"), "takes a processor from 0 to"),
                  (("--speed",), "unknown option '--speed'"))
         for args, reason in cases:
             done = compare(*args)
