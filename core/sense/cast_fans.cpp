@@ -37,21 +37,26 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
   alignas(64) int32_t hitKey[kStream];
   alignas(64) uint8_t nearWall[kStream];
   const RayGrid& grid = *scene.grid;
-  // the groups as laneWalk reads them: a further group in the cell, near a wall, in one word
-  // (built per call, since the counts change from step to step; a few hundred groups)
-  thread_local std::vector<int32_t> lines;
+  // the groups as laneWalk reads them: a further group in the cell, near a wall, in one word;
+  // the grid's own, kept as discs come and go, when its wall flags are this caster's (the
+  // world's grid), else built here
   const int cellCount = grid.nx() * grid.ny(), per = grid.groupsPerCell();
-  lines.resize(static_cast<size_t>(cellCount) * static_cast<size_t>(per));
-  const int* counts = grid.counts();
   const uint8_t* wallCells = wallCellsFor(grid);
-  for (int cell = 0; cell < cellCount; ++cell) {
-    const bool near = wallCells == nullptr || wallCells[cell] != 0;
-    for (int group = 0; group < per; ++group) {
-      lines[static_cast<size_t>(cell) * static_cast<size_t>(per) + static_cast<size_t>(group)] =
-          laneLine(group, counts[cell], near);
+  const int32_t* laneLines = grid.laneLines();
+  if (grid.nearWallSource() != wallCells) {
+    thread_local std::vector<int32_t> lines;
+    lines.resize(static_cast<size_t>(cellCount) * static_cast<size_t>(per));
+    const int* counts = grid.counts();
+    for (int cell = 0; cell < cellCount; ++cell) {
+      const bool near = wallCells == nullptr || wallCells[cell] != 0;
+      for (int group = 0; group < per; ++group) {
+        lines[static_cast<size_t>(cell) * static_cast<size_t>(per) + static_cast<size_t>(group)] =
+            laneLine(group, counts[cell], near);
+      }
     }
+    laneLines = lines.data();
   }
-  const LaneGrid lanes{grid.groups(), per, lines.data(), grid.nx(), grid.ny()};
+  const LaneGrid lanes{grid.groups(), per, laneLines, grid.nx(), grid.ny()};
   const LaneRays stream{ox, oy, dx, dy, ignore, cx, cy, sx, sy, nextX, nextY, stepX, stepY};
   const LaneHits hits{hitT, hitKey, nearWall};
   const LaneStarts starts{cx, cy, sx, sy, nextX, nextY, stepX, stepY};

@@ -35,7 +35,8 @@ struct LaneRays {
   const float *nextX, *nextY, *stepX, *stepY;
 };
 
-// the grid the rays walk: RayGrid's groups, and per group what laneLine() packs
+// the grid the rays walk: RayGrid's groups, and per group what laneLine() packs (the grid's
+// own RayGrid::laneLines() where its wall flags are the caster's)
 struct LaneGrid {
   const RayGrid::Group* groups;  // cell c's groups from groups + c * groupsPerCell
   int groupsPerCell;

@@ -70,6 +70,9 @@ class RayCaster {
   // the same by marching the wall bitmap, whatever the arena
   float marchWalls(float ox, float oy, float dx, float dy, float limit) const;
   float maxRange() const { return maxRange_; }
+  // the cells near a wall, one byte per cell, when they share GRID's geometry, else null
+  // (every ray marches the walls); what a grid's RayGrid::setNearWall() takes
+  const uint8_t* wallCellsFor(const RayGrid& grid) const;
 
  private:
   // a cell counts as near a wall when a wall pixel lies within this many px of its square
@@ -81,9 +84,6 @@ class RayCaster {
   // clears the segment), then the reading
   RayHit finish(const RayScene& scene, float ox, float oy, float dx, float dy,
                 NearestHit<float> best, bool nearWalls) const;
-  // the wall cells when they share GRID's geometry, else null (every ray marches the walls)
-  const uint8_t* wallCellsFor(const RayGrid& grid) const;
-
   const Arena& arena_;
   float maxRange_;
   // per cell of wallLayout_ (none without a cell size): 1 when a wall pixel or the image

@@ -70,6 +70,8 @@ class RayGrid {
   void reset(float width, float height, float cellSize) {
     cells_ = CellLayout(width, height, cellSize);
     count_.assign(static_cast<size_t>(cells_.cells()), 0);
+    nearWall_.assign(static_cast<size_t>(cells_.cells()), 1);
+    nearWallSource_ = nullptr;
     relayout(kInitialCapacity);
     where_[0].clear();
     where_[1].clear();
@@ -89,6 +91,19 @@ class RayGrid {
   const Group* groups() const { return groups_.data(); }
   int groupsPerCell() const { return capacity_ / kLanes; }
   const int* counts() const { return count_.data(); }
+
+  // per group (the index of groups()), a word for the lane walks: 1 when its cell has a
+  // further group with discs in it, and, above, 1 << 16 when the cell is near a wall.
+  // Kept as discs come and go, so that a cast need not rebuild it (laneLine() of the group)
+  const int32_t* laneLines() const { return laneLines_.data(); }
+  // which cells are near a wall: FLAGS, one byte per cell (nullptr: all of them, as after
+  // reset()); FLAGS is remembered as nearWallSource(), so a caster can tell its own flags
+  void setNearWall(const uint8_t* flags) {
+    for (size_t c = 0; c < nearWall_.size(); ++c) nearWall_[c] = flags == nullptr ? 1 : flags[c];
+    nearWallSource_ = flags;
+    rebuildLaneLines();
+  }
+  const uint8_t* nearWallSource() const { return nearWallSource_; }
 
   // calls f(key, d2) for each disc of rank RANK (1 robots, 2 tokens) whose centre is closer
   // than its radius + EXTRA to (x, y), d2 the squared distance, as dx * dx + dy * dy in
@@ -227,6 +242,28 @@ class RayGrid {
   int32_t keyAt(int c, int lane) {
     return groupOf(c, lane).key[lane % kLanes];
   }
+  // laneLine() of group G of cell C
+  int32_t laneLineOf(int c, int g) const {
+    return ((g + 1) * kLanes < count_[static_cast<size_t>(c)] ? 1 : 0) |
+           (nearWall_[static_cast<size_t>(c)] != 0 ? 1 << 16 : 0);
+  }
+  void rebuildLaneLines() {
+    const int per = capacity_ / kLanes;
+    laneLines_.resize(groups_.size());
+    for (size_t c = 0; c < count_.size(); ++c) {
+      for (int g = 0; g < per; ++g) {
+        laneLines_[groupBase(static_cast<int>(c)) + static_cast<size_t>(g)] =
+            laneLineOf(static_cast<int>(c), g);
+      }
+    }
+  }
+  // the count of cell C changed between FROM and FROM + 1 discs: the one group whose "a further
+  // group follows" that can change
+  void countChanged(int c, int from) {
+    if (from == 0 || from % kLanes != 0) return;
+    const int g = from / kLanes - 1;
+    laneLines_[groupBase(c) + static_cast<size_t>(g)] = laneLineOf(c, g);
+  }
   // every cell at CAPACITY lanes, keeping what they hold; the rest empty
   void relayout(int capacity) {
     std::vector<Group> old;
@@ -242,11 +279,13 @@ class RayGrid {
         set(cell, lane, from[lane / kLanes].entry(lane % kLanes));
       }
     }
+    rebuildLaneLines();
   }
   void add(int c, const Entry& e) {
     if (count_[c] == capacity_) relayout(capacity_ + 2 * kLanes);
     if (rankOf(e.key) == kRobotRank) slotsOf(e.key).add(c, count_[c]);
     set(c, count_[c]++, e);
+    countChanged(c, count_[c] - 1);
   }
   // the lane of cell C holding key K (which it holds), four keys at a time
   int laneOf(int c, int32_t k) {
@@ -268,6 +307,7 @@ class RayGrid {
   // the last disc of the cell fills the hole (a robot moved so is told its new lane)
   void drop(int c, int32_t k) {
     const int last = --count_[c];
+    countChanged(c, last);
     const int lane = laneOf(c, k);
     const Entry moved = get(c, last);
     set(c, lane, moved);
@@ -318,8 +358,11 @@ class RayGrid {
   std::vector<int> count_;  // discs in each cell
   // cell c: capacity_ / kLanes groups from groupBase(c)
   std::vector<Group> groups_;
-  std::vector<Entry> where_[2];         // robots, tokens: where each was inserted
-  std::vector<RobotSlots> robotSlots_;  // per robot index
+  std::vector<int32_t> laneLines_;           // per group, laneLineOf()
+  std::vector<uint8_t> nearWall_;            // per cell, 1 when near a wall
+  const uint8_t* nearWallSource_ = nullptr;  // the flags setNearWall() copied
+  std::vector<Entry> where_[2];              // robots, tokens: where each was inserted
+  std::vector<RobotSlots> robotSlots_;       // per robot index
 };
 
 }  // namespace swarmsim

@@ -70,6 +70,7 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
   robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));
   rayGrid_.reset(w, h, kRayCellSize);
+  rayGrid_.setNearWall(caster_.wallCellsFor(rayGrid_));
   placeRobots();
   robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
   rayGrid_.moveRobots(robots_.x.data(), robots_.y.data(), n, params.robotRadius);

@@ -55,6 +55,20 @@ TEST(RayGrid, ADiscIsInEveryCellItsBoxOverlapsWithItsRadius) {
   EXPECT_TRUE(keysOf(grid, 1).empty());
 }
 
+// the grid's lane-walk words are laneLine() of every group: a further group holds discs, and
+// the cell's wall flag (NEAR, one per cell)
+void expectLaneLines(const RayGrid& grid, const std::vector<uint8_t>& near) {
+  const int per = grid.groupsPerCell();
+  for (int c = 0; c < grid.nx() * grid.ny(); ++c) {
+    for (int g = 0; g < per; ++g) {
+      const int32_t expected = ((g + 1) * RayGrid::kLanes < grid.counts()[c] ? 1 : 0) |
+                               (near[static_cast<size_t>(c)] != 0 ? 1 << 16 : 0);
+      ASSERT_EQ(grid.laneLines()[static_cast<size_t>(c * per + g)], expected)
+          << "cell " << c << " group " << g << " of " << grid.counts()[c] << " discs";
+    }
+  }
+}
+
 // many discs in few cells of side CELLSIZE (every cell overflows its first capacity several
 // times), tokens coming and going and robots moving for 400 steps, then every cell compared
 // with a brute-force model
@@ -69,8 +83,16 @@ void expectModelThroughGrowthRemovalsAndMoves(float cellSize) {
     y = static_cast<float>(rng.uniform(0, size));
   };
   for (int i = 0; i < 30; ++i) place(robotX[i], robotY[i]);
+  // (after reset every cell counts as near a wall; then every third, the flags kept)
+  expectLaneLines(grid, std::vector<uint8_t>(static_cast<size_t>(grid.nx() * grid.ny()), 1));
+  std::vector<uint8_t> near(static_cast<size_t>(grid.nx() * grid.ny()));
+  for (size_t c = 0; c < near.size(); ++c) near[c] = c % 3 == 0 ? 1 : 0;
+  grid.setNearWall(near.data());
+  EXPECT_EQ(grid.nearWallSource(), near.data());
   grid.moveRobots(robotX.data(), robotY.data(), 30, robotR);
   for (int step = 0; step < 400; ++step) {
+    // (the walk words follow the counts through growth, removals and moves)
+    if (step % 25 == 0) expectLaneLines(grid, near);
     // tokens come and go
     const int32_t token = static_cast<int32_t>(rng.uniform(0, 120));
     const int32_t key = RayGrid::tokenKey(token);
@@ -98,6 +120,7 @@ void expectModelThroughGrowthRemovalsAndMoves(float cellSize) {
   std::map<int32_t, std::pair<float, float>> all = live;
   for (int i = 0; i < 30; ++i) all[RayGrid::robotKey(i)] = {robotX[i], robotY[i]};
   EXPECT_GT(grid.capacity(), 8);
+  expectLaneLines(grid, near);
   for (int cy = 0; cy < grid.ny(); ++cy) {
     for (int cx = 0; cx < grid.nx(); ++cx) {
       std::set<int32_t> expected;
