@@ -135,10 +135,12 @@ void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const
   out.clear();
   // a small swarm: every robot tested (the same distances, the same ascending order)
   if (params_.robotCount <= kPairwiseRobots) {
+    // (through a buffer of room for all: resizing OUT to that room would zero it every query)
     const auto& robots = world_.robots();
-    out.resize(static_cast<size_t>(params_.robotCount));
-    out.resize(static_cast<size_t>(robotsWithin(
-        robots.x.data(), robots.y.data(), params_.robotCount, robot, radius * radius, out.data())));
+    withinScratch_.resize(static_cast<size_t>(params_.robotCount));
+    const int found = robotsWithin(robots.x.data(), robots.y.data(), params_.robotCount, robot,
+                                   radius * radius, withinScratch_.data());
+    out.assign(withinScratch_.begin(), withinScratch_.begin() + found);
     return;
   }
   // the cells of this iteration's positions, in cells of the query radius

@@ -78,6 +78,8 @@ class Simulation final : public WorldView {
   };
   void rebuildNeighbourCells(float radius) const;
   mutable NeighbourCells neighbourCells_;
+  // a small swarm's neighbours as robotsWithin writes them (room for every robot), copied out
+  mutable std::vector<int32_t> withinScratch_;
   mutable int64_t neighbourCellsIteration_ = -1;
   mutable float neighbourCellsRadius_ = 0;
 };
