@@ -88,14 +88,29 @@ class WanderController : public Controller {
     // slow down near obstacles ahead, turn away, and jitter a little
     const WanderSettings& s = *settings_;
     out.translation = s.maxTranslation * s.speedFraction * (1.0f - ahead);
-    const float noise = s.noiseDeg > 0 ? static_cast<float>(ctx.rng->normal(0.0, s.noiseDeg)) : 0;
+    const float noise = s.noiseDeg > 0 ? static_cast<float>(s.noiseDeg * nextNormal(*ctx.rng)) : 0;
     out.rotation = std::clamp(s.maxRotationDeg * s.turnGain * turn + noise, -s.maxRotationDeg,
                               s.maxRotationDeg);
   }
 
  private:
+  // standard normals from the robot's stream, two per polar draw (the second kept for the
+  // next step: half the draws, logarithms and square roots)
+  double nextNormal(Rng& rng) {
+    if (haveSpare_) {
+      haveSpare_ = false;
+      return spare_;
+    }
+    double first = 0;
+    rng.normalPair(first, spare_);
+    haveSpare_ = true;
+    return first;
+  }
+
   std::shared_ptr<const WanderSettings> settings_;
   float preferredTurn_;
+  double spare_ = 0;
+  bool haveSpare_ = false;
 };
 
 class WanderPlugin : public Plugin {

@@ -54,3 +54,22 @@ TEST(Rng, NormalHasUnitVariance) {
   EXPECT_NEAR(s / n, 0.0, 0.01);
   EXPECT_NEAR(s2 / n, 1.0, 0.02);
 }
+
+TEST(Rng, NormalPairIsNormalsFirstValueAndAnIndependentSecond) {
+  // the first of a pair is what normal() gives from the same state, the second is a normal of
+  // its own, uncorrelated with the first
+  Rng a(5), b(5);
+  double s = 0, s2 = 0, cross = 0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    double first = 0, second = 0;
+    a.normalPair(first, second);
+    ASSERT_EQ(first, b.normal());
+    s += second;
+    s2 += second * second;
+    cross += first * second;
+  }
+  EXPECT_NEAR(s / n, 0.0, 0.01);
+  EXPECT_NEAR(s2 / n, 1.0, 0.02);
+  EXPECT_NEAR(cross / n, 0.0, 0.01);
+}

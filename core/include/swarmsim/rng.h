@@ -75,15 +75,24 @@ class Rng {
     }
     return static_cast<uint64_t>(m >> 64);
   }
-  // standard normal, Marsaglia polar method (no cached second value: the stream stays simple)
-  double normal() {
+  // two independent standard normals from one draw of Marsaglia's polar method: FIRST is
+  // normal()'s value, SECOND the one it drops (a caller that needs many can keep it)
+  void normalPair(double& first, double& second) {
     double u, v, s;
     do {
       u = 2.0 * uniform() - 1.0;
       v = 2.0 * uniform() - 1.0;
       s = u * u + v * v;
     } while (s >= 1.0 || s == 0.0);
-    return u * std::sqrt(-2.0 * std::log(s) / s);
+    const double scale = std::sqrt(-2.0 * std::log(s) / s);
+    first = u * scale;
+    second = v * scale;
+  }
+  // standard normal, Marsaglia polar method (no cached second value: the stream stays simple)
+  double normal() {
+    double first, second;
+    normalPair(first, second);
+    return first;
   }
   double normal(double mean, double sd) { return mean + sd * normal(); }
 
