@@ -88,11 +88,17 @@ SWARMSIM_AVX512 int laneFinish(const LaneWalls& walls, const float* ox, const fl
     const __m512 ux = _mm512_maskz_loadu_ps(m, dx + q), uy = _mm512_maskz_loadu_ps(m, dy + q);
     __m512 t = _mm512_maskz_loadu_ps(m, hits.t + q);
     const __m512i key = _mm512_maskz_loadu_epi32(m, hits.key + q);
-    alignas(16) uint8_t nearBytes[16] = {};
-    for (int k = 0; k < 16 && k < left; ++k) nearBytes[k] = hits.nearWall[k + q];
-    const __mmask16 near = _mm512_test_epi32_mask(
-        _mm512_cvtepu8_epi32(_mm_load_si128(reinterpret_cast<const __m128i*>(nearBytes))),
-        _mm512_set1_epi32(0xFF));
+    // (sixteen flags in one load; byte by byte only for the last few rays)
+    __m128i nearFlags;
+    if (left >= 16) {
+      nearFlags = _mm_loadu_si128(reinterpret_cast<const __m128i*>(hits.nearWall + q));
+    } else {
+      alignas(16) uint8_t nearBytes[16] = {};
+      for (int k = 0; k < left; ++k) nearBytes[k] = hits.nearWall[k + q];
+      nearFlags = _mm_load_si128(reinterpret_cast<const __m128i*>(nearBytes));
+    }
+    const __mmask16 near =
+        _mm512_test_epi32_mask(_mm512_cvtepu8_epi32(nearFlags), _mm512_set1_epi32(0xFF));
     // the gate: walls only near a wall, and only where the block map does not clear the
     // segment (a disc around its midpoint; 0 outside the image)
     const __m512 h = _mm512_mul_ps(half, t);
