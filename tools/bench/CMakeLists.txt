@@ -5,8 +5,10 @@ if(SWARMSIM_MICRO_BENCH)
   target_link_libraries(swarmsim_microbench PRIVATE swarmsim_core_internal benchmark::benchmark_main)
   # the random worlds of the caster tests (tests/core/sense/ray_scene_util.h)
   target_include_directories(swarmsim_microbench PRIVATE ${PROJECT_SOURCE_DIR}/tests/core/sense)
-  # benchmarks read the arena images from data/
+  # benchmarks read the arena images from data/ and the configurations from config/; the
+  # run-state ones load the build's plugins from beside the binary
   target_compile_definitions(swarmsim_microbench PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(swarmsim_microbench PROPERTIES BUILD_RPATH "$ORIGIN")
 endif()
 
 # the whole-run benchmark: build/swarmsim_bench (robot-steps per second)

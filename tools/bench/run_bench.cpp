@@ -3,47 +3,18 @@
 //
 //   swarmsim_bench [--iterations N] [--repeat K] [CASE...]
 //   a case is NAME=FILE.properties[,KEY=VALUE...]; without cases it runs the standard set.
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <string>
 #include <vector>
 
-#include "plugin/plugin_registry.h"
-#include "sim/experiment.h"
-#include "sim/run_directory.h"
-#include "sim/simulation.h"
-#include "world/arena.h"
+#include "bench_run.h"
 
 using namespace swarmsim;
-namespace fs = std::filesystem;
 
 namespace {
-
-struct BenchCase {
-  std::string name;
-  std::string properties;
-  std::vector<std::string> overrides;
-};
-
-std::vector<BenchCase> standardCases() {
-  const std::string wander = SWARMSIM_SOURCE_DIR "/config/wander.properties";
-  const std::string study = SWARMSIM_SOURCE_DIR "/config/gecco2017/";
-  std::vector<BenchCase> cases = {
-      {"wander-2x1150", wander, {"gTokenCount=1150"}},
-      {"wander-2x300", wander, {"gTokenCount=300"}},
-  };
-  // the study's experiments, when the medea_rf plugin is built
-  for (const char* env : {"scarce", "balanced", "abundant"}) {
-    const std::string file = study + env + "-s5000-evo_il.properties";
-    if (fs::exists(file)) cases.push_back({std::string("medea-evo_il-") + env, file, {}});
-  }
-  return cases;
-}
 
 BenchCase parseCase(const std::string& text) {
   BenchCase c;
@@ -62,23 +33,11 @@ BenchCase parseCase(const std::string& text) {
 
 // robot-steps per second of ITERATIONS iterations, after the world is built
 double runOnce(const BenchCase& c, int64_t iterations, const PluginRegistry& registry) {
-  std::vector<std::string> overrides = c.overrides;
-  overrides.push_back("gSnapshots=false");
-  overrides.push_back("gMaxIt=" + std::to_string(iterations));
-  overrides.push_back("gRandomSeed=1");
-  const Experiment e = loadExperiment(c.properties, overrides, registry);
-  const Arena arena = Arena::load(e.params.environmentImage, e.params.width, e.params.height);
-  const fs::path dir = fs::temp_directory_path() / ("swarmsim-bench-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  RunDirectory out(dir);
-  Simulation sim(e.config, e.params, arena, *e.plugin.descriptor, out);
-  sim.start();
+  BenchRun run(c, iterations, registry);
   const auto t0 = std::chrono::steady_clock::now();
-  for (int64_t i = 0; i < iterations; ++i) sim.step();
+  for (int64_t i = 0; i < iterations; ++i) run.sim().step();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  sim.finish();
-  fs::remove_all(dir);
-  return static_cast<double>(iterations) * e.params.robotCount / s;
+  return static_cast<double>(iterations) * run.params().robotCount / s;
 }
 
 }  // namespace
@@ -100,7 +59,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (cases.empty()) cases = standardCases();
+  if (cases.empty()) cases = standardBenchCases();
   const PluginRegistry registry(PluginRegistry::defaultSearchPath());
   std::printf("%-24s %12s %16s %16s\n", "case", "iterations", "best robot-st/s", "median");
   for (const BenchCase& c : cases) {

@@ -1,0 +1,62 @@
+// run_state_microbench.cpp — the sense phase timed on worlds that a run has shaped: each case
+// of the whole-run benchmark run for kWarmUp iterations (tokens eaten and waiting to respawn,
+// robots where their controllers took them), then World::sense of every robot timed over and
+// over on that state (it only writes the readings, so every iteration does the same work).
+//
+// The caster micro-benchmarks' random worlds spread tokens evenly, a run does not: there, 32 px
+// cells were 1.43x faster than 64 px at 2x1150 tokens, while whole runs were 0.57-0.94x as fast.
+// Items per second are rays per second.
+#include <benchmark/benchmark.h>
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "bench_run.h"
+
+namespace swarmsim {
+namespace {
+
+constexpr int64_t kWarmUp = 2000;
+
+// the runs are built once per process, by name (Google Benchmark calls each case several
+// times); null for a case that is not there (mEDEA_rf not built)
+BenchRun* warmRun(const std::string& name) {
+  static const PluginRegistry registry(PluginRegistry::defaultSearchPath());
+  static std::map<std::string, std::unique_ptr<BenchRun>> runs;
+  auto& run = runs[name];
+  if (!run) {
+    for (const BenchCase& c : standardBenchCases()) {
+      if (c.name != name) continue;
+      run = std::make_unique<BenchRun>(c, kWarmUp + 1, registry);
+      for (int64_t i = 0; i < kWarmUp; ++i) run->sim().step();
+    }
+  }
+  return run.get();
+}
+
+void senseInRun(benchmark::State& state, const std::string& name) {
+  BenchRun* found = warmRun(name);
+  if (found == nullptr) {
+    state.SkipWithError("no such case here (is its plugin built?)");
+    return;
+  }
+  BenchRun& run = *found;
+  World& world = run.sim().world();
+  const int robots = run.params().robotCount;
+  for (auto _ : state) {
+    world.sense(0, robots);
+    benchmark::DoNotOptimize(world.robots().hits.data());
+  }
+  state.SetItemsProcessed(state.iterations() * robots *
+                          static_cast<int64_t>(run.params().rays.size()));
+}
+
+BENCHMARK_CAPTURE(senseInRun, wander_2x1150, std::string("wander-2x1150"));
+BENCHMARK_CAPTURE(senseInRun, wander_2x300, std::string("wander-2x300"));
+BENCHMARK_CAPTURE(senseInRun, medea_scarce, std::string("medea-evo_il-scarce"));
+BENCHMARK_CAPTURE(senseInRun, medea_balanced, std::string("medea-evo_il-balanced"));
+BENCHMARK_CAPTURE(senseInRun, medea_abundant, std::string("medea-evo_il-abundant"));
+
+}  // namespace
+}  // namespace swarmsim
