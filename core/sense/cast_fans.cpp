@@ -46,14 +46,7 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
   if (grid.nearWallSource() != wallCells) {
     thread_local std::vector<int32_t> lines;
     lines.resize(static_cast<size_t>(cellCount) * static_cast<size_t>(per));
-    const int* counts = grid.counts();
-    for (int cell = 0; cell < cellCount; ++cell) {
-      const bool near = wallCells == nullptr || wallCells[cell] != 0;
-      for (int group = 0; group < per; ++group) {
-        lines[static_cast<size_t>(cell) * static_cast<size_t>(per) + static_cast<size_t>(group)] =
-            laneLine(group, counts[cell], near);
-      }
-    }
+    grid.laneLinesFor(wallCells, lines.data());
     laneLines = lines.data();
   }
   const LaneGrid lanes{grid.groups(), per, laneLines, grid.nx(), grid.ny()};

@@ -222,8 +222,8 @@ struct Flight {
 
     const __mmask16 live = _mm512_cmpgt_epi32_mask(ray, none);
 
-    // each ray's current group (one cache line) and what laneLine() says of it (the lines
-    // read slot by slot: their 64 bytes whole, then turned into x, y, r and key vectors)
+    // each ray's current group (one cache line) and what RayGrid::laneLine() says of it (the
+    // lines read slot by slot: their 64 bytes whole, then turned into x, y, r and key vectors)
     alignas(64) int32_t lineAt[16];
     _mm512_store_si512(lineAt, line);
     const __m512i info = _mm512_i32gather_epi32(line, grid.lines, 4);

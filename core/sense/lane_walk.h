@@ -35,21 +35,14 @@ struct LaneRays {
   const float *nextX, *nextY, *stepX, *stepY;
 };
 
-// the grid the rays walk: RayGrid's groups, and per group what laneLine() packs (the grid's
-// own RayGrid::laneLines() where its wall flags are the caster's)
+// the grid the rays walk: RayGrid's groups, and per group what RayGrid::laneLine() packs (the
+// grid's own RayGrid::laneLines() where its wall flags are the caster's)
 struct LaneGrid {
   const RayGrid::Group* groups;  // cell c's groups from groups + c * groupsPerCell
   int groupsPerCell;
-  const int32_t* lines;  // per group (the same index), laneLine(...)
+  const int32_t* lines;  // per group (the same index), RayGrid::laneLine(...)
   int nx, ny;
 };
-
-// a group (a cache line of four discs) for laneWalk: 1 when its cell has a further group with
-// discs in it, and, above, 1 when a wall lies near the cell (the caster's wall cells; every
-// cell when they do not share the grid's cells)
-inline int32_t laneLine(int group, int count, bool nearWall) {
-  return ((group + 1) * RayGrid::kLanes < count ? 1 : 0) | (nearWall ? 1 << 16 : 0);
-}
 
 // per ray: the nearest disc hit no further than the range (its distance and key; the range and
 // kNothingKey when none), and whether a cell walked is near a wall or the ray left the grid

@@ -92,10 +92,25 @@ class RayGrid {
   int groupsPerCell() const { return capacity_ / kLanes; }
   const int* counts() const { return count_.data(); }
 
-  // per group (the index of groups()), a word for the lane walks: 1 when its cell has a
-  // further group with discs in it, and, above, 1 << 16 when the cell is near a wall.
-  // Kept as discs come and go, so that a cast need not rebuild it (laneLine() of the group)
+  // the lane walks' word for group GROUP of a cell of COUNT discs: 1 when the cell has a
+  // further group with discs in it, and, above, 1 << 16 when the cell is near a wall
+  static int32_t laneLine(int group, int count, bool nearWall) {
+    return ((group + 1) * kLanes < count ? 1 : 0) | (nearWall ? 1 << 16 : 0);
+  }
+  // that word per group (the index of groups()), with the wall flags of setNearWall(); kept as
+  // discs come and go, so that a cast need not rebuild it
   const int32_t* laneLines() const { return laneLines_.data(); }
+  // the same words with other wall flags, FLAGS (one byte per cell, nullptr: every cell near),
+  // into OUT (room for every group)
+  void laneLinesFor(const uint8_t* flags, int32_t* out) const {
+    const int per = groupsPerCell();
+    for (size_t c = 0; c < count_.size(); ++c) {
+      const bool near = flags == nullptr || flags[c] != 0;
+      for (int g = 0; g < per; ++g) {
+        out[groupBase(static_cast<int>(c)) + static_cast<size_t>(g)] = laneLine(g, count_[c], near);
+      }
+    }
+  }
   // which cells are near a wall: FLAGS, one byte per cell (nullptr: all of them, as after
   // reset()); FLAGS is remembered as nearWallSource(), so a caster can tell its own flags
   void setNearWall(const uint8_t* flags) {
@@ -242,27 +257,17 @@ class RayGrid {
   int32_t keyAt(int c, int lane) {
     return groupOf(c, lane).key[lane % kLanes];
   }
-  // laneLine() of group G of cell C
-  int32_t laneLineOf(int c, int g) const {
-    return ((g + 1) * kLanes < count_[static_cast<size_t>(c)] ? 1 : 0) |
-           (nearWall_[static_cast<size_t>(c)] != 0 ? 1 << 16 : 0);
-  }
   void rebuildLaneLines() {
-    const int per = capacity_ / kLanes;
     laneLines_.resize(groups_.size());
-    for (size_t c = 0; c < count_.size(); ++c) {
-      for (int g = 0; g < per; ++g) {
-        laneLines_[groupBase(static_cast<int>(c)) + static_cast<size_t>(g)] =
-            laneLineOf(static_cast<int>(c), g);
-      }
-    }
+    laneLinesFor(nearWall_.data(), laneLines_.data());
   }
   // the count of cell C changed between FROM and FROM + 1 discs: the one group whose "a further
   // group follows" that can change
   void countChanged(int c, int from) {
     if (from == 0 || from % kLanes != 0) return;
     const int g = from / kLanes - 1;
-    laneLines_[groupBase(c) + static_cast<size_t>(g)] = laneLineOf(c, g);
+    laneLines_[groupBase(c) + static_cast<size_t>(g)] =
+        laneLine(g, count_[static_cast<size_t>(c)], nearWall_[static_cast<size_t>(c)] != 0);
   }
   // every cell at CAPACITY lanes, keeping what they hold; the rest empty
   void relayout(int capacity) {
@@ -358,7 +363,7 @@ class RayGrid {
   std::vector<int> count_;  // discs in each cell
   // cell c: capacity_ / kLanes groups from groupBase(c)
   std::vector<Group> groups_;
-  std::vector<int32_t> laneLines_;           // per group, laneLineOf()
+  std::vector<int32_t> laneLines_;           // per group, laneLine() with nearWall_
   std::vector<uint8_t> nearWall_;            // per cell, 1 when near a wall
   const uint8_t* nearWallSource_ = nullptr;  // the flags setNearWall() copied
   std::vector<Entry> where_[2];              // robots, tokens: where each was inserted

@@ -55,8 +55,8 @@ TEST(RayGrid, ADiscIsInEveryCellItsBoxOverlapsWithItsRadius) {
   EXPECT_TRUE(keysOf(grid, 1).empty());
 }
 
-// the grid's lane-walk words are laneLine() of every group: a further group holds discs, and
-// the cell's wall flag (NEAR, one per cell)
+// the grid's lane-walk words are RayGrid::laneLine() of every group: a further group holds
+// discs, and the cell's wall flag (NEAR, one per cell)
 void expectLaneLines(const RayGrid& grid, const std::vector<uint8_t>& near) {
   const int per = grid.groupsPerCell();
   for (int c = 0; c < grid.nx() * grid.ny(); ++c) {
