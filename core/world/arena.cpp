@@ -65,7 +65,7 @@ void distanceTransform1d(const double* f, int n, double* out, int* v, double* z)
 
 }  // namespace
 
-Arena Arena::fromWalls(int width, int height, std::vector<uint8_t> walls) {
+Arena Arena::fromWalls(int width, int height, std::vector<uint8_t> walls, FieldSource source) {
   if (width <= 0 || height <= 0) {
     throw ConfigError("arena: size is " + sizeText(width, height) +
                       " px, expected a positive width and height");
@@ -78,7 +78,7 @@ Arena Arena::fromWalls(int width, int height, std::vector<uint8_t> walls) {
   arena.width_ = width;
   arena.height_ = height;
   arena.walls_ = std::move(walls);
-  arena.derive();
+  arena.derive(source);
   return arena;
 }
 
@@ -140,8 +140,7 @@ Arena Arena::load(const std::filesystem::path& image, int width, int height) {
   return fromWalls(width, height, std::move(walls));
 }
 
-void Arena::derive() {
-  boxes_ = WallBoxes(walls_, width_, height_);
+std::vector<float> Arena::buildLattice() const {
   // the half-pixel lattice: point (a, b) is (a/2, b/2) px, 0 <= a <= 2w, 0 <= b <= 2h. The
   // nearest point of a pixel square to a lattice point is itself a lattice point (clamping a
   // multiple of 1/2 to whole bounds), so the distance to the walls is the distance to the
@@ -174,23 +173,42 @@ void Arena::derive() {
     }
   }
   // pass 2, along each row: the exact 2-D squared distance, then px = sqrt / 2
-  lattice_.assign(static_cast<size_t>(nx) * ny, 0.0f);
+  std::vector<float> lattice(static_cast<size_t>(nx) * ny, 0.0f);
   std::vector<double> row(nx), out(nx), z(nx + 1);
   std::vector<int> v(nx);
   for (int b = 0; b < ny; ++b) {
     std::copy_n(squared.begin() + static_cast<ptrdiff_t>(b) * nx, nx, row.begin());
     distanceTransform1d(row.data(), nx, out.data(), v.data(), z.data());
     for (int a = 0; a < nx; ++a) {
-      lattice_[static_cast<size_t>(b) * nx + a] = static_cast<float>(std::sqrt(out[a]) * 0.5);
+      lattice[static_cast<size_t>(b) * nx + a] = static_cast<float>(std::sqrt(out[a]) * 0.5);
     }
   }
+  return lattice;
+}
+
+const float* Arena::lattice() const {
+  Lattice& cache = *lattice_;
+  std::call_once(cache.built, [&] { cache.field = buildLattice(); });
+  return cache.field.data();
+}
+
+void Arena::derive(FieldSource source) {
+  boxes_ = WallBoxes(walls_, width_, height_);
+  // the field at a lattice point: from the boxes when they are usable (the lattice's own
+  // value, to the bit), else from the lattice, built now
+  const bool fromBoxes = source == FieldSource::Auto && boxes_.usable();
+  const int nx = 2 * width_ + 1;
+  const float* lattice = fromBoxes ? nullptr : this->lattice();
+  const auto fieldAt = [&](int a, int b) {
+    return fromBoxes ? boxes_.field(a, b) : lattice[static_cast<size_t>(b) * nx + a];
+  };
   // per pixel: 0 for walls, else 1 + the free radius valid over the whole pixel square
   steps_.assign(walls_.size(), 0);
   for (int j = 0; j < height_; ++j) {
     for (int i = 0; i < width_; ++i) {
       const size_t p = static_cast<size_t>(j) * width_ + i;
       if (walls_[p] != 0) continue;
-      const float centre = lattice_[static_cast<size_t>(2 * j + 1) * nx + (2 * i + 1)];
+      const float centre = fieldAt(2 * i + 1, 2 * j + 1);
       const float radius = std::clamp(std::floor(centre - kHalfDiagonal), 0.0f, 254.0f);
       steps_[p] = static_cast<uint8_t>(1 + static_cast<int>(radius));
     }
@@ -214,9 +232,12 @@ void Arena::derive() {
       const int a0 = 2 * (bx << kBlockShift), a1 = std::min(2 * width_, a0 + 2 * kBlockSize);
       const int b0 = 2 * (by << kBlockShift), b1 = std::min(2 * height_, b0 + 2 * kBlockSize);
       float least = std::numeric_limits<float>::infinity();
-      for (int b = b0; b <= b1; ++b)
-        for (int a = a0; a <= a1; ++a)
-          least = std::min(least, lattice_[static_cast<size_t>(b) * nx + a]);
+      if (fromBoxes) {
+        least = boxes_.leastField(a0, a1, b0, b1);
+      } else {
+        for (int b = b0; b <= b1; ++b)
+          for (int a = a0; a <= a1; ++a) least = std::min(least, fieldAt(a, b));
+      }
       const bool walled = blockSteps_[by * blocksX_ + bx] == 0;
       blockClearance_[by * blocksX_ + bx] =
           walled ? 0.0f : std::max(0.0f, least - 0.36f - 2 * kClearanceMargin);
@@ -244,7 +265,7 @@ float Arena::clearanceFrom(float x, float y, bool fromBoxes) const {
   const float qx = 0.5f * static_cast<float>(a), qy = 0.5f * static_cast<float>(b);
   const float offset = std::sqrt((x - qx) * (x - qx) + (y - qy) * (y - qy));
   const float field =
-      fromBoxes ? boxes_.field(a, b) : lattice_[static_cast<size_t>(b) * (2 * width_ + 1) + a];
+      fromBoxes ? boxes_.field(a, b) : lattice()[static_cast<size_t>(b) * (2 * width_ + 1) + a];
   return std::max(0.0f, field - offset - kClearanceMargin);
 }
 

@@ -4,13 +4,18 @@
 // ignored. Pixel (i, j) covers the square [i, i+1) x [j, j+1). Everything outside the image
 // counts as wall.
 //
-// Derived once, at load: the exact Euclidean distance (Felzenszwalb-Huttenlocher) from every
-// point of the half-pixel lattice to the nearest wall pixel square, which gives clearance();
-// and per pixel a whole-pixel free radius for sphere-traced rays.
+// Derived once, at load: the exact Euclidean distance from every point of the half-pixel
+// lattice to the nearest wall pixel square, which gives clearance(); per pixel a whole-pixel
+// free radius for sphere-traced rays; per block of pixels a lower bound of clearance(). An
+// arena of few wall boxes (WallBoxes::usable) gives all of them from its boxes, to the bit;
+// only another arena builds the lattice (Felzenszwalb-Huttenlocher, ~50 MB and ~0.15 s for
+// 1024 x 1024 px), which the boxes' arena builds only if latticeClearance() asks for it.
 #pragma once
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "world/wall_boxes.h"
@@ -24,9 +29,13 @@ class Arena {
   static Arena load(const std::filesystem::path& image, int width, int height);
   // the same checks without building an arena (for images only drawn, like a background)
   static void checkImage(const std::filesystem::path& image, int width, int height);
+  // where the per-pixel steps and the block maps come from: the boxes where they are usable
+  // (Auto), or the lattice whatever the arena (for the tests that compare the two)
+  enum class FieldSource { Auto, Lattice };
   // from a bitmap (row-major, nonzero = wall), for tests and generated arenas; throws
   // ConfigError when the sizes do not agree
-  static Arena fromWalls(int width, int height, std::vector<uint8_t> walls);
+  static Arena fromWalls(int width, int height, std::vector<uint8_t> walls,
+                         FieldSource source = FieldSource::Auto);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -78,15 +87,23 @@ class Arena {
   const uint8_t* blockStepMap() const { return blockSteps_.data(); }
 
  private:
-  void derive();  // fills lattice_ and steps_ from walls_
+  void derive(FieldSource source);  // fills the boxes, the steps and the block maps
   // clearance() with the field at the nearest lattice point from the boxes or the lattice
   float clearanceFrom(float x, float y, bool fromBoxes) const;
+  // the lattice, built on first use (once, whichever thread asks)
+  const float* lattice() const;
+  std::vector<float> buildLattice() const;
 
   int width_ = 0, height_ = 0;
   std::vector<uint8_t> walls_;
   // exact distance from the lattice point (a/2, b/2), 0 <= a <= 2 width, 0 <= b <= 2 height,
-  // to the nearest wall pixel square; row-major with (2 width + 1) entries per row
-  std::vector<float> lattice_;
+  // to the nearest wall pixel square; row-major with (2 width + 1) entries per row. Shared by
+  // copies of the arena (the same walls)
+  struct Lattice {
+    std::once_flag built;
+    std::vector<float> field;
+  };
+  std::shared_ptr<Lattice> lattice_ = std::make_shared<Lattice>();
   std::vector<uint8_t> steps_;
   // per block: the smallest step, and a lower bound of clearance() over the block
   int blocksX_ = 0, blocksY_ = 0;

@@ -146,6 +146,22 @@ float WallBoxes::cast(float ox, float oy, float dx, float dy, float limit) const
   return nearest <= limit ? nearest : -1.0f;
 }
 
+float WallBoxes::leastField(int a0, int a1, int b0, int b1) const {
+  // per box and axis the lattice coordinate of the range nearest to the box's edges (2 x0 and
+  // 2 x1 in lattice units): the gap to the box is the larger of its edge minus the range's far
+  // end, the range's near end minus its other edge, and 0
+  const auto fa0 = static_cast<float>(a0), fa1 = static_cast<float>(a1);
+  const auto fb0 = static_cast<float>(b0), fb1 = static_cast<float>(b1);
+  float least = kInf;
+  for (const Box& box : boxes_) {
+    const float gx = std::max(std::max(2 * box.x0 - fa1, fa0 - 2 * box.x1), 0.0f);
+    const float gy = std::max(std::max(2 * box.y0 - fb1, fb0 - 2 * box.y1), 0.0f);
+    least = std::min(least, gx * gx + gy * gy);
+  }
+  // px = sqrt / 2, as field() gives it
+  return static_cast<float>(std::sqrt(static_cast<double>(least)) * 0.5);
+}
+
 float WallBoxes::field(int a, int b) const {
   // the squared distance to each box in lattice units (whole numbers, exact in float: the
   // image's are below 2^24, and an outside box's far edges never count), the least of them

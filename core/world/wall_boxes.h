@@ -44,6 +44,10 @@ class WallBoxes {
   // the distance field at the half-pixel lattice point (a/2, b/2), 0 <= a <= 2 width,
   // 0 <= b <= 2 height, as the arena's lattice holds it: px to the nearest wall square
   float field(int a, int b) const;
+  // the least field over the lattice points (a, b) with A0 <= a <= A1, B0 <= b <= B1: the
+  // same float as the least of field() over them (per box the nearest such point is found
+  // axis by axis; the squared distances are whole numbers, exact in float)
+  float leastField(int a0, int a1, int b0, int b1) const;
 
   // the walls of a W x H bitmap (row-major, nonzero = wall) as boxes of whole pixels
   static std::vector<Box> decompose(const std::vector<uint8_t>& walls, int width, int height);

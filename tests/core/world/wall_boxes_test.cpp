@@ -203,6 +203,49 @@ TEST(WallBoxes, ClearanceIsTheLatticesAmongRandomBlocks) {
   }
 }
 
+// the per-pixel steps and the block maps an arena of boxes derives from them are the ones the
+// lattice gives, entry for entry
+void expectSameMapsAsTheLattice(const Arena& arena) {
+  ASSERT_TRUE(arena.wallBoxes().usable());
+  const Arena lattice =
+      Arena::fromWalls(arena.width(), arena.height(), arena.walls(), Arena::FieldSource::Lattice);
+  const size_t pixels = static_cast<size_t>(arena.width()) * static_cast<size_t>(arena.height());
+  EXPECT_TRUE(std::equal(arena.stepMap(), arena.stepMap() + pixels, lattice.stepMap()));
+  const int blocksY = (arena.height() + Arena::kBlockSize - 1) >> Arena::kBlockShift;
+  const size_t blocks = static_cast<size_t>(arena.blocksX()) * static_cast<size_t>(blocksY);
+  EXPECT_TRUE(
+      std::equal(arena.blockStepMap(), arena.blockStepMap() + blocks, lattice.blockStepMap()));
+  for (size_t b = 0; b < blocks; ++b) {
+    ASSERT_EQ(arena.blockClearanceMap()[b], lattice.blockClearanceMap()[b]) << "block " << b;
+  }
+}
+
+TEST(WallBoxes, TheMapsAreTheLatticesInTheStudysSquare) {
+  expectSameMapsAsTheLattice(studySquare());
+}
+
+TEST(WallBoxes, TheMapsAreTheLatticesAmongRandomBlocks) {
+  Rng rng(13);
+  for (int world = 0; world < 6; ++world)
+    expectSameMapsAsTheLattice(randomBlocks(rng, world % 2 == 0));
+}
+
+TEST(WallBoxes, LeastFieldOverARangeHandWorked) {
+  // one wall pixel square [10, 11) x [20, 21) in a 40 x 40 image with a wall border 1 px thick;
+  // in lattice units (half pixels) the square is [20, 22] x [40, 42]
+  const Arena arena = borderArena(40, 40, 1, {{10, 11, 20, 21}});
+  const WallBoxes& boxes = arena.wallBoxes();
+  ASSERT_TRUE(boxes.usable());
+  // the range [26, 30] x [44, 50]: nearest point (26, 44), gaps 4 and 2 -> sqrt(20) / 2 px;
+  // the border is farther (its inner edge at lattice 2 and 78)
+  EXPECT_FLOAT_EQ(boxes.leastField(26, 30, 44, 50), static_cast<float>(std::sqrt(20.0) * 0.5));
+  EXPECT_EQ(boxes.leastField(26, 30, 44, 50), boxes.field(26, 44));
+  // a range touching the square: 0
+  EXPECT_EQ(boxes.leastField(22, 30, 30, 40), 0.0f);
+  // a range near the left border only: nearest to the border's inner edge at a = 2, 3 units
+  EXPECT_EQ(boxes.leastField(5, 8, 60, 62), 1.5f);
+}
+
 TEST(WallBoxes, AgreeWithTheMarchInTheStudysSquare) {
   const Arena arena = studySquare();
   expectSameAsMarch(arena, 1, 20000);
