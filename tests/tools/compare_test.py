@@ -47,13 +47,33 @@ class CompareTest(unittest.TestCase):
         self.assertEqual(done.stdout.count("DIFFER"), 5, done.stdout)
         self.assertNotIn("robot-steps per second", done.stdout)
 
+    def test_micro_benchmarks_of_a_build_against_itself_have_a_median_table(self):
+        done = compare("--build", str(BUILD), "--rounds", "1", "--hash-iterations", "30",
+                       "--micro", "^BM_ElmanStep$")
+        self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
+        self.assertIn("micro-benchmarks (median of 1 alternating runs", done.stdout)
+        self.assertNotIn("robot-steps per second", done.stdout)
+        rows = [re.match(r"^\s+(\S+)\s+([\d.]+)\s+([\d.]+)\s+(\w+)\s+([\d.]+)$", line)
+                for line in done.stdout.splitlines()]
+        rows = [m for m in rows if m]
+        self.assertEqual([m.group(1) for m in rows], ["BM_ElmanStep"], done.stdout)
+        this, other = float(rows[0].group(2)), float(rows[0].group(3))
+        self.assertGreater(this, 0)
+        self.assertEqual(rows[0].group(4), "ns")
+        self.assertAlmostEqual(float(rows[0].group(5)), other / this, places=2)
+
     def test_bad_usage_is_exit_2_with_a_reason(self):
         cases = (((), "--rev REV or --build DIR"),
                  (("--build", "/no/such/build"), "/no/such/build/swarmsim is missing"),
                  (("--rev", "no-such-revision-xyz"), "no such revision"),
                  (("--build", str(BUILD), "--rounds", "0"), "positive whole number"),
                  (("--build", str(BUILD), "--cpu", "999"), "takes a processor from 0 to"),
-                 (("--speed",), "unknown option '--speed'"))
+                 (("--speed",), "unknown option '--speed'"),
+                 (("--build", str(BUILD), "--micro", "^noSuchBenchmark$"),
+                  "no micro-benchmark matches '^noSuchBenchmark$'"),
+                 (("--build", str(BUILD), "--micro", "BM_", "--no-speed"),
+                  "--no-speed and --micro exclude each other"),
+                 (("--build", str(BUILD), "--micro"), "--micro needs a benchmark name pattern"))
         for args, reason in cases:
             done = compare(*args)
             self.assertEqual(done.returncode, 2, args)
