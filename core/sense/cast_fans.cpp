@@ -97,7 +97,7 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
         laneFinish(walls, ox, oy, dx, dy, hits, scene.tokenType, n, readings, march);
     for (int k = 0; k < marched; ++k) {
       const int q = march[k];
-      const float wallT = marchWalls(ox[q], oy[q], dx[q], dy[q], readings[q].distance);
+      const float wallT = castWalls(ox[q], oy[q], dx[q], dy[q], readings[q].distance);
       if (wallT >= 0) readings[q] = RayHit{wallT, HitKind::Wall, -1, -1};
     }
   }

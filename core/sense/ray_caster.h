@@ -5,9 +5,11 @@
 // at a time and stopping in the first cell whose exit lies beyond the nearest hit), then finds
 // the first wall up to that hit, unless the cells walked are all far from walls: where the
 // arena is a few wall boxes (the study's walled square is four), the nearest box the ray enters
-// (WallBoxes, a slab test per box); else a march of the wall bitmap: sphere steps on the arena's
+// (WallBoxes, a slab test per box); in an arena of more boxes, the same boxes listed by cell
+// (WallIndex: the ray walks the cells, testing theirs). The march of the wall bitmap remains
+// (marchWalls, for the tests and the reference's checks): sphere steps on the arena's
 // free-radius maps (per block far from walls, per pixel near them), and exact pixel steps
-// (Amanatides-Woo) where the map says a wall is within 2 px. Both give the same distance.
+// (Amanatides-Woo) where the map says a wall is within 2 px. All give the same distance.
 #pragma once
 
 #include <cstdint>
@@ -62,10 +64,12 @@ class RayCaster {
                 const float* raySin, int count, float range, RayHit* out) const;
   // the distance along the ray to the first wall pixel square within LIMIT, or a negative
   // number when there is none (exact to float rounding): from the wall boxes when the arena is
-  // few enough of them, else marched
+  // few enough of them, else from them by cell (the march where there is no index)
   float castWalls(float ox, float oy, float dx, float dy, float limit) const {
     const WallBoxes& boxes = arena_.wallBoxes();
-    return boxes.usable() ? boxes.cast(ox, oy, dx, dy, limit) : marchWalls(ox, oy, dx, dy, limit);
+    if (boxes.usable()) return boxes.cast(ox, oy, dx, dy, limit);
+    const WallIndex& index = arena_.wallIndex();
+    return index.usable() ? index.cast(ox, oy, dx, dy, limit) : marchWalls(ox, oy, dx, dy, limit);
   }
   // the same by marching the wall bitmap, whatever the arena
   float marchWalls(float ox, float oy, float dx, float dy, float limit) const;

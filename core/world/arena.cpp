@@ -194,6 +194,7 @@ const float* Arena::lattice() const {
 
 void Arena::derive(FieldSource source) {
   boxes_ = WallBoxes(walls_, width_, height_);
+  if (!boxes_.usable()) index_ = WallIndex(walls_, width_, height_);
   // the field at a lattice point: from the boxes when they are usable (the lattice's own
   // value, to the bit), else from the lattice, built now
   const bool fromBoxes = source == FieldSource::Auto && boxes_.usable();

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "world/wall_boxes.h"
+#include "world/wall_index.h"
 
 namespace swarmsim {
 
@@ -53,6 +54,8 @@ class Arena {
   float latticeClearance(float x, float y) const;
   // the walls as boxes (not usable() when there are too many)
   const WallBoxes& wallBoxes() const { return boxes_; }
+  // the same boxes by cell, where wallBoxes() is not usable (else not usable itself)
+  const WallIndex& wallIndex() const { return index_; }
   // clearance(x, y) >= r, answered from a small per-block map where the whole block is clear
   // enough (the common case, which then leaves the large lattice alone)
   bool clearanceAtLeast(float x, float y, float r) const {
@@ -113,6 +116,7 @@ class Arena {
   std::vector<uint8_t> blockSteps_;
   std::vector<float> blockClearance_;
   WallBoxes boxes_;
+  WallIndex index_;
 };
 
 }  // namespace swarmsim

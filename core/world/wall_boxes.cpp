@@ -16,7 +16,7 @@ namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
 // far beyond any arena: the outer edges of the outside's boxes, and where unused lanes sit
-constexpr float kFar = 1.0e6f;
+constexpr float kFar = WallBoxes::kFar;
 
 }  // namespace
 
@@ -51,7 +51,8 @@ std::vector<WallBoxes::Box> WallBoxes::decompose(const std::vector<uint8_t>& wal
   return boxes;
 }
 
-WallBoxes::WallBoxes(const std::vector<uint8_t>& walls, int width, int height) {
+std::vector<WallBoxes::Box> WallBoxes::withOutside(const std::vector<uint8_t>& walls, int width,
+                                                   int height) {
   std::vector<Box> boxes = decompose(walls, width, height);
   // the outside of the image is wall: left, right, above, below; a side needs no box when the
   // image's edge on that side is all wall, since a ray from the image meets that edge first
@@ -67,25 +68,41 @@ WallBoxes::WallBoxes(const std::vector<uint8_t>& walls, int width, int height) {
   if (!edgeIsWall(width - 1, 0, 0, 1, height)) boxes.push_back({w, kFar, -kFar, kFar});
   if (!edgeIsWall(0, 0, 1, 0, width)) boxes.push_back({0, w, -kFar, 0});
   if (!edgeIsWall(0, height - 1, 1, 0, width)) boxes.push_back({0, w, h, kFar});
+  return boxes;
+}
+
+WallBoxes::WallBoxes(const std::vector<uint8_t>& walls, int width, int height) {
+  std::vector<Box> boxes = withOutside(walls, width, height);
+  const float w = static_cast<float>(width), h = static_cast<float>(height);
   width_ = w;
   height_ = h;
   if (static_cast<int>(boxes.size()) > kMaxBoxes) return;
   boxes_ = std::move(boxes);
-  groups_.assign((boxes_.size() + kLanes - 1) / kLanes, Group{});
-  for (size_t i = 0; i < groups_.size() * kLanes; ++i) {
-    // unused lanes: an empty box far away, which no ray enters
-    const Box b = i < boxes_.size() ? boxes_[i] : Box{kFar, kFar, kFar, kFar};
-    Group& g = groups_[i / kLanes];
+  groups_ = groupsOf(boxes_);
+}
+
+std::vector<WallBoxes::Group> WallBoxes::groupsOf(const std::vector<Box>& boxes) {
+  std::vector<Group> groups((boxes.size() + kLanes - 1) / kLanes, Group{});
+  for (size_t i = 0; i < groups.size() * kLanes; ++i) {
+    const Box b = i < boxes.size() ? boxes[i] : kUnused;
+    Group& g = groups[i / kLanes];
     g.x0[i % kLanes] = b.x0;
     g.x1[i % kLanes] = b.x1;
     g.y0[i % kLanes] = b.y0;
     g.y1[i % kLanes] = b.y1;
   }
+  return groups;
 }
 
 float WallBoxes::cast(float ox, float oy, float dx, float dy, float limit) const {
   // outside the image is wall
   if (!(ox >= 0 && oy >= 0 && ox < width_ && oy < height_)) return 0;
+  const float nearest = nearestEntry(groups_.data(), groups_.size(), ox, oy, dx, dy);
+  return nearest <= limit ? nearest : -1.0f;
+}
+
+float WallBoxes::nearestEntry(const Group* groups, size_t count, float ox, float oy, float dx,
+                              float dy) {
   float nearest = kInf;
 #if defined(__SSE2__)
   // per axis: the edge crossed going in and the one going out (which depends on the sign of the
@@ -112,7 +129,8 @@ float WallBoxes::cast(float ox, float oy, float dx, float dy, float limit) const
     leave = select(still, inf, out);
   };
   __m128 least = inf;
-  for (const Group& g : groups_) {
+  for (size_t k = 0; k < count; ++k) {
+    const Group& g = groups[k];
     __m128 enterX, leaveX, enterY, leaveY;
     slab(_mm_load_ps(g.x0), _mm_load_ps(g.x1), vox, vdx, pointsX, stillX, enterX, leaveX);
     slab(_mm_load_ps(g.y0), _mm_load_ps(g.y1), voy, vdy, pointsY, stillY, enterY, leaveY);
@@ -135,15 +153,18 @@ float WallBoxes::cast(float ox, float oy, float dx, float dy, float limit) const
       leave = ((d > 0 ? hi : lo) - o) / d;
     }
   };
-  for (const Box& b : boxes_) {
-    float enterX, leaveX, enterY, leaveY;
-    slab(b.x0, b.x1, ox, dx, enterX, leaveX);
-    slab(b.y0, b.y1, oy, dy, enterY, leaveY);
-    const float enter = std::max(std::max(enterX, enterY), 0.0f);
-    if (enter < std::min(leaveX, leaveY)) nearest = std::min(nearest, enter);
+  for (size_t k = 0; k < count; ++k) {
+    for (int lane = 0; lane < kLanes; ++lane) {
+      const Group& g = groups[k];
+      float enterX, leaveX, enterY, leaveY;
+      slab(g.x0[lane], g.x1[lane], ox, dx, enterX, leaveX);
+      slab(g.y0[lane], g.y1[lane], oy, dy, enterY, leaveY);
+      const float enter = std::max(std::max(enterX, enterY), 0.0f);
+      if (enter < std::min(leaveX, leaveY)) nearest = std::min(nearest, enter);
+    }
   }
 #endif
-  return nearest <= limit ? nearest : -1.0f;
+  return nearest;
 }
 
 float WallBoxes::leastField(int a0, int a1, int b0, int b1) const {

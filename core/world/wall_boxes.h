@@ -15,6 +15,7 @@
 // none, and its rays march and its clearances read the lattice.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -41,6 +42,19 @@ class WallBoxes {
   // the distance along origin + t * (dx, dy) to the first wall box entered within LIMIT, or a
   // negative number when there is none; 0 from inside a wall
   float cast(float ox, float oy, float dx, float dy, float limit) const;
+  // kLanes boxes as arrays of their edges (one cache line); unused lanes are empty boxes far
+  // away (kUnused), which no ray enters
+  struct alignas(64) Group {
+    float x0[kLanes], x1[kLanes], y0[kLanes], y1[kLanes];
+  };
+  static constexpr Box kUnused{1.0e6f, 1.0e6f, 1.0e6f, 1.0e6f};
+  // BOXES as groups (the last one filled with kUnused)
+  static std::vector<Group> groupsOf(const std::vector<Box>& boxes);
+  // the least entry of the ray from (OX, OY) along (DX, DY) into the boxes of COUNT groups
+  // from GROUPS, +inf for none (0 from inside one): the slab test cast() runs, four boxes at a
+  // time where the processor has SSE2
+  static float nearestEntry(const Group* groups, size_t count, float ox, float oy, float dx,
+                            float dy);
   // the distance field at the half-pixel lattice point (a/2, b/2), 0 <= a <= 2 width,
   // 0 <= b <= 2 height, as the arena's lattice holds it: px to the nearest wall square
   float field(int a, int b) const;
@@ -51,12 +65,12 @@ class WallBoxes {
 
   // the walls of a W x H bitmap (row-major, nonzero = wall) as boxes of whole pixels
   static std::vector<Box> decompose(const std::vector<uint8_t>& walls, int width, int height);
+  // those boxes, then the outside's (up to four, reaching kFar px beyond the image)
+  static std::vector<Box> withOutside(const std::vector<uint8_t>& walls, int width, int height);
+  // the far edges of the outside's boxes
+  static constexpr float kFar = 1.0e6f;
 
  private:
-  // kLanes boxes as arrays of their edges (one cache line); unused lanes are empty boxes
-  struct alignas(64) Group {
-    float x0[kLanes], x1[kLanes], y0[kLanes], y1[kLanes];
-  };
   std::vector<Box> boxes_;
   std::vector<Group> groups_;
   float width_ = 0, height_ = 0;  // the image's

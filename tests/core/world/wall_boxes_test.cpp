@@ -11,6 +11,7 @@
 
 #include "sense/ray_caster.h"
 #include "swarmsim/rng.h"
+#include "wall_cast_util.h"
 
 namespace swarmsim {
 namespace {
@@ -138,37 +139,6 @@ TEST(WallBoxes, HandWorkedRays) {
   EXPECT_FLOAT_EQ(boxes.cast(20, 50, 1, 0, 100), 70);
 }
 
-// the boxes give the march's distance to the bit, over many random rays
-void expectSameAsMarch(const Arena& arena, uint64_t seed, int rays) {
-  const RayCaster caster(arena, 300);
-  const WallBoxes& boxes = arena.wallBoxes();
-  ASSERT_TRUE(boxes.usable());
-  Rng rng(seed);
-  const double w = arena.width(), h = arena.height();
-  int hits = 0;
-  for (int i = 0; i < rays; ++i) {
-    const auto ox = static_cast<float>(rng.uniform(-5, w + 5));
-    const auto oy = static_cast<float>(rng.uniform(-5, h + 5));
-    const double a = rng.uniform(0, 2 * std::numbers::pi);
-    // a few rays along the axes and the diagonals, the rest at random angles
-    const double angle = i % 16 == 0 ? (i / 16 % 8) * std::numbers::pi / 4 : a;
-    const auto dx = static_cast<float>(std::cos(angle)), dy = static_cast<float>(std::sin(angle));
-    const auto limit = static_cast<float>(rng.uniform(0, 300));
-    const float march = caster.marchWalls(ox, oy, dx, dy, limit);
-    const float box = boxes.cast(ox, oy, dx, dy, limit);
-    if (march >= 0) ++hits;
-    ASSERT_EQ(march < 0, box < 0) << "ray " << i << " from (" << ox << ", " << oy << ") along ("
-                                  << dx << ", " << dy << ") limit " << limit << ": march " << march
-                                  << ", boxes " << box;
-    if (march >= 0) {
-      ASSERT_EQ(march, box) << "ray " << i << " from (" << ox << ", " << oy << ") along (" << dx
-                            << ", " << dy << ")";
-    }
-  }
-  // (the rays test something: many of them hit a wall)
-  EXPECT_GT(hits, rays / 10);
-}
-
 // the boxes give the lattice's clearance to the bit, over many random points (some on the
 // lattice, some in walls, some outside the image)
 void expectSameClearance(const Arena& arena, uint64_t seed, int points) {
@@ -248,7 +218,7 @@ TEST(WallBoxes, LeastFieldOverARangeHandWorked) {
 
 TEST(WallBoxes, AgreeWithTheMarchInTheStudysSquare) {
   const Arena arena = studySquare();
-  expectSameAsMarch(arena, 1, 20000);
+  expectSameAsMarch(arena, arena.wallBoxes(), 1, 20000);
 }
 
 TEST(WallBoxes, AgreeWithTheMarchAmongRandomBlocks) {
@@ -261,7 +231,7 @@ TEST(WallBoxes, AgreeWithTheMarchAmongRandomBlocks) {
     const bool outside = std::any_of(boxes.boxes().begin(), boxes.boxes().end(),
                                      [](const Box& b) { return b.x0 < 0; });
     EXPECT_EQ(outside, world % 2 == 1);
-    expectSameAsMarch(arena, 100 + static_cast<uint64_t>(world), 20000);
+    expectSameAsMarch(arena, boxes, 100 + static_cast<uint64_t>(world), 20000);
   }
 }
 

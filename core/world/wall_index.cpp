@@ -1,0 +1,85 @@
+// wall_index.cpp — the wall boxes by cell, and a ray's walk through the cells.
+#include "world/wall_index.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace swarmsim {
+namespace {
+
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+}  // namespace
+
+WallIndex::WallIndex(const std::vector<uint8_t>& walls, int width, int height)
+    : cells_(static_cast<float>(width), static_cast<float>(height), kCellSize),
+      width_(static_cast<float>(width)),
+      height_(static_cast<float>(height)) {
+  // the image's boxes and the outside's (these reach beyond the image)
+  std::vector<Box> inside, outside;
+  for (const Box& b : WallBoxes::withOutside(walls, width, height)) {
+    const bool out = b.x1 <= 0 || b.y1 <= 0 || b.x0 >= width_ || b.y0 >= height_;
+    (out ? outside : inside).push_back(b);
+  }
+  outside_ = WallBoxes::groupsOf(outside);
+  boxCount_ = static_cast<int>(inside.size());
+  // each box in the cells its closed square touches, one pixel wider
+  std::vector<std::vector<Box>> byCell(static_cast<size_t>(cells_.cells()));
+  for (const Box& b : inside) {
+    const int x0 = cells_.cellX(b.x0 - 1), x1 = cells_.cellX(b.x1 + 1);
+    const int y0 = cells_.cellY(b.y0 - 1), y1 = cells_.cellY(b.y1 + 1);
+    for (int cy = y0; cy <= y1; ++cy)
+      for (int cx = x0; cx <= x1; ++cx)
+        byCell[static_cast<size_t>(cy * cells_.nx + cx)].push_back(b);
+  }
+  // then, cell by cell, as groups of four
+  start_.reserve(byCell.size() + 1);
+  for (const std::vector<Box>& boxes : byCell) {
+    start_.push_back(static_cast<int32_t>(groups_.size()));
+    const std::vector<Group> groups = WallBoxes::groupsOf(boxes);
+    groups_.insert(groups_.end(), groups.begin(), groups.end());
+    listedCount_ += static_cast<int>(boxes.size());
+  }
+  start_.push_back(static_cast<int32_t>(groups_.size()));
+}
+
+float WallIndex::cast(float ox, float oy, float dx, float dy, float limit) const {
+  // outside the image is wall
+  if (!(ox >= 0 && oy >= 0 && ox < width_ && oy < height_)) return 0;
+  float nearest = WallBoxes::nearestEntry(outside_.data(), outside_.size(), ox, oy, dx, dy);
+  // the cells from the origin's, in the order the ray passes through them
+  const float cell = cells_.size;
+  int cx = cells_.cellX(ox), cy = cells_.cellY(oy);
+  const int ahead = dx > 0 ? 1 : 0, below = dy > 0 ? 1 : 0;
+  const int sx = 2 * ahead - 1, sy = 2 * below - 1;
+  float nextX = dx == 0 ? kInf : (static_cast<float>(cx + ahead) * cell - ox) / dx;
+  float nextY = dy == 0 ? kInf : (static_cast<float>(cy + below) * cell - oy) / dy;
+  const float stepX = dx == 0 ? kInf : cell / std::abs(dx);
+  const float stepY = dy == 0 ? kInf : cell / std::abs(dy);
+  for (;;) {
+    const size_t c =
+        static_cast<size_t>(cy) * static_cast<size_t>(cells_.nx) + static_cast<size_t>(cx);
+    const int32_t first = start_[c], end = start_[c + 1];
+    nearest = std::min(
+        nearest, WallBoxes::nearestEntry(groups_.data() + first, static_cast<size_t>(end - first),
+                                         ox, oy, dx, dy));
+    // a box entered no later than this cell's exit cannot be beaten by a later cell's
+    const float exit = std::min(nextX, nextY);
+    if (nearest <= exit || exit > limit) break;
+    // the next cell, chosen without a branch (which way is a coin flip to the predictor)
+    const bool alongX = nextX < nextY;
+    nextX += alongX ? stepX : 0.0f;
+    nextY += alongX ? 0.0f : stepY;
+    cx += alongX ? sx : 0;
+    cy += alongX ? 0 : sy;
+    if (static_cast<unsigned>(cx) >= static_cast<unsigned>(cells_.nx) ||
+        static_cast<unsigned>(cy) >= static_cast<unsigned>(cells_.ny)) {
+      break;
+    }
+  }
+  return nearest <= limit ? nearest : -1.0f;
+}
+
+}  // namespace swarmsim
