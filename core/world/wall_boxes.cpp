@@ -15,8 +15,6 @@ namespace swarmsim {
 namespace {
 
 constexpr float kInf = std::numeric_limits<float>::infinity();
-// far beyond any arena: the outer edges of the outside's boxes, and where unused lanes sit
-constexpr float kFar = WallBoxes::kFar;
 
 }  // namespace
 

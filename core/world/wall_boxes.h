@@ -47,7 +47,8 @@ class WallBoxes {
   struct alignas(64) Group {
     float x0[kLanes], x1[kLanes], y0[kLanes], y1[kLanes];
   };
-  static constexpr Box kUnused{1.0e6f, 1.0e6f, 1.0e6f, 1.0e6f};
+  static constexpr float kFar = 1.0e6f;  // beyond any arena: the outside boxes' far edges
+  static constexpr Box kUnused{kFar, kFar, kFar, kFar};
   // BOXES as groups (the last one filled with kUnused)
   static std::vector<Group> groupsOf(const std::vector<Box>& boxes);
   // the least entry of the ray from (OX, OY) along (DX, DY) into the boxes of COUNT groups
@@ -67,8 +68,6 @@ class WallBoxes {
   static std::vector<Box> decompose(const std::vector<uint8_t>& walls, int width, int height);
   // those boxes, then the outside's (up to four, reaching kFar px beyond the image)
   static std::vector<Box> withOutside(const std::vector<uint8_t>& walls, int width, int height);
-  // the far edges of the outside's boxes
-  static constexpr float kFar = 1.0e6f;
 
  private:
   std::vector<Box> boxes_;
