@@ -154,33 +154,6 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
 #endif
 }
 
-// where a walk starts: the cell holding the origin, the step signs, the ray parameters of the
-// first x and y cell borders and the steps between borders (+inf along an axis not moved on)
-struct WalkStart {
-  int cx, cy, sx, sy;
-  float nextX, nextY, stepX, stepY;
-};
-
-inline WalkStart walkStart(const RayGrid& grid, float ox, float oy, float dx, float dy) {
-  const float cell = grid.cellSize();
-  WalkStart w;
-  w.cx = grid.cellX(ox);
-  w.cy = grid.cellY(oy);
-  // (the signs as arithmetic and the zero cases as selects: which way a ray goes is a coin
-  // flip to the branch predictor)
-  const int ahead = static_cast<int>(dx > 0), below = static_cast<int>(dy > 0);
-  w.sx = 2 * ahead - 1;
-  w.sy = 2 * below - 1;
-  const float crossX = (static_cast<float>(w.cx + ahead) * cell - ox) / dx;
-  const float crossY = (static_cast<float>(w.cy + below) * cell - oy) / dy;
-  w.nextX = dx == 0 ? kInf : crossX;
-  w.nextY = dy == 0 ? kInf : crossY;
-  const float spanX = cell / std::abs(dx), spanY = cell / std::abs(dy);
-  w.stepX = dx == 0 ? kInf : spanX;
-  w.stepY = dy == 0 ? kInf : spanY;
-  return w;
-}
-
 // a walk through the cells the ray passes through, in order (Amanatides-Woo), testing the
 // discs stored in each; a disc is stored in every cell it overlaps, so the cell holding a hit
 // point holds the disc, and the walk ends in the first cell whose exit lies beyond the nearest
@@ -198,7 +171,8 @@ struct Walk {
   uint8_t nearWall;
 
   static Walk start(const RayGrid& grid, const RayLanes& ray, const uint8_t* wallCells) {
-    const WalkStart at = walkStart(grid, ray.test.ox, ray.test.oy, ray.test.dx, ray.test.dy);
+    const CellWalkStart at =
+        cellWalkStart(grid.layout(), ray.test.ox, ray.test.oy, ray.test.dx, ray.test.dy);
     Walk w;
     w.nearWall = wallCells == nullptr ? 1 : 0;
     w.cx = at.cx;

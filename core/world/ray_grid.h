@@ -81,6 +81,7 @@ class RayGrid {
   int nx() const { return cells_.nx; }
   int ny() const { return cells_.ny; }
   float cellSize() const { return cells_.size; }
+  const CellLayout& layout() const { return cells_; }
   int capacity() const { return capacity_; }
   int cellX(float x) const { return cells_.cellX(x); }
   int cellY(float y) const { return cells_.cellY(y); }

@@ -152,8 +152,8 @@ float WallBoxes::nearestEntry(const Group* groups, size_t count, float ox, float
     }
   };
   for (size_t k = 0; k < count; ++k) {
+    const Group& g = groups[k];
     for (int lane = 0; lane < kLanes; ++lane) {
-      const Group& g = groups[k];
       float enterX, leaveX, enterY, leaveY;
       slab(g.x0[lane], g.x1[lane], ox, dx, enterX, leaveX);
       slab(g.y0[lane], g.y1[lane], oy, dy, enterY, leaveY);

@@ -4,15 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <limits>
 
 namespace swarmsim {
-namespace {
-
-constexpr float kInf = std::numeric_limits<float>::infinity();
-
-}  // namespace
-
 WallIndex::WallIndex(const std::vector<uint8_t>& walls, int width, int height)
     : cells_(static_cast<float>(width), static_cast<float>(height), kCellSize),
       width_(static_cast<float>(width)),
@@ -50,32 +43,25 @@ float WallIndex::cast(float ox, float oy, float dx, float dy, float limit) const
   if (!(ox >= 0 && oy >= 0 && ox < width_ && oy < height_)) return 0;
   float nearest = WallBoxes::nearestEntry(outside_.data(), outside_.size(), ox, oy, dx, dy);
   // the cells from the origin's, in the order the ray passes through them
-  const float cell = cells_.size;
-  int cx = cells_.cellX(ox), cy = cells_.cellY(oy);
-  const int ahead = dx > 0 ? 1 : 0, below = dy > 0 ? 1 : 0;
-  const int sx = 2 * ahead - 1, sy = 2 * below - 1;
-  float nextX = dx == 0 ? kInf : (static_cast<float>(cx + ahead) * cell - ox) / dx;
-  float nextY = dy == 0 ? kInf : (static_cast<float>(cy + below) * cell - oy) / dy;
-  const float stepX = dx == 0 ? kInf : cell / std::abs(dx);
-  const float stepY = dy == 0 ? kInf : cell / std::abs(dy);
+  CellWalkStart w = cellWalkStart(cells_, ox, oy, dx, dy);
   for (;;) {
     const size_t c =
-        static_cast<size_t>(cy) * static_cast<size_t>(cells_.nx) + static_cast<size_t>(cx);
+        static_cast<size_t>(w.cy) * static_cast<size_t>(cells_.nx) + static_cast<size_t>(w.cx);
     const int32_t first = start_[c], end = start_[c + 1];
     nearest = std::min(
         nearest, WallBoxes::nearestEntry(groups_.data() + first, static_cast<size_t>(end - first),
                                          ox, oy, dx, dy));
     // a box entered no later than this cell's exit cannot be beaten by a later cell's
-    const float exit = std::min(nextX, nextY);
+    const float exit = std::min(w.nextX, w.nextY);
     if (nearest <= exit || exit > limit) break;
     // the next cell, chosen without a branch (which way is a coin flip to the predictor)
-    const bool alongX = nextX < nextY;
-    nextX += alongX ? stepX : 0.0f;
-    nextY += alongX ? 0.0f : stepY;
-    cx += alongX ? sx : 0;
-    cy += alongX ? 0 : sy;
-    if (static_cast<unsigned>(cx) >= static_cast<unsigned>(cells_.nx) ||
-        static_cast<unsigned>(cy) >= static_cast<unsigned>(cells_.ny)) {
+    const bool alongX = w.nextX < w.nextY;
+    w.nextX += alongX ? w.stepX : 0.0f;
+    w.nextY += alongX ? 0.0f : w.stepY;
+    w.cx += alongX ? w.sx : 0;
+    w.cy += alongX ? 0 : w.sy;
+    if (static_cast<unsigned>(w.cx) >= static_cast<unsigned>(cells_.nx) ||
+        static_cast<unsigned>(w.cy) >= static_cast<unsigned>(cells_.ny)) {
       break;
     }
   }
