@@ -200,7 +200,6 @@ void Arena::derive(FieldSource source) {
   const bool fromBoxes = source == FieldSource::Auto && boxes_.usable();
   const int nx = 2 * width_ + 1;
   const float* lattice = fromBoxes ? nullptr : this->lattice();
-  latticeField_ = lattice;
   const auto fieldAt = [&](int a, int b) {
     return fromBoxes ? boxes_.field(a, b) : lattice[static_cast<size_t>(b) * nx + a];
   };
@@ -266,14 +265,8 @@ float Arena::clearanceFrom(float x, float y, bool fromBoxes) const {
   const int a = static_cast<int>(2 * x + 0.5f), b = static_cast<int>(2 * y + 0.5f);
   const float qx = 0.5f * static_cast<float>(a), qy = 0.5f * static_cast<float>(b);
   const float offset = std::sqrt((x - qx) * (x - qx) + (y - qy) * (y - qy));
-  float field = 0;
-  if (fromBoxes) {
-    field = boxes_.field(a, b);
-  } else {
-    // (the lattice derive() built, else the one built now for latticeClearance)
-    const float* lattice = latticeField_ != nullptr ? latticeField_ : this->lattice();
-    field = lattice[static_cast<size_t>(b) * (2 * width_ + 1) + a];
-  }
+  const float field =
+      fromBoxes ? boxes_.field(a, b) : lattice()[static_cast<size_t>(b) * (2 * width_ + 1) + a];
   return std::max(0.0f, field - offset - kClearanceMargin);
 }
 

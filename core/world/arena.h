@@ -107,9 +107,6 @@ class Arena {
     std::vector<float> field;
   };
   std::shared_ptr<Lattice> lattice_ = std::make_shared<Lattice>();
-  // the lattice's field where derive() built it (the arenas that read it on every clearance:
-  // without the once-check of lattice(), a call into pthread_once), else null
-  const float* latticeField_ = nullptr;
   std::vector<uint8_t> steps_;
   // per block: the smallest step, and a lower bound of clearance() over the block
   int blocksX_ = 0, blocksY_ = 0;
