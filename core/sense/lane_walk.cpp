@@ -99,10 +99,21 @@ inline int64_t nearestOf(float distance) {
 }
 
 // a 4-bit mask of rays as the 16-bit mask of their blocks
+constexpr uint16_t kBlocksOf[16] = {0x0000, 0x000F, 0x00F0, 0x00FF, 0x0F00, 0x0F0F, 0x0FF0, 0x0FFF,
+                                    0xF000, 0xF00F, 0xF0F0, 0xF0FF, 0xFF00, 0xFF0F, 0xFFF0, 0xFFFF};
 SWARMSIM_AVX512_INLINE __mmask16 blocksOf(unsigned rays) {
-  return static_cast<__mmask16>(((rays & 1u) ? 0x000Fu : 0u) | ((rays & 2u) ? 0x00F0u : 0u) |
-                                ((rays & 4u) ? 0x0F00u : 0u) | ((rays & 8u) ? 0xF000u : 0u));
+  return static_cast<__mmask16>(kBlocksOf[rays & 0xFu]);
 }
+
+// the answers of landed rays, in landing order, until written to LaneHits (Stream::flush)
+inline constexpr int kLogSize = 64;
+struct AnswerLog {
+  alignas(64) int32_t ray[kLogSize + 16];
+  alignas(64) float t[kLogSize + 16];
+  alignas(64) int32_t key[kLogSize + 16];
+  alignas(64) int32_t nearWall[kLogSize + 16];
+  int count = 0;
+};
 
 // the shared parts of a walk: the grid, the stream and where it is, the answers
 struct Stream {
@@ -112,6 +123,18 @@ struct Stream {
   int n;
   int next;  // the stream's next ray
   float range;
+  AnswerLog log;
+
+  // the logged answers written to their rays
+  void flush() {
+    for (int i = 0; i < log.count; ++i) {
+      const int r = log.ray[i];
+      out.t[r] = log.t[i];
+      out.key[r] = log.key[i];
+      out.nearWall[r] = static_cast<uint8_t>(log.nearWall[i]);
+    }
+    log.count = 0;
+  }
 };
 
 // sixteen rays in flight, ray slot s in lane s of the 16-lane state. Their discs are tested
@@ -153,28 +176,21 @@ struct Flight {
   // its end: the padding, no ray)
   SWARMSIM_AVX512_INLINE void land(Stream& stream) {
     const LaneRays& rays = stream.rays;
-    const LaneHits& out = stream.out;
     const int n = stream.n;
     const __m512i iota = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     const __m512i none = _mm512_set1_epi32(-1);
     const __m512i nx = _mm512_set1_epi32(stream.grid.nx);
     const __m512i per = _mm512_set1_epi32(stream.grid.groupsPerCell);
     const __m512i fresh = _mm512_set1_epi64(nearestOf(stream.range));
-    // the answers, ray by ray
-    alignas(64) int32_t laneRay[16], laneKey[16], laneNear[16];
-    alignas(64) float laneBest[16];
-    _mm512_store_si512(laneRay, ray);
-    _mm512_store_si512(laneBest, nearestHalves(1));
-    _mm512_store_si512(laneKey, nearestHalves(0));
-    _mm512_store_si512(laneNear, nearWall);
-    for (unsigned s = stopped; s != 0; s &= s - 1) {
-      const int b = __builtin_ctz(s);
-      const int r = laneRay[b];
-      if (r < 0) continue;
-      out.t[r] = laneBest[b];
-      out.key[r] = laneKey[b];
-      out.nearWall[r] = static_cast<uint8_t>(laneNear[b]);
-    }
+    // the answers of the rays that stopped, packed onto the log
+    const __mmask16 landed = stopped & _mm512_cmpgt_epi32_mask(ray, none);
+    AnswerLog& log = stream.log;
+    _mm512_storeu_si512(log.ray + log.count, _mm512_maskz_compress_epi32(landed, ray));
+    _mm512_storeu_si512(log.t + log.count, _mm512_maskz_compress_epi32(landed, nearestHalves(1)));
+    _mm512_storeu_si512(log.key + log.count, _mm512_maskz_compress_epi32(landed, nearestHalves(0)));
+    _mm512_storeu_si512(log.nearWall + log.count, _mm512_maskz_compress_epi32(landed, nearWall));
+    log.count += __builtin_popcount(landed);
+    if (log.count > kLogSize - 16) stream.flush();
     // the next rays, in slot order (an expansion of the stream's next entries into the slots)
     const __m512i ids = _mm512_mask_expand_epi32(
         ray, stopped, _mm512_add_epi32(iota, _mm512_set1_epi32(stream.next)));
@@ -312,7 +328,7 @@ SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n,
                               const LaneHits& out) {
   // two flights, their steps interleaved: two independent chains of loads and tests for the
   // processor to overlap (one is 7-13% slower, three no faster)
-  Stream stream{grid, rays, out, n, 0, range};
+  Stream stream{grid, rays, out, n, 0, range, {}};
   Flight flights[kFlights];
   for (Flight& f : flights) f.start();
   for (;;) {
@@ -324,6 +340,7 @@ SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n,
     if (!any) break;
     for (Flight& f : flights) f.step(grid);
   }
+  stream.flush();
 }
 
 #else
