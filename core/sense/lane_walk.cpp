@@ -87,7 +87,6 @@ SWARMSIM_AVX512 void laneStarts(float cell, float inverse, int nx, int ny, const
 
 namespace {
 
-constexpr int kFlights = 2;
 
 // a nearest hit as one 64-bit number: the distance's bits above the key. Distances are >= 0,
 // whose bits order as the floats do, so the smallest number is the nearest hit, ties to the
@@ -327,18 +326,19 @@ struct Flight {
 SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n, float range,
                               const LaneHits& out) {
   // two flights, their steps interleaved: two independent chains of loads and tests for the
-  // processor to overlap (one is 7-13% slower, three no faster)
+  // processor to overlap (one is 7-13% slower, three no faster), as two named flights rather
+  // than an array of two, so that the compiler writes out both steps and keeps more of the
+  // flights in registers (5-8% faster than the array: it looped over a flight in memory)
   Stream stream{grid, rays, out, n, 0, range, {}};
-  Flight flights[kFlights];
-  for (Flight& f : flights) f.start();
+  Flight first, second;
+  first.start();
+  second.start();
   for (;;) {
-    bool any = false;
-    for (Flight& f : flights) {
-      if (f.stopped != 0) f.land(stream);
-      any |= f.live();
-    }
-    if (!any) break;
-    for (Flight& f : flights) f.step(grid);
+    if (first.stopped != 0) first.land(stream);
+    if (second.stopped != 0) second.land(stream);
+    if (!first.live() && !second.live()) break;
+    first.step(grid);
+    second.step(grid);
   }
   stream.flush();
 }
