@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "bench_run.h"
 
@@ -18,17 +19,19 @@ namespace swarmsim {
 namespace {
 
 constexpr int64_t kWarmUp = 2000;
+// the iterations a live run is configured for (more than any benchmark steps it)
+constexpr int64_t kLiveIterations = 1'000'000'000;
 
-// the runs are built once per process, by name (Google Benchmark calls each case several
-// times); null for a case that is not there (mEDEA_rf not built)
-BenchRun* warmRun(const std::string& name) {
+// the runs are built once per process, by name and kind (Google Benchmark calls each case
+// several times); null for a case that is not there (mEDEA_rf not built)
+BenchRun* warmRun(const std::string& name, bool live = false) {
   static const PluginRegistry registry(PluginRegistry::defaultSearchPath());
-  static std::map<std::string, std::unique_ptr<BenchRun>> runs;
-  auto& run = runs[name];
+  static std::map<std::pair<std::string, bool>, std::unique_ptr<BenchRun>> runs;
+  auto& run = runs[{name, live}];
   if (!run) {
     for (const BenchCase& c : standardBenchCases()) {
       if (c.name != name) continue;
-      run = std::make_unique<BenchRun>(c, kWarmUp + 1, registry);
+      run = std::make_unique<BenchRun>(c, live ? kLiveIterations : kWarmUp + 1, registry);
       for (int64_t i = 0; i < kWarmUp; ++i) run->sim().step();
     }
   }
@@ -52,11 +55,36 @@ void senseInRun(benchmark::State& state, const std::string& name) {
                           static_cast<int64_t>(run.params().rays.size()));
 }
 
+void senseLive(benchmark::State& state, const std::string& name) {
+  BenchRun* found = warmRun(name, true);
+  if (found == nullptr) {
+    state.SkipWithError("no such case here (is its plugin built?)");
+    return;
+  }
+  BenchRun& run = *found;
+  World& world = run.sim().world();
+  const int robots = run.params().robotCount;
+  for (auto _ : state) {
+    state.PauseTiming();
+    run.sim().step();
+    state.ResumeTiming();
+    world.sense(0, robots);
+    benchmark::DoNotOptimize(world.robots().hits.data());
+  }
+  state.SetItemsProcessed(state.iterations() * robots *
+                          static_cast<int64_t>(run.params().rays.size()));
+}
+
 BENCHMARK_CAPTURE(senseInRun, wander_2x1150, std::string("wander-2x1150"));
 BENCHMARK_CAPTURE(senseInRun, wander_2x300, std::string("wander-2x300"));
 BENCHMARK_CAPTURE(senseInRun, medea_scarce, std::string("medea-evo_il-scarce"));
 BENCHMARK_CAPTURE(senseInRun, medea_balanced, std::string("medea-evo_il-balanced"));
 BENCHMARK_CAPTURE(senseInRun, medea_abundant, std::string("medea-evo_il-abundant"));
+BENCHMARK_CAPTURE(senseLive, wander_2x1150, std::string("wander-2x1150"));
+BENCHMARK_CAPTURE(senseLive, wander_2x300, std::string("wander-2x300"));
+BENCHMARK_CAPTURE(senseLive, medea_scarce, std::string("medea-evo_il-scarce"));
+BENCHMARK_CAPTURE(senseLive, medea_balanced, std::string("medea-evo_il-balanced"));
+BENCHMARK_CAPTURE(senseLive, medea_abundant, std::string("medea-evo_il-abundant"));
 
 }  // namespace
 }  // namespace swarmsim
