@@ -265,9 +265,12 @@ struct Flight {
       const __m512 DX = _mm512_permutexvar_ps(spread, dx);
       const __m512 DY = _mm512_permutexvar_ps(spread, dy);
       const __m512i IGNORE = _mm512_permutexvar_epi32(spread, ignore);
-      const __m512 limit = _mm512_castsi512_ps(_mm512_shuffle_epi32(nearest[g], _MM_PERM_DDBB));
-      // the disc test of RayCaster's laneTest, operation for operation, against the ray's
-      // nearest distance so far (LIMIT)
+      // the disc test of RayCaster's laneTest, operation for operation, but without its cut
+      // to the ray's nearest so far (along - r <= limit, along + r >= 0; the one-ray walk uses
+      // it to skip the division): a disc beyond that limit enters beyond it too (its entry is
+      // at least along - r), which the minimum below drops, and from inside a disc along is at
+      // least -r; so the same nearest hits, 4-7% faster (senseLive). They could differ only if
+      // an entry rounded below along - r by the ulp that along - r exceeds the limit by
       const __m512 fx = _mm512_sub_ps(X, OX), fy = _mm512_sub_ps(Y, OY);
       const __m512 r2 = _mm512_mul_ps(R, R);
       const __m512 across = _mm512_sub_ps(_mm512_mul_ps(fx, DY), _mm512_mul_ps(fy, DX));
@@ -278,10 +281,8 @@ struct Flight {
       const __mmask16 inside = _mm512_cmp_ps_mask(outside, zero, _CMP_LE_OS);
       const __mmask16 ahead =
           _mm512_cmp_ps_mask(along, zero, _CMP_GT_OS) & _mm512_cmp_ps_mask(disc, zero, _CMP_GE_OS);
-      const __mmask16 inRange = _mm512_cmp_ps_mask(_mm512_add_ps(along, R), zero, _CMP_GE_OS) &
-                                _mm512_cmp_ps_mask(_mm512_sub_ps(along, R), limit, _CMP_LE_OS);
       const __mmask16 self = _mm512_cmpeq_epi32_mask(KEY, IGNORE);
-      const __mmask16 hit = static_cast<__mmask16>(~self & (inside | ahead) & inRange);
+      const __mmask16 hit = static_cast<__mmask16>(~self & (inside | ahead));
       const __m512 entry = _mm512_div_ps(outside, _mm512_add_ps(along, _mm512_sqrt_ps(disc)));
       const __m512 t = _mm512_mask_mov_ps(inf, hit, _mm512_mask_mov_ps(entry, inside, zero));
       // the ray's nearest of its four and of what it met before, as one 64-bit minimum
