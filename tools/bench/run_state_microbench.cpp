@@ -38,8 +38,10 @@ BenchRun* warmRun(const std::string& name, bool live = false) {
   return run.get();
 }
 
-void senseInRun(benchmark::State& state, const std::string& name) {
-  BenchRun* found = warmRun(name);
+// the sense of every robot, timed; LIVE: after an untimed step each time (senseLive), else on
+// the same frozen state (senseInRun)
+void senseOf(benchmark::State& state, const std::string& name, bool live) {
+  BenchRun* found = warmRun(name, live);
   if (found == nullptr) {
     state.SkipWithError("no such case here (is its plugin built?)");
     return;
@@ -48,31 +50,22 @@ void senseInRun(benchmark::State& state, const std::string& name) {
   World& world = run.sim().world();
   const int robots = run.params().robotCount;
   for (auto _ : state) {
+    if (live) {
+      state.PauseTiming();
+      run.sim().step();
+      state.ResumeTiming();
+    }
     world.sense(0, robots);
     benchmark::DoNotOptimize(world.robots().hits.data());
   }
   state.SetItemsProcessed(state.iterations() * robots *
                           static_cast<int64_t>(run.params().rays.size()));
 }
-
+void senseInRun(benchmark::State& state, const std::string& name) {
+  senseOf(state, name, false);
+}
 void senseLive(benchmark::State& state, const std::string& name) {
-  BenchRun* found = warmRun(name, true);
-  if (found == nullptr) {
-    state.SkipWithError("no such case here (is its plugin built?)");
-    return;
-  }
-  BenchRun& run = *found;
-  World& world = run.sim().world();
-  const int robots = run.params().robotCount;
-  for (auto _ : state) {
-    state.PauseTiming();
-    run.sim().step();
-    state.ResumeTiming();
-    world.sense(0, robots);
-    benchmark::DoNotOptimize(world.robots().hits.data());
-  }
-  state.SetItemsProcessed(state.iterations() * robots *
-                          static_cast<int64_t>(run.params().rays.size()));
+  senseOf(state, name, true);
 }
 
 BENCHMARK_CAPTURE(senseInRun, wander_2x1150, std::string("wander-2x1150"));
