@@ -20,7 +20,7 @@
 namespace swarmsim {
 
 // robots, structure of arrays (per robot: 3 floats pose + 2 floats speeds + double energy +
-// status byte = 29 bytes hot, plus the ray hits: rays x 12 bytes)
+// status byte = 29 bytes hot, plus the ray hits: rays x 16 bytes)
 struct RobotArrays {
   std::vector<float> x, y, headingDeg;
   std::vector<float> translation, rotation;  // this step's clamped actuators

@@ -30,13 +30,14 @@ std::string formatSensorLayout(const std::vector<RaySpec>& rays);
 enum class HitKind : uint8_t { Nothing = 0, Wall = 1, Robot = 2, Token = 3 };
 const char* hitKindName(HitKind k);
 
-// one ray's reading (12 bytes)
+// one ray's reading (16 bytes: the kind is padded to four)
 struct RayHit {
   float distance = 0;  // px from the ray origin to the first hit; the range when nothing
   HitKind kind = HitKind::Nothing;
   int32_t type = -1;   // token type for Token, else -1
   int32_t index = -1;  // robot index for Robot, token index for Token, else -1
 };
+static_assert(sizeof(RayHit) == 16, "RayHit's size is documented above");
 
 // what a controller sees each step: its own readings only
 struct RobotSensors {
