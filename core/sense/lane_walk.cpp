@@ -87,7 +87,6 @@ SWARMSIM_AVX512 void laneStarts(float cell, float inverse, int nx, int ny, const
 
 namespace {
 
-
 // a nearest hit as one 64-bit number: the distance's bits above the key. Distances are >= 0,
 // whose bits order as the floats do, so the smallest number is the nearest hit, ties to the
 // lowest key (walls 0 < robots 1 < tokens 2 < nothing 3, then the index: NearestHit's rule)
