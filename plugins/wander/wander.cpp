@@ -4,7 +4,9 @@
 // turn away from the hit, the harder the closer it is (closeness = (1 - distance / range)^2, so
 // far obstacles barely matter) and the more the ray looks ahead. Tokens are not obstacles: the
 // robot drives over them. The robot slows down as the nearest obstacle ahead gets close, and adds a
-// small random turn from its own stream so it does not lock into loops. The ray layout is data:
+// small random turn from its own stream so it does not lock into loops (a normal by the
+// ziggurat: Marsaglia's polar method, a logarithm and a square root every other step, took
+// 3-10% of a wander run). The ray layout is data:
 // each ray's direction and side come from env.world.rays, never assumed.
 //
 // The plugin also counts consumed tokens and writes wander.csv (one row per logging epoch).
@@ -88,29 +90,15 @@ class WanderController : public Controller {
     // slow down near obstacles ahead, turn away, and jitter a little
     const WanderSettings& s = *settings_;
     out.translation = s.maxTranslation * s.speedFraction * (1.0f - ahead);
-    const float noise = s.noiseDeg > 0 ? static_cast<float>(s.noiseDeg * nextNormal(*ctx.rng)) : 0;
+    const float noise =
+        s.noiseDeg > 0 ? static_cast<float>(s.noiseDeg * ctx.rng->zigguratNormal()) : 0;
     out.rotation = std::clamp(s.maxRotationDeg * s.turnGain * turn + noise, -s.maxRotationDeg,
                               s.maxRotationDeg);
   }
 
  private:
-  // standard normals from the robot's stream, two per polar draw (the second kept for the
-  // next step: half the draws, logarithms and square roots)
-  double nextNormal(Rng& rng) {
-    if (haveSpare_) {
-      haveSpare_ = false;
-      return spare_;
-    }
-    double first = 0;
-    rng.normalPair(first, spare_);
-    haveSpare_ = true;
-    return first;
-  }
-
   std::shared_ptr<const WanderSettings> settings_;
   float preferredTurn_;
-  double spare_ = 0;
-  bool haveSpare_ = false;
 };
 
 class WanderPlugin : public Plugin {

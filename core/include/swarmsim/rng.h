@@ -95,10 +95,63 @@ class Rng {
     return first;
   }
   double normal(double mean, double sd) { return mean + sd * normal(); }
+  // standard normal by Marsaglia and Tsang's ziggurat (256 layers): one 64-bit draw, a
+  // multiply and a compare for ~99% of values, no logarithm or square root but in the tail
+  // (|z| > 3.65, 1 in 3,900) and the wedges. Exactly normal like normal(), but a different
+  // sequence from the same stream (a plugin picks one and keeps it)
+  double zigguratNormal();
 
  private:
   static uint64_t rotl(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
   uint64_t s_[4];
 };
+
+// the ziggurat's layers: edge[i] the right edge of layer i (edge[0] the base layer's width as
+// if it were a whole rectangle, edge[1] = kRight, edge[256] = 0), density[i] = exp(-edge[i]^2/2)
+struct ZigguratLayers {
+  static constexpr double kRight = 3.6541528853610088;  // where the tail begins
+  static constexpr double kArea = 4.92867323399e-3;     // of every layer
+  double edge[257];
+  double density[257];
+  ZigguratLayers() {
+    const auto f = [](double x) { return std::exp(-0.5 * x * x); };
+    edge[0] = kArea / f(kRight);
+    edge[1] = kRight;
+    for (int i = 1; i < 255; ++i) {
+      edge[i + 1] = std::sqrt(-2.0 * std::log(kArea / edge[i] + f(edge[i])));
+    }
+    edge[256] = 0.0;
+    for (int i = 0; i < 257; ++i) density[i] = f(edge[i]);
+  }
+  static const ZigguratLayers& get() {
+    static const ZigguratLayers layers;
+    return layers;
+  }
+};
+
+inline double Rng::zigguratNormal() {
+  const ZigguratLayers& z = ZigguratLayers::get();
+  for (;;) {
+    // one draw: the layer (low 8 bits), the sign (bit 8) and a 53-bit uniform (the top bits)
+    const uint64_t bits = next();
+    const int layer = static_cast<int>(bits & 0xFF);
+    const double sign = (bits & 0x100) != 0 ? -1.0 : 1.0;
+    const double x = static_cast<double>(bits >> 11) * 0x1.0p-53 * z.edge[layer];
+    // inside the next layer's width: under the curve whatever the height
+    if (x < z.edge[layer + 1]) return sign * x;
+    if (layer == 0) {
+      // the base layer beyond its rectangle: the tail past kRight (Marsaglia's method)
+      double a, b;
+      do {
+        a = -std::log(1.0 - uniform()) / ZigguratLayers::kRight;
+        b = -std::log(1.0 - uniform());
+      } while (b + b < a * a);
+      return sign * (ZigguratLayers::kRight + a);
+    }
+    // the wedge: a height within the layer, kept if under the curve
+    const double height = z.density[layer] + uniform() * (z.density[layer + 1] - z.density[layer]);
+    if (height < std::exp(-0.5 * x * x)) return sign * x;
+  }
+}
 
 }  // namespace swarmsim
