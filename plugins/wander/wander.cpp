@@ -12,6 +12,7 @@
 // The plugin also counts consumed tokens and writes wander.csv (one row per logging epoch).
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <numbers>
 #include <optional>
@@ -20,6 +21,10 @@
 #include <vector>
 
 #include "swarmsim/plugin.h"
+
+#if defined(__SSE__)
+#include <xmmintrin.h>
+#endif
 
 namespace {
 
@@ -39,6 +44,17 @@ std::vector<KeyDecl> wanderKeys() {
 }
 
 constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0f;
+
+// clamp(V, 0, 1) by maxss and minss: GCC otherwise branches on the comparisons, and what a ray
+// sees is a coin flip for the branch predictor. The same as std::clamp for V neither NaN nor
+// -0 (1 - distance / range is neither)
+inline float clampUnit(float v) {
+#if defined(__SSE__)
+  return _mm_cvtss_f32(_mm_min_ss(_mm_max_ss(_mm_set_ss(v), _mm_setzero_ps()), _mm_set_ss(1.0f)));
+#else
+  return std::clamp(v, 0.0f, 1.0f);
+#endif
+}
 
 // a ray of the layout, with its direction precomputed
 struct RayGeometry {
@@ -64,13 +80,21 @@ class WanderController : public Controller {
     // each obstacle pushes left or right by its closeness, weighted by how far ahead it is
     float pushRight = 0, pushLeft = 0, ahead = 0;
     const int rays = std::min(sensors.count, static_cast<int>(settings_->rays.size()));
-    // (as selects, not branches: what a ray hits is a coin flip for the branch predictor; a
-    // ray that hit no obstacle adds +0, which changes no sum, since none is ever -0)
+    // (as arithmetic, not branches: what a ray hits is a coin flip for the branch predictor,
+    // and GCC turned the selects this loop had into branches, 10-14% of a wander run. A ray
+    // that hit no obstacle adds +0, which changes no sum, since none is ever -0)
     for (int k = 0; k < rays; ++k) {
       const RayHit& hit = sensors[k];
-      const bool obstacle = hit.kind == HitKind::Wall || hit.kind == HitKind::Robot;
-      const float nearness = std::clamp(1.0f - hit.distance / sensors.range, 0.0f, 1.0f);
-      const float closeness = obstacle ? nearness * nearness : 0.0f;
+      // 1 for a wall or a robot (kinds 1 and 2), else 0 (the integer hidden from the
+      // optimiser, which would otherwise branch on it)
+      uint32_t isObstacle = static_cast<uint32_t>(hit.kind) - 1u <= 1u;
+#if defined(__GNUC__)
+      asm("" : "+r"(isObstacle));
+#endif
+      const float obstacle = static_cast<float>(isObstacle);
+      const float nearness = clampUnit(1.0f - hit.distance / sensors.range);
+      // (nearness^2 >= 0, so times 0 is +0, as the select gave)
+      const float closeness = obstacle * (nearness * nearness);
       const RayGeometry& ray = settings_->rays[k];
       // how far ahead the ray looks: 1 straight ahead, 0.5 sideways, 0 backwards
       const float frontness = 0.5f * (1.0f + ray.cosAngle);
@@ -79,7 +103,8 @@ class WanderController : public Controller {
       const float hitLateral = ray.lateral + hit.distance * ray.sinAngle;
       pushLeft += hitLateral > 0 ? push : 0.0f;
       pushRight += hitLateral < 0 ? push : 0.0f;
-      if (ray.cosAngle > 0.5f) ahead = std::max(ahead, closeness);
+      // (rays not looking ahead offer +0, which changes no maximum of values >= 0)
+      ahead = std::max(ahead, ray.cosAngle > 0.5f ? closeness : 0.0f);
     }
 
     // a blocked front turns towards the freer side (or this robot's habit when both are equal)
