@@ -193,8 +193,10 @@ const float* Arena::lattice() const {
 }
 
 void Arena::derive(FieldSource source) {
-  boxes_ = WallBoxes(walls_, width_, height_);
-  if (!boxes_.usable()) index_ = WallIndex(walls_, width_, height_);
+  // the walls as boxes (the bitmap cut once), tested one by one if few, else by cell
+  const std::vector<WallBoxes::Box> boxes = WallBoxes::withOutside(walls_, width_, height_);
+  boxes_ = WallBoxes(boxes, width_, height_);
+  if (!boxes_.usable()) index_ = WallIndex(boxes, width_, height_);
   // the field at a lattice point: from the boxes when they are usable (the lattice's own
   // value, to the bit), else from the lattice, built now
   const bool fromBoxes = source == FieldSource::Auto && boxes_.usable();

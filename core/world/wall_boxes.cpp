@@ -69,13 +69,12 @@ std::vector<WallBoxes::Box> WallBoxes::withOutside(const std::vector<uint8_t>& w
   return boxes;
 }
 
-WallBoxes::WallBoxes(const std::vector<uint8_t>& walls, int width, int height) {
-  std::vector<Box> boxes = withOutside(walls, width, height);
+WallBoxes::WallBoxes(const std::vector<Box>& boxes, int width, int height) {
   const float w = static_cast<float>(width), h = static_cast<float>(height);
   width_ = w;
   height_ = h;
   if (static_cast<int>(boxes.size()) > kMaxBoxes) return;
-  boxes_ = std::move(boxes);
+  boxes_ = boxes;
   groups_ = groupsOf(boxes_);
 }
 

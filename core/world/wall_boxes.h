@@ -32,8 +32,9 @@ class WallBoxes {
   };
 
   WallBoxes() = default;
-  // the walls of a W x H bitmap (row-major, nonzero = wall; outside it is wall)
-  WallBoxes(const std::vector<uint8_t>& walls, int width, int height);
+  // the walls of a W x H image as withOutside() gives them (of its bitmap); kept only when
+  // there are at most kMaxBoxes
+  WallBoxes(const std::vector<Box>& boxes, int width, int height);
 
   // the arena is few enough boxes (else cast() must not be called)
   bool usable() const { return !groups_.empty(); }

@@ -6,13 +6,13 @@
 #include <cstdint>
 
 namespace swarmsim {
-WallIndex::WallIndex(const std::vector<uint8_t>& walls, int width, int height)
+WallIndex::WallIndex(const std::vector<Box>& boxes, int width, int height)
     : cells_(static_cast<float>(width), static_cast<float>(height), kCellSize),
       width_(static_cast<float>(width)),
       height_(static_cast<float>(height)) {
   // the image's boxes and the outside's (these reach beyond the image)
   std::vector<Box> inside, outside;
-  for (const Box& b : WallBoxes::withOutside(walls, width, height)) {
+  for (const Box& b : boxes) {
     const bool out = b.x1 <= 0 || b.y1 <= 0 || b.x0 >= width_ || b.y0 >= height_;
     (out ? outside : inside).push_back(b);
   }
@@ -29,11 +29,11 @@ WallIndex::WallIndex(const std::vector<uint8_t>& walls, int width, int height)
   }
   // then, cell by cell, as groups of four
   start_.reserve(byCell.size() + 1);
-  for (const std::vector<Box>& boxes : byCell) {
+  for (const std::vector<Box>& listed : byCell) {
     start_.push_back(static_cast<int32_t>(groups_.size()));
-    const std::vector<Group> groups = WallBoxes::groupsOf(boxes);
+    const std::vector<Group> groups = WallBoxes::groupsOf(listed);
     groups_.insert(groups_.end(), groups.begin(), groups.end());
-    listedCount_ += static_cast<int>(boxes.size());
+    listedCount_ += static_cast<int>(listed.size());
   }
   start_.push_back(static_cast<int32_t>(groups_.size()));
 }

@@ -23,11 +23,12 @@ namespace swarmsim {
 
 class WallIndex {
  public:
+  using Box = WallBoxes::Box;
   static constexpr float kCellSize = 128.0f;
 
   WallIndex() = default;
-  // the walls of a W x H bitmap (row-major, nonzero = wall; outside it is wall)
-  WallIndex(const std::vector<uint8_t>& walls, int width, int height);
+  // the walls of a W x H image as WallBoxes::withOutside() gives them (of its bitmap)
+  WallIndex(const std::vector<Box>& boxes, int width, int height);
 
   bool usable() const { return !start_.empty(); }
   // the distance along origin + t * (dx, dy) to the first wall box entered within LIMIT, or a
@@ -38,7 +39,6 @@ class WallIndex {
   int listedCount() const { return listedCount_; }
 
  private:
-  using Box = WallBoxes::Box;
   using Group = WallBoxes::Group;
   CellLayout cells_;
   std::vector<Group> outside_;  // the outside's boxes (tested by every ray)
