@@ -106,6 +106,9 @@ SWARMSIM_AVX512_INLINE __mmask16 blocksOf(unsigned rays) {
 // the answers of landed rays, in landing order, until written to LaneHits (Stream::flush)
 inline constexpr int kLogSize = 64;
 struct AnswerLog {
+  // (a constructor of its own, so that the stream's {} leaves the arrays unwritten instead of
+  // zeroing 1.3 KB per walk)
+  AnswerLog() {}
   alignas(64) int32_t ray[kLogSize + 16];
   alignas(64) float t[kLogSize + 16];
   alignas(64) int32_t key[kLogSize + 16];
@@ -268,8 +271,8 @@ struct Flight {
       // to the ray's nearest so far (along - r <= limit, along + r >= 0; the one-ray walk uses
       // it to skip the division): a disc beyond that limit enters beyond it too (its entry is
       // at least along - r), which the minimum below drops, and from inside a disc along is at
-      // least -r; so the same nearest hits, 4-7% faster (senseLive). They could differ only if
-      // an entry rounded below along - r by the ulp that along - r exceeds the limit by
+      // least -r; so the same nearest hits, 4-7% faster (senseLive). (Only an entry rounded
+      // below along - r, within an ulp of a limit that along - r exceeds, could differ.)
       const __m512 fx = _mm512_sub_ps(X, OX), fy = _mm512_sub_ps(Y, OY);
       const __m512 r2 = _mm512_mul_ps(R, R);
       const __m512 across = _mm512_sub_ps(_mm512_mul_ps(fx, DY), _mm512_mul_ps(fy, DX));
@@ -326,7 +329,7 @@ struct Flight {
 SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n, float range,
                               const LaneHits& out) {
   // two flights, their steps interleaved: two independent chains of loads and tests for the
-  // processor to overlap (one is 7-13% slower, three no faster), as two named flights rather
+  // processor to overlap (one is 13-15% slower, three 3-5%), as two named flights rather
   // than an array of two, so that the compiler writes out both steps and keeps more of the
   // flights in registers (5-8% faster than the array: it looped over a flight in memory)
   Stream stream{grid, rays, out, n, 0, range, {}};
