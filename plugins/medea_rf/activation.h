@@ -1,9 +1,11 @@
-// activation.h — tanh from our own exp, identical on every machine and C library.
+// activation.h — tanh in single precision from our own expm1, identical on every machine and
+// C library.
 //
-// libm's tanh costs ~16 ns here and is not vectorised; the network needs 18 per robot-step.
-// This one is branch-free, written once as a template so the scalar version (double) and the
-// vector version (four lanes, GCC/Clang vector extension) perform the same IEEE operations in
-// the same order and therefore give the same bits. Absolute error below 1e-15.
+// The network computes in floats (elman_network.h) and needs 18 activations per robot-step;
+// libm's tanhf is neither vectorised nor promised to give the same bits everywhere. This one
+// is branch-free, written once as a template so that the scalar version (float) and the vector
+// versions (GCC/Clang vector extension) perform the same IEEE operations in the same order and
+// therefore give the same bits. Error below 2e-7 absolute and 4 ulp relative (tests).
 #pragma once
 
 #include <bit>
@@ -11,45 +13,41 @@
 
 namespace swarmsim::medea {
 
-// V: double or a vector of doubles; Bits: int64_t or the matching vector of int64_t
+// V: float or a vector of floats; Bits: int32_t or the matching vector of int32_t
 template <class V, class Bits>
 [[gnu::always_inline]] inline void tanhInto(const V& x, V& out) {
-  constexpr int64_t kSignBit = INT64_MIN;
-  constexpr double kRoundMagic = 0x1.8p52;  // adding it rounds to the nearest integer
-  // |x|, capped at 22 where tanh is 1 to double precision
+  constexpr int32_t kSignBit = INT32_MIN;
+  constexpr float kRoundMagic = 0x1.8p23f;  // adding it rounds to the nearest integer
+  // |x|, capped at 9, where tanh is 1 to single precision (1 - 3e-8)
   const Bits bits = std::bit_cast<Bits>(x);
   const V magnitude = std::bit_cast<V>(bits & ~kSignBit);
-  const V capped = magnitude < 22.0 ? magnitude : V{} + 22.0;
-  // e = e^y, y = -2|x| = n ln2 + r with |r| <= ln2 / 2 (ln 2 split so n * hi is exact)
-  const V y = -2.0 * capped;
-  const V shifted = y * 1.4426950408889634 + kRoundMagic;
+  const V capped = magnitude < 9.0f ? magnitude : V{} + 9.0f;
+  // y = -2|x| = n ln2 + r with |r| <= ln2 / 2 (ln 2 split so that n * hi is exact: hi has 15
+  // significant bits and n is in [-26, 0])
+  const V y = -2.0f * capped;
+  const V shifted = y * 1.44269504f + kRoundMagic;
   const V n = shifted - kRoundMagic;
-  const V r = (y - n * 6.93147180369123816490e-01) - n * 1.90821492927058770002e-10;
-  // e^r: Taylor series to degree 13 (error below 2e-16) by Estrin's scheme (short chains)
+  const V r = (y - n * 0.693145751953125f) - n * 1.42860677e-6f;
+  // e^r - 1: Taylor series to degree 7 (error below 2e-8 relative), short chains
   const V r2 = r * r;
-  const V r4 = r2 * r2;
-  const V r8 = r4 * r4;
-  const V c01 = 1.0 + r;
-  const V c23 = 0.5 + r * (1.0 / 6.0);
-  const V c45 = 1.0 / 24.0 + r * (1.0 / 120.0);
-  const V c67 = 1.0 / 720.0 + r * (1.0 / 5040.0);
-  const V c89 = 1.0 / 40320.0 + r * (1.0 / 362880.0);
-  const V c1011 = 1.0 / 3628800.0 + r * (1.0 / 39916800.0);
-  const V c1213 = 1.0 / 479001600.0 + r * (1.0 / 6227020800.0);
-  const V low = (c01 + c23 * r2) + (c45 + c67 * r2) * r4;
-  const V high = (c89 + c1011 * r2) + c1213 * r4;
-  const V expR = low + high * r8;
-  // 2^n written straight into the exponent bits (n is in [-64, 0])
-  const Bits k = std::bit_cast<Bits>(shifted) - std::bit_cast<int64_t>(kRoundMagic);
-  const V e = expR * std::bit_cast<V>((k + 1023) << 52);
-  // tanh |x| = (1 - e) / (1 + e), then the sign of x
-  const V t = (1.0 - e) / (1.0 + e);
-  out = std::bit_cast<V>(std::bit_cast<Bits>(t) | (bits & kSignBit));
+  const V c23 = 0.5f + r * (1.0f / 6.0f);
+  const V c45 = 1.0f / 24.0f + r * (1.0f / 120.0f);
+  const V c67 = 1.0f / 720.0f + r * (1.0f / 5040.0f);
+  const V expm1R = r + r2 * (c23 + r2 * (c45 + r2 * c67));
+  // e^y - 1 = 2^n (e^r - 1) + (2^n - 1), 2^n written straight into the exponent bits: exact
+  // for n = 0, where y is small and 1 - e^y would cancel
+  const Bits k = std::bit_cast<Bits>(shifted) - std::bit_cast<int32_t>(kRoundMagic);
+  const V scale = std::bit_cast<V>((k + 127) << 23);
+  const V expm1Y = scale * expm1R + (scale - 1.0f);
+  // tanh |x| = (1 - e^y) / (1 + e^y), then the sign of x (over its magnitude: at x = 0 the
+  // quotient is -0)
+  const V t = -expm1Y / (2.0f + expm1Y);
+  out = std::bit_cast<V>((std::bit_cast<Bits>(t) & ~kSignBit) | (bits & kSignBit));
 }
 
-inline double activation(double x) {
-  double out;
-  tanhInto<double, int64_t>(x, out);
+inline float activation(float x) {
+  float out;
+  tanhInto<float, int32_t>(x, out);
   return out;
 }
 

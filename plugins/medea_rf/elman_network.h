@@ -3,13 +3,23 @@
 // inputs (+ a bias input fixed at 1) and the previous hidden activations (the context) feed
 // one hidden layer of tanh units; the new hidden activations feed the tanh outputs.
 //
-// Weight layout in the genome (all doubles, in this order):
+// Weight layout in the genome (doubles, in this order):
 //   for each hidden unit h = 0..H-1:  w(h, input 0..I-1), w(h, bias), w(h, context 0..H-1)
 //   for each output o = 0..O-1:       w(o, hidden 0..H-1), w(o, bias)
 // so there are H * (I + 1 + H) + O * (H + 1) weights (562 for I = 16, H = 16, O = 2).
 //
-// hidden h = tanh(sum_i w(h,i) in_i + w(h,bias)  +  sum_k w(h,k) context_k), each of the two
-// sums added in genome order; output o = tanh(sum_h w(o,h) hidden_h + w(o,bias)).
+// hidden h = tanh(sum_i w(h,i) in_i + w(h,bias)  +  sum_k w(h,k) context_k);
+// output o = tanh(sum_h w(o,h) hidden_h + w(o,bias)).
+//
+// The network computes in single precision (floats: half the vector work of doubles and a
+// shorter tanh; the study needs no more): the genome's weights are rounded to float once, when
+// it is loaded, and every sum is added in one fixed order, which the fast step and the plain
+// reference share, so both give the same bits:
+//   a hidden unit's sum is (A + B) + (C + D), where A adds the products of the even-numbered
+//   fed values (the inputs, then the bias as value I) in ascending order, B the odd-numbered,
+//   C the even-numbered context values, D the odd-numbered (four short chains, not one long);
+//   an output's sum is its H products folded in halves (while n > 1: m = ceil(n / 2), product
+//   i += product i + m for i < n - m, then n = m), then + its bias.
 #pragma once
 
 #include <cstddef>
@@ -38,26 +48,27 @@ class ElmanNetwork {
   void load(std::span<const double> weights);
   void resetContext();
   // one step: shape().inputs values in, shape().outputs values out; allocates nothing
-  void step(const double* inputs, double* outputs);
+  void step(const float* inputs, float* outputs);
   // the shape().inputs slots the next step(outputs) reads; a caller that fills them in place
   // saves the copy (they keep their values between steps; load() sets them to 0)
-  double* inputSlots() { return column_.data(); }
+  float* inputSlots() { return column_.data(); }
   // one step on the values in inputSlots()
-  void step(double* outputs);
+  void step(float* outputs);
   // the hidden activations of the last step (the next step's context)
-  std::span<const double> hidden() const;
+  std::span<const float> hidden() const;
 
  private:
   NetworkShape shape_;
-  int columns_;                        // inputs + bias + context
-  std::vector<double> hiddenColumns_;  // hidden-layer weights, column by column (H per column)
-  std::vector<double> outputWeights_;  // output weights in genome order
-  std::vector<double> column_;         // the hidden layer's input: [inputs, 1, context]
-  std::vector<double> sums_;           // the hidden units' weighted sums
+  int columns_;                       // inputs + bias + context
+  std::vector<float> hiddenColumns_;  // hidden-layer weights, column by column (H per column)
+  std::vector<float> outputWeights_;  // output weights in genome order
+  std::vector<float> column_;         // the hidden layer's input: [inputs, 1, context]
+  std::vector<float> sums_;           // the hidden units' weighted sums
 };
 
-// the same network written the plain way, straight from the genome layout (for tests)
+// the same network written the plain way, straight from the genome layout, in the order above
+// (for tests); CONTEXT holds the previous hidden activations
 void referenceElmanStep(const NetworkShape& shape, std::span<const double> weights,
-                        std::vector<double>& context, const double* inputs, double* outputs);
+                        std::vector<float>& context, const float* inputs, float* outputs);
 
 }  // namespace swarmsim::medea

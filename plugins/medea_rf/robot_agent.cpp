@@ -12,11 +12,11 @@ namespace swarmsim::medea {
 
 namespace {
 
-// A if C else B, by the bits (compilers turn a ?: on doubles into a branch here)
-inline double select(bool c, double a, double b) {
-  const uint64_t mask = uint64_t{0} - static_cast<uint64_t>(c);
-  return std::bit_cast<double>((std::bit_cast<uint64_t>(a) & mask) |
-                               (std::bit_cast<uint64_t>(b) & ~mask));
+// A if C else B, by the bits (compilers turn a ?: on floats into a branch here)
+inline float select(bool c, float a, float b) {
+  const uint32_t mask = uint32_t{0} - static_cast<uint32_t>(c);
+  return std::bit_cast<float>((std::bit_cast<uint32_t>(a) & mask) |
+                              (std::bit_cast<uint32_t>(b) & ~mask));
 }
 
 }  // namespace
@@ -57,7 +57,7 @@ void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotConte
   // inputs, per ray r: [2r] proximity = distance / range (1 when nothing is hit),
   // [2r + 1] the hit token type's multiplier m_x (0 when the ray does not hit a token)
   // (written straight into the network's input slots)
-  double* inputs = network_.inputSlots();
+  float* inputs = network_.inputSlots();
   const int rays = std::min(sensors.count, networkRays_);
   if (learning_.knowsAll()) {
     // (every type met: the same values as selects, without a branch on what each ray hit,
@@ -65,34 +65,31 @@ void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotConte
     const double* multiplier = learning_.multipliers();
     for (int r = 0; r < rays; ++r) {
       const RayHit& hit = sensors[r];
-      const double quotient = static_cast<double>(hit.distance / sensors.range);
-      const double ratio = select(quotient < 1.0, quotient, 1.0);  // std::min(1.0, quotient)
+      const float quotient = hit.distance / sensors.range;
+      const float ratio = select(quotient < 1.0f, quotient, 1.0f);  // std::min(1.0f, quotient)
       const bool token = hit.kind == HitKind::Token;
-      const double seen = multiplier[hit.type & -static_cast<int32_t>(token)];
-      inputs[2 * r] = select(hit.kind == HitKind::Nothing, 1.0, ratio);
-      inputs[2 * r + 1] = select(token, seen, 0.0);
+      const float seen = static_cast<float>(multiplier[hit.type & -static_cast<int32_t>(token)]);
+      inputs[2 * r] = select(hit.kind == HitKind::Nothing, 1.0f, ratio);
+      inputs[2 * r + 1] = select(token, seen, 0.0f);
     }
   } else {
     for (int r = 0; r < rays; ++r) {
       const RayHit& hit = sensors[r];
-      const double proximity =
-          hit.kind == HitKind::Nothing
-              ? 1.0
-              : std::min(1.0, static_cast<double>(hit.distance / sensors.range));
+      const float proximity =
+          hit.kind == HitKind::Nothing ? 1.0f : std::min(1.0f, hit.distance / sensors.range);
       inputs[2 * r] = proximity;
-      inputs[2 * r + 1] =
-          hit.kind == HitKind::Token ? learning_.multiplierSeen(hit.type, *ctx.rng) : 0.0;
+      inputs[2 * r + 1] = hit.kind == HitKind::Token
+                              ? static_cast<float>(learning_.multiplierSeen(hit.type, *ctx.rng))
+                              : 0.0f;
     }
   }
 
   // outputs scaled to the speeds, clamped as the engine will clamp them
-  double outputs[2];
+  float outputs[2];
   network_.step(outputs);
   const MedeaParams& p = setup_->params;
-  out.translation = std::clamp(static_cast<float>(outputs[0] * p.maxTranslation), -p.maxTranslation,
-                               p.maxTranslation);
-  out.rotation = std::clamp(static_cast<float>(outputs[1] * p.maxRotationDeg), -p.maxRotationDeg,
-                            p.maxRotationDeg);
+  out.translation = std::clamp(outputs[0] * p.maxTranslation, -p.maxTranslation, p.maxTranslation);
+  out.rotation = std::clamp(outputs[1] * p.maxRotationDeg, -p.maxRotationDeg, p.maxRotationDeg);
 
   // E_step on the commanded speeds
   *ctx.energy -=

@@ -68,9 +68,9 @@ void BM_ElmanStep(benchmark::State& state) {
     for (double& w : weights) w = rng.uniform(-1.0, 1.0);
     network.load(weights);
   }
-  std::vector<double> inputs(16);
-  for (double& value : inputs) value = rng.uniform();
-  double outputs[2];
+  std::vector<float> inputs(16);
+  for (float& value : inputs) value = static_cast<float>(rng.uniform());
+  float outputs[2];
   size_t n = 0;
   for (auto _ : state) {
     networks[n].step(inputs.data(), outputs);

@@ -13,14 +13,25 @@ namespace swarmsim::medea {
 namespace {
 
 TEST(Activation, MatchesTanhEverywhere) {
-  // a fine sweep over the range that matters, plus far out and exact zero
+  // a fine sweep over the range that matters, plus far out: within 2e-7 of tanh and within
+  // 4 float ulps of it (near 0 too, where 1 - e^-2x would cancel without expm1)
   for (double x = -25.0; x <= 25.0; x += 0.001) {
-    ASSERT_NEAR(activation(x), std::tanh(x), 1e-15) << "x = " << x;
+    const float in = static_cast<float>(x);
+    const double exact = std::tanh(static_cast<double>(in));
+    const double got = activation(in);
+    ASSERT_NEAR(got, exact, 2e-7) << "x = " << in;
+    ASSERT_LE(std::fabs(got - exact), 4.0 * std::fabs(exact) * 0x1p-24 + 1e-45) << "x = " << in;
   }
-  EXPECT_EQ(activation(0.0), 0.0);
-  EXPECT_EQ(activation(40.0), 1.0);
-  EXPECT_EQ(activation(-40.0), -1.0);
-  EXPECT_EQ(activation(-0.5), -activation(0.5));
+  for (float x : {1e-30f, 1e-8f, 3e-6f, 1e-3f, 0.2f}) {
+    EXPECT_NEAR(activation(x), std::tanh(static_cast<double>(x)), 4.0 * x * 0x1p-24) << x;
+  }
+  EXPECT_EQ(activation(0.0f), 0.0f);
+  EXPECT_FALSE(std::signbit(activation(0.0f)));
+  EXPECT_TRUE(std::signbit(activation(-0.0f)));
+  EXPECT_EQ(activation(9.0f), 1.0f);
+  EXPECT_EQ(activation(40.0f), 1.0f);
+  EXPECT_EQ(activation(-40.0f), -1.0f);
+  EXPECT_EQ(activation(-0.5f), -activation(0.5f));
 }
 
 TEST(ElmanNetwork, WeightCountOfTheStudy) {
@@ -34,44 +45,87 @@ TEST(ElmanNetwork, HandWorkedOneUnit) {
   ElmanNetwork net({1, 1, 1});
   const std::vector<double> weights = {0.5, 0.25, -1.0, 2.0, -0.5};
   net.load(weights);
-  double out = 0;
-  // step 1, input 1, context 0: h = tanh(0.5 + 0.25) = tanh(0.75); out = tanh(2h - 0.5)
-  const double input = 1.0;
+  float out = 0;
+  // step 1, input 1, context 0: h = tanh(0.5 + 0.25) = tanh(0.75) = 0.635149; out = tanh(2h - 0.5)
+  const float input = 1.0f;
   net.step(&input, &out);
   const double h1 = std::tanh(0.75);
-  EXPECT_NEAR(net.hidden()[0], h1, 1e-15);
-  EXPECT_NEAR(out, std::tanh(2 * h1 - 0.5), 1e-15);
+  EXPECT_NEAR(h1, 0.635149, 1e-6);
+  EXPECT_NEAR(net.hidden()[0], h1, 2e-7);
+  EXPECT_NEAR(out, std::tanh(2 * h1 - 0.5), 4e-7);
   // step 2, same input, context h1: h = tanh(0.75 - h1)
   net.step(&input, &out);
   const double h2 = std::tanh(0.75 - h1);
-  EXPECT_NEAR(net.hidden()[0], h2, 1e-15);
-  EXPECT_NEAR(out, std::tanh(2 * h2 - 0.5), 1e-15);
+  EXPECT_NEAR(net.hidden()[0], h2, 4e-7);
+  EXPECT_NEAR(out, std::tanh(2 * h2 - 0.5), 1e-6);
   // loading a genome resets the context: step 1 again
   net.load(weights);
   net.step(&input, &out);
-  EXPECT_NEAR(net.hidden()[0], h1, 1e-15);
+  EXPECT_NEAR(net.hidden()[0], h1, 2e-7);
 }
 
-// random weights in [-1, 1], random inputs in [0, 1], many steps: fast == reference
+TEST(ElmanNetwork, SumsInTheDocumentedOrder) {
+  // 4 inputs, 1 hidden unit, 1 output, with values whose float sum depends on the order:
+  // fed products 2^25, 1, -2^25, 1 and the bias 0 (inputs 1): A = 2^25 + -2^25 = 0 (even
+  // columns 0, 2, and the bias, column 4), B = 1 + 1 = 2; in genome order the ones would be
+  // lost ((2^25 + 1) rounds to 2^25). The unit's sum is 2: h = tanh(2) = 0.964028.
+  ElmanNetwork net({4, 1, 1});
+  const std::vector<double> weights = {0x1p25, 1.0, -0x1p25, 1.0, 0.0, 0.0, 1.0, 0.0};
+  net.load(weights);
+  const float inputs[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+  float out = 0;
+  net.step(inputs, &out);
+  EXPECT_EQ(net.hidden()[0], activation(2.0f));
+  EXPECT_NEAR(net.hidden()[0], 0.964028, 1e-6);
+  // the reference agrees
+  std::vector<float> context(1, 0.0f);
+  float plain = 0;
+  referenceElmanStep({4, 1, 1}, weights, context, inputs, &plain);
+  EXPECT_EQ(context[0], net.hidden()[0]);
+  EXPECT_EQ(plain, out);
+}
+
+TEST(ElmanNetwork, OutputsFoldInHalves) {
+  // 1 input (weight 0, bias 20: every hidden unit saturates at exactly 1), 5 hidden units,
+  // output weights 2^25, 1, 1, -2^25, 1: folded, (p0 + p3) + ... : m = 3, p0 += p3 (0),
+  // p1 += p4 (2); m = 2, p0 += p2 (1); m = 1, p0 += p1 (3); plus the bias 0: tanh(3)
+  const int hidden = 5;
+  std::vector<double> weights;
+  for (int h = 0; h < hidden; ++h) {
+    weights.push_back(0.0);   // input
+    weights.push_back(20.0);  // bias
+    for (int k = 0; k < hidden; ++k) weights.push_back(0.0);
+  }
+  for (double w : {0x1p25, 1.0, 1.0, -0x1p25, 1.0, 0.0}) weights.push_back(w);
+  ElmanNetwork net({1, hidden, 1});
+  net.load(weights);
+  const float input = 0.5f;
+  float out = 0;
+  net.step(&input, &out);
+  for (int h = 0; h < hidden; ++h) EXPECT_EQ(net.hidden()[h], 1.0f);
+  EXPECT_EQ(out, activation(3.0f));
+}
+
+// random weights in [-1, 1], random inputs in [0, 1], many steps: fast == reference, to the bit
 void expectMatchesReference(NetworkShape shape, uint64_t seed) {
   Rng rng(seed);
   std::vector<double> weights(shape.weightCount());
   for (double& w : weights) w = rng.uniform(-1.0, 1.0);
   ElmanNetwork net(shape);
   net.load(weights);
-  std::vector<double> context(static_cast<size_t>(shape.hidden), 0.0);
-  std::vector<double> inputs(static_cast<size_t>(shape.inputs));
-  std::vector<double> fast(static_cast<size_t>(shape.outputs));
-  std::vector<double> plain(static_cast<size_t>(shape.outputs));
+  std::vector<float> context(static_cast<size_t>(shape.hidden), 0.0f);
+  std::vector<float> inputs(static_cast<size_t>(shape.inputs));
+  std::vector<float> fast(static_cast<size_t>(shape.outputs));
+  std::vector<float> plain(static_cast<size_t>(shape.outputs));
   for (int step = 0; step < 5000; ++step) {
-    for (double& value : inputs) value = rng.uniform();
+    for (float& value : inputs) value = static_cast<float>(rng.uniform());
     net.step(inputs.data(), fast.data());
     referenceElmanStep(shape, weights, context, inputs.data(), plain.data());
     for (size_t o = 0; o < fast.size(); ++o) {
-      ASSERT_NEAR(fast[o], plain[o], 1e-12) << "step " << step << " output " << o;
+      ASSERT_EQ(fast[o], plain[o]) << "step " << step << " output " << o;
     }
     for (size_t h = 0; h < context.size(); ++h) {
-      ASSERT_NEAR(net.hidden()[h], context[h], 1e-12) << "step " << step << " hidden " << h;
+      ASSERT_EQ(net.hidden()[h], context[h]) << "step " << step << " hidden " << h;
     }
   }
 }
@@ -80,28 +134,43 @@ TEST(ElmanNetwork, MatchesReferenceForTheStudyShape) {
   for (uint64_t seed = 1; seed <= 5; ++seed) expectMatchesReference({16, 16, 2}, seed);
 }
 
-TEST(ElmanNetwork, HiddenLayerHasTheReferenceBits) {
-  // the hidden sums add in the reference's order, and the vector tanh does the scalar's
-  // operations: the context is bit for bit the same, step after step
+TEST(ElmanNetwork, MatchesReferenceForOtherShapes) {
+  expectMatchesReference({16, 7, 2}, 11);
+  expectMatchesReference({4, 32, 3}, 12);
+  expectMatchesReference({15, 16, 5}, 13);  // an even fed count; more than four outputs
+}
+
+TEST(ElmanNetwork, SinglePrecisionStaysCloseToExactArithmetic) {
+  // one step from the float network's own context, against the same step in doubles with
+  // libm's tanh: floats lose nothing the controller could notice (< 1e-5 on every value)
   const NetworkShape shape;
-  Rng rng(21);
+  Rng rng(41);
   std::vector<double> weights(shape.weightCount());
   for (double& w : weights) w = rng.uniform(-1.0, 1.0);
   ElmanNetwork net(shape);
   net.load(weights);
-  std::vector<double> context(16, 0.0), inputs(16);
-  double fast[2], plain[2];
+  std::vector<float> inputs(16);
+  float out[2];
   for (int step = 0; step < 2000; ++step) {
-    for (double& value : inputs) value = rng.uniform();
-    net.step(inputs.data(), fast);
-    referenceElmanStep(shape, weights, context, inputs.data(), plain);
-    for (size_t h = 0; h < 16; ++h) ASSERT_EQ(net.hidden()[h], context[h]) << "step " << step;
+    const std::vector<float> context(net.hidden().begin(), net.hidden().end());
+    for (float& value : inputs) value = static_cast<float>(rng.uniform());
+    net.step(inputs.data(), out);
+    size_t at = 0;
+    std::vector<double> hidden(16);
+    for (size_t h = 0; h < 16; ++h) {
+      double sum = 0;
+      for (size_t i = 0; i < 16; ++i) sum += weights[at++] * inputs[i];
+      sum += weights[at++];
+      for (size_t k = 0; k < 16; ++k) sum += weights[at++] * context[k];
+      hidden[h] = std::tanh(sum);
+      ASSERT_NEAR(net.hidden()[h], hidden[h], 1e-5) << "step " << step;
+    }
+    for (size_t o = 0; o < 2; ++o) {
+      double sum = 0;
+      for (size_t k = 0; k < 16; ++k) sum += weights[at++] * hidden[k];
+      ASSERT_NEAR(out[o], std::tanh(sum + weights[at++]), 1e-5) << "step " << step;
+    }
   }
-}
-
-TEST(ElmanNetwork, MatchesReferenceForOtherShapes) {
-  expectMatchesReference({16, 7, 2}, 11);
-  expectMatchesReference({4, 32, 3}, 12);
 }
 
 TEST(ElmanNetwork, InputsWrittenInPlaceGiveTheSameBits) {
@@ -113,11 +182,11 @@ TEST(ElmanNetwork, InputsWrittenInPlaceGiveTheSameBits) {
   ElmanNetwork copying(shape), inPlace(shape);
   copying.load(weights);
   inPlace.load(weights);
-  for (int i = 0; i < shape.inputs; ++i) EXPECT_EQ(inPlace.inputSlots()[i], 0.0);
-  std::vector<double> inputs(16);
-  double a[2], b[2];
+  for (int i = 0; i < shape.inputs; ++i) EXPECT_EQ(inPlace.inputSlots()[i], 0.0f);
+  std::vector<float> inputs(16);
+  float a[2], b[2];
   for (int step = 0; step < 500; ++step) {
-    for (double& value : inputs) value = rng.uniform();
+    for (float& value : inputs) value = static_cast<float>(rng.uniform());
     copying.step(inputs.data(), a);
     std::copy(inputs.begin(), inputs.end(), inPlace.inputSlots());
     inPlace.step(b);
