@@ -17,14 +17,14 @@ namespace swarmsim {
 
 namespace {
 
-// the slab [LO, HI) of one axis: where each lane's ray (origin O, direction D; POINTS where D is
-// positive, STILL where it is 0) is in it, [ENTER, LEAVE)
-SWARMSIM_AVX512_INLINE void slab(__m512 lo, __m512 hi, __m512 o, __m512 d, __mmask16 points,
+// the slab [LO, HI) of one axis: where each lane's ray (origin O, direction's inverse PER, 1 / d;
+// POINTS where d is positive, STILL where it is 0) is in it, [ENTER, LEAVE)
+SWARMSIM_AVX512_INLINE void slab(__m512 lo, __m512 hi, __m512 o, __m512 per, __mmask16 points,
                                  __mmask16 still, __m512& enter, __m512& leave) {
   const __m512 inf = _mm512_set1_ps(std::numeric_limits<float>::infinity());
   const __m512 minusInf = _mm512_set1_ps(-std::numeric_limits<float>::infinity());
-  const __m512 in = _mm512_div_ps(_mm512_sub_ps(_mm512_mask_mov_ps(hi, points, lo), o), d);
-  const __m512 out = _mm512_div_ps(_mm512_sub_ps(_mm512_mask_mov_ps(lo, points, hi), o), d);
+  const __m512 in = _mm512_mul_ps(_mm512_sub_ps(_mm512_mask_mov_ps(hi, points, lo), o), per);
+  const __m512 out = _mm512_mul_ps(_mm512_sub_ps(_mm512_mask_mov_ps(lo, points, hi), o), per);
   const __mmask16 inside =
       _mm512_cmp_ps_mask(lo, o, _CMP_LE_OQ) & _mm512_cmp_ps_mask(o, hi, _CMP_LT_OQ);
   enter = _mm512_mask_mov_ps(in, still, _mm512_mask_mov_ps(inf, inside, minusInf));
@@ -42,12 +42,16 @@ SWARMSIM_AVX512_INLINE __m512 nearestBox(const WallBoxes::Box* boxes, int count,
   const __mmask16 pointsY = _mm512_cmp_ps_mask(uy, zero, _CMP_GT_OQ);
   const __mmask16 stillX = _mm512_cmp_ps_mask(ux, zero, _CMP_EQ_OQ);
   const __mmask16 stillY = _mm512_cmp_ps_mask(uy, zero, _CMP_EQ_OQ);
+  // (the crossings as products with the direction's inverse, WallBoxes::crossing: two
+  // divisions per ray, not four per box)
+  const __m512 one = _mm512_set1_ps(1.0f);
+  const __m512 perX = _mm512_div_ps(one, ux), perY = _mm512_div_ps(one, uy);
   __m512 least = inf;
   for (int b = 0; b < count; ++b) {
     const WallBoxes::Box& box = boxes[b];
     __m512 enterX, leaveX, enterY, leaveY;
-    slab(_mm512_set1_ps(box.x0), _mm512_set1_ps(box.x1), x, ux, pointsX, stillX, enterX, leaveX);
-    slab(_mm512_set1_ps(box.y0), _mm512_set1_ps(box.y1), y, uy, pointsY, stillY, enterY, leaveY);
+    slab(_mm512_set1_ps(box.x0), _mm512_set1_ps(box.x1), x, perX, pointsX, stillX, enterX, leaveX);
+    slab(_mm512_set1_ps(box.y0), _mm512_set1_ps(box.y1), y, perY, pointsY, stillY, enterY, leaveY);
     // in the box from the later entry (0 when the origin is in it) until the earlier exit
     const __m512 enter = _mm512_max_ps(_mm512_max_ps(enterX, enterY), zero);
     const __m512 leave = _mm512_min_ps(leaveX, leaveY);

@@ -4,6 +4,8 @@
 
 #include <limits>
 
+#include "world/wall_boxes.h"
+
 namespace swarmsim {
 namespace {
 
@@ -38,19 +40,21 @@ float RayCaster::marchWalls(float ox, float oy, float dx, float dy, float limit)
       // (the signs as arithmetic, the zero cases as selects: coin flips to a predictor)
       const int ex = static_cast<int>(dx > 0), ey = static_cast<int>(dy > 0);
       const int sx = 2 * ex - 1, sy = 2 * ey - 1;
-      const float firstX = (static_cast<float>(ix + ex) - ox) / dx;
-      const float firstY = (static_cast<float>(iy + ey) - oy) / dy;
+      // (WallBoxes::crossing, the boxes' own crossings: the same distance to the bit)
+      const float perX = 1.0f / dx, perY = 1.0f / dy;
+      const float firstX = WallBoxes::crossing(static_cast<float>(ix + ex), ox, perX);
+      const float firstY = WallBoxes::crossing(static_cast<float>(iy + ey), oy, perY);
       float nextX = dx == 0 ? kInf : firstX;
       float nextY = dy == 0 ? kInf : firstY;
       do {
         if (nextX <= nextY) {
           t = nextX;
           ix += sx;
-          nextX = (static_cast<float>(ix + ex) - ox) / dx;
+          nextX = WallBoxes::crossing(static_cast<float>(ix + ex), ox, perX);
         } else {
           t = nextY;
           iy += sy;
-          nextY = (static_cast<float>(iy + ey) - oy) / dy;
+          nextY = WallBoxes::crossing(static_cast<float>(iy + ey), oy, perY);
         }
         if (t > limit) return -1;
         if (ix < 0 || iy < 0 || ix >= width || iy >= height) return t;

@@ -103,24 +103,24 @@ float WallBoxes::nearestEntry(const Group* groups, size_t count, float ox, float
   float nearest = kInf;
 #if defined(__SSE2__)
   // per axis: the edge crossed going in and the one going out (which depends on the sign of the
-  // direction), each crossing (edge - origin) / direction; along an axis the ray does not move
-  // on, the slab holds every t or none
+  // direction), each crossing (edge - origin) * (1 / direction) (crossing(), in wall_boxes.h);
+  // along an axis the ray does not move on, the slab holds every t or none
   const __m128 pointsX = _mm_castsi128_ps(_mm_set1_epi32(dx > 0 ? -1 : 0));
   const __m128 pointsY = _mm_castsi128_ps(_mm_set1_epi32(dy > 0 ? -1 : 0));
   const __m128 stillX = _mm_castsi128_ps(_mm_set1_epi32(dx == 0 ? -1 : 0));
   const __m128 stillY = _mm_castsi128_ps(_mm_set1_epi32(dy == 0 ? -1 : 0));
   const __m128 vox = _mm_set1_ps(ox), voy = _mm_set1_ps(oy);
-  const __m128 vdx = _mm_set1_ps(dx), vdy = _mm_set1_ps(dy);
+  const __m128 perX = _mm_set1_ps(1.0f / dx), perY = _mm_set1_ps(1.0f / dy);
   const __m128 inf = _mm_set1_ps(kInf), minusInf = _mm_set1_ps(-kInf);
   const __m128 zero = _mm_setzero_ps();
   const auto select = [](__m128 mask, __m128 a, __m128 b) {
     return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
   };
   // the slab of one axis: where the ray is in it, [enter, leave)
-  const auto slab = [&](__m128 lo, __m128 hi, __m128 o, __m128 d, __m128 points, __m128 still,
+  const auto slab = [&](__m128 lo, __m128 hi, __m128 o, __m128 per, __m128 points, __m128 still,
                         __m128& enter, __m128& leave) {
-    const __m128 in = _mm_div_ps(_mm_sub_ps(select(points, lo, hi), o), d);
-    const __m128 out = _mm_div_ps(_mm_sub_ps(select(points, hi, lo), o), d);
+    const __m128 in = _mm_mul_ps(_mm_sub_ps(select(points, lo, hi), o), per);
+    const __m128 out = _mm_mul_ps(_mm_sub_ps(select(points, hi, lo), o), per);
     const __m128 inside = _mm_and_ps(_mm_cmple_ps(lo, o), _mm_cmplt_ps(o, hi));
     enter = select(still, select(inside, minusInf, inf), in);
     leave = select(still, inf, out);
@@ -129,8 +129,8 @@ float WallBoxes::nearestEntry(const Group* groups, size_t count, float ox, float
   for (size_t k = 0; k < count; ++k) {
     const Group& g = groups[k];
     __m128 enterX, leaveX, enterY, leaveY;
-    slab(_mm_load_ps(g.x0), _mm_load_ps(g.x1), vox, vdx, pointsX, stillX, enterX, leaveX);
-    slab(_mm_load_ps(g.y0), _mm_load_ps(g.y1), voy, vdy, pointsY, stillY, enterY, leaveY);
+    slab(_mm_load_ps(g.x0), _mm_load_ps(g.x1), vox, perX, pointsX, stillX, enterX, leaveX);
+    slab(_mm_load_ps(g.y0), _mm_load_ps(g.y1), voy, perY, pointsY, stillY, enterY, leaveY);
     // in the box from the later entry (0 when the origin is in it) until the earlier exit
     const __m128 enter = _mm_max_ps(_mm_max_ps(enterX, enterY), zero);
     const __m128 leave = _mm_min_ps(leaveX, leaveY);
@@ -146,8 +146,8 @@ float WallBoxes::nearestEntry(const Group* groups, size_t count, float ox, float
       enter = lo <= o && o < hi ? -kInf : kInf;
       leave = kInf;
     } else {
-      enter = ((d > 0 ? lo : hi) - o) / d;
-      leave = ((d > 0 ? hi : lo) - o) / d;
+      enter = crossing(d > 0 ? lo : hi, o, 1.0f / d);
+      leave = crossing(d > 0 ? hi : lo, o, 1.0f / d);
     }
   };
   for (size_t k = 0; k < count; ++k) {

@@ -57,6 +57,11 @@ class WallBoxes {
   // time where the processor has SSE2
   static float nearestEntry(const Group* groups, size_t count, float ox, float oy, float dx,
                             float dy);
+  // where a ray from O with direction inverse PER (1 / d) crosses the line at EDGE, along one
+  // axis: (edge - o) * per, the one expression every wall test uses (the boxes, one ray or
+  // sixteen at a time, and the march), so that they agree to the bit. (A product, not
+  // (edge - o) / d: a ray then divides twice, not four times per box)
+  static float crossing(float edge, float o, float per) { return (edge - o) * per; }
   // the distance field at the half-pixel lattice point (a/2, b/2), 0 <= a <= 2 width,
   // 0 <= b <= 2 height, as the arena's lattice holds it: px to the nearest wall square
   float field(int a, int b) const;
