@@ -59,13 +59,15 @@ void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotConte
   // (written straight into the network's input slots)
   float* inputs = network_.inputSlots();
   const int rays = std::min(sensors.count, networkRays_);
+  // (distance / range as distance times 1 / range: one division per step instead of one per ray)
+  const float perRange = 1.0f / sensors.range;
   if (learning_.knowsAll()) {
     // (every type met: the same values as selects, without a branch on what each ray hit,
     // which is a coin flip for the branch predictor; a ray off a token reads type 0's slot)
     const double* multiplier = learning_.multipliers();
     for (int r = 0; r < rays; ++r) {
       const RayHit& hit = sensors[r];
-      const float quotient = hit.distance / sensors.range;
+      const float quotient = hit.distance * perRange;
       const float ratio = select(quotient < 1.0f, quotient, 1.0f);  // std::min(1.0f, quotient)
       const bool token = hit.kind == HitKind::Token;
       const float seen = static_cast<float>(multiplier[hit.type & -static_cast<int32_t>(token)]);
@@ -76,7 +78,7 @@ void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotConte
     for (int r = 0; r < rays; ++r) {
       const RayHit& hit = sensors[r];
       const float proximity =
-          hit.kind == HitKind::Nothing ? 1.0f : std::min(1.0f, hit.distance / sensors.range);
+          hit.kind == HitKind::Nothing ? 1.0f : std::min(1.0f, hit.distance * perRange);
       inputs[2 * r] = proximity;
       inputs[2 * r + 1] = hit.kind == HitKind::Token
                               ? static_cast<float>(learning_.multiplierSeen(hit.type, *ctx.rng))
