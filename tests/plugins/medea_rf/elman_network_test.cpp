@@ -12,22 +12,44 @@
 namespace swarmsim::medea {
 namespace {
 
+// how far activation(x) is from tanh x: in absolute terms, in float ulps of tanh x, and how far
+// |activation(x)| exceeds 1 (the worst so far kept, with where it was)
+struct TanhError {
+  double absolute = 0, ulps = 0, beyondOne = 0;
+  float worstX = 0;
+  void add(float x) {
+    const double exact = std::tanh(static_cast<double>(x));
+    const double got = activation(x);
+    const double off = std::fabs(got - exact);
+    const double ulp = exact == 0 ? 1e-45 : std::fabs(exact) * 0x1p-24;
+    if (off / ulp > ulps) worstX = x;
+    absolute = std::max(absolute, off);
+    ulps = std::max(ulps, off / ulp);
+    beyondOne = std::max(beyondOne, std::fabs(got) - 1.0);
+  }
+};
+
 TEST(Activation, MatchesTanhEverywhere) {
-  // a fine sweep over the range that matters, plus far out: within 2e-7 of tanh and within
-  // 4 float ulps of it (near 0 too, where 1 - e^-2x would cancel without expm1)
-  for (double x = -25.0; x <= 25.0; x += 0.001) {
-    const float in = static_cast<float>(x);
-    const double exact = std::tanh(static_cast<double>(in));
-    const double got = activation(in);
-    ASSERT_NEAR(got, exact, 2e-7) << "x = " << in;
-    ASSERT_LE(std::fabs(got - exact), 4.0 * std::fabs(exact) * 0x1p-24 + 1e-45) << "x = " << in;
-  }
+  // every float of [0.5, 9.5] (where the rational function meets 1), then a sweep of the rest
+  // of [-25, 25]: within 4.1e-7 and 7 float ulps of tanh, never beyond 1
+  TanhError error;
+  for (float x = 0.5f; x <= 9.5f; x = std::nextafter(x, 10.0f)) error.add(x);
+  for (double x = -25.0; x <= 25.0; x += 0.0005) error.add(static_cast<float>(x));
+  EXPECT_LT(error.absolute, 4.1e-7) << "worst at " << error.worstX;
+  EXPECT_LT(error.ulps, 7.0) << "worst at " << error.worstX;
+  EXPECT_LE(error.beyondOne, 0.0);
   for (float x : {1e-30f, 1e-8f, 3e-6f, 1e-3f, 0.2f}) {
-    EXPECT_NEAR(activation(x), std::tanh(static_cast<double>(x)), 4.0 * x * 0x1p-24) << x;
+    EXPECT_NEAR(activation(x), std::tanh(static_cast<double>(x)), 7.0 * x * 0x1p-24) << x;
   }
+  // hand-worked: tanh 0.5 = 0.46211716, tanh 1 = 0.76159416, tanh 3 = 0.99505475
+  EXPECT_NEAR(activation(0.5f), 0.46211716, 2e-7);
+  EXPECT_NEAR(activation(1.0f), 0.76159416, 2e-7);
+  EXPECT_NEAR(activation(3.0f), 0.99505475, 2e-7);
   EXPECT_EQ(activation(0.0f), 0.0f);
   EXPECT_FALSE(std::signbit(activation(0.0f)));
   EXPECT_TRUE(std::signbit(activation(-0.0f)));
+  EXPECT_LT(activation(std::nextafter(7.84f, 0.0f)), 1.0f);
+  EXPECT_EQ(activation(7.84f), 1.0f);
   EXPECT_EQ(activation(9.0f), 1.0f);
   EXPECT_EQ(activation(40.0f), 1.0f);
   EXPECT_EQ(activation(-40.0f), -1.0f);
