@@ -8,10 +8,9 @@
 // relative, never beyond +-1 (tests: every float of [0.5, 9.5], a sweep elsewhere).
 //
 // tanh x = x P(x^2) / Q(x^2) on |x| < 7.84 (P of degree 5, Q of degree 3: a minimax fit of the
-// relative error on [0, 9], 6e-8 in exact arithmetic, its float coefficients nudged by ulps
-// against the float evaluation); from 7.84 on, 1 (tanh is 1 - 3.1e-7 there). Against the
-// exp-based form (range reduction, a polynomial, 2^n, a quotient) it is half the chain of
-// dependent operations.
+// relative error on [0, 9], 6e-8 in exact arithmetic, rounded to float; tools/fit_tanh.py
+// derives them); from 7.84 on, 1 (tanh is 1 - 3.1e-7 there). Against the exp-based form (range
+// reduction, a polynomial, 2^n, a quotient) it is half the chain of dependent operations.
 #pragma once
 
 #include <bit>
