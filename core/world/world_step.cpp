@@ -92,12 +92,18 @@ void World::move() {
       robotGrid_.insert(i, oldX_[i], oldY_[i]);
     }
     if (pairwise) {
-      // (the moved robots that overlap a place a robot went back to)
+      // (the moved robots that overlap a place a robot went back to; through restrict
+      // pointers, since a store to check_'s bytes could otherwise change the positions, which
+      // kept the compiler from vectorising the loop: it was 40% of move's time)
+      const float* __restrict px = robots_.x.data();
+      const float* __restrict py = robots_.y.data();
+      const uint8_t* __restrict moved = moved_.data();
+      uint8_t* __restrict check = check_.data();
       for (const int i : reverted_) {
         const float x = oldX_[i], y = oldY_[i];
         for (int j = 0; j < n; ++j) {
-          const float dx = robots_.x[j] - x, dy = robots_.y[j] - y;
-          check_[j] |= static_cast<uint8_t>(moved_[j] & (dx * dx + dy * dy < minDist2 ? 1 : 0));
+          const float dx = px[j] - x, dy = py[j] - y;
+          check[j] |= static_cast<uint8_t>(moved[j] & (dx * dx + dy * dy < minDist2 ? 1 : 0));
         }
       }
       continue;
