@@ -43,13 +43,6 @@ endif()
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options log log_setup)
 find_package(Threads REQUIRED)
 
-# the git commit goes into run.json
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  OUTPUT_VARIABLE SWARMSIM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT SWARMSIM_GIT_COMMIT)
-  set(SWARMSIM_GIT_COMMIT unknown)
-endif()
-
 include(cmake/SwarmsimPlugin.cmake)
 add_subdirectory(core)
 add_subdirectory(plugins)

@@ -7,13 +7,23 @@ file(GLOB SWARMSIM_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/render/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.cpp)
 
-add_library(swarmsim_core SHARED ${SWARMSIM_CORE_SOURCES})
+# the commit this build is made from (run.json, --version, the log), written at every build
+# and only rewritten when it changes
+set(SWARMSIM_GIT_COMMIT_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cpp)
+add_custom_target(swarmsim_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${SWARMSIM_GIT_COMMIT_SOURCE}
+    -P ${PROJECT_SOURCE_DIR}/cmake/WriteGitCommit.cmake
+  BYPRODUCTS ${SWARMSIM_GIT_COMMIT_SOURCE}
+  COMMENT "the git commit of this build")
+
+add_library(swarmsim_core SHARED ${SWARMSIM_CORE_SOURCES} ${SWARMSIM_GIT_COMMIT_SOURCE})
+add_dependencies(swarmsim_core swarmsim_git_commit)
 add_library(swarmsim::core ALIAS swarmsim_core)
 target_include_directories(swarmsim_core
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(swarmsim_core PRIVATE
-  SWARMSIM_VERSION="${PROJECT_VERSION}" SWARMSIM_GIT_COMMIT="${SWARMSIM_GIT_COMMIT}"
+  SWARMSIM_VERSION="${PROJECT_VERSION}"
   SWARMSIM_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/lib/swarmsim/plugins")
 target_link_libraries(swarmsim_core
   PUBLIC Threads::Threads
@@ -30,8 +40,7 @@ target_link_libraries(swarmsim_core_internal INTERFACE swarmsim_core)
 add_executable(swarmsim ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
 target_link_libraries(swarmsim PRIVATE swarmsim_core swarmsim_core_internal swarmsim_warnings
   Boost::program_options)
-target_compile_definitions(swarmsim PRIVATE SWARMSIM_VERSION="${PROJECT_VERSION}"
-  SWARMSIM_GIT_COMMIT="${SWARMSIM_GIT_COMMIT}")
+target_compile_definitions(swarmsim PRIVATE SWARMSIM_VERSION="${PROJECT_VERSION}")
 # the installed binary finds libswarmsim.so in <prefix>/lib
 set_target_properties(swarmsim PROPERTIES BUILD_RPATH "$ORIGIN" INSTALL_RPATH "$ORIGIN/../lib")
 

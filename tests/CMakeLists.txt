@@ -50,6 +50,15 @@ add_test(NAME slurm.campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run_
 set_tests_properties(slurm.campaign PROPERTIES LABELS "slurm;release-only" TIMEOUT 900
   SKIP_RETURN_CODE 77 ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")
 
+# the same bits with and without AVX-512: each case natively and under valgrind (whose
+# processor has none), state hashes compared
+add_test(NAME determinism.instruction_sets
+  COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/determinism
+    -p instruction_sets_test.py -v
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(determinism.instruction_sets PROPERTIES LABELS "release-only" TIMEOUT 900
+  ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")
+
 # the scalar fallbacks of the 4-wide disc tests (for targets without SSE2) keep compiling
 add_test(NAME build.scalar_fallback
   COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -U__SSE2__ -Wall -Wextra -Wconversion

@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <ctime>
 
+#include "sim/build_info.h"
+
 namespace swarmsim {
 
 namespace {
@@ -17,11 +19,21 @@ std::string jsonString(const std::string& s) {
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
       default:
         if (c < 0x20) {
           char buf[8];
@@ -69,7 +81,8 @@ std::string runRecordJson(const RunRecord& r) {
   field("error", r.error.empty() ? "null" : jsonString(r.error));
   field("seed", std::to_string(r.seed));
   field("version", jsonString(SWARMSIM_VERSION));
-  field("git_commit", jsonString(SWARMSIM_GIT_COMMIT));
+  field("git_commit", jsonString(gitCommit()));
+  field("kernels", jsonString(kernelsInUse()));
   field("host", jsonString(hostName()));
   field("controller", jsonString(r.controller));
   field("properties", jsonString(r.properties));
@@ -93,7 +106,9 @@ std::string runRecordJson(const RunRecord& r) {
   return j + "}\n";
 }
 
-void RunDirectory::writeRunJson() const { writeFileAtomic(dir_ / "run.json", runRecordJson(record)); }
+void RunDirectory::writeRunJson() const {
+  writeFileAtomic(dir_ / "run.json", runRecordJson(record));
+}
 
 std::filesystem::path defaultRunDir(const std::string& controller, uint64_t seed) {
   const std::string stamp = formatUtc(std::time(nullptr), "%Y%m%d-%H%M%S");
