@@ -82,8 +82,10 @@ void mutate(std::vector<double>& genes, const GenomeLayout& layout, double sigma
   if (genes.size() != layout.size) {
     throw std::invalid_argument("mutate: genome size does not match the layout");
   }
+  // (normals by the ziggurat: ~99% of them one draw, a multiply and a compare, where the polar
+  // method pays a logarithm, a square root and a division for each)
   for (size_t g = 0; g < genes.size(); ++g) {
-    genes[g] = reflectIntoRange(genes[g] + rng.normal(0.0, sigma), layout.ranges[g]);
+    genes[g] = reflectIntoRange(genes[g] + sigma * rng.zigguratNormal(), layout.ranges[g]);
   }
 }
 
