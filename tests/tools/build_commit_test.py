@@ -27,7 +27,9 @@ class BuildCommitTest(unittest.TestCase):
         self.assertIsNotNone(m, done.stdout)
         # (the build runs before the tests, so the commit is the checkout's HEAD, and dirty
         # exactly when tracked files differ from it)
-        self.assertEqual(m.group(1), head.stdout.strip())
+        self.assertEqual(m.group(1), head.stdout.strip(),
+                         f"{BINARY} was built from {m.group(1)}, the checkout is at "
+                         f"{head.stdout.strip()}: build again (tools/build) before testing")
         dirty = git("diff", "--quiet", "HEAD", "--").returncode != 0
         self.assertEqual(m.group(2) is not None, dirty)
 
