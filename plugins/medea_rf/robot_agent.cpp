@@ -7,19 +7,9 @@
 #include <stdexcept>
 
 #include "energy.h"
+#include "ray_inputs.h"
 
 namespace swarmsim::medea {
-
-namespace {
-
-// A if C else B, by the bits (compilers turn a ?: on floats into a branch here)
-inline float select(bool c, float a, float b) {
-  const uint32_t mask = uint32_t{0} - static_cast<uint32_t>(c);
-  return std::bit_cast<float>((std::bit_cast<uint32_t>(a) & mask) |
-                              (std::bit_cast<uint32_t>(b) & ~mask));
-}
-
-}  // namespace
 
 SwarmSetup SwarmSetup::make(const MedeaParams& params) {
   SwarmSetup setup;
@@ -61,19 +51,12 @@ void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotConte
   const int rays = std::min(sensors.count, networkRays_);
   // (distance / range as distance times 1 / range: one division per step instead of one per ray)
   const float perRange = 1.0f / sensors.range;
-  if (learning_.knowsAll()) {
-    // (every type met: the same values as selects, without a branch on what each ray hit,
-    // which is a coin flip for the branch predictor; a ray off a token reads type 0's slot)
-    const double* multiplier = learning_.multipliers();
-    for (int r = 0; r < rays; ++r) {
-      const RayHit& hit = sensors[r];
-      const float quotient = hit.distance * perRange;
-      const float ratio = select(quotient < 1.0f, quotient, 1.0f);  // std::min(1.0f, quotient)
-      const bool token = hit.kind == HitKind::Token;
-      const float seen = static_cast<float>(multiplier[hit.type & -static_cast<int32_t>(token)]);
-      inputs[2 * r] = select(hit.kind == HitKind::Nothing, 1.0f, ratio);
-      inputs[2 * r + 1] = select(token, seen, 0.0f);
-    }
+  if (learning_.knowsAll() && rays == 8 && setup_->params.tokenTypes <= 4) {
+    // (the study's eight rays, all at once)
+    eightRayInputs(sensors.rays, learning_.multipliers(), setup_->params.tokenTypes, perRange,
+                   inputs);
+  } else if (learning_.knowsAll()) {
+    rayInputs(sensors.rays, rays, learning_.multipliers(), perRange, inputs);
   } else {
     for (int r = 0; r < rays; ++r) {
       const RayHit& hit = sensors[r];
