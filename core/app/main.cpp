@@ -64,19 +64,21 @@ int main(int argc, char** argv) {
   std::string properties, out, logLevel = "info", query;
   std::vector<std::string> sets;
   int64_t seed = -1, iterations = -1;
-  options.add_options()("help,h", "print this help")("version", "print the version")(
-      "properties,l", po::value(&properties), "the experiment's .properties file")(
-      "set", po::value(&sets)->composing(), "override a key: --set KEY=VALUE (repeatable)")(
-      "seed", po::value(&seed), "master random seed (overrides gRandomSeed)")(
-      "iterations", po::value(&iterations), "iterations to run (overrides gMaxIt)")(
-      "out", po::value(&out), "output directory (default: a new folder under runs/)")(
-      "force", "replace the contents of a non-empty --out directory")(
-      "log-level", po::value(&logLevel), "trace|debug|info|warning|error (stderr)")(
-      "quiet,q", "no progress line, only errors on stderr")(
-      "list-plugins", "list the controller plugins found on the plugin path")(
-      "query", po::value(&query), "print a plugin's keys with type, default and doc")(
-      "core-keys", "print the engine's own keys with type, default and doc")(
-      "print-config", "print the resolved configuration (defaults included) and exit");
+  options.add_options()
+      ("help,h", "print this help")
+      ("version", "print the version")
+      ("properties,l", po::value(&properties), "the experiment's .properties file")
+      ("set", po::value(&sets)->composing(), "override a key: --set KEY=VALUE (repeatable)")
+      ("seed", po::value(&seed), "master random seed (overrides gRandomSeed)")
+      ("iterations", po::value(&iterations), "iterations to run (overrides gMaxIt)")
+      ("out", po::value(&out), "output directory (default: a new folder under runs/)")
+      ("force", "replace the contents of a non-empty --out directory")
+      ("log-level", po::value(&logLevel), "trace|debug|info|warning|error (stderr)")
+      ("quiet,q", "no progress line, only errors on stderr")
+      ("list-plugins", "list the controller plugins found on the plugin path")
+      ("query", po::value(&query), "print a plugin's keys with type, default and doc")
+      ("core-keys", "print the engine's own keys with type, default and doc")
+      ("print-config", "print the resolved configuration (defaults included) and exit");
   po::variables_map vm;
   try {
     po::store(po::command_line_parser(argc, argv).options(options).run(), vm);

@@ -27,9 +27,7 @@ namespace {
 
 std::atomic<int> interruptSignal{0};
 
-extern "C" void onInterrupt(int sig) {
-  interruptSignal.store(sig);
-}
+extern "C" void onInterrupt(int sig) { interruptSignal.store(sig); }
 
 // F(file) on the image named by a Path key; errors say which key and where it was set
 template <class F>
@@ -137,8 +135,7 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
   std::unique_ptr<Arena> arena;
   fs::path outDir;
   try {
-    e = std::make_unique<Experiment>(
-        loadExperiment(request.properties, request.overrides, plugins));
+    e = std::make_unique<Experiment>(loadExperiment(request.properties, request.overrides, plugins));
     drawSeedIfUnset(*e);
     const int w = e->params.width, h = e->params.height;
     arena = withImage(*e, "gEnvironmentImageFilename", [&](const fs::path& file) {
@@ -149,8 +146,8 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
       withImage(*e, "gBackgroundImageFilename",
                 [&](const fs::path& file) { Arena::checkImage(file, w, h); });
     }
-    outDir =
-        request.outDir.empty() ? defaultRunDir(e->plugin.name, e->params.seed) : request.outDir;
+    outDir = request.outDir.empty() ? defaultRunDir(e->plugin.name, e->params.seed)
+                                    : request.outDir;
     checkOutDir(outDir, request.force, request.properties);
   } catch (const ConfigError& err) {
     std::cerr << "swarmsim: " << err.what() << "\n";
@@ -180,8 +177,8 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     try {
       prepareOutDir(outDir, wantSnapshots);
     } catch (const fs::filesystem_error& err) {
-      std::cerr << "swarmsim: " << outDir.string()
-                << ": --out cannot be created: " << err.code().message() << "\n";
+      std::cerr << "swarmsim: " << outDir.string() << ": --out cannot be created: "
+                << err.code().message() << "\n";
       return 2;
     }
     folderMade = true;
@@ -189,9 +186,10 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     run.writeRunJson();
     setupLogging(request.logLevel, request.quiet, outDir / "log.txt");
     logInfo(std::string("swarmsim " SWARMSIM_VERSION " (") + gitCommit() + "), ray kernels " +
-            kernelsInUse() + ", controller " + e->plugin.name + " from " + e->plugin.file.string());
-    logInfo("seed " + std::to_string(e->params.seed) + (e->seedDrawn ? " (drawn)" : "") + ", " +
-            std::to_string(e->params.robotCount) + " robots, " +
+            kernelsInUse() + ", controller " + e->plugin.name + " from " +
+            e->plugin.file.string());
+    logInfo("seed " + std::to_string(e->params.seed) + (e->seedDrawn ? " (drawn)" : "") +
+            ", " + std::to_string(e->params.robotCount) + " robots, " +
             std::to_string(e->params.maxIterations) + " iterations, output " + outDir.string());
     if (wantSnapshots) {
       snapshots = std::make_unique<SnapshotObserver>(*sim, outDir / "snapshots",
@@ -204,7 +202,8 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     interruptSignal.store(0);
     auto previousInt = std::signal(SIGINT, onInterrupt);
     auto previousTerm = std::signal(SIGTERM, onInterrupt);
-    ProgressLine progress(e->params.maxIterations, !request.quiet && ::isatty(STDERR_FILENO) != 0);
+    ProgressLine progress(e->params.maxIterations,
+                          !request.quiet && ::isatty(STDERR_FILENO) != 0);
     const auto t0 = Clock::now();
     sim->start();
     int64_t it = 0;

@@ -19,21 +19,11 @@ std::string jsonString(const std::string& s) {
   for (const char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
       default:
         if (c < 0x20) {
           char buf[8];
@@ -106,9 +96,7 @@ std::string runRecordJson(const RunRecord& r) {
   return j + "}\n";
 }
 
-void RunDirectory::writeRunJson() const {
-  writeFileAtomic(dir_ / "run.json", runRecordJson(record));
-}
+void RunDirectory::writeRunJson() const { writeFileAtomic(dir_ / "run.json", runRecordJson(record)); }
 
 std::filesystem::path defaultRunDir(const std::string& controller, uint64_t seed) {
   const std::string stamp = formatUtc(std::time(nullptr), "%Y%m%d-%H%M%S");

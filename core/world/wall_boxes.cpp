@@ -141,21 +141,24 @@ float WallBoxes::nearestEntry(const Group* groups, size_t count, float ox, float
   least = _mm_min_ps(least, _mm_shuffle_ps(least, least, _MM_SHUFFLE(2, 3, 0, 1)));
   nearest = _mm_cvtss_f32(least);
 #else
-  const auto slab = [](float lo, float hi, float o, float d, float& enter, float& leave) {
+  // (each direction's inverse once per ray, as the SSE2 code takes it)
+  const float perX = 1.0f / dx, perY = 1.0f / dy;
+  const auto slab = [](float lo, float hi, float o, float d, float per, float& enter,
+                       float& leave) {
     if (d == 0) {
       enter = lo <= o && o < hi ? -kInf : kInf;
       leave = kInf;
     } else {
-      enter = crossing(d > 0 ? lo : hi, o, 1.0f / d);
-      leave = crossing(d > 0 ? hi : lo, o, 1.0f / d);
+      enter = crossing(d > 0 ? lo : hi, o, per);
+      leave = crossing(d > 0 ? hi : lo, o, per);
     }
   };
   for (size_t k = 0; k < count; ++k) {
     const Group& g = groups[k];
     for (int lane = 0; lane < kLanes; ++lane) {
       float enterX, leaveX, enterY, leaveY;
-      slab(g.x0[lane], g.x1[lane], ox, dx, enterX, leaveX);
-      slab(g.y0[lane], g.y1[lane], oy, dy, enterY, leaveY);
+      slab(g.x0[lane], g.x1[lane], ox, dx, perX, enterX, leaveX);
+      slab(g.y0[lane], g.y1[lane], oy, dy, perY, enterY, leaveY);
       const float enter = std::max(std::max(enterX, enterY), 0.0f);
       if (enter < std::min(leaveX, leaveY)) nearest = std::min(nearest, enter);
     }

@@ -2,7 +2,6 @@
 #include "robot_agent.h"
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <stdexcept>
 
