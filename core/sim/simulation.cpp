@@ -63,15 +63,26 @@ void Simulation::control(int begin, int end) {
 
 void Simulation::step() {
   const int n = params_.robotCount;
-  // sense and control: per robot, in parallel
-  pool_.parallelFor(n, [this](int b, int e) {
-    world_.sense(b, e);
-    control(b, e);
-  });
+  // (a clock read after each phase when the phases are timed)
+  Clock::time_point since = phaseTimes_ != nullptr ? Clock::now() : Clock::time_point{};
+  // sense and control: per robot, in parallel (timed apart on one thread)
+  if (phaseTimes_ != nullptr && pool_.threads() == 1) {
+    world_.sense(0, n);
+    mark(PhaseTimes::Sense, since);
+    control(0, n);
+    mark(PhaseTimes::Control, since);
+  } else {
+    pool_.parallelFor(n, [this](int b, int e) {
+      world_.sense(b, e);
+      control(b, e);
+    });
+    mark(PhaseTimes::Sense, since);
+  }
   // move: collisions resolved in rounds, order-independent (the neighbour cells of this
   // iteration, if a controller asked already, now hold old positions)
   world_.move();
   neighbourCellsIteration_ = -1;
+  mark(PhaseTimes::Move, since);
   // consume: credit, then tell the controller and the observers
   world_.consume([this](const Consumption& c) {
     RobotContext ctx = context(c.robot);
@@ -79,8 +90,10 @@ void Simulation::step() {
     plugin_->onConsume(c);
     for (Observer* o : observers_) o->onConsume(c);
   });
+  mark(PhaseTimes::Consume, since);
   // world: respawns (seasons follow the iteration number)
   world_.respawn();
+  mark(PhaseTimes::Respawn, since);
   // observe: world-level logic, then per-epoch hooks
   plugin_->onStep(*this);
   for (Observer* o : observers_) o->onStep(*this);
@@ -91,6 +104,8 @@ void Simulation::step() {
     for (Observer* o : observers_) o->onEpoch(*this, epoch);
   }
   world_.advance();
+  mark(PhaseTimes::Observe, since);
+  if (phaseTimes_ != nullptr) ++phaseTimes_->steps;
 }
 
 void Simulation::finish() {

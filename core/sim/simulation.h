@@ -2,6 +2,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -12,6 +14,16 @@
 #include "world/world.h"
 
 namespace swarmsim {
+
+// where a step's time goes: nanoseconds spent in each phase, summed over the steps timed
+// (Simulation::setPhaseTimes; the whole-run benchmark's --phases)
+struct PhaseTimes {
+  enum Phase { Sense, Control, Move, Consume, Respawn, Observe, kCount };
+  static constexpr std::array<const char*, kCount> kNames = {"sense",   "control", "move",
+                                                             "consume", "respawn", "observe"};
+  std::array<double, kCount> ns{};
+  int64_t steps = 0;
+};
 
 class Simulation final : public WorldView {
  public:
@@ -28,6 +40,14 @@ class Simulation final : public WorldView {
   // one iteration: sense, control, move, consume, world, observe
   void step();
   void finish();
+  // from now on each step adds its phases' times to TIMES (nullptr: none, the default); the
+  // sense and control of a run on one thread only (with more they overlap, and are timed as
+  // one, under sense)
+  void setPhaseTimes(PhaseTimes* times) { phaseTimes_ = times; }
+
+  // the control phase alone, robots [BEGIN, END), on this step's readings (step() calls it;
+  // public for the micro-benchmarks)
+  void control(int begin, int end);
 
   World& world() { return world_; }
   const World& world() const { return world_; }
@@ -50,8 +70,15 @@ class Simulation final : public WorldView {
   RunOutput& output() override { return output_; }
 
  private:
-  void control(int begin, int end);
   RobotContext context(int robot);
+  // when the phases are timed: the time since SINCE added to PHASE, and SINCE now
+  using Clock = std::chrono::steady_clock;
+  void mark(PhaseTimes::Phase phase, Clock::time_point& since) {
+    if (phaseTimes_ == nullptr) return;
+    const Clock::time_point now = Clock::now();
+    phaseTimes_->ns[phase] += std::chrono::duration<double, std::nano>(now - since).count();
+    since = now;
+  }
 
   const WorldParams& params_;
   World world_;
@@ -82,6 +109,7 @@ class Simulation final : public WorldView {
   mutable std::vector<int32_t> withinScratch_;
   mutable int64_t neighbourCellsIteration_ = -1;
   mutable float neighbourCellsRadius_ = 0;
+  PhaseTimes* phaseTimes_ = nullptr;
 };
 
 }  // namespace swarmsim

@@ -22,7 +22,9 @@
 
 #include "swarmsim/plugin.h"
 
-#if defined(__SSE__)
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#elif defined(__SSE__)
 #include <xmmintrin.h>
 #endif
 
@@ -56,10 +58,42 @@ inline float clampUnit(float v) {
 #endif
 }
 
+// std::clamp(V, -LIMIT, LIMIT) by maxss and minss, for V not NaN (the same result, -0 too)
+inline float clampTo(float v, float limit) {
+#if defined(__SSE__)
+  return _mm_cvtss_f32(
+      _mm_min_ss(_mm_max_ss(_mm_set_ss(v), _mm_set_ss(-limit)), _mm_set_ss(limit)));
+#else
+  return std::clamp(v, -limit, limit);
+#endif
+}
+
+// SIDE > 0 ? 1 : SIDE < 0 ? -1 : OTHERWISE, by bit selects
+inline float escapeTurn(float side, float otherwise) {
+#if defined(__SSE__)
+  const __m128 v = _mm_set_ss(side), zero = _mm_setzero_ps();
+  const __m128 right = _mm_cmpgt_ss(v, zero), left = _mm_cmplt_ss(v, zero);
+  const __m128 neither = _mm_andnot_ps(_mm_or_ps(right, left), _mm_set_ss(otherwise));
+  return _mm_cvtss_f32(
+      _mm_or_ps(_mm_or_ps(_mm_and_ps(right, _mm_set_ss(1.0f)), _mm_and_ps(left, _mm_set_ss(-1.0f))),
+                neither));
+#else
+  return side > 0 ? 1.0f : side < 0 ? -1.0f : otherwise;
+#endif
+}
+
 // a ray of the layout, with its direction precomputed
 struct RayGeometry {
   float forward, lateral;  // origin in the robot frame
   float cosAngle, sinAngle;
+};
+
+// the layout's rays four at a time, for the vector path: lateral origin, sine, how far ahead
+// the ray looks (0.5 (1 + cos)) and whether it looks ahead (cos > 0.5, all bits set), from ray
+// 4q in block q
+struct RayQuads {
+  std::vector<float> lateral, sinAngle, frontness;
+  std::vector<uint32_t> looksAhead;
 };
 
 struct WanderSettings {
@@ -69,6 +103,7 @@ struct WanderSettings {
   float turnGain = 0;
   float noiseDeg = 0;
   std::vector<RayGeometry> rays;
+  RayQuads quads;  // the first rays.size() / 4 * 4 rays
 };
 
 class WanderController : public Controller {
@@ -80,10 +115,16 @@ class WanderController : public Controller {
     // each obstacle pushes left or right by its closeness, weighted by how far ahead it is
     float pushRight = 0, pushLeft = 0, ahead = 0;
     const int rays = std::min(sensors.count, static_cast<int>(settings_->rays.size()));
+    int k = 0;
+#if defined(__SSE2__)
+    // four rays at a time (the loop below, lane by lane: the same operations, the pushes
+    // added in ray order, so the same bits)
+    k = fourRaysAtATime(sensors, rays, pushLeft, pushRight, ahead);
+#endif
     // (as arithmetic, not branches: what a ray hits is a coin flip for the branch predictor,
     // and GCC turned the selects this loop had into branches, 10-14% of a wander run. A ray
     // that hit no obstacle adds +0, which changes no sum, since none is ever -0)
-    for (int k = 0; k < rays; ++k) {
+    for (; k < rays; ++k) {
       const RayHit& hit = sensors[k];
       // 1 for a wall or a robot (kinds 1 and 2), else 0 (the integer hidden from the
       // optimiser, which would otherwise branch on it)
@@ -107,21 +148,73 @@ class WanderController : public Controller {
       ahead = std::max(ahead, ray.cosAngle > 0.5f ? closeness : 0.0f);
     }
 
-    // a blocked front turns towards the freer side (or this robot's habit when both are equal)
+    // a blocked front turns towards the freer side (or this robot's habit when both are equal;
+    // the choice and the clamps by selects, as which side is freer is a coin flip too)
     const float side = pushRight - pushLeft;
-    const float escape = side > 0 ? 1.0f : side < 0 ? -1.0f : preferredTurn_;
-    const float turn = std::clamp(side + ahead * escape, -1.0f, 1.0f);
+    const float escape = escapeTurn(side, preferredTurn_);
+    const float turn = clampTo(side + ahead * escape, 1.0f);
 
     // slow down near obstacles ahead, turn away, and jitter a little
     const WanderSettings& s = *settings_;
     out.translation = s.maxTranslation * s.speedFraction * (1.0f - ahead);
     const float noise =
         s.noiseDeg > 0 ? static_cast<float>(s.noiseDeg * ctx.rng->zigguratNormal()) : 0;
-    out.rotation = std::clamp(s.maxRotationDeg * s.turnGain * turn + noise, -s.maxRotationDeg,
-                              s.maxRotationDeg);
+    out.rotation = clampTo(s.maxRotationDeg * s.turnGain * turn + noise, s.maxRotationDeg);
   }
 
  private:
+#if defined(__SSE2__)
+  // the pushes and the ahead of the first RAYS / 4 * 4 rays, four at a time, the loop's
+  // operations lane by lane; returns the rays done
+  int fourRaysAtATime(const RobotSensors& sensors, int rays, float& pushLeft, float& pushRight,
+                      float& ahead) const {
+    const RayQuads& q = settings_->quads;
+    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+    const __m128 range = _mm_set1_ps(sensors.range);
+    const __m128i wall = _mm_set1_epi32(static_cast<int>(HitKind::Wall));
+    const __m128i robot = _mm_set1_epi32(static_cast<int>(HitKind::Robot));
+    const __m128i kindByte = _mm_set1_epi32(0xFF);
+    __m128 aheadMax = zero;
+    int k = 0;
+    for (; k + 4 <= rays; k += 4) {
+      // four readings, transposed: distances, then the words holding the kinds (their
+      // padding bytes masked off)
+      __m128 h0 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[k]));
+      __m128 h1 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[k + 1]));
+      __m128 h2 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[k + 2]));
+      __m128 h3 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[k + 3]));
+      _MM_TRANSPOSE4_PS(h0, h1, h2, h3);
+      const __m128 distance = h0;
+      const __m128i kind = _mm_and_si128(_mm_castps_si128(h1), kindByte);
+      const __m128 obstacle =
+          _mm_castsi128_ps(_mm_or_si128(_mm_cmpeq_epi32(kind, wall), _mm_cmpeq_epi32(kind, robot)));
+      // closeness: clampUnit(1 - distance / range)^2 for an obstacle, else +0
+      const __m128 nearness =
+          _mm_min_ps(_mm_max_ps(_mm_sub_ps(one, _mm_div_ps(distance, range)), zero), one);
+      const __m128 closeness = _mm_and_ps(obstacle, _mm_mul_ps(nearness, nearness));
+      const __m128 push = _mm_mul_ps(closeness, _mm_loadu_ps(&q.frontness[k]));
+      const __m128 hitLateral = _mm_add_ps(_mm_loadu_ps(&q.lateral[k]),
+                                           _mm_mul_ps(distance, _mm_loadu_ps(&q.sinAngle[k])));
+      alignas(16) float left[4], right[4];
+      _mm_store_ps(left, _mm_and_ps(_mm_cmpgt_ps(hitLateral, zero), push));
+      _mm_store_ps(right, _mm_and_ps(_mm_cmplt_ps(hitLateral, zero), push));
+      // (in ray order, as the loop adds them)
+      for (int lane = 0; lane < 4; ++lane) {
+        pushLeft += left[lane];
+        pushRight += right[lane];
+      }
+      const __m128 looksAhead =
+          _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(&q.looksAhead[k])));
+      aheadMax = _mm_max_ps(aheadMax, _mm_and_ps(looksAhead, closeness));
+    }
+    // (a maximum of values >= 0, none -0, in any order)
+    aheadMax = _mm_max_ps(aheadMax, _mm_movehl_ps(aheadMax, aheadMax));
+    aheadMax = _mm_max_ss(aheadMax, _mm_shuffle_ps(aheadMax, aheadMax, 1));
+    ahead = std::max(ahead, _mm_cvtss_f32(aheadMax));
+    return k;
+  }
+#endif
+
   std::shared_ptr<const WanderSettings> settings_;
   float preferredTurn_;
 };
@@ -140,6 +233,14 @@ class WanderPlugin : public Plugin {
     for (const RaySpec& spec : env.world.rays) {
       const float angle = spec.angleDeg * kDegToRad;
       settings->rays.push_back({spec.forward, spec.lateral, std::cos(angle), std::sin(angle)});
+    }
+    RayQuads& quads = settings->quads;
+    for (size_t k = 0; k < settings->rays.size() / 4 * 4; ++k) {
+      const RayGeometry& ray = settings->rays[k];
+      quads.lateral.push_back(ray.lateral);
+      quads.sinAngle.push_back(ray.sinAngle);
+      quads.frontness.push_back(0.5f * (1.0f + ray.cosAngle));
+      quads.looksAhead.push_back(ray.cosAngle > 0.5f ? ~uint32_t{0} : 0u);
     }
     settings_ = std::move(settings);
 

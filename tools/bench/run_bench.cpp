@@ -1,8 +1,10 @@
 // run_bench.cpp — the whole-run benchmark: robot-steps per second of the engine with a plugin
 // on the study's world. Not a test: it prints numbers, it asserts nothing.
 //
-//   swarmsim_bench [--iterations N] [--repeat K] [CASE...]
+//   swarmsim_bench [--iterations N] [--repeat K] [--phases] [CASE...]
 //   a case is NAME=FILE.properties[,KEY=VALUE...]; without cases it runs the standard set.
+//   --phases: one more run of each case with a clock read after each phase of the step
+//   (Simulation::setPhaseTimes), printed as nanoseconds per robot-step and share of the step
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -40,22 +42,42 @@ double runOnce(const BenchCase& c, int64_t iterations, const PluginRegistry& reg
   return static_cast<double>(iterations) * run.params().robotCount / s;
 }
 
+// one more run of case C, its phases timed, printed under its row
+void printPhases(const BenchCase& c, int64_t iterations, const PluginRegistry& registry) {
+  BenchRun run(c, iterations, registry);
+  PhaseTimes times;
+  run.sim().setPhaseTimes(&times);
+  for (int64_t i = 0; i < iterations; ++i) run.sim().step();
+  double total = 0;
+  for (double ns : times.ns) total += ns;
+  const double robotSteps = static_cast<double>(times.steps) * run.params().robotCount;
+  for (int p = 0; p < PhaseTimes::kCount; ++p) {
+    std::printf("  %-22s %12.1f ns/robot-step %6.1f%%\n", PhaseTimes::kNames[p],
+                times.ns[p] / robotSteps, 100.0 * times.ns[p] / total);
+  }
+  std::printf("  %-22s %12.1f ns/robot-step\n", "step", total / robotSteps);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int64_t iterations = 20000;
   int repeat = 3;
+  bool phases = false;
   std::vector<BenchCase> cases;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--iterations") && i + 1 < argc) {
       iterations = std::stoll(argv[++i]);
     } else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) {
       repeat = std::stoi(argv[++i]);
+    } else if (!std::strcmp(argv[i], "--phases")) {
+      phases = true;
     } else if (std::strchr(argv[i], '=')) {
       cases.push_back(parseCase(argv[i]));
     } else {
-      std::fprintf(stderr, "usage: %s [--iterations N] [--repeat K] [NAME=FILE[,KEY=VALUE...]]\n",
-                   argv[0]);
+      std::fprintf(
+          stderr, "usage: %s [--iterations N] [--repeat K] [--phases] [NAME=FILE[,KEY=VALUE...]]\n",
+          argv[0]);
       return 2;
     }
   }
@@ -69,6 +91,7 @@ int main(int argc, char** argv) {
       std::sort(rates.begin(), rates.end());
       std::printf("%-24s %12lld %16.0f %16.0f\n", c.name.c_str(),
                   static_cast<long long>(iterations), rates.back(), rates[rates.size() / 2]);
+      if (phases) printPhases(c, iterations, registry);
       std::fflush(stdout);
     } catch (const std::exception& err) {
       std::printf("%-24s failed: %s\n", c.name.c_str(), err.what());

@@ -1,7 +1,8 @@
 // run_state_microbench.cpp — the sense phase timed on worlds that a run has shaped: each case
 // of the whole-run benchmark run for kWarmUp iterations (tokens eaten and waiting to respawn,
 // robots where their controllers took them), then World::sense of every robot timed over and
-// over on that state (it only writes the readings, so every iteration does the same work).
+// over on that state (it only writes the readings, so every iteration does the same work);
+// and the control phase on that state's readings.
 //
 // The caster micro-benchmarks' random worlds spread tokens evenly, a run does not: there, 32 px
 // cells were 1.43x faster than 64 px at 2x1150 tokens, while whole runs were 0.57-0.94x as fast.
@@ -68,6 +69,25 @@ void senseLive(benchmark::State& state, const std::string& name) {
   senseOf(state, name, true);
 }
 
+// the control phase of every robot on a run's readings, timed (the controllers' states move
+// on, the readings stay). Items per second are robot-steps per second
+void controlInRun(benchmark::State& state, const std::string& name) {
+  BenchRun* found = warmRun(name);
+  if (found == nullptr) {
+    state.SkipWithError("no such case here (is its plugin built?)");
+    return;
+  }
+  Simulation& sim = found->sim();
+  const int robots = found->params().robotCount;
+  for (auto _ : state) {
+    sim.control(0, robots);
+    benchmark::DoNotOptimize(sim.world().robots().rotation.data());
+  }
+  state.SetItemsProcessed(state.iterations() * robots);
+}
+
+BENCHMARK_CAPTURE(controlInRun, wander_2x1150, std::string("wander-2x1150"));
+BENCHMARK_CAPTURE(controlInRun, medea_balanced, std::string("medea-evo_il-balanced"));
 BENCHMARK_CAPTURE(senseInRun, wander_2x1150, std::string("wander-2x1150"));
 BENCHMARK_CAPTURE(senseInRun, wander_2x300, std::string("wander-2x300"));
 BENCHMARK_CAPTURE(senseInRun, medea_scarce, std::string("medea-evo_il-scarce"));

@@ -99,6 +99,41 @@ TEST(Simulation, ThreadCountDoesNotChangeTheResult) {
   EXPECT_EQ(one, with(3));
 }
 
+// timing the phases (the benchmark's --phases) changes nothing of the run, and times each
+// phase of each step: on one thread sense and control apart, on two together under sense
+TEST(Simulation, TimedPhasesLeaveTheRunAsItIs) {
+  for (int threads : {1, 2}) {
+    auto timedRun = [&](bool timed) {
+      const PluginRegistry registry({SWARMSIM_PLUGIN_DIR});
+      const Experiment e = loadExperiment(SWARMSIM_SOURCE_DIR "/config/wander.properties",
+                                          {"gSnapshots=false", "gWanderCsv=false", "gRandomSeed=9",
+                                           "gThreads=" + std::to_string(threads)},
+                                          registry);
+      const Arena arena = Arena::load(e.params.environmentImage, e.params.width, e.params.height);
+      TempDir dir;
+      RunDirectory out(dir.path);
+      Simulation sim(e.config, e.params, arena, *e.plugin.descriptor, out);
+      PhaseTimes times;
+      if (timed) sim.setPhaseTimes(&times);
+      sim.start();
+      for (int i = 0; i < 300; ++i) sim.step();
+      return std::make_pair(sim.world().stateHash(), times);
+    };
+    const auto [plainHash, none] = timedRun(false);
+    const auto [timedHash, times] = timedRun(true);
+    EXPECT_EQ(plainHash, timedHash) << threads << " threads";
+    EXPECT_EQ(none.steps, 0);
+    EXPECT_EQ(times.steps, 300);
+    for (int p = 0; p < PhaseTimes::kCount; ++p) {
+      if (p == PhaseTimes::Control && threads > 1) {
+        EXPECT_EQ(times.ns[p], 0.0) << PhaseTimes::kNames[p];
+      } else {
+        EXPECT_GT(times.ns[p], 0.0) << PhaseTimes::kNames[p] << ", " << threads << " threads";
+      }
+    }
+  }
+}
+
 TEST(Simulation, NeighboursMatchBruteForceAtAnyRadius) {
   // 100 robots (tested robot against robot) and 300 (through the grid, whose cells are
   // rebuilt for each radius)

@@ -2,10 +2,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -73,12 +77,12 @@ class StillWorld : public WorldView {
 // a wander plugin built from properties text, with one controller
 class WanderTest : public ::testing::Test {
  protected:
-  void make(const std::string& properties) {
+  void make(const std::string& properties, const std::string& layout = kDefaultSensorLayout) {
     const PluginDescriptor* descriptor = swarmsim_plugin_descriptor();
     Schema schema;
     schema.add(descriptor->keys());
     config_ = validate(schema, parsePropertiesText(properties, "test.properties", "."));
-    world_.rays = parseSensorLayout(kDefaultSensorLayout);
+    world_.rays = parseSensorLayout(layout);
     plugin_ = descriptor->create(PluginEnv{config_, world_, 42, output_});
     controller_ = plugin_->makeController(0);
     hits_.assign(world_.rays.size(), RayHit{world_.sensorRange, HitKind::Nothing, -1, -1});
@@ -167,6 +171,83 @@ TEST_F(WanderTest, ObstaclesBehindDoNotSteer) {
   const Actuators out = step();
   EXPECT_FLOAT_EQ(out.translation, world_.maxTranslation);
   EXPECT_NEAR(out.rotation, 0.0f, 1e-3f);
+}
+
+// the controller's rule for one set of readings, written plainly (ray by ray, the pushes added
+// in ray order), with the robot's habit PREFERRED
+Actuators wanderRule(const std::vector<RaySpec>& rays, const std::vector<RayHit>& hits, float range,
+                     float maxTranslation, float maxRotationDeg, float preferred) {
+  float pushLeft = 0, pushRight = 0, ahead = 0;
+  for (size_t k = 0; k < rays.size(); ++k) {
+    const float angle = rays[k].angleDeg * (std::numbers::pi_v<float> / 180.0f);
+    const float cosAngle = std::cos(angle), sinAngle = std::sin(angle);
+    const bool obstacle = hits[k].kind == HitKind::Wall || hits[k].kind == HitKind::Robot;
+    const float nearness = std::clamp(1.0f - hits[k].distance / range, 0.0f, 1.0f);
+    const float closeness = obstacle ? nearness * nearness : 0.0f;
+    const float push = closeness * (0.5f * (1.0f + cosAngle));
+    const float hitLateral = rays[k].lateral + hits[k].distance * sinAngle;
+    if (hitLateral > 0) pushLeft += push;
+    if (hitLateral < 0) pushRight += push;
+    if (cosAngle > 0.5f) ahead = std::max(ahead, closeness);
+  }
+  const float side = pushRight - pushLeft;
+  const float escape = side > 0 ? 1.0f : side < 0 ? -1.0f : preferred;
+  const float turn = std::clamp(side + ahead * escape, -1.0f, 1.0f);
+  Actuators out;
+  out.translation = maxTranslation * 1.0f * (1.0f - ahead);
+  out.rotation = std::clamp(maxRotationDeg * 1.0f * turn + 0.0f, -maxRotationDeg, maxRotationDeg);
+  return out;
+}
+
+// the controller reads four rays at a time where it can (the kind a byte of a padded word);
+// whatever the layout's size and whatever the padding holds, it gives the plain rule's
+// actuators to the bit
+TEST_F(WanderTest, FourRaysAtATimeGiveThePlainRuleToTheBit) {
+  const std::vector<std::string> layouts = {
+      kDefaultSensorLayout,                                        // 8: two quads
+      "0,-8,0; 0,8,0; 0,0,-90; 0,0,-45; 0,0,45; 0,0,90; 0,0,180",  // 7: a quad and three
+      "0,0,-30; 0,0,30; 0,0,150",                                  // 3: none
+      "2,-6,-10; 2,6,10; 0,-4,-60; 0,4,60; 0,0,120",               // 5: a quad and one
+  };
+  Rng draw(2024);
+  for (const std::string& layout : layouts) {
+    make(kQuiet, layout);
+    const float range = world_.sensorRange;
+    int compared = 0;
+    for (int round = 0; round < 3000; ++round) {
+      for (RayHit& hit : hits_) {
+        const int kind = static_cast<int>(draw.below(4));
+        // distances in and beyond the range, some at 0 and at the range exactly
+        const int pick = static_cast<int>(draw.below(10));
+        const float distance = pick == 0   ? 0.0f
+                               : pick == 1 ? range
+                                           : static_cast<float>(draw.uniform() * 1.2 * range);
+        hit = RayHit{distance, static_cast<HitKind>(kind), kind == 3 ? 1 : -1,
+                     static_cast<int32_t>(draw.below(100))};
+        // garbage in the three padding bytes after the kind
+        const uint8_t padding[3] = {static_cast<uint8_t>(draw.below(256)),
+                                    static_cast<uint8_t>(draw.below(256)),
+                                    static_cast<uint8_t>(draw.below(256))};
+        std::memcpy(reinterpret_cast<unsigned char*>(&hit) + offsetof(RayHit, kind) + 1, padding,
+                    3);
+      }
+      const Actuators got = step();
+      const Actuators right =
+          wanderRule(world_.rays, hits_, range, world_.maxTranslation, world_.maxRotationDeg, 1.0f);
+      const Actuators left = wanderRule(world_.rays, hits_, range, world_.maxTranslation,
+                                        world_.maxRotationDeg, -1.0f);
+      ASSERT_EQ(std::memcmp(&got.translation, &right.translation, sizeof(float)), 0)
+          << layout << " round " << round;
+      // (the habit decides only when both sides push alike)
+      const bool asRight = std::memcmp(&got.rotation, &right.rotation, sizeof(float)) == 0;
+      const bool asLeft = std::memcmp(&got.rotation, &left.rotation, sizeof(float)) == 0;
+      ASSERT_TRUE(asRight || asLeft) << layout << " round " << round << ": " << got.rotation
+                                     << " vs " << right.rotation << " / " << left.rotation;
+      compared += right.rotation != left.rotation ? 0 : 1;
+    }
+    // most rounds steer the same with either habit, so the rotation was truly compared
+    EXPECT_GT(compared, 1000) << layout;
+  }
 }
 
 TEST_F(WanderTest, NoiseJittersTheHeadingWithinTheLimit) {
