@@ -148,14 +148,25 @@ void Simulation::rebuildNeighbourCells(float radius) const {
 
 void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const {
   out.clear();
-  // a small swarm: every robot tested (the same distances, the same ascending order)
+  // a small swarm: every pair tested once per iteration and radius, on the first query after
+  // the move (the same distances as robot against robot, so the same sets), each robot's
+  // neighbours a row of bits read out in ascending order
   if (params_.robotCount <= kPairwiseRobots) {
-    // (through a buffer of room for all: resizing OUT to that room would zero it every query)
-    const auto& robots = world_.robots();
-    withinScratch_.resize(static_cast<size_t>(params_.robotCount));
-    const int found = robotsWithin(robots.x.data(), robots.y.data(), params_.robotCount, robot,
-                                   radius * radius, withinScratch_.data());
-    out.assign(withinScratch_.begin(), withinScratch_.begin() + found);
+    const int words = (params_.robotCount + 63) / 64;
+    if (neighbourCellsIteration_ != world_.iteration() || neighbourCellsRadius_ != radius) {
+      const auto& robots = world_.robots();
+      withinRows_.resize(static_cast<size_t>(params_.robotCount) * static_cast<size_t>(words));
+      robotsWithinAll(robots.x.data(), robots.y.data(), params_.robotCount, radius * radius, words,
+                      withinRows_.data());
+      neighbourCellsIteration_ = world_.iteration();
+      neighbourCellsRadius_ = radius;
+    }
+    const uint64_t* row = withinRows_.data() + static_cast<size_t>(robot) * words;
+    for (int w = 0; w < words; ++w) {
+      for (uint64_t bits = row[w]; bits != 0; bits &= bits - 1) {
+        out.push_back(w * 64 + std::countr_zero(bits));
+      }
+    }
     return;
   }
   // the cells of this iteration's positions, in cells of the query radius

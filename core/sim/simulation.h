@@ -105,8 +105,10 @@ class Simulation final : public WorldView {
   };
   void rebuildNeighbourCells(float radius) const;
   mutable NeighbourCells neighbourCells_;
-  // a small swarm's neighbours as robotsWithin writes them (room for every robot), copied out
-  mutable std::vector<int32_t> withinScratch_;
+  // a small swarm's neighbours, robot i's the bits of row i (robotsWithinAll), for the
+  // iteration and radius below
+  mutable std::vector<uint64_t> withinRows_;
+  // the iteration and radius the cells or the rows hold (-1: none, or a move since)
   mutable int64_t neighbourCellsIteration_ = -1;
   mutable float neighbourCellsRadius_ = 0;
   PhaseTimes* phaseTimes_ = nullptr;

@@ -44,6 +44,19 @@ int withinScalar(const float* x, const float* y, int n, int i, float radius2, in
   return found;
 }
 
+void withinAllScalar(const float* x, const float* y, int n, float radius2, int words,
+                     uint64_t* rows) {
+  std::fill(rows, rows + static_cast<size_t>(n) * static_cast<size_t>(words), uint64_t{0});
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const float dx = x[j] - x[i], dy = y[j] - y[i];
+      const uint64_t near = dx * dx + dy * dy <= radius2 ? 1 : 0;
+      rows[static_cast<size_t>(i) * words + j / 64] |= near << (j % 64);
+      rows[static_cast<size_t>(j) * words + i / 64] |= near << (i % 64);
+    }
+  }
+}
+
 #if defined(SWARMSIM_AVX512_KERNELS)
 
 // the robots J..J+15 (those below N) other than I, as a mask, their squared distances in D2
@@ -137,9 +150,47 @@ SWARMSIM_AVX512 int withinAvx512(const float* x, const float* y, int n, int i, f
   return found;
 }
 
+SWARMSIM_AVX512 void withinAllAvx512(const float* x, const float* y, int n, float radius2,
+                                     int words, uint64_t* rows) {
+  std::fill(rows, rows + static_cast<size_t>(n) * static_cast<size_t>(words), uint64_t{0});
+  const __m512 limit = _mm512_set1_ps(radius2);
+  const __m512i lanes = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
+  for (int i = 0; i < n; ++i) {
+    // robot i against the robots j > i, sixteen at a time: row i's bits as they come, then
+    // bit i of each one found (a few per robot)
+    const __m512 px = _mm512_set1_ps(x[i]), py = _mm512_set1_ps(y[i]);
+    uint64_t* row = rows + static_cast<size_t>(i) * words;
+    const uint64_t bitI = uint64_t{1} << (i % 64);
+    for (int first = i / 16 * 16; first < n; first += 16) {
+      __m512 d2;
+      const __mmask16 others = othersFrom(x, y, n, i, first, px, py, d2);
+      const __mmask16 after = _mm512_cmpgt_epi32_mask(
+          _mm512_add_epi32(lanes, _mm512_set1_epi32(first)), _mm512_set1_epi32(i));
+      const unsigned near =
+          _mm512_mask_cmp_ps_mask(static_cast<__mmask16>(others & after), d2, limit, _CMP_LE_OQ);
+      row[first / 64] |= static_cast<uint64_t>(near) << (first % 64);
+      for (unsigned bits = near; bits != 0; bits &= bits - 1) {
+        const int j = first + __builtin_ctz(bits);
+        rows[static_cast<size_t>(j) * words + i / 64] |= bitI;
+      }
+    }
+  }
+}
+
 #endif
 
 }  // namespace
+
+void robotsWithinAll(const float* x, const float* y, int n, float radius2, int words,
+                     uint64_t* rows) {
+#if defined(SWARMSIM_AVX512_KERNELS)
+  if (avx512Supported()) {
+    withinAllAvx512(x, y, n, radius2, words, rows);
+    return;
+  }
+#endif
+  withinAllScalar(x, y, n, radius2, words, rows);
+}
 
 bool overlapsAnyRobot(const float* x, const float* y, int n, int i, float minDist2) {
 #if defined(SWARMSIM_AVX512_KERNELS)

@@ -21,5 +21,11 @@ void overlappingRobots(const float* x, const float* y, int n, float minDist2, co
 // the robots j != I of the N at X, Y with (X[j] - X[I])^2 + (Y[j] - Y[I])^2 <= RADIUS2 (the
 // same float operations), in ascending order into OUT (room for N); returns how many
 int robotsWithin(const float* x, const float* y, int n, int i, float radius2, int32_t* out);
+// robotsWithin of every robot at once, as bits: robot j is within RADIUS2 of robot i when bit
+// j % 64 of ROWS[i * WORDS + j / 64] is set (WORDS >= (N + 63) / 64; every row's words are
+// written). Each pair is tested once: its squared distance is the same float both ways, so the
+// rows hold exactly robotsWithin's sets
+void robotsWithinAll(const float* x, const float* y, int n, float radius2, int words,
+                     uint64_t* rows);
 
 }  // namespace swarmsim

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <vector>
 
 #include "swarmsim/rng.h"
@@ -110,6 +111,54 @@ TEST(RobotProximity, NeighboursWithinTheRadiusAscendingEdgeIncluded) {
   EXPECT_EQ(rowOut[579], 590);
   // a lone robot has none
   EXPECT_EQ(robotsWithin(x.data(), y.data(), 1, 0, 100.0f, out.data()), 0);
+}
+
+// the rows of every robot at once hold exactly each robot's robotsWithin set: hand-placed
+// robots on the radius, then random swarms of 1 to 256 robots (many pairs near the radius,
+// some robots on the same spot), rows of one word more than needed
+TEST(RobotProximity, AllRowsAtOnceAreEachRobotsNeighbours) {
+  // robot 0 at the origin, robot 1 on its radius (3-4-5), robot 2 just beyond, robot 3 on 0
+  {
+    const std::vector<float> x = {0, 3, 3.01f, 0}, y = {0, 4, 4, 0};
+    std::vector<uint64_t> rows(4, ~uint64_t{0});
+    robotsWithinAll(x.data(), y.data(), 4, 25.0f, 1, rows.data());
+    EXPECT_EQ(rows, (std::vector<uint64_t>{0b1010, 0b1101, 0b0010, 0b0011}));
+  }
+  Rng draw(77);
+  for (int round = 0; round < 60; ++round) {
+    const int n = round < 4 ? 1 + round : 1 + static_cast<int>(draw.below(256));
+    const int words = (n + 63) / 64 + 1;
+    const float side = static_cast<float>(50 + draw.below(900));
+    std::vector<float> x(static_cast<size_t>(n)), y(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      x[i] = static_cast<float>(draw.uniform()) * side;
+      y[i] = static_cast<float>(draw.uniform()) * side;
+      // every fifth robot placed 128 px from an earlier one, give or take an ulp
+      if (i > 0 && i % 5 == 0) {
+        const int j = static_cast<int>(draw.below(static_cast<uint64_t>(i)));
+        x[i] = std::nextafter(x[j] + 128.0f, draw.below(2) ? 0.0f : 2000.0f);
+        y[i] = y[j];
+      }
+      if (i > 0 && i % 17 == 0) {
+        x[i] = x[i - 1];
+        y[i] = y[i - 1];
+      }
+    }
+    std::vector<uint64_t> rows(static_cast<size_t>(n) * words, ~uint64_t{0});
+    robotsWithinAll(x.data(), y.data(), n, 128.0f * 128.0f, words, rows.data());
+    std::vector<int32_t> out(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      const int found = robotsWithin(x.data(), y.data(), n, i, 128.0f * 128.0f, out.data());
+      std::vector<int32_t> fromRow;
+      for (int w = 0; w < words; ++w) {
+        for (int b = 0; b < 64; ++b) {
+          if ((rows[static_cast<size_t>(i) * words + w] >> b) & 1u) fromRow.push_back(w * 64 + b);
+        }
+      }
+      ASSERT_EQ(fromRow, std::vector<int32_t>(out.begin(), out.begin() + found))
+          << "round " << round << ", " << n << " robots, robot " << i;
+    }
+  }
 }
 
 }  // namespace
