@@ -21,7 +21,10 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
                          const float* raySin, int count, float range, RayHit* out) const {
   // the rays in streams of whole fans, up to kStream rays, each ray's geometry and walk start
   // as castFan's; robot by robot without a grid, without AVX-512, or for a fan over kStream
-  constexpr int kStream = 512;
+  // (1024: a hundred robots' eight rays are one stream, whose flights run dry once per step
+  // instead of twice; 2.5-4% faster sense than 512, senseLive in turns, the stack's arrays
+  // ~75 KB)
+  constexpr int kStream = 1024;
   if (scene.grid == nullptr || count <= 0 || count > kStream || !laneWalkSupported()) {
     for (int i = begin; i < end; ++i) {
       castFan(scene, x[i], y[i], c[i], s[i], rays, rayCos, raySin, count, range, i,
