@@ -18,6 +18,13 @@ Simulation::Simulation(const Config& config, const WorldParams& params, const Ar
       pool_(params.threads) {
   controllers_.reserve(params.robotCount);
   for (int i = 0; i < params.robotCount; ++i) controllers_.push_back(plugin_->makeController(i));
+  pluginControlsRanges_ = plugin_->controlsRanges();
+  if (pluginControlsRanges_) {
+    const size_t n = static_cast<size_t>(params.robotCount);
+    rangeSensors_.resize(n);
+    rangeActuators_.resize(n);
+    rangeContexts_.resize(n);
+  }
 }
 
 // controllers and the plugin go before the world they point into
@@ -49,15 +56,32 @@ void Simulation::control(int begin, int end) {
   RobotArrays& r = world_.robots();
   const int rays = static_cast<int>(params_.rays.size());
   const float vMax = params_.maxTranslation, wMax = params_.maxRotationDeg;
+  // the engine enforces the speed limits; NaN (a broken controller) means standing still
+  const auto limit = [&](int i, const Actuators& act) {
+    r.translation[i] =
+        act.translation == act.translation ? std::clamp(act.translation, -vMax, vMax) : 0.0f;
+    r.rotation[i] = act.rotation == act.rotation ? std::clamp(act.rotation, -wMax, wMax) : 0.0f;
+  };
+  if (pluginControlsRanges_) {
+    // the range's readings and contexts at once, for the plugin (each range its own part of
+    // the arrays: ranges run in parallel)
+    for (int i = begin; i < end; ++i) {
+      rangeSensors_[i] =
+          RobotSensors{&r.hits[static_cast<size_t>(i) * rays], rays, params_.sensorRange};
+      rangeActuators_[i] = Actuators{};
+      rangeContexts_[i] = context(i);
+    }
+    plugin_->controlRange(begin, end, rangeSensors_.data() + begin, rangeActuators_.data() + begin,
+                          rangeContexts_.data() + begin);
+    for (int i = begin; i < end; ++i) limit(i, rangeActuators_[i]);
+    return;
+  }
   for (int i = begin; i < end; ++i) {
     RobotSensors sensors{&r.hits[static_cast<size_t>(i) * rays], rays, params_.sensorRange};
     Actuators act;
     RobotContext ctx = context(i);
     controllers_[i]->control(sensors, act, ctx);
-    // the engine enforces the speed limits; NaN (a broken controller) means standing still
-    r.translation[i] =
-        act.translation == act.translation ? std::clamp(act.translation, -vMax, vMax) : 0.0f;
-    r.rotation[i] = act.rotation == act.rotation ? std::clamp(act.rotation, -wMax, wMax) : 0.0f;
+    limit(i, act);
   }
 }
 

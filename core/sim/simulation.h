@@ -85,6 +85,11 @@ class Simulation final : public WorldView {
   RunOutput& output_;
   std::unique_ptr<Plugin> plugin_;
   std::vector<std::unique_ptr<Controller>> controllers_;
+  // a plugin that controls ranges of robots (Plugin::controlsRanges) gets them as arrays
+  bool pluginControlsRanges_ = false;
+  std::vector<RobotSensors> rangeSensors_;
+  std::vector<Actuators> rangeActuators_;
+  std::vector<RobotContext> rangeContexts_;
   std::vector<Observer*> observers_;
   ThreadPool pool_;
   // robot centres binned in cells as large as the last neighbour query's radius (a

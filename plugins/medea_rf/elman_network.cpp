@@ -126,6 +126,87 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void step16(
   }
 }
 
+// step16 for two networks side by side (two independent chains for the processor to overlap):
+// the same operations on each, so the same bits as two step16 calls
+__attribute__((target_clones("avx512f", "avx2", "default"))) void step16Pair(
+    const float* __restrict hiddenA, const float* __restrict outputA, float* __restrict columnA,
+    float* __restrict resultA, const float* __restrict hiddenB, const float* __restrict outputB,
+    float* __restrict columnB, float* __restrict resultB, int inputs, int outputs) {
+  const int fed = inputs + 1;
+  Sixteen evenFedA = {}, oddFedA = {}, evenContextA = {}, oddContextA = {};
+  Sixteen evenFedB = {}, oddFedB = {}, evenContextB = {}, oddContextB = {};
+  int j = 0;
+  for (; j + 1 < fed; j += 2) {
+    Sixteen evenA, oddA, evenB, oddB;
+    loadVector(hiddenA + 16 * j, evenA);
+    loadVector(hiddenA + 16 * (j + 1), oddA);
+    loadVector(hiddenB + 16 * j, evenB);
+    loadVector(hiddenB + 16 * (j + 1), oddB);
+    evenFedA += evenA * columnA[j];
+    oddFedA += oddA * columnA[j + 1];
+    evenFedB += evenB * columnB[j];
+    oddFedB += oddB * columnB[j + 1];
+  }
+  if (j < fed) {
+    Sixteen evenA, evenB;
+    loadVector(hiddenA + 16 * j, evenA);
+    loadVector(hiddenB + 16 * j, evenB);
+    evenFedA += evenA * columnA[j];
+    evenFedB += evenB * columnB[j];
+  }
+  for (int k = fed; k < fed + 16; k += 2) {
+    Sixteen evenA, oddA, evenB, oddB;
+    loadVector(hiddenA + 16 * k, evenA);
+    loadVector(hiddenA + 16 * (k + 1), oddA);
+    loadVector(hiddenB + 16 * k, evenB);
+    loadVector(hiddenB + 16 * (k + 1), oddB);
+    evenContextA += evenA * columnA[k];
+    oddContextA += oddA * columnA[k + 1];
+    evenContextB += evenB * columnB[k];
+    oddContextB += oddB * columnB[k + 1];
+  }
+  Sixteen hiddenOutA, hiddenOutB;
+  tanhInto<Sixteen, SixteenBits>((evenFedA + oddFedA) + (evenContextA + oddContextA), hiddenOutA);
+  tanhInto<Sixteen, SixteenBits>((evenFedB + oddFedB) + (evenContextB + oddContextB), hiddenOutB);
+  storeVector(hiddenOutA, columnA + fed);
+  storeVector(hiddenOutB, columnB + fed);
+  if (outputs == 2) {
+    // both networks' two outputs in one tanh
+    Sixteen wA0, wA1, wB0, wB1;
+    loadVector(outputA, wA0);
+    loadVector(outputA + 17, wA1);
+    loadVector(outputB, wB0);
+    loadVector(outputB + 17, wB1);
+    Four sums4 = {
+        foldSixteen(wA0 * hiddenOutA) + outputA[16], foldSixteen(wA1 * hiddenOutA) + outputA[33],
+        foldSixteen(wB0 * hiddenOutB) + outputB[16], foldSixteen(wB1 * hiddenOutB) + outputB[33]};
+    Four activations;
+    tanhInto<Four, FourBits>(sums4, activations);
+    resultA[0] = activations[0];
+    resultA[1] = activations[1];
+    resultB[0] = activations[2];
+    resultB[1] = activations[3];
+    return;
+  }
+  for (int pass = 0; pass < 2; ++pass) {
+    const float* weights = pass == 0 ? outputA : outputB;
+    const Sixteen& h = pass == 0 ? hiddenOutA : hiddenOutB;
+    float* result = pass == 0 ? resultA : resultB;
+    for (int first = 0; first < outputs; first += 4) {
+      Four sums4 = {};
+      const int here = std::min(4, outputs - first);
+      for (int o = 0; o < here; ++o, weights += 17) {
+        Sixteen w;
+        loadVector(weights, w);
+        sums4[o] = foldSixteen(w * h) + weights[16];
+      }
+      Four activations;
+      tanhInto<Four, FourBits>(sums4, activations);
+      for (int o = 0; o < here; ++o) result[first + o] = activations[o];
+    }
+  }
+}
+
 // the H products P folded in halves, in place (the order of elman_network.h); returns the sum
 float foldInHalves(float* p, int n) {
   while (n > 1) {
@@ -175,6 +256,18 @@ void ElmanNetwork::step(float* outputs) {
   } else {
     stepAny(hiddenColumns_.data(), outputWeights_.data(), column, sums_.data(), shape_, outputs);
   }
+}
+
+void ElmanNetwork::stepPair(ElmanNetwork& a, float* outputsA, ElmanNetwork& b, float* outputsB) {
+  if (a.shape_.hidden != 16 || b.shape_.hidden != 16 || a.shape_.inputs != b.shape_.inputs ||
+      a.shape_.outputs != b.shape_.outputs) {
+    a.step(outputsA);
+    b.step(outputsB);
+    return;
+  }
+  step16Pair(a.hiddenColumns_.data(), a.outputWeights_.data(), a.column_.data(), outputsA,
+             b.hiddenColumns_.data(), b.outputWeights_.data(), b.column_.data(), outputsB,
+             a.shape_.inputs, a.shape_.outputs);
 }
 
 std::span<const float> ElmanNetwork::hidden() const {

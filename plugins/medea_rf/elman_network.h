@@ -54,6 +54,8 @@ class ElmanNetwork {
   float* inputSlots() { return column_.data(); }
   // one step on the values in inputSlots()
   void step(float* outputs);
+  // A.step(OUTPUTSA) and B.step(OUTPUTSB) at once, the two side by side (the same bits)
+  static void stepPair(ElmanNetwork& a, float* outputsA, ElmanNetwork& b, float* outputsB);
   // the hidden activations of the last step (the next step's context)
   std::span<const float> hidden() const;
 

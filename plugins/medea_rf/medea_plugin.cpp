@@ -66,6 +66,19 @@ std::unique_ptr<Controller> MedeaPlugin::makeController(int robot) {
   return std::make_unique<MedeaController>(agent(robot));
 }
 
+void MedeaPlugin::controlRange(int begin, int end, const RobotSensors* sensors, Actuators* out,
+                               RobotContext* ctx) {
+  // (pairs of neighbours in robot order, an odd one out alone; what a robot gets does not
+  // depend on its partner)
+  int i = begin;
+  for (; i + 1 < end; i += 2) {
+    const int k = i - begin;
+    RobotAgent::controlPair(agent(i), sensors[k], out[k], ctx[k], agent(i + 1), sensors[k + 1],
+                            out[k + 1], ctx[k + 1]);
+  }
+  if (i < end) agent(i).control(sensors[i - begin], out[i - begin], ctx[i - begin]);
+}
+
 void MedeaPlugin::onStart(WorldView& world) {
   // every robot starts its first life with the start energy
   double* energy = world.energy();

@@ -36,6 +36,11 @@ class MedeaPlugin : public Plugin {
   explicit MedeaPlugin(const PluginEnv& env);
 
   std::unique_ptr<Controller> makeController(int robot) override;
+  // the control phase two robots at a time (RobotAgent::controlPair), the same bits as robot
+  // by robot
+  bool controlsRanges() const override { return true; }
+  void controlRange(int begin, int end, const RobotSensors* sensors, Actuators* out,
+                    RobotContext* ctx) override;
   void onStart(WorldView& world) override;
   void onConsume(const Consumption& event) override;
   void onStep(WorldView& world) override;

@@ -33,12 +33,36 @@ RobotAgent::RobotAgent(const SwarmSetup& setup, GenomePtr genome, Rng rng)
 }
 
 void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotContext& ctx) {
+  if (!beginControl(sensors, out, ctx)) return;
+  float outputs[2];
+  network_.step(outputs);
+  endControl(outputs, out, ctx);
+}
+
+void RobotAgent::controlPair(RobotAgent& a, const RobotSensors& sensorsA, Actuators& outA,
+                             RobotContext& ctxA, RobotAgent& b, const RobotSensors& sensorsB,
+                             Actuators& outB, RobotContext& ctxB) {
+  const bool activeA = a.beginControl(sensorsA, outA, ctxA);
+  const bool activeB = b.beginControl(sensorsB, outB, ctxB);
+  float outputsA[2], outputsB[2];
+  if (activeA && activeB) {
+    ElmanNetwork::stepPair(a.network_, outputsA, b.network_, outputsB);
+  } else if (activeA) {
+    a.network_.step(outputsA);
+  } else if (activeB) {
+    b.network_.step(outputsB);
+  }
+  if (activeA) a.endControl(outputsA, outA, ctxA);
+  if (activeB) b.endControl(outputsB, outB, ctxB);
+}
+
+bool RobotAgent::beginControl(const RobotSensors& sensors, Actuators& out, RobotContext& ctx) {
   // a stopped robot waits for a genome: no movement, no E_step
   if (!active()) {
     *ctx.status = RobotStatus::Stopped;
     out.translation = 0;
     out.rotation = 0;
-    return;
+    return false;
   }
   *ctx.status = RobotStatus::Active;
   lifetime_ += 1;
@@ -68,9 +92,11 @@ void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotConte
     }
   }
 
+  return true;
+}
+
+void RobotAgent::endControl(const float* outputs, Actuators& out, RobotContext& ctx) {
   // outputs scaled to the speeds, clamped as the engine will clamp them
-  float outputs[2];
-  network_.step(outputs);
   const MedeaParams& p = setup_->params;
   out.translation = std::clamp(outputs[0] * p.maxTranslation, -p.maxTranslation, p.maxTranslation);
   out.rotation = std::clamp(outputs[1] * p.maxRotationDeg, -p.maxRotationDeg, p.maxRotationDeg);

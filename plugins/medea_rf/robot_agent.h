@@ -35,6 +35,11 @@ class RobotAgent {
   // the control phase: an active robot senses, runs its network, pays E_step and ages by
   // one; a stopped robot stands still and pays nothing
   void control(const RobotSensors& sensors, Actuators& out, RobotContext& ctx);
+  // the same for two robots, their networks stepped side by side (ElmanNetwork::stepPair):
+  // the same bits as A.control(...) then B.control(...)
+  static void controlPair(RobotAgent& a, const RobotSensors& sensorsA, Actuators& outA,
+                          RobotContext& ctxA, RobotAgent& b, const RobotSensors& sensorsB,
+                          Actuators& outB, RobotContext& ctxB);
   // a token was consumed (its value is already in the energy account)
   void consume(const Consumption& event, RobotContext& ctx);
 
@@ -60,6 +65,10 @@ class RobotAgent {
 
  private:
   void startLife(GenomePtr genome, double energy);
+  // control() in parts: the status, the age and the network's inputs (false, and standing
+  // still, for a robot without a genome); the actuators and E_step from the network's OUTPUTS
+  bool beginControl(const RobotSensors& sensors, Actuators& out, RobotContext& ctx);
+  void endControl(const float* outputs, Actuators& out, RobotContext& ctx);
 
   const SwarmSetup* setup_;
   GenomePtr genome_;

@@ -81,4 +81,29 @@ void BM_ElmanStep(benchmark::State& state) {
 }
 BENCHMARK(BM_ElmanStep);
 
+// two networks a step, side by side (ElmanNetwork::stepPair); items are network steps
+void BM_ElmanStepPair(benchmark::State& state) {
+  const NetworkShape shape;
+  std::vector<ElmanNetwork> networks(100, ElmanNetwork(shape));
+  Rng rng(3);
+  for (auto& network : networks) {
+    std::vector<double> weights(shape.weightCount());
+    for (double& w : weights) w = rng.uniform(-1.0, 1.0);
+    network.load(weights);
+  }
+  for (auto& network : networks) {
+    for (int i = 0; i < shape.inputs; ++i)
+      network.inputSlots()[i] = static_cast<float>(rng.uniform());
+  }
+  float outputs[4];
+  size_t n = 0;
+  for (auto _ : state) {
+    ElmanNetwork::stepPair(networks[n], outputs, networks[n + 1], outputs + 2);
+    benchmark::DoNotOptimize(outputs);
+    n = n + 2 == networks.size() ? 0 : n + 2;
+  }
+  state.SetItemsProcessed(2 * static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_ElmanStepPair);
+
 }  // namespace

@@ -9,7 +9,8 @@
 //   plugin->onStart(world)
 //   each iteration t:
 //     sense      the engine casts every robot's rays against the state at t
-//     control    controller[i]->control(sensors_i, actuators_i, ctx_i)   (may run in parallel)
+//     control    controller[i]->control(sensors_i, actuators_i, ctx_i)   (may run in parallel;
+//                or plugin->controlRange(...) over ranges of robots, see Plugin)
 //     move       the engine integrates speeds, resolves collisions (order-independent)
 //     consume    tokens under robot bodies are consumed; the token value is credited to the
 //                robot's energy, then controller[i]->onConsume(...) and observers' onConsume
@@ -36,7 +37,7 @@
 
 namespace swarmsim {
 
-inline constexpr int kPluginApiVersion = 1;
+inline constexpr int kPluginApiVersion = 2;
 
 // what a controller asks for this step; the engine clamps to the maxima of WorldParams
 struct Actuators {
@@ -116,6 +117,15 @@ struct PluginEnv {
 class Plugin : public Observer {
  public:
   virtual std::unique_ptr<Controller> makeController(int robot) = 0;
+  // optional, for speed: a plugin whose controllers run faster side by side (mEDEA_rf steps
+  // two robots' networks at once) says true, and the engine then calls controlRange instead
+  // of each controller's control(). controlRange(begin, end, ...) must give each robot i of
+  // [begin, end) exactly what controller[i]->control(sensors[i - begin], out[i - begin],
+  // ctx[i - begin]) would, for any range: the engine splits the robots among threads as it
+  // likes, and ranges run in parallel
+  virtual bool controlsRanges() const { return false; }
+  virtual void controlRange(int /*begin*/, int /*end*/, const RobotSensors* /*sensors*/,
+                            Actuators* /*out*/, RobotContext* /*ctx*/) {}
 };
 
 struct PluginDescriptor {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "swarmsim/rng.h"
@@ -215,6 +216,47 @@ TEST(ElmanNetwork, InputsWrittenInPlaceGiveTheSameBits) {
     ASSERT_EQ(a[0], b[0]) << "step " << step;
     ASSERT_EQ(a[1], b[1]) << "step " << step;
   }
+}
+
+// two networks stepped side by side give each what its own step gives, to the bit: the
+// study's shape (both outputs of both in one tanh), more outputs, and shapes that fall back
+void expectPairMatchesSteps(NetworkShape shape, uint64_t seed) {
+  Rng rng(seed);
+  std::vector<ElmanNetwork> alone(2, ElmanNetwork(shape)), paired(2, ElmanNetwork(shape));
+  for (int n = 0; n < 2; ++n) {
+    std::vector<double> weights(shape.weightCount());
+    for (double& w : weights) w = rng.uniform(-1.0, 1.0);
+    alone[n].load(weights);
+    paired[n].load(weights);
+  }
+  const size_t outputs = static_cast<size_t>(shape.outputs);
+  std::vector<float> a0(outputs), a1(outputs), p0(outputs), p1(outputs);
+  for (int step = 0; step < 2000; ++step) {
+    for (int n = 0; n < 2; ++n) {
+      for (int i = 0; i < shape.inputs; ++i) {
+        const float value = static_cast<float>(rng.uniform());
+        alone[n].inputSlots()[i] = value;
+        paired[n].inputSlots()[i] = value;
+      }
+    }
+    alone[0].step(a0.data());
+    alone[1].step(a1.data());
+    ElmanNetwork::stepPair(paired[0], p0.data(), paired[1], p1.data());
+    ASSERT_EQ(std::memcmp(a0.data(), p0.data(), outputs * sizeof(float)), 0) << "step " << step;
+    ASSERT_EQ(std::memcmp(a1.data(), p1.data(), outputs * sizeof(float)), 0) << "step " << step;
+    for (int n = 0; n < 2; ++n) {
+      ASSERT_TRUE(std::equal(alone[n].hidden().begin(), alone[n].hidden().end(),
+                             paired[n].hidden().begin()))
+          << "step " << step << " network " << n;
+    }
+  }
+}
+
+TEST(ElmanNetwork, TwoSideBySideStepLikeEachAlone) {
+  expectPairMatchesSteps({16, 16, 2}, 51);
+  expectPairMatchesSteps({16, 16, 5}, 52);
+  expectPairMatchesSteps({15, 16, 1}, 53);
+  expectPairMatchesSteps({16, 7, 2}, 54);
 }
 
 TEST(ElmanNetwork, RejectsAWrongWeightCount) {

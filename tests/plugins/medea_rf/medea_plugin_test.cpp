@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -237,6 +238,55 @@ TEST(MedeaPlugin, SameSeedSameSwarm) {
     return state;
   };
   EXPECT_EQ(run("same_a"), run("same_b"));
+}
+
+// the control phase two robots at a time (controlRange, the networks side by side) gives
+// every robot the actuators, energy, status and network state robot-by-robot control gives,
+// to the bit, however the robots are cut into ranges (the engine's threads), with robots that
+// die and wait in the pairs
+TEST(MedeaPlugin, RangesOfRobotsControlLikeRobotByRobot) {
+  const std::string properties = "gLearningMode = evo_il\ngMaxLifetime = 25\n";
+  TestWorld single(testParams(9), properties, "single", 5);
+  TestWorld ranges(testParams(9), properties, "ranges", 5);
+  ASSERT_TRUE(ranges.plugin->controlsRanges());
+  const std::vector<std::vector<int>> cuts = {{}, {1}, {4}, {2, 3, 8}, {5, 6}};
+  Rng draw(11);
+  int stopped = 0;
+  for (int t = 0; t < 200; ++t) {
+    // every robot its own readings (tokens of both types, walls, robots, nothing)
+    std::vector<std::vector<RayHit>> hits(9);
+    for (auto& robot : hits) {
+      for (int k = 0; k < 8; ++k) {
+        const auto kind = static_cast<HitKind>(draw.below(4));
+        robot.push_back(RayHit{static_cast<float>(draw.uniform() * 196), kind,
+                               kind == HitKind::Token ? static_cast<int32_t>(draw.below(2)) : -1,
+                               static_cast<int32_t>(draw.below(50))});
+      }
+    }
+    // (a row of robots in range of each other, but robots 4 and 7 alone: once their first
+    // life ends they wait, with no one to hear)
+    for (int r = 0; r < 9; ++r) {
+      const float px = 200 + 40 * static_cast<float>(r) + static_cast<float>(t % 7);
+      const float py = r == 4 ? 900.0f : r == 7 ? 20.0f : 300.0f;
+      single.place(r, px, py);
+      ranges.place(r, px, py);
+    }
+    single.seeEach(hits);
+    ranges.seeEach(hits);
+    single.step();
+    ranges.step(cuts[static_cast<size_t>(t) % cuts.size()]);
+    for (int r = 0; r < 9; ++r) {
+      const size_t i = static_cast<size_t>(r);
+      ASSERT_EQ(std::memcmp(&single.last[i], &ranges.last[i], sizeof(Actuators)), 0)
+          << "step " << t << ", robot " << r;
+      ASSERT_EQ(std::memcmp(&single.energy()[r], &ranges.energy()[r], sizeof(double)), 0)
+          << "step " << t << ", robot " << r;
+      ASSERT_EQ(single.status()[r], ranges.status()[r]) << "step " << t << ", robot " << r;
+      stopped += single.status()[r] == RobotStatus::Stopped ? 1 : 0;
+    }
+  }
+  // (robots did wait for genomes in the pairs, so both paths of a pair ran)
+  EXPECT_GT(stopped, 0);
 }
 
 TEST(MedeaPlugin, ARayMeetsATokenType) {

@@ -71,20 +71,44 @@ class TestWorld : public WorldView {
     plugin->onStart(*this);
   }
 
-  // one iteration: every robot's control (nothing seen), then the plugin's onStep
-  void step() {
-    last.assign(static_cast<size_t>(params_.robotCount), Actuators{});
-    for (int robot = 0; robot < params_.robotCount; ++robot) {
+  // one iteration: every robot's control (what see() or seeEach() set), then the plugin's
+  // onStep; with CUTS, the control through the plugin's controlRange, the robots cut into
+  // ranges at those robots (say {3, 7}: [0, 3), [3, 7), [7, n)), as the engine's threads would
+  void step(const std::vector<int>& cuts = {}) {
+    const int n = params_.robotCount;
+    last.assign(static_cast<size_t>(n), Actuators{});
+    std::vector<RobotSensors> sensors;
+    std::vector<RobotContext> contexts;
+    for (int robot = 0; robot < n; ++robot) {
       const size_t r = static_cast<size_t>(robot);
-      RobotSensors sensors{rays_.data(), static_cast<int>(rays_.size()), params_.sensorRange};
-      RobotContext ctx{robot, iteration_, &rngs[r], &energy_[r], &status_[r], x_[r], y_[r], 0};
-      controllers[r]->control(sensors, last[r], ctx);
+      const std::vector<RayHit>& hits = each_.empty() ? rays_ : each_[r];
+      sensors.push_back({hits.data(), static_cast<int>(hits.size()), params_.sensorRange});
+      contexts.push_back({robot, iteration_, &rngs[r], &energy_[r], &status_[r], x_[r], y_[r], 0});
+    }
+    if (cuts.empty()) {
+      for (int robot = 0; robot < n; ++robot) {
+        const size_t r = static_cast<size_t>(robot);
+        controllers[r]->control(sensors[r], last[r], contexts[r]);
+      }
+    } else {
+      std::vector<int> bounds = {0};
+      bounds.insert(bounds.end(), cuts.begin(), cuts.end());
+      bounds.push_back(n);
+      for (size_t k = 0; k + 1 < bounds.size(); ++k) {
+        const int b = bounds[k], e = bounds[k + 1];
+        plugin->controlRange(b, e, sensors.data() + b, last.data() + b, contexts.data() + b);
+      }
     }
     plugin->onStep(*this);
     ++iteration_;
   }
   // what every robot's rays see from now on
-  void see(const std::vector<RayHit>& hits) { rays_ = hits; }
+  void see(const std::vector<RayHit>& hits) {
+    rays_ = hits;
+    each_.clear();
+  }
+  // what each robot's rays see from now on (one list of readings per robot)
+  void seeEach(std::vector<std::vector<RayHit>> hits) { each_ = std::move(hits); }
   void place(int robot, float px, float py) {
     x_[static_cast<size_t>(robot)] = px;
     y_[static_cast<size_t>(robot)] = py;
@@ -129,6 +153,7 @@ class TestWorld : public WorldView {
   std::vector<double> energy_;
   std::vector<RobotStatus> status_;
   std::vector<RayHit> rays_;
+  std::vector<std::vector<RayHit>> each_;
   int64_t iteration_ = 0;
 };
 
