@@ -206,16 +206,55 @@ class RayGrid {
         } else {
           forCells(x[i], y[i], r, [&](int c) { update(c, key, x[i], y[i]); });
         }
-        at.x = x[i];
-        at.y = y[i];
       } else {
-        remove(key);
-        insert(key, x[i], y[i], r);
+        moveAcross(key, at, x[i], y[i], r);
       }
+      at.x = x[i];
+      at.y = y[i];
     }
   }
 
  private:
+  // robot KEY, at AT, moves to (X, Y) into other cells: it leaves the cells of its old box
+  // that the new one does not cover, is moved in place in the cells both cover, and joins the
+  // new ones (one cell or two touched where removing and inserting touched all, up to eight)
+  void moveAcross(int32_t key, const Entry& at, float x, float y, float r) {
+    const int ox0 = cellX(at.x - r), ox1 = cellX(at.x + r);
+    const int oy0 = cellY(at.y - r), oy1 = cellY(at.y + r);
+    const int nx0 = cellX(x - r), nx1 = cellX(x + r);
+    const int ny0 = cellY(y - r), ny1 = cellY(y + r);
+    RobotSlots& slots = slotsOf(key);
+    const RobotSlots old = slots;  // (its lanes in the cells it keeps: no drop moves them)
+    for (int cy = oy0; cy <= oy1; ++cy) {
+      for (int cx = ox0; cx <= ox1; ++cx) {
+        if (cx < nx0 || cx > nx1 || cy < ny0 || cy > ny1) drop(cy * cells_.nx + cx, key);
+      }
+    }
+    // (its slots written anew: the kept cells first, then the new ones as they are added)
+    slots.count = 0;
+    for (int cy = oy0; cy <= oy1; ++cy) {
+      for (int cx = ox0; cx <= ox1; ++cx) {
+        if (cx < nx0 || cx > nx1 || cy < ny0 || cy > ny1) continue;
+        const int c = cy * cells_.nx + cx;
+        int lane = -1;
+        for (int k = 0; k < old.count; ++k) {
+          if (old.cell[k] == c) lane = old.lane[k];
+        }
+        if (lane < 0) lane = laneOf(c, key);
+        Group& g = groupOf(c, lane);
+        g.x[lane % kLanes] = x;
+        g.y[lane % kLanes] = y;
+        slots.add(c, lane);
+      }
+    }
+    const Entry moved{x, y, at.r, key};
+    for (int cy = ny0; cy <= ny1; ++cy) {
+      for (int cx = nx0; cx <= nx1; ++cx) {
+        if (cx < ox0 || cx > ox1 || cy < oy0 || cy > oy1) add(cy * cells_.nx + cx, moved);
+      }
+    }
+  }
+
   std::vector<Entry>& whereOf(int32_t key) {
     return where_[rankOf(key) == kRobotRank ? 0 : 1];
   }

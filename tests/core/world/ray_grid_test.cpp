@@ -90,9 +90,35 @@ void expectModelThroughGrowthRemovalsAndMoves(float cellSize) {
   grid.setNearWall(near.data());
   EXPECT_EQ(grid.nearWallSource(), near.data());
   grid.moveRobots(robotX.data(), robotY.data(), 30, robotR);
+  // every cell holds exactly the discs whose box overlaps it, at their current centres
+  const auto expectModel = [&](int step) {
+    std::map<int32_t, std::pair<float, float>> all = live;
+    for (int i = 0; i < 30; ++i) all[RayGrid::robotKey(i)] = {robotX[i], robotY[i]};
+    for (int cy = 0; cy < grid.ny(); ++cy) {
+      for (int cx = 0; cx < grid.nx(); ++cx) {
+        std::set<int32_t> expected;
+        for (const auto& [key, at] : all) {
+          const float r = RayGrid::rankOf(key) == 1 ? robotR : tokenR;
+          if (grid.cellX(at.first - r) <= cx && cx <= grid.cellX(at.first + r) &&
+              grid.cellY(at.second - r) <= cy && cy <= grid.cellY(at.second + r)) {
+            expected.insert(key);
+          }
+        }
+        const int c = cy * grid.nx() + cx;
+        ASSERT_EQ(keysOf(grid, c), expected) << "step " << step << ", cell " << cx << "," << cy;
+        const RayGrid::CellView cell = grid.cell(c);
+        for (int lane = 0; lane < cell.count; ++lane) {
+          ASSERT_EQ(cell.x(lane), all[cell.key(lane)].first) << "step " << step;
+          ASSERT_EQ(cell.y(lane), all[cell.key(lane)].second) << "step " << step;
+        }
+      }
+    }
+  };
   for (int step = 0; step < 400; ++step) {
-    // (the walk words follow the counts through growth, removals and moves)
+    // (the walk words follow the counts through growth, removals and moves; the cells every
+    // tenth step, so that a robot's lanes gone stale show soon)
     if (step % 25 == 0) expectLaneLines(grid, near);
+    if (step % 10 == 0) expectModel(step);
     // tokens come and go
     const int32_t token = static_cast<int32_t>(rng.uniform(0, 120));
     const int32_t key = RayGrid::tokenKey(token);
@@ -116,30 +142,9 @@ void expectModelThroughGrowthRemovalsAndMoves(float cellSize) {
     }
     grid.moveRobots(robotX.data(), robotY.data(), 30, robotR);
   }
-  // every cell holds exactly the discs whose box overlaps it, at their current centres
-  std::map<int32_t, std::pair<float, float>> all = live;
-  for (int i = 0; i < 30; ++i) all[RayGrid::robotKey(i)] = {robotX[i], robotY[i]};
   EXPECT_GT(grid.capacity(), 8);
   expectLaneLines(grid, near);
-  for (int cy = 0; cy < grid.ny(); ++cy) {
-    for (int cx = 0; cx < grid.nx(); ++cx) {
-      std::set<int32_t> expected;
-      for (const auto& [key, at] : all) {
-        const float r = RayGrid::rankOf(key) == 1 ? robotR : tokenR;
-        if (grid.cellX(at.first - r) <= cx && cx <= grid.cellX(at.first + r) &&
-            grid.cellY(at.second - r) <= cy && cy <= grid.cellY(at.second + r)) {
-          expected.insert(key);
-        }
-      }
-      const int c = cy * grid.nx() + cx;
-      ASSERT_EQ(keysOf(grid, c), expected) << "cell " << cx << "," << cy;
-      const RayGrid::CellView cell = grid.cell(c);
-      for (int lane = 0; lane < cell.count; ++lane) {
-        EXPECT_EQ(cell.x(lane), all[cell.key(lane)].first);
-        EXPECT_EQ(cell.y(lane), all[cell.key(lane)].second);
-      }
-    }
-  }
+  expectModel(400);
 }
 
 TEST(RayGrid, MatchesABruteForceModelThroughGrowthRemovalsAndMoves) {
