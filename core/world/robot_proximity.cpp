@@ -9,30 +9,6 @@ namespace swarmsim {
 
 namespace {
 
-bool overlapsScalar(const float* x, const float* y, int n, int i, float minDist2) {
-  const float px = x[i], py = y[i];
-  bool any = false;
-  for (int j = 0; j < n; ++j) {
-    const float dx = x[j] - px, dy = y[j] - py;
-    any |= j != i && dx * dx + dy * dy < minDist2;
-  }
-  return any;
-}
-
-void overlappingScalar(const float* x, const float* y, int n, float minDist2, const uint8_t* check,
-                       uint8_t* overlaps) {
-  for (int i = 0; i < n; ++i) overlaps[i] = 0;
-  for (int i = 0; i < n; ++i) {
-    for (int j = i + 1; j < n; ++j) {
-      if (!check[i] && !check[j]) continue;
-      const float dx = x[j] - x[i], dy = y[j] - y[i];
-      if (!(dx * dx + dy * dy < minDist2)) continue;
-      overlaps[i] |= check[i] ? 1 : 0;
-      overlaps[j] |= check[j] ? 1 : 0;
-    }
-  }
-}
-
 int withinScalar(const float* x, const float* y, int n, int i, float radius2, int32_t* out) {
   const float px = x[i], py = y[i];
   int found = 0;
@@ -71,53 +47,6 @@ SWARMSIM_AVX512_INLINE __mmask16 othersFrom(const float* x, const float* y, int 
   return static_cast<__mmask16>(
       m & ~_mm512_cmpeq_epi32_mask(_mm512_add_epi32(lanes, _mm512_set1_epi32(j)),
                                    _mm512_set1_epi32(i)));
-}
-
-SWARMSIM_AVX512 bool overlapsAvx512(const float* x, const float* y, int n, int i, float minDist2) {
-  const __m512 px = _mm512_set1_ps(x[i]), py = _mm512_set1_ps(y[i]);
-  const __m512 limit = _mm512_set1_ps(minDist2);
-  __mmask16 any = 0;
-  for (int j = 0; j < n; j += 16) {
-    __m512 d2;
-    const __mmask16 others = othersFrom(x, y, n, i, j, px, py, d2);
-    any = static_cast<__mmask16>(any | _mm512_mask_cmp_ps_mask(others, d2, limit, _CMP_LT_OQ));
-  }
-  return any != 0;
-}
-
-SWARMSIM_AVX512 void overlappingAvx512(const float* x, const float* y, int n, float minDist2,
-                                       const uint8_t* check, uint8_t* overlaps) {
-  // the robots to check as 16-bit masks, sixteen robots a block; each robot i against the
-  // robots j > i, the pairs where one is to be checked marking both of those sides
-  const __m512 limit = _mm512_set1_ps(minDist2);
-  const __m512i lanes = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
-  const int blocks = (n + 15) / 16;
-  constexpr int kBlocks = (kPairwiseRobots + 15) / 16;
-  __mmask16 checked[kBlocks], found[kBlocks];
-  for (int b = 0; b < blocks; ++b) {
-    unsigned bits = 0;
-    for (int k = 0; k < 16 && 16 * b + k < n; ++k) bits |= check[16 * b + k] ? 1u << k : 0u;
-    checked[b] = static_cast<__mmask16>(bits);
-    found[b] = 0;
-  }
-  for (int i = 0; i < n; ++i) {
-    const __m512 px = _mm512_set1_ps(x[i]), py = _mm512_set1_ps(y[i]);
-    const bool self = check[i] != 0;
-    __mmask16 any = 0;
-    for (int b = i / 16; b < blocks; ++b) {
-      __m512 d2;
-      const __mmask16 others = othersFrom(x, y, n, i, 16 * b, px, py, d2);
-      const __mmask16 after = _mm512_cmpgt_epi32_mask(
-          _mm512_add_epi32(lanes, _mm512_set1_epi32(16 * b)), _mm512_set1_epi32(i));
-      const __mmask16 wanted =
-          static_cast<__mmask16>(others & after & (self ? 0xFFFF : checked[b]));
-      const __mmask16 near = _mm512_mask_cmp_ps_mask(wanted, d2, limit, _CMP_LT_OQ);
-      found[b] = static_cast<__mmask16>(found[b] | (near & checked[b]));
-      any = static_cast<__mmask16>(any | near);
-    }
-    if (self && any != 0) found[i / 16] = static_cast<__mmask16>(found[i / 16] | (1u << (i % 16)));
-  }
-  for (int i = 0; i < n; ++i) overlaps[i] = (found[i / 16] >> (i % 16)) & 1u;
 }
 
 SWARMSIM_AVX512 int withinAvx512(const float* x, const float* y, int n, int i, float radius2,
@@ -190,24 +119,6 @@ void robotsWithinAll(const float* x, const float* y, int n, float radius2, int w
   }
 #endif
   withinAllScalar(x, y, n, radius2, words, rows);
-}
-
-bool overlapsAnyRobot(const float* x, const float* y, int n, int i, float minDist2) {
-#if defined(SWARMSIM_AVX512_KERNELS)
-  if (avx512Supported()) return overlapsAvx512(x, y, n, i, minDist2);
-#endif
-  return overlapsScalar(x, y, n, i, minDist2);
-}
-
-void overlappingRobots(const float* x, const float* y, int n, float minDist2, const uint8_t* check,
-                       uint8_t* overlaps) {
-#if defined(SWARMSIM_AVX512_KERNELS)
-  if (n <= kPairwiseRobots && avx512Supported()) {
-    overlappingAvx512(x, y, n, minDist2, check, overlaps);
-    return;
-  }
-#endif
-  overlappingScalar(x, y, n, minDist2, check, overlaps);
 }
 
 int robotsWithin(const float* x, const float* y, int n, int i, float radius2, int32_t* out) {

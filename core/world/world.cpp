@@ -26,6 +26,13 @@ constexpr double kMaxRobotAreaFraction = 0.5;
 // mEDEA_rf balanced and abundant but 2-4% slower with wander)
 constexpr float kRayCellSize = 64.0f;
 
+// how far a robot may stray from where the close-pair list was made: more than a step's
+// travel (the list's anchors are where the robots would go, and where they were must be
+// within it too), and enough for a few steps at full speed
+float closePairSkin(const WorldParams& params) {
+  return std::max(10.0f, 2.0f * params.maxTranslation + 1.0f);
+}
+
 }  // namespace
 
 World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
@@ -33,7 +40,8 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
       arena_(arena),
       caster_(arena, params.sensorRange, kRayCellSize),
       placementRng_(Rng::stream(seed, StreamKind::RobotPlacement)),
-      tokenRng_(Rng::stream(seed, StreamKind::TokenPlacement)) {
+      tokenRng_(Rng::stream(seed, StreamKind::TokenPlacement)),
+      closePairs_(2 * params.robotRadius, closePairSkin(params)) {
   const int n = params.robotCount;
   const size_t rays = params.rays.size();
   // robots: arrays sized once

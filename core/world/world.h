@@ -13,6 +13,7 @@
 #include "sense/ray_caster.h"
 #include "swarmsim/plugin.h"
 #include "world/arena.h"
+#include "world/close_pairs.h"
 #include "world/grid.h"
 #include "world/ray_grid.h"
 #include "world/robot_proximity.h"
@@ -90,7 +91,8 @@ class World {
   TokenArrays tokens_;
   std::vector<int> liveByType_;
   std::deque<PendingRespawn> respawns_;
-  UniformGrid robotGrid_;  // robot centres: overlaps while moving
+  UniformGrid robotGrid_;  // robot centres: overlaps while moving (a larger swarm)
+  ClosePairs closePairs_;  // the pairs that can touch (a small swarm)
   int pairwiseOverlapRobots_ = kPairwiseRobots;
   // robot and live token discs in every cell they overlap: rays, consumption, placement
   RayGrid rayGrid_;

@@ -50,12 +50,26 @@ void World::move() {
   // robots that now overlap another robot go back, in rounds, until nobody overlaps: a round
   // decides from one snapshot, so the outcome does not depend on robot order. The first round
   // checks every robot that moved; a later one only the moved robots near a place a robot just
-  // went back to (nothing changed around the others). A small swarm is tested robot against
-  // robot (its first round each pair once), a larger one through the robot grid
+  // went back to (nothing changed around the others). A small swarm tests the pairs of its
+  // close-pair list (made again when a robot strayed from where it was then; the first round
+  // each pair once), a larger one goes through the robot grid
   const bool pairwise = n <= pairwiseOverlapRobots_;
-  if (!pairwise) robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
+  const float* __restrict px = robots_.x.data();
+  const float* __restrict py = robots_.y.data();
+  if (pairwise) {
+    closePairs_.update(px, py, oldX_.data(), oldY_.data(), n);
+  } else {
+    robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
+  }
   const auto overlaps = [&](int i) {
-    if (pairwise) return overlapsAnyRobot(robots_.x.data(), robots_.y.data(), n, i, minDist2);
+    if (pairwise) {
+      bool any = false;
+      for (const int32_t j : closePairs_.partners(i)) {
+        const float dx = px[j] - px[i], dy = py[j] - py[i];
+        any |= dx * dx + dy * dy < minDist2;
+      }
+      return any;
+    }
     const float x = robots_.x[i], y = robots_.y[i];
     bool any = false;
     robotGrid_.forEachCandidate(x, y, 2 * r, [&](int32_t j) {
@@ -69,8 +83,17 @@ void World::move() {
   for (bool first = true;; first = false) {
     reverted_.clear();
     if (first && pairwise) {
-      overlappingRobots(robots_.x.data(), robots_.y.data(), n, minDist2, check_.data(),
-                        overlapping_.data());
+      // (each listed pair once, as dx = x[j] - x[i] for i < j: the same squared distance both
+      // ways; a pair touching marks those of its two that moved)
+      std::fill(overlapping_.begin(), overlapping_.end(), uint8_t{0});
+      for (const ClosePairs::Pair& pair : closePairs_.pairs()) {
+        const int i = pair.i, j = pair.j;
+        if ((check_[i] | check_[j]) == 0) continue;
+        const float dx = px[j] - px[i], dy = py[j] - py[i];
+        if (!(dx * dx + dy * dy < minDist2)) continue;
+        overlapping_[i] |= check_[i];
+        overlapping_[j] |= check_[j];
+      }
       for (int i = 0; i < n; ++i) {
         check_[i] = 0;
         if (overlapping_[i]) reverted_.push_back(i);
@@ -92,18 +115,12 @@ void World::move() {
       robotGrid_.insert(i, oldX_[i], oldY_[i]);
     }
     if (pairwise) {
-      // (the moved robots that overlap a place a robot went back to; through restrict
-      // pointers, since a store to check_'s bytes could otherwise change the positions, which
-      // kept the compiler from vectorising the loop: it was 40% of move's time)
-      const float* __restrict px = robots_.x.data();
-      const float* __restrict py = robots_.y.data();
-      const uint8_t* __restrict moved = moved_.data();
-      uint8_t* __restrict check = check_.data();
+      // (the moved partners that overlap a place a robot went back to)
       for (const int i : reverted_) {
         const float x = oldX_[i], y = oldY_[i];
-        for (int j = 0; j < n; ++j) {
+        for (const int32_t j : closePairs_.partners(i)) {
           const float dx = px[j] - x, dy = py[j] - y;
-          check[j] |= static_cast<uint8_t>(moved[j] & (dx * dx + dy * dy < minDist2 ? 1 : 0));
+          check_[j] |= static_cast<uint8_t>(moved_[j] & (dx * dx + dy * dy < minDist2 ? 1 : 0));
         }
       }
       continue;

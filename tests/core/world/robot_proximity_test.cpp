@@ -1,6 +1,5 @@
-// robot_proximity_test.cpp — one robot against all others: touching is not overlapping, a
-// robot never overlaps itself, the robots past a whole vector count, and the neighbours within a
-// radius (its edge included) come in ascending order.
+// robot_proximity_test.cpp — the neighbours within a radius (its edge included) come in
+// ascending order, one robot's or every robot's at once.
 #include "world/robot_proximity.h"
 
 #include <gtest/gtest.h>
@@ -12,74 +11,6 @@
 
 namespace swarmsim {
 namespace {
-
-TEST(RobotProximity, TouchingIsNotOverlappingAndSelfDoesNotCount) {
-  // radius 16: centres 32 px apart touch (32^2 = 1024 is not below 1024), 31.5 px overlap
-  const float minDist2 = 4 * 16.0f * 16.0f;
-  std::vector<float> x = {100, 132, 300}, y = {100, 100, 300};
-  EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 3, 0, minDist2));
-  EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 3, 2, minDist2));
-  x[1] = 131.5f;
-  EXPECT_TRUE(overlapsAnyRobot(x.data(), y.data(), 3, 0, minDist2));
-  EXPECT_TRUE(overlapsAnyRobot(x.data(), y.data(), 3, 1, minDist2));
-  EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 3, 2, minDist2));
-  // a lone robot
-  EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 1, 0, minDist2));
-}
-
-TEST(RobotProximity, EveryRobotOfALongRowCounts) {
-  // 37 robots 40 px apart on a row (two whole vectors and five more); one more, 20 px right of
-  // and 20 px below the k-th, overlaps it and its right neighbour (dx = dy = 20: 800 < 1024)
-  // and nobody further (dx = 60)
-  const float minDist2 = 1024;
-  std::vector<float> x, y;
-  for (int i = 0; i < 37; ++i) {
-    x.push_back(40.0f * static_cast<float>(i));
-    y.push_back(0);
-  }
-  for (int i = 0; i < 37; ++i) EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 37, i, minDist2));
-  x.push_back(0);
-  y.push_back(20);
-  for (const int k : {0, 15, 16, 31, 32, 36}) {
-    x.back() = x[static_cast<size_t>(k)] + 20;
-    EXPECT_TRUE(overlapsAnyRobot(x.data(), y.data(), 38, 37, minDist2)) << k;
-    EXPECT_TRUE(overlapsAnyRobot(x.data(), y.data(), 38, k, minDist2)) << k;
-    if (k + 1 < 37) {
-      EXPECT_TRUE(overlapsAnyRobot(x.data(), y.data(), 38, k + 1, minDist2)) << k;
-    }
-    if (k + 2 < 37) {
-      EXPECT_FALSE(overlapsAnyRobot(x.data(), y.data(), 38, k + 2, minDist2)) << k;
-    }
-  }
-}
-
-TEST(RobotProximity, AllAtOnceEqualsOneByOne) {
-  // crowded random swarms (many pairs overlap) of sizes that do and do not fill whole vectors,
-  // above the pairwise limit too, each with a random set of robots to check
-  Rng rng(41);
-  const float minDist2 = 1024;
-  for (const int n : {1, 2, 17, 37, 100, 256, 300}) {
-    std::vector<float> x, y;
-    std::vector<uint8_t> check;
-    for (int i = 0; i < n; ++i) {
-      x.push_back(static_cast<float>(rng.uniform(0, 400)));
-      y.push_back(static_cast<float>(rng.uniform(0, 400)));
-      check.push_back(rng.uniform() < 0.7 ? 1 : 0);
-    }
-    std::vector<uint8_t> overlaps(static_cast<size_t>(n), 7);
-    overlappingRobots(x.data(), y.data(), n, minDist2, check.data(), overlaps.data());
-    int flagged = 0;
-    for (int i = 0; i < n; ++i) {
-      const bool expected = check[static_cast<size_t>(i)] != 0 &&
-                            overlapsAnyRobot(x.data(), y.data(), n, i, minDist2);
-      EXPECT_EQ(overlaps[static_cast<size_t>(i)], expected ? 1 : 0) << n << " robots, robot " << i;
-      flagged += expected ? 1 : 0;
-    }
-    if (n >= 100) {
-      EXPECT_GT(flagged, n / 10) << n;
-    }
-  }
-}
 
 TEST(RobotProximity, NeighboursWithinTheRadiusAscendingEdgeIncluded) {
   // robot 0 at the origin; others at 3-4-5 distances: 5 px (radius 5: on the edge, counted),
