@@ -110,7 +110,9 @@ class World {
   // (a respawned token near the anchor is added to it), so a step tests the list instead of the
   // grid's cells. A count of -1: no list (made at the next step that needs one)
   static constexpr int kNearTokens = 24;
-  static constexpr float kNearMargin = 8.0f, kNearDrift = 6.0f;
+  // (16 and 14 px: a list lasts about seven steps at full speed; 8 and 6 px made one every
+  // three and cost 1-2 ns more per robot-step, swarmsim_bench --phases)
+  static constexpr float kNearMargin = 16.0f, kNearDrift = 14.0f;
   std::vector<float> nearAnchorX_, nearAnchorY_;
   std::vector<int32_t> nearCount_;
   std::vector<int32_t> nearTokens_;  // robot i's list from i * kNearTokens
