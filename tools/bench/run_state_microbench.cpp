@@ -2,7 +2,7 @@
 // of the whole-run benchmark run for kWarmUp iterations (tokens eaten and waiting to respawn,
 // robots where their controllers took them), then World::sense of every robot timed over and
 // over on that state (it only writes the readings, so every iteration does the same work);
-// and the control phase on that state's readings.
+// and the control phase on that state's readings, and the plugin's onStep on its positions.
 //
 // The caster micro-benchmarks' random worlds spread tokens evenly, a run does not: there, 32 px
 // cells were 1.43x faster than 64 px at 2x1150 tokens, while whole runs were 0.57-0.94x as fast.
@@ -86,6 +86,25 @@ void controlInRun(benchmark::State& state, const std::string& name) {
   state.SetItemsProcessed(state.iterations() * robots);
 }
 
+// the plugin's world-level step (Plugin::onStep: mEDEA_rf's lives, broadcasts and loads) on a
+// run's frozen positions, timed (its own state moves on: energies, inboxes, lives). Items per
+// second are robot-steps per second
+void observeInRun(benchmark::State& state, const std::string& name) {
+  BenchRun* found = warmRun(name);
+  if (found == nullptr) {
+    state.SkipWithError("no such case here (is its plugin built?)");
+    return;
+  }
+  Simulation& sim = found->sim();
+  for (auto _ : state) {
+    sim.plugin().onStep(sim);
+    benchmark::DoNotOptimize(sim.energy());
+  }
+  state.SetItemsProcessed(state.iterations() * found->params().robotCount);
+}
+
+BENCHMARK_CAPTURE(observeInRun, medea_balanced, std::string("medea-evo_il-balanced"));
+BENCHMARK_CAPTURE(observeInRun, medea_abundant, std::string("medea-evo_il-abundant"));
 BENCHMARK_CAPTURE(controlInRun, wander_2x1150, std::string("wander-2x1150"));
 BENCHMARK_CAPTURE(controlInRun, medea_balanced, std::string("medea-evo_il-balanced"));
 BENCHMARK_CAPTURE(senseInRun, wander_2x1150, std::string("wander-2x1150"));
