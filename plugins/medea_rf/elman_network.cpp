@@ -77,6 +77,25 @@ template <class V>
   return (p4[0] + p4[2]) + (p4[1] + p4[3]);
 }
 
+// the OUTPUTS outputs of 16 hidden units HIDDEN into RESULT: each output's sixteen products
+// folded in halves, plus its bias, then the activations of up to four at once
+[[gnu::always_inline]] inline void outputsOf(const float* __restrict outputWeights,
+                                             const Sixteen& hidden, int outputs,
+                                             float* __restrict result) {
+  for (int first = 0; first < outputs; first += 4) {
+    Four sums4 = {};
+    const int here = std::min(4, outputs - first);
+    for (int o = 0; o < here; ++o, outputWeights += 17) {
+      Sixteen w;
+      loadVector(outputWeights, w);
+      sums4[o] = foldSixteen(w * hidden) + outputWeights[16];
+    }
+    Four activations;
+    tanhInto<Four, FourBits>(sums4, activations);
+    for (int o = 0; o < here; ++o) result[first + o] = activations[o];
+  }
+}
+
 // the 16-unit network step: the four chains of each hidden unit's sum (even and odd fed
 // columns, even and odd context columns), sixteen units per vector, stay in registers while
 // the columns stream past; then the tanh of all sixteen, and each output as sixteen products
@@ -112,18 +131,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void step16(
   Sixteen hidden;
   tanhInto<Sixteen, SixteenBits>((evenFed + oddFed) + (evenContext + oddContext), hidden);
   storeVector(hidden, column + fed);
-  for (int first = 0; first < outputs; first += 4) {
-    Four sums4 = {};
-    const int here = std::min(4, outputs - first);
-    for (int o = 0; o < here; ++o, outputWeights += 17) {
-      Sixteen w;
-      loadVector(outputWeights, w);
-      sums4[o] = foldSixteen(w * hidden) + outputWeights[16];
-    }
-    Four activations;
-    tanhInto<Four, FourBits>(sums4, activations);
-    for (int o = 0; o < here; ++o) result[first + o] = activations[o];
-  }
+  outputsOf(outputWeights, hidden, outputs, result);
 }
 
 // step16 for two networks side by side (two independent chains for the processor to overlap):
@@ -188,23 +196,8 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void step16Pair(
     resultB[1] = activations[3];
     return;
   }
-  for (int pass = 0; pass < 2; ++pass) {
-    const float* weights = pass == 0 ? outputA : outputB;
-    const Sixteen& h = pass == 0 ? hiddenOutA : hiddenOutB;
-    float* result = pass == 0 ? resultA : resultB;
-    for (int first = 0; first < outputs; first += 4) {
-      Four sums4 = {};
-      const int here = std::min(4, outputs - first);
-      for (int o = 0; o < here; ++o, weights += 17) {
-        Sixteen w;
-        loadVector(weights, w);
-        sums4[o] = foldSixteen(w * h) + weights[16];
-      }
-      Four activations;
-      tanhInto<Four, FourBits>(sums4, activations);
-      for (int o = 0; o < here; ++o) result[first + o] = activations[o];
-    }
-  }
+  outputsOf(outputA, hiddenOutA, outputs, resultA);
+  outputsOf(outputB, hiddenOutB, outputs, resultB);
 }
 
 // the H products P folded in halves, in place (the order of elman_network.h); returns the sum

@@ -59,15 +59,21 @@ void BM_MedeaControl(benchmark::State& state) {
 }
 BENCHMARK(BM_MedeaControl);
 
-void BM_ElmanStep(benchmark::State& state) {
+// a hundred networks of the study's shape with random weights in [-1, 1] from RNG
+std::vector<ElmanNetwork> randomNetworks(Rng& rng) {
   const NetworkShape shape;
   std::vector<ElmanNetwork> networks(100, ElmanNetwork(shape));
-  Rng rng(3);
   for (auto& network : networks) {
     std::vector<double> weights(shape.weightCount());
     for (double& w : weights) w = rng.uniform(-1.0, 1.0);
     network.load(weights);
   }
+  return networks;
+}
+
+void BM_ElmanStep(benchmark::State& state) {
+  Rng rng(3);
+  std::vector<ElmanNetwork> networks = randomNetworks(rng);
   std::vector<float> inputs(16);
   for (float& value : inputs) value = static_cast<float>(rng.uniform());
   float outputs[2];
@@ -83,17 +89,12 @@ BENCHMARK(BM_ElmanStep);
 
 // two networks a step, side by side (ElmanNetwork::stepPair); items are network steps
 void BM_ElmanStepPair(benchmark::State& state) {
-  const NetworkShape shape;
-  std::vector<ElmanNetwork> networks(100, ElmanNetwork(shape));
   Rng rng(3);
+  std::vector<ElmanNetwork> networks = randomNetworks(rng);
   for (auto& network : networks) {
-    std::vector<double> weights(shape.weightCount());
-    for (double& w : weights) w = rng.uniform(-1.0, 1.0);
-    network.load(weights);
-  }
-  for (auto& network : networks) {
-    for (int i = 0; i < shape.inputs; ++i)
+    for (int i = 0; i < network.shape().inputs; ++i) {
       network.inputSlots()[i] = static_cast<float>(rng.uniform());
+    }
   }
   float outputs[4];
   size_t n = 0;

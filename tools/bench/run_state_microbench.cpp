@@ -39,14 +39,18 @@ BenchRun* warmRun(const std::string& name, bool live = false) {
   return run.get();
 }
 
+// the warm run of case NAME, or null with the benchmark skipped (its plugin not built)
+BenchRun* warmRunOrSkip(benchmark::State& state, const std::string& name, bool live = false) {
+  BenchRun* found = warmRun(name, live);
+  if (found == nullptr) state.SkipWithError("no such case here (is its plugin built?)");
+  return found;
+}
+
 // the sense of every robot, timed; LIVE: after an untimed step each time (senseLive), else on
 // the same frozen state (senseInRun)
 void senseOf(benchmark::State& state, const std::string& name, bool live) {
-  BenchRun* found = warmRun(name, live);
-  if (found == nullptr) {
-    state.SkipWithError("no such case here (is its plugin built?)");
-    return;
-  }
+  BenchRun* found = warmRunOrSkip(state, name, live);
+  if (found == nullptr) return;
   BenchRun& run = *found;
   World& world = run.sim().world();
   const int robots = run.params().robotCount;
@@ -72,11 +76,8 @@ void senseLive(benchmark::State& state, const std::string& name) {
 // the control phase of every robot on a run's readings, timed (the controllers' states move
 // on, the readings stay). Items per second are robot-steps per second
 void controlInRun(benchmark::State& state, const std::string& name) {
-  BenchRun* found = warmRun(name);
-  if (found == nullptr) {
-    state.SkipWithError("no such case here (is its plugin built?)");
-    return;
-  }
+  BenchRun* found = warmRunOrSkip(state, name);
+  if (found == nullptr) return;
   Simulation& sim = found->sim();
   const int robots = found->params().robotCount;
   for (auto _ : state) {
@@ -90,11 +91,8 @@ void controlInRun(benchmark::State& state, const std::string& name) {
 // run's frozen positions, timed (its own state moves on: energies, inboxes, lives). Items per
 // second are robot-steps per second
 void observeInRun(benchmark::State& state, const std::string& name) {
-  BenchRun* found = warmRun(name);
-  if (found == nullptr) {
-    state.SkipWithError("no such case here (is its plugin built?)");
-    return;
-  }
+  BenchRun* found = warmRunOrSkip(state, name);
+  if (found == nullptr) return;
   Simulation& sim = found->sim();
   for (auto _ : state) {
     sim.plugin().onStep(sim);
