@@ -35,7 +35,7 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
   constexpr int kSlots = kStream + kLaneWalkPad;
   alignas(64) float ox[kSlots], oy[kSlots], dx[kSlots], dy[kSlots];
   alignas(64) float nextX[kSlots], nextY[kSlots], stepX[kSlots], stepY[kSlots];
-  alignas(64) int32_t ignore[kSlots], cx[kSlots], cy[kSlots], sx[kSlots], sy[kSlots];
+  alignas(64) int32_t ignore[kSlots], cx[kSlots], cy[kSlots];
   alignas(64) float hitT[kStream];
   alignas(64) int32_t hitKey[kStream];
   alignas(64) uint8_t nearWall[kStream];
@@ -53,9 +53,9 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
     laneLines = lines.data();
   }
   const LaneGrid lanes{grid.groups(), per, laneLines, grid.nx(), grid.ny()};
-  const LaneRays stream{ox, oy, dx, dy, ignore, cx, cy, sx, sy, nextX, nextY, stepX, stepY};
+  const LaneRays stream{ox, oy, dx, dy, ignore, cx, cy, nextX, nextY, stepX, stepY};
   const LaneHits hits{hitT, hitKey, nearWall};
-  const LaneStarts starts{cx, cy, sx, sy, nextX, nextY, stepX, stepY};
+  const LaneStarts starts{cx, cy, nextX, nextY, stepX, stepY};
   // the layout as arrays
   alignas(64) float forward[kStream], lateral[kStream];
   for (int k = 0; k < count; ++k) {
@@ -89,7 +89,7 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
       ox[q] = oy[q] = std::numeric_limits<float>::quiet_NaN();
       dx[q] = dy[q] = 0;
       ignore[q] = RayGrid::kNoKey;
-      cx[q] = cy[q] = sx[q] = sy[q] = 0;
+      cx[q] = cy[q] = 0;
       nextX[q] = nextY[q] = stepX[q] = stepY[q] = kInf;
     }
     laneWalk(lanes, stream, n, range, hits);

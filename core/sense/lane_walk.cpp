@@ -50,7 +50,6 @@ SWARMSIM_AVX512 void laneStarts(float cell, float inverse, int nx, int ny, const
   const __m512 side = _mm512_set1_ps(cell), inv = _mm512_set1_ps(inverse);
   const __m512i lastX = _mm512_set1_epi32(nx - 1), lastY = _mm512_set1_epi32(ny - 1);
   const __m512i none = _mm512_setzero_si512(), up = _mm512_set1_epi32(1);
-  const __m512i down = _mm512_set1_epi32(-1);
   for (int q = 0; q < n; q += 16) {
     const __mmask16 m =
         n - q >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << (n - q)) - 1u);
@@ -61,7 +60,7 @@ SWARMSIM_AVX512 void laneStarts(float cell, float inverse, int nx, int ny, const
         _mm512_min_epi32(_mm512_max_epi32(_mm512_cvttps_epi32(_mm512_mul_ps(x, inv)), none), lastX);
     const __m512i cy =
         _mm512_min_epi32(_mm512_max_epi32(_mm512_cvttps_epi32(_mm512_mul_ps(y, inv)), none), lastY);
-    // the signs, the first borders and the steps (+inf along an axis not moved on)
+    // the first borders and the steps (+inf along an axis not moved on)
     const __mmask16 ahead = _mm512_cmp_ps_mask(ux, zero, _CMP_GT_OS);
     const __mmask16 below = _mm512_cmp_ps_mask(uy, zero, _CMP_GT_OS);
     const __m512i borderX = _mm512_mask_add_epi32(cx, ahead, cx, up);
@@ -76,8 +75,6 @@ SWARMSIM_AVX512 void laneStarts(float cell, float inverse, int nx, int ny, const
     const __mmask16 stillY = _mm512_cmp_ps_mask(uy, zero, _CMP_EQ_OQ);
     _mm512_mask_storeu_epi32(out.cx + q, m, cx);
     _mm512_mask_storeu_epi32(out.cy + q, m, cy);
-    _mm512_mask_storeu_epi32(out.sx + q, m, _mm512_mask_mov_epi32(down, ahead, up));
-    _mm512_mask_storeu_epi32(out.sy + q, m, _mm512_mask_mov_epi32(down, below, up));
     _mm512_mask_storeu_ps(out.nextX + q, m, _mm512_mask_mov_ps(crossX, stillX, inf));
     _mm512_mask_storeu_ps(out.nextY + q, m, _mm512_mask_mov_ps(crossY, stillY, inf));
     _mm512_mask_storeu_ps(out.stepX + q, m, _mm512_mask_mov_ps(spanX, stillX, inf));
@@ -143,12 +140,16 @@ struct Stream {
 // one per disc of the ray's current group), and keeps each ray's nearest hit as one 64-bit
 // number (nearestOf) in both halves of its block.
 struct Flight {
-  // which ray of the stream (-1: none), the walk (cell, signs, the group's line, borders,
-  // steps, near a wall), origin, direction, skipped key
-  __m512i ray, cx, cy, sx, sy, line, nearWall, ignore;
+  // which ray of the stream (-1: none), the walk (cell, the group's line, borders, steps),
+  // origin, direction, skipped key
+  __m512i ray, cx, cy, line, ignore;
   __m512 nextX, nextY, stepX, stepY, ox, oy, dx, dy;
   __m512i nearest[4];  // per test group
   __mmask16 stopped;   // slots whose walk is over (at first: all, none in flight)
+  // (as masks, not vectors, so that fewer vectors spill: the step signs, +1 where the
+  // direction is positive, else -1, as laneStarts' signs; and whether a cell walked is near
+  // a wall or the ray left the grid)
+  __mmask16 aheadX, aheadY, nearWall;
 
   // the 32-bit halves WHICH (0 the key, 1 the distance) of each slot's nearest hit, by slot
   SWARMSIM_AVX512_INLINE __m512i nearestHalves(int which) const {
@@ -164,7 +165,8 @@ struct Flight {
 
   SWARMSIM_AVX512_INLINE void start() {
     ray = _mm512_set1_epi32(-1);
-    cx = cy = sx = sy = line = nearWall = ignore = _mm512_setzero_si512();
+    cx = cy = line = ignore = _mm512_setzero_si512();
+    aheadX = aheadY = nearWall = 0;
     nextX = nextY = stepX = stepY = ox = oy = dx = dy = _mm512_setzero_ps();
     for (__m512i& g : nearest) g = _mm512_set1_epi64(-1);
     stopped = 0xFFFF;
@@ -189,7 +191,9 @@ struct Flight {
     _mm512_storeu_si512(log.ray + log.count, _mm512_maskz_compress_epi32(landed, ray));
     _mm512_storeu_si512(log.t + log.count, _mm512_maskz_compress_epi32(landed, nearestHalves(1)));
     _mm512_storeu_si512(log.key + log.count, _mm512_maskz_compress_epi32(landed, nearestHalves(0)));
-    _mm512_storeu_si512(log.nearWall + log.count, _mm512_maskz_compress_epi32(landed, nearWall));
+    _mm512_storeu_si512(log.nearWall + log.count,
+                        _mm512_maskz_compress_epi32(
+                            landed, _mm512_maskz_mov_epi32(nearWall, _mm512_set1_epi32(1))));
     log.count += __builtin_popcount(landed);
     if (log.count > kLogSize - 16) stream.flush();
     // the next rays, in slot order (an expansion of the stream's next entries into the slots)
@@ -208,8 +212,6 @@ struct Flight {
     SWARMSIM_TAKE_I(ignore, ignoreKey);
     SWARMSIM_TAKE_I(cx, cx);
     SWARMSIM_TAKE_I(cy, cy);
-    SWARMSIM_TAKE_I(sx, sx);
-    SWARMSIM_TAKE_I(sy, sy);
     SWARMSIM_TAKE_F(nextX, nextX);
     SWARMSIM_TAKE_F(nextY, nextY);
     SWARMSIM_TAKE_F(stepX, stepX);
@@ -219,7 +221,9 @@ struct Flight {
     // (each in its cell's first group, near no wall yet, nothing hit within the range)
     line = _mm512_mask_mov_epi32(
         line, stopped, _mm512_mullo_epi32(_mm512_add_epi32(_mm512_mullo_epi32(cy, nx), cx), per));
-    nearWall = _mm512_maskz_mov_epi32(static_cast<__mmask16>(~stopped), nearWall);
+    nearWall = static_cast<__mmask16>(nearWall & ~stopped);
+    aheadX = _mm512_cmp_ps_mask(dx, _mm512_setzero_ps(), _CMP_GT_OS);
+    aheadY = _mm512_cmp_ps_mask(dy, _mm512_setzero_ps(), _CMP_GT_OS);
     for (int g = 0; g < 4; ++g) {
       nearest[g] = _mm512_mask_mov_epi32(nearest[g], blocksOf((stopped >> (4 * g)) & 0xFu), fresh);
     }
@@ -299,7 +303,8 @@ struct Flight {
     // nearest hit (so the next loads need not wait for this step's tests); then the stop:
     // when the cell is done and the nearest hit comes no later than its exit, or on leaving
     // the grid (near a wall; put back at a cell of it so that loads stay in bounds)
-    nearWall = _mm512_or_si512(nearWall, _mm512_srli_epi32(info, 16));
+    nearWall =
+        static_cast<__mmask16>(nearWall | _mm512_test_epi32_mask(info, _mm512_set1_epi32(1 << 16)));
     const __mmask16 more = _mm512_test_epi32_mask(info, one);
     const __m512 exit = _mm512_min_ps(nextX, nextY);
     const __mmask16 acrossX =
@@ -307,8 +312,10 @@ struct Flight {
     const __mmask16 acrossY = static_cast<__mmask16>(live & ~more & ~acrossX);
     nextX = _mm512_mask_add_ps(nextX, acrossX, nextX, stepX);
     nextY = _mm512_mask_add_ps(nextY, acrossY, nextY, stepY);
-    cx = _mm512_mask_add_epi32(cx, acrossX, cx, sx);
-    cy = _mm512_mask_add_epi32(cy, acrossY, cy, sy);
+    cx = _mm512_mask_add_epi32(cx, static_cast<__mmask16>(acrossX & aheadX), cx, one);
+    cx = _mm512_mask_sub_epi32(cx, static_cast<__mmask16>(acrossX & ~aheadX), cx, one);
+    cy = _mm512_mask_add_epi32(cy, static_cast<__mmask16>(acrossY & aheadY), cy, one);
+    cy = _mm512_mask_sub_epi32(cy, static_cast<__mmask16>(acrossY & ~aheadY), cy, one);
     const __mmask16 beyond = static_cast<__mmask16>(_mm512_cmpgt_epu32_mask(cx, lastX) |
                                                     _mm512_cmpgt_epu32_mask(cy, lastY));
     cx = _mm512_maskz_mov_epi32(static_cast<__mmask16>(~beyond), cx);
@@ -319,7 +326,7 @@ struct Flight {
     const __mmask16 done =
         static_cast<__mmask16>(~more & _mm512_cmp_ps_mask(best, exit, _CMP_LE_OS));
     const __mmask16 left = static_cast<__mmask16>(~done & beyond);
-    nearWall = _mm512_mask_mov_epi32(nearWall, left, one);
+    nearWall = static_cast<__mmask16>(nearWall | left);
     stopped = static_cast<__mmask16>(live & (done | left));
   }
 };

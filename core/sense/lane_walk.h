@@ -25,13 +25,13 @@ inline constexpr int kLaneWalkPad = 16;
 inline constexpr int32_t kNothingKey = (3 << RayGrid::kRankShift) | RayGrid::kIndexMask;
 
 // the rays, structure of arrays: origin, unit direction, the key a ray skips (its own robot's,
-// or RayGrid::kNoKey), and the walk's start (RayCaster's Walk::start): cell, step signs, the
-// ray parameters of the first x and y borders and the steps between borders (+inf along an
-// axis the ray does not move on)
+// or RayGrid::kNoKey), and the walk's start (RayCaster's Walk::start): cell, the ray
+// parameters of the first x and y borders and the steps between borders (+inf along an axis
+// the ray does not move on); the step signs follow from the direction (+1 where positive)
 struct LaneRays {
   const float *ox, *oy, *dx, *dy;
   const int32_t* ignoreKey;
-  const int32_t *cx, *cy, *sx, *sy;
+  const int32_t *cx, *cy;
   const float *nextX, *nextY, *stepX, *stepY;
 };
 
@@ -54,7 +54,7 @@ struct LaneHits {
 
 // where the walks start, written by laneStarts
 struct LaneStarts {
-  int32_t *cx, *cy, *sx, *sy;
+  int32_t *cx, *cy;
   float *nextX, *nextY, *stepX, *stepY;
 };
 
