@@ -38,20 +38,6 @@ void Simulation::start() {
   for (Observer* o : observers_) o->onStart(*this);
 }
 
-RobotContext Simulation::context(int robot) {
-  RobotArrays& r = world_.robots();
-  RobotContext ctx;
-  ctx.robot = robot;
-  ctx.iteration = world_.iteration();
-  ctx.rng = &r.rng[robot];
-  ctx.energy = &r.energy[robot];
-  ctx.status = &r.status[robot];
-  ctx.x = r.x[robot];
-  ctx.y = r.y[robot];
-  ctx.headingDeg = r.headingDeg[robot];
-  return ctx;
-}
-
 void Simulation::control(int begin, int end) {
   RobotArrays& r = world_.robots();
   const int rays = static_cast<int>(params_.rays.size());

@@ -70,7 +70,13 @@ class Simulation final : public WorldView {
   RunOutput& output() override { return output_; }
 
  private:
-  RobotContext context(int robot);
+  // robot ROBOT's context for its controller (here, to be inlined into the control loops)
+  RobotContext context(int robot) {
+    RobotArrays& r = world_.robots();
+    const size_t i = static_cast<size_t>(robot);
+    return RobotContext{robot,  world_.iteration(), &r.rng[i], &r.energy[i], &r.status[i], r.x[i],
+                        r.y[i], r.headingDeg[i]};
+  }
   // when the phases are timed: the time since SINCE added to PHASE, and SINCE now
   using Clock = std::chrono::steady_clock;
   void mark(PhaseTimes::Phase phase, Clock::time_point& since) {
