@@ -91,8 +91,8 @@ WorldParams worldParamsFrom(const Config& c) {
   // cross-key checks: the robot must fit inside the arena
   if (2 * p.robotRadius >= static_cast<float>(std::min(p.width, p.height))) {
     throw ConfigError(c.where("gRobotDiameter").str() + ": key 'gRobotDiameter': value '" +
-                      c.text("gRobotDiameter") + "' does not fit in a " +
-                      std::to_string(p.width) + "x" + std::to_string(p.height) + " arena");
+                      c.text("gRobotDiameter") + "' does not fit in a " + std::to_string(p.width) +
+                      "x" + std::to_string(p.height) + " arena");
   }
   return p;
 }
