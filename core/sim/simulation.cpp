@@ -2,7 +2,6 @@
 #include "sim/simulation.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 
 #include "world/robot_proximity.h"
@@ -171,12 +170,8 @@ void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const
       neighbourCellsIteration_ = world_.iteration();
       neighbourCellsRadius_ = radius;
     }
-    const uint64_t* row = withinRows_.data() + static_cast<size_t>(robot) * words;
-    for (int w = 0; w < words; ++w) {
-      for (uint64_t bits = row[w]; bits != 0; bits &= bits - 1) {
-        out.push_back(w * 64 + std::countr_zero(bits));
-      }
-    }
+    forEachRobotIn(withinRows_.data() + static_cast<size_t>(robot) * words, words,
+                   [&](int32_t j) { out.push_back(j); });
     return;
   }
   // the cells of this iteration's positions, in cells of the query radius
@@ -206,12 +201,8 @@ void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const
   // every word (one per 64 robots, so a few), cleared for the next query
   const int words = static_cast<int>(cells.found.size());
   int32_t* next = cells.ids.data();
-  for (int w = 0; w < words; ++w) {
-    for (uint64_t bits = found[w]; bits != 0; bits &= bits - 1) {
-      *next++ = w * 64 + std::countr_zero(bits);
-    }
-    found[w] = 0;
-  }
+  forEachRobotIn(found, words, [&](int32_t j) { *next++ = j; });
+  std::fill(found, found + words, uint64_t{0});
   out.assign(cells.ids.data(), next);
 }
 

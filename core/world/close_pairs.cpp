@@ -1,8 +1,6 @@
 // close_pairs.cpp — the Verlet list of a small swarm's move phase.
 #include "world/close_pairs.h"
 
-#include <bit>
-
 #include "world/robot_proximity.h"
 
 namespace swarmsim {
@@ -42,14 +40,11 @@ void ClosePairs::make(const float* x, const float* y, int n) {
   start_.assign(static_cast<size_t>(n) + 1, 0);
   for (int i = 0; i < n; ++i) {
     start_[static_cast<size_t>(i)] = static_cast<int32_t>(partners_.size());
-    const uint64_t* row = rows_.data() + static_cast<size_t>(i) * static_cast<size_t>(words);
-    for (int w = 0; w < words; ++w) {
-      for (uint64_t bits = row[w]; bits != 0; bits &= bits - 1) {
-        const int32_t j = w * 64 + std::countr_zero(bits);
-        partners_.push_back(j);
-        if (j > i) pairs_.push_back({i, j});
-      }
-    }
+    forEachRobotIn(rows_.data() + static_cast<size_t>(i) * static_cast<size_t>(words), words,
+                   [&](int32_t j) {
+                     partners_.push_back(j);
+                     if (j > i) pairs_.push_back({i, j});
+                   });
   }
   start_[static_cast<size_t>(n)] = static_cast<int32_t>(partners_.size());
 }

@@ -198,11 +198,7 @@ class RayGrid {
         // (where the robot sits in its cells is known, unless it spans more than kSlots)
         const RobotSlots& slots = robotSlots_[static_cast<size_t>(i)];
         if (slots.count >= 0) {
-          for (int k = 0; k < slots.count; ++k) {
-            Group& g = groupOf(slots.cell[k], slots.lane[k]);
-            g.x[slots.lane[k] % kLanes] = x[i];
-            g.y[slots.lane[k] % kLanes] = y[i];
-          }
+          for (int k = 0; k < slots.count; ++k) setCentre(slots.cell[k], slots.lane[k], x[i], y[i]);
         } else {
           forCells(x[i], y[i], r, [&](int c) { update(c, key, x[i], y[i]); });
         }
@@ -236,14 +232,9 @@ class RayGrid {
       for (int cx = ox0; cx <= ox1; ++cx) {
         if (cx < nx0 || cx > nx1 || cy < ny0 || cy > ny1) continue;
         const int c = cy * cells_.nx + cx;
-        int lane = -1;
-        for (int k = 0; k < old.count; ++k) {
-          if (old.cell[k] == c) lane = old.lane[k];
-        }
-        if (lane < 0) lane = laneOf(c, key);
-        Group& g = groupOf(c, lane);
-        g.x[lane % kLanes] = x;
-        g.y[lane % kLanes] = y;
+        const int known = old.laneIn(c);
+        const int lane = known >= 0 ? known : laneOf(c, key);
+        setCentre(c, lane, x, y);
         slots.add(c, lane);
       }
     }
@@ -361,7 +352,10 @@ class RayGrid {
     if (lane != last && rankOf(moved.key) == kRobotRank) slotsOf(moved.key).moved(c, last, lane);
   }
   void update(int c, int32_t k, float px, float py) {
-    const int lane = laneOf(c, k);
+    setCentre(c, laneOf(c, k), px, py);
+  }
+  // the disc in lane LANE of cell C now centred at (PX, PY)
+  void setCentre(int c, int lane, float px, float py) {
     Group& g = groupOf(c, lane);
     g.x[lane % kLanes] = px;
     g.y[lane % kLanes] = py;
@@ -382,6 +376,13 @@ class RayGrid {
       cell[count] = c;
       lane[count] = l;
       ++count;
+    }
+    // its lane in cell C, or -1 when not known
+    int laneIn(int c) const {
+      for (int k = 0; k < count; ++k) {
+        if (cell[k] == c) return lane[k];
+      }
+      return -1;
     }
     void moved(int c, int from, int to) {
       for (int k = 0; k < count; ++k) {

@@ -4,6 +4,7 @@
 // hundred robots) that is cheaper than binning them in a grid.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 
 namespace swarmsim {
@@ -20,5 +21,15 @@ int robotsWithin(const float* x, const float* y, int n, int i, float radius2, in
 // rows hold exactly robotsWithin's sets
 void robotsWithinAll(const float* x, const float* y, int n, float radius2, int words,
                      uint64_t* rows);
+// F(j) for every robot j whose bit is set in the WORDS words of ROW (robotsWithinAll's), in
+// ascending order
+template <class F>
+void forEachRobotIn(const uint64_t* row, int words, F&& f) {
+  for (int w = 0; w < words; ++w) {
+    for (uint64_t bits = row[w]; bits != 0; bits &= bits - 1) {
+      f(static_cast<int32_t>(w * 64 + std::countr_zero(bits)));
+    }
+  }
+}
 
 }  // namespace swarmsim

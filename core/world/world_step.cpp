@@ -54,12 +54,13 @@ void World::move() {
   // close-pair list (made again when a robot strayed from where it was then; the first round
   // each pair once), a larger one goes through the robot grid
   const bool pairwise = n <= pairwiseOverlapRobots_;
-  const float* __restrict px = robots_.x.data();
-  const float* __restrict py = robots_.y.data();
+  // (not restrict: the rounds below put robots back through robots_.x and .y)
+  const float* px = robots_.x.data();
+  const float* py = robots_.y.data();
   if (pairwise) {
     closePairs_.update(px, py, oldX_.data(), oldY_.data(), n);
   } else {
-    robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
+    robotGrid_.rebuild(px, py, n);
   }
   const auto overlaps = [&](int i) {
     if (pairwise) {

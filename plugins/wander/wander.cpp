@@ -47,24 +47,15 @@ std::vector<KeyDecl> wanderKeys() {
 
 constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0f;
 
-// clamp(V, 0, 1) by maxss and minss: GCC otherwise branches on the comparisons, and what a ray
-// sees is a coin flip for the branch predictor. The same as std::clamp for V neither NaN nor
-// -0 (1 - distance / range is neither)
-inline float clampUnit(float v) {
+// std::clamp(V, LO, HI) by maxss and minss: GCC otherwise branches on the comparisons, and
+// what a ray sees, or which side is freer, is a coin flip for the branch predictor. The same
+// result for V not NaN, except -0 against LO = +0 (maxss gives LO; 1 - distance / range is
+// never -0)
+inline float clampBySelects(float v, float lo, float hi) {
 #if defined(__SSE__)
-  return _mm_cvtss_f32(_mm_min_ss(_mm_max_ss(_mm_set_ss(v), _mm_setzero_ps()), _mm_set_ss(1.0f)));
+  return _mm_cvtss_f32(_mm_min_ss(_mm_max_ss(_mm_set_ss(v), _mm_set_ss(lo)), _mm_set_ss(hi)));
 #else
-  return std::clamp(v, 0.0f, 1.0f);
-#endif
-}
-
-// std::clamp(V, -LIMIT, LIMIT) by maxss and minss, for V not NaN (the same result, -0 too)
-inline float clampTo(float v, float limit) {
-#if defined(__SSE__)
-  return _mm_cvtss_f32(
-      _mm_min_ss(_mm_max_ss(_mm_set_ss(v), _mm_set_ss(-limit)), _mm_set_ss(limit)));
-#else
-  return std::clamp(v, -limit, limit);
+  return std::clamp(v, lo, hi);
 #endif
 }
 
@@ -133,7 +124,7 @@ class WanderController : public Controller {
       asm("" : "+r"(isObstacle));
 #endif
       const float obstacle = static_cast<float>(isObstacle);
-      const float nearness = clampUnit(1.0f - hit.distance / sensors.range);
+      const float nearness = clampBySelects(1.0f - hit.distance / sensors.range, 0.0f, 1.0f);
       // (nearness^2 >= 0, so times 0 is +0, as the select gave)
       const float closeness = obstacle * (nearness * nearness);
       const RayGeometry& ray = settings_->rays[k];
@@ -152,14 +143,15 @@ class WanderController : public Controller {
     // the choice and the clamps by selects, as which side is freer is a coin flip too)
     const float side = pushRight - pushLeft;
     const float escape = escapeTurn(side, preferredTurn_);
-    const float turn = clampTo(side + ahead * escape, 1.0f);
+    const float turn = clampBySelects(side + ahead * escape, -1.0f, 1.0f);
 
     // slow down near obstacles ahead, turn away, and jitter a little
     const WanderSettings& s = *settings_;
     out.translation = s.maxTranslation * s.speedFraction * (1.0f - ahead);
     const float noise =
         s.noiseDeg > 0 ? static_cast<float>(s.noiseDeg * ctx.rng->zigguratNormal()) : 0;
-    out.rotation = clampTo(s.maxRotationDeg * s.turnGain * turn + noise, s.maxRotationDeg);
+    out.rotation = clampBySelects(s.maxRotationDeg * s.turnGain * turn + noise, -s.maxRotationDeg,
+                                  s.maxRotationDeg);
   }
 
  private:
@@ -188,7 +180,7 @@ class WanderController : public Controller {
       const __m128i kind = _mm_and_si128(_mm_castps_si128(h1), kindByte);
       const __m128 obstacle =
           _mm_castsi128_ps(_mm_or_si128(_mm_cmpeq_epi32(kind, wall), _mm_cmpeq_epi32(kind, robot)));
-      // closeness: clampUnit(1 - distance / range)^2 for an obstacle, else +0
+      // closeness: clamp(1 - distance / range, 0, 1)^2 for an obstacle, else +0
       const __m128 nearness =
           _mm_min_ps(_mm_max_ps(_mm_sub_ps(one, _mm_div_ps(distance, range)), zero), one);
       const __m128 closeness = _mm_and_ps(obstacle, _mm_mul_ps(nearness, nearness));
