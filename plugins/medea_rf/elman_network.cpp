@@ -96,88 +96,68 @@ template <class V>
   }
 }
 
-// the 16-unit network step: the four chains of each hidden unit's sum (even and odd fed
-// columns, even and odd context columns), sixteen units per vector, stay in registers while
-// the columns stream past; then the tanh of all sixteen, and each output as sixteen products
-// folded in halves; the activations of up to four outputs at once. Built for AVX-512, AVX2 and
-// the x86-64 baseline, picked when the plugin loads.
+// the new hidden activations of N 16-unit networks, their chains side by side (N = 2: two
+// independent chains for the processor to overlap), each network's four chains of each hidden
+// unit's sum (even and odd fed columns, even and odd context columns) as elman_network.h
+// orders them, sixteen units per vector, in registers while the columns stream past; then
+// the tanh of all sixteen, which overwrites the context
+template <int N>
+[[gnu::always_inline]] inline void hiddenStep(const float* const (&hiddenColumns)[N],
+                                              float* const (&column)[N], int fed,
+                                              Sixteen (&hidden)[N]) {
+  Sixteen evenFed[N] = {}, oddFed[N] = {}, evenContext[N] = {}, oddContext[N] = {};
+  int j = 0;
+  for (; j + 1 < fed; j += 2) {
+    for (int n = 0; n < N; ++n) {
+      Sixteen even, odd;
+      loadVector(hiddenColumns[n] + 16 * j, even);
+      loadVector(hiddenColumns[n] + 16 * (j + 1), odd);
+      evenFed[n] += even * column[n][j];
+      oddFed[n] += odd * column[n][j + 1];
+    }
+  }
+  if (j < fed) {
+    for (int n = 0; n < N; ++n) {
+      Sixteen even;
+      loadVector(hiddenColumns[n] + 16 * j, even);
+      evenFed[n] += even * column[n][j];
+    }
+  }
+  for (int k = fed; k < fed + 16; k += 2) {
+    for (int n = 0; n < N; ++n) {
+      Sixteen even, odd;
+      loadVector(hiddenColumns[n] + 16 * k, even);
+      loadVector(hiddenColumns[n] + 16 * (k + 1), odd);
+      evenContext[n] += even * column[n][k];
+      oddContext[n] += odd * column[n][k + 1];
+    }
+  }
+  for (int n = 0; n < N; ++n) {
+    tanhInto<Sixteen, SixteenBits>((evenFed[n] + oddFed[n]) + (evenContext[n] + oddContext[n]),
+                                   hidden[n]);
+    storeVector(hidden[n], column[n] + fed);
+  }
+}
+
+// the 16-unit network step: the hidden layer (hiddenStep), then each output as sixteen
+// products folded in halves; the activations of up to four outputs at once. Built for
+// AVX-512, AVX2 and the x86-64 baseline, picked when the plugin loads.
 __attribute__((target_clones("avx512f", "avx2", "default"))) void step16(
     const float* __restrict hiddenColumns, const float* __restrict outputWeights,
     float* __restrict column, int inputs, int outputs, float* __restrict result) {
-  const int fed = inputs + 1;  // the inputs and the bias
-  // (the sums as named values, not an array: the compiler keeps them in registers)
-  Sixteen evenFed = {}, oddFed = {}, evenContext = {}, oddContext = {};
-  int j = 0;
-  for (; j + 1 < fed; j += 2) {
-    Sixteen even, odd;
-    loadVector(hiddenColumns + 16 * j, even);
-    loadVector(hiddenColumns + 16 * (j + 1), odd);
-    evenFed += even * column[j];
-    oddFed += odd * column[j + 1];
-  }
-  if (j < fed) {
-    Sixteen even;
-    loadVector(hiddenColumns + 16 * j, even);
-    evenFed += even * column[j];
-  }
-  for (int k = fed; k < fed + 16; k += 2) {
-    Sixteen even, odd;
-    loadVector(hiddenColumns + 16 * k, even);
-    loadVector(hiddenColumns + 16 * (k + 1), odd);
-    evenContext += even * column[k];
-    oddContext += odd * column[k + 1];
-  }
-  // the new hidden activations overwrite the context
-  Sixteen hidden;
-  tanhInto<Sixteen, SixteenBits>((evenFed + oddFed) + (evenContext + oddContext), hidden);
-  storeVector(hidden, column + fed);
-  outputsOf(outputWeights, hidden, outputs, result);
+  Sixteen hidden[1];
+  hiddenStep<1>({hiddenColumns}, {column}, inputs + 1, hidden);
+  outputsOf(outputWeights, hidden[0], outputs, result);
 }
 
-// step16 for two networks side by side (two independent chains for the processor to overlap):
-// the same operations on each, so the same bits as two step16 calls
+// step16 for two networks side by side: the same operations on each, so the same bits as two
+// step16 calls
 __attribute__((target_clones("avx512f", "avx2", "default"))) void step16Pair(
     const float* __restrict hiddenA, const float* __restrict outputA, float* __restrict columnA,
     float* __restrict resultA, const float* __restrict hiddenB, const float* __restrict outputB,
     float* __restrict columnB, float* __restrict resultB, int inputs, int outputs) {
-  const int fed = inputs + 1;
-  Sixteen evenFedA = {}, oddFedA = {}, evenContextA = {}, oddContextA = {};
-  Sixteen evenFedB = {}, oddFedB = {}, evenContextB = {}, oddContextB = {};
-  int j = 0;
-  for (; j + 1 < fed; j += 2) {
-    Sixteen evenA, oddA, evenB, oddB;
-    loadVector(hiddenA + 16 * j, evenA);
-    loadVector(hiddenA + 16 * (j + 1), oddA);
-    loadVector(hiddenB + 16 * j, evenB);
-    loadVector(hiddenB + 16 * (j + 1), oddB);
-    evenFedA += evenA * columnA[j];
-    oddFedA += oddA * columnA[j + 1];
-    evenFedB += evenB * columnB[j];
-    oddFedB += oddB * columnB[j + 1];
-  }
-  if (j < fed) {
-    Sixteen evenA, evenB;
-    loadVector(hiddenA + 16 * j, evenA);
-    loadVector(hiddenB + 16 * j, evenB);
-    evenFedA += evenA * columnA[j];
-    evenFedB += evenB * columnB[j];
-  }
-  for (int k = fed; k < fed + 16; k += 2) {
-    Sixteen evenA, oddA, evenB, oddB;
-    loadVector(hiddenA + 16 * k, evenA);
-    loadVector(hiddenA + 16 * (k + 1), oddA);
-    loadVector(hiddenB + 16 * k, evenB);
-    loadVector(hiddenB + 16 * (k + 1), oddB);
-    evenContextA += evenA * columnA[k];
-    oddContextA += oddA * columnA[k + 1];
-    evenContextB += evenB * columnB[k];
-    oddContextB += oddB * columnB[k + 1];
-  }
-  Sixteen hiddenOutA, hiddenOutB;
-  tanhInto<Sixteen, SixteenBits>((evenFedA + oddFedA) + (evenContextA + oddContextA), hiddenOutA);
-  tanhInto<Sixteen, SixteenBits>((evenFedB + oddFedB) + (evenContextB + oddContextB), hiddenOutB);
-  storeVector(hiddenOutA, columnA + fed);
-  storeVector(hiddenOutB, columnB + fed);
+  Sixteen hidden[2];
+  hiddenStep<2>({hiddenA, hiddenB}, {columnA, columnB}, inputs + 1, hidden);
   if (outputs == 2) {
     // both networks' two outputs in one tanh
     Sixteen wA0, wA1, wB0, wB1;
@@ -186,8 +166,8 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void step16Pair(
     loadVector(outputB, wB0);
     loadVector(outputB + 17, wB1);
     Four sums4 = {
-        foldSixteen(wA0 * hiddenOutA) + outputA[16], foldSixteen(wA1 * hiddenOutA) + outputA[33],
-        foldSixteen(wB0 * hiddenOutB) + outputB[16], foldSixteen(wB1 * hiddenOutB) + outputB[33]};
+        foldSixteen(wA0 * hidden[0]) + outputA[16], foldSixteen(wA1 * hidden[0]) + outputA[33],
+        foldSixteen(wB0 * hidden[1]) + outputB[16], foldSixteen(wB1 * hidden[1]) + outputB[33]};
     Four activations;
     tanhInto<Four, FourBits>(sums4, activations);
     resultA[0] = activations[0];
@@ -196,8 +176,8 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void step16Pair(
     resultB[1] = activations[3];
     return;
   }
-  outputsOf(outputA, hiddenOutA, outputs, resultA);
-  outputsOf(outputB, hiddenOutB, outputs, resultB);
+  outputsOf(outputA, hidden[0], outputs, resultA);
+  outputsOf(outputB, hidden[1], outputs, resultB);
 }
 
 // the H products P folded in halves, in place (the order of elman_network.h); returns the sum
