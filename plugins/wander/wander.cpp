@@ -77,14 +77,7 @@ inline float escapeTurn(float side, float otherwise) {
 struct RayGeometry {
   float forward, lateral;  // origin in the robot frame
   float cosAngle, sinAngle;
-};
-
-// the layout's rays four at a time, for the vector path: lateral origin, sine, how far ahead
-// the ray looks (0.5 (1 + cos)) and whether it looks ahead (cos > 0.5, all bits set), from ray
-// 4q in block q
-struct RayQuads {
-  std::vector<float> lateral, sinAngle, frontness;
-  std::vector<uint32_t> looksAhead;
+  float frontness;  // how far ahead the ray looks: 0.5 (1 + cos), 1 straight ahead, 0 backwards
 };
 
 struct WanderSettings {
@@ -94,8 +87,117 @@ struct WanderSettings {
   float turnGain = 0;
   float noiseDeg = 0;
   std::vector<RayGeometry> rays;
-  RayQuads quads;  // the first rays.size() / 4 * 4 rays
 };
+
+// the plain rule for one robot with habit PREFERREDTURN (its side when both push alike)
+void wanderStep(const WanderSettings& s, float preferredTurn, const RobotSensors& sensors,
+                Actuators& out, RobotContext& ctx) {
+  // each obstacle pushes left or right by its closeness, weighted by how far ahead it is
+  // (as arithmetic, not branches: what a ray hits is a coin flip for the branch predictor,
+  // and GCC turned the selects this loop had into branches, 10-14% of a wander run. A ray
+  // that hit no obstacle adds +0, which changes no sum, since none is ever -0)
+  float pushRight = 0, pushLeft = 0, ahead = 0;
+  const int rays = std::min(sensors.count, static_cast<int>(s.rays.size()));
+  for (int k = 0; k < rays; ++k) {
+    const RayHit& hit = sensors[k];
+    // 1 for a wall or a robot (kinds 1 and 2), else 0 (the integer hidden from the
+    // optimiser, which would otherwise branch on it)
+    uint32_t isObstacle = static_cast<uint32_t>(hit.kind) - 1u <= 1u;
+#if defined(__GNUC__)
+    asm("" : "+r"(isObstacle));
+#endif
+    const float obstacle = static_cast<float>(isObstacle);
+    const float nearness = clampBySelects(1.0f - hit.distance / sensors.range, 0.0f, 1.0f);
+    // (nearness^2 >= 0, so times 0 is +0, as the select gave)
+    const float closeness = obstacle * (nearness * nearness);
+    const RayGeometry& ray = s.rays[k];
+    const float push = closeness * ray.frontness;
+    // which side the hit lies on (positive lateral = right of the heading): turn the other way
+    const float hitLateral = ray.lateral + hit.distance * ray.sinAngle;
+    pushLeft += hitLateral > 0 ? push : 0.0f;
+    pushRight += hitLateral < 0 ? push : 0.0f;
+    // (rays not looking ahead offer +0, which changes no maximum of values >= 0)
+    ahead = std::max(ahead, ray.cosAngle > 0.5f ? closeness : 0.0f);
+  }
+
+  // a blocked front turns towards the freer side (or this robot's habit when both are equal;
+  // the choice and the clamps by selects, as which side is freer is a coin flip too)
+  const float side = pushRight - pushLeft;
+  const float escape = escapeTurn(side, preferredTurn);
+  const float turn = clampBySelects(side + ahead * escape, -1.0f, 1.0f);
+
+  // slow down near obstacles ahead, turn away, and jitter a little
+  out.translation = s.maxTranslation * s.speedFraction * (1.0f - ahead);
+  const float noise =
+      s.noiseDeg > 0 ? static_cast<float>(s.noiseDeg * ctx.rng->zigguratNormal()) : 0;
+  out.rotation = clampBySelects(s.maxRotationDeg * s.turnGain * turn + noise, -s.maxRotationDeg,
+                                s.maxRotationDeg);
+}
+
+#if defined(__SSE2__)
+// the plain rule for four robots at once, robot j in lane j: per ray the same operations in
+// the same order as wanderStep's, so each lane ends with the bits robot j's own step gives.
+// Their readings must have the same count and range (the engine's always do)
+void fourWanderSteps(const WanderSettings& s, const float* preferredTurn,
+                     const RobotSensors* sensors, Actuators* out, RobotContext* ctx) {
+  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
+  const __m128 range = _mm_set1_ps(sensors[0].range);
+  const __m128i wall = _mm_set1_epi32(static_cast<int>(HitKind::Wall));
+  const __m128i robot = _mm_set1_epi32(static_cast<int>(HitKind::Robot));
+  const __m128i kindByte = _mm_set1_epi32(0xFF);
+  __m128 pushRight = zero, pushLeft = zero, ahead = zero;
+  const int rays = std::min(sensors[0].count, static_cast<int>(s.rays.size()));
+  for (int k = 0; k < rays; ++k) {
+    // ray k of the four robots: the distances, and the words holding the kinds (their
+    // padding bytes masked off)
+    const __m128 h0 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[0][k]));
+    const __m128 h1 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[1][k]));
+    const __m128 h2 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[2][k]));
+    const __m128 h3 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[3][k]));
+    const __m128 low01 = _mm_unpacklo_ps(h0, h1), low23 = _mm_unpacklo_ps(h2, h3);
+    const __m128 distance = _mm_movelh_ps(low01, low23);
+    const __m128i kind = _mm_and_si128(_mm_castps_si128(_mm_movehl_ps(low23, low01)), kindByte);
+    const __m128 obstacle =
+        _mm_castsi128_ps(_mm_or_si128(_mm_cmpeq_epi32(kind, wall), _mm_cmpeq_epi32(kind, robot)));
+    // closeness: clamp(1 - distance / range, 0, 1)^2 for an obstacle, else +0
+    const __m128 nearness =
+        _mm_min_ps(_mm_max_ps(_mm_sub_ps(one, _mm_div_ps(distance, range)), zero), one);
+    const __m128 closeness = _mm_and_ps(obstacle, _mm_mul_ps(nearness, nearness));
+    const RayGeometry& ray = s.rays[k];
+    const __m128 push = _mm_mul_ps(closeness, _mm_set1_ps(ray.frontness));
+    const __m128 hitLateral =
+        _mm_add_ps(_mm_set1_ps(ray.lateral), _mm_mul_ps(distance, _mm_set1_ps(ray.sinAngle)));
+    pushLeft = _mm_add_ps(pushLeft, _mm_and_ps(_mm_cmpgt_ps(hitLateral, zero), push));
+    pushRight = _mm_add_ps(pushRight, _mm_and_ps(_mm_cmplt_ps(hitLateral, zero), push));
+    // (a ray not looking ahead offers +0, which leaves the maximum as it is)
+    if (ray.cosAngle > 0.5f) ahead = _mm_max_ps(ahead, closeness);
+  }
+
+  // the escape, the turn and the speeds, as wanderStep's selects
+  const __m128 side = _mm_sub_ps(pushRight, pushLeft);
+  const __m128 right = _mm_cmpgt_ps(side, zero), left = _mm_cmplt_ps(side, zero);
+  const __m128 escape =
+      _mm_or_ps(_mm_or_ps(_mm_and_ps(right, one), _mm_and_ps(left, _mm_set1_ps(-1.0f))),
+                _mm_andnot_ps(_mm_or_ps(right, left), _mm_loadu_ps(preferredTurn)));
+  const __m128 turn = _mm_min_ps(
+      _mm_max_ps(_mm_add_ps(side, _mm_mul_ps(ahead, escape)), _mm_set1_ps(-1.0f)), one);
+  alignas(16) float translation[4], rotation[4], noise[4] = {0, 0, 0, 0};
+  _mm_store_ps(translation,
+               _mm_mul_ps(_mm_set1_ps(s.maxTranslation * s.speedFraction), _mm_sub_ps(one, ahead)));
+  if (s.noiseDeg > 0) {
+    for (int j = 0; j < 4; ++j)
+      noise[j] = static_cast<float>(s.noiseDeg * ctx[j].rng->zigguratNormal());
+  }
+  const __m128 limit = _mm_set1_ps(s.maxRotationDeg);
+  _mm_store_ps(rotation,
+               _mm_min_ps(_mm_max_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(s.maxRotationDeg * s.turnGain),
+                                                           turn),
+                                                _mm_load_ps(noise)),
+                                     _mm_sub_ps(zero, limit)),
+                          limit));
+  for (int j = 0; j < 4; ++j) out[j] = Actuators{translation[j], rotation[j]};
+}
+#endif
 
 class WanderController : public Controller {
  public:
@@ -103,110 +205,10 @@ class WanderController : public Controller {
       : settings_(std::move(settings)), preferredTurn_(preferredTurn) {}
 
   void control(const RobotSensors& sensors, Actuators& out, RobotContext& ctx) override {
-    // each obstacle pushes left or right by its closeness, weighted by how far ahead it is
-    float pushRight = 0, pushLeft = 0, ahead = 0;
-    const int rays = std::min(sensors.count, static_cast<int>(settings_->rays.size()));
-    int k = 0;
-#if defined(__SSE2__)
-    // four rays at a time (the loop below, lane by lane: the same operations, the pushes
-    // added in ray order, so the same bits)
-    k = fourRaysAtATime(sensors, rays, pushLeft, pushRight, ahead);
-#endif
-    // (as arithmetic, not branches: what a ray hits is a coin flip for the branch predictor,
-    // and GCC turned the selects this loop had into branches, 10-14% of a wander run. A ray
-    // that hit no obstacle adds +0, which changes no sum, since none is ever -0)
-    for (; k < rays; ++k) {
-      const RayHit& hit = sensors[k];
-      // 1 for a wall or a robot (kinds 1 and 2), else 0 (the integer hidden from the
-      // optimiser, which would otherwise branch on it)
-      uint32_t isObstacle = static_cast<uint32_t>(hit.kind) - 1u <= 1u;
-#if defined(__GNUC__)
-      asm("" : "+r"(isObstacle));
-#endif
-      const float obstacle = static_cast<float>(isObstacle);
-      const float nearness = clampBySelects(1.0f - hit.distance / sensors.range, 0.0f, 1.0f);
-      // (nearness^2 >= 0, so times 0 is +0, as the select gave)
-      const float closeness = obstacle * (nearness * nearness);
-      const RayGeometry& ray = settings_->rays[k];
-      // how far ahead the ray looks: 1 straight ahead, 0.5 sideways, 0 backwards
-      const float frontness = 0.5f * (1.0f + ray.cosAngle);
-      const float push = closeness * frontness;
-      // which side the hit lies on (positive lateral = right of the heading): turn the other way
-      const float hitLateral = ray.lateral + hit.distance * ray.sinAngle;
-      pushLeft += hitLateral > 0 ? push : 0.0f;
-      pushRight += hitLateral < 0 ? push : 0.0f;
-      // (rays not looking ahead offer +0, which changes no maximum of values >= 0)
-      ahead = std::max(ahead, ray.cosAngle > 0.5f ? closeness : 0.0f);
-    }
-
-    // a blocked front turns towards the freer side (or this robot's habit when both are equal;
-    // the choice and the clamps by selects, as which side is freer is a coin flip too)
-    const float side = pushRight - pushLeft;
-    const float escape = escapeTurn(side, preferredTurn_);
-    const float turn = clampBySelects(side + ahead * escape, -1.0f, 1.0f);
-
-    // slow down near obstacles ahead, turn away, and jitter a little
-    const WanderSettings& s = *settings_;
-    out.translation = s.maxTranslation * s.speedFraction * (1.0f - ahead);
-    const float noise =
-        s.noiseDeg > 0 ? static_cast<float>(s.noiseDeg * ctx.rng->zigguratNormal()) : 0;
-    out.rotation = clampBySelects(s.maxRotationDeg * s.turnGain * turn + noise, -s.maxRotationDeg,
-                                  s.maxRotationDeg);
+    wanderStep(*settings_, preferredTurn_, sensors, out, ctx);
   }
 
  private:
-#if defined(__SSE2__)
-  // the pushes and the ahead of the first RAYS / 4 * 4 rays, four at a time, the loop's
-  // operations lane by lane; returns the rays done
-  int fourRaysAtATime(const RobotSensors& sensors, int rays, float& pushLeft, float& pushRight,
-                      float& ahead) const {
-    const RayQuads& q = settings_->quads;
-    const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-    const __m128 range = _mm_set1_ps(sensors.range);
-    const __m128i wall = _mm_set1_epi32(static_cast<int>(HitKind::Wall));
-    const __m128i robot = _mm_set1_epi32(static_cast<int>(HitKind::Robot));
-    const __m128i kindByte = _mm_set1_epi32(0xFF);
-    __m128 aheadMax = zero;
-    int k = 0;
-    for (; k + 4 <= rays; k += 4) {
-      // four readings, transposed: distances, then the words holding the kinds (their
-      // padding bytes masked off)
-      __m128 h0 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[k]));
-      __m128 h1 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[k + 1]));
-      __m128 h2 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[k + 2]));
-      __m128 h3 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[k + 3]));
-      _MM_TRANSPOSE4_PS(h0, h1, h2, h3);
-      const __m128 distance = h0;
-      const __m128i kind = _mm_and_si128(_mm_castps_si128(h1), kindByte);
-      const __m128 obstacle =
-          _mm_castsi128_ps(_mm_or_si128(_mm_cmpeq_epi32(kind, wall), _mm_cmpeq_epi32(kind, robot)));
-      // closeness: clamp(1 - distance / range, 0, 1)^2 for an obstacle, else +0
-      const __m128 nearness =
-          _mm_min_ps(_mm_max_ps(_mm_sub_ps(one, _mm_div_ps(distance, range)), zero), one);
-      const __m128 closeness = _mm_and_ps(obstacle, _mm_mul_ps(nearness, nearness));
-      const __m128 push = _mm_mul_ps(closeness, _mm_loadu_ps(&q.frontness[k]));
-      const __m128 hitLateral = _mm_add_ps(_mm_loadu_ps(&q.lateral[k]),
-                                           _mm_mul_ps(distance, _mm_loadu_ps(&q.sinAngle[k])));
-      alignas(16) float left[4], right[4];
-      _mm_store_ps(left, _mm_and_ps(_mm_cmpgt_ps(hitLateral, zero), push));
-      _mm_store_ps(right, _mm_and_ps(_mm_cmplt_ps(hitLateral, zero), push));
-      // (in ray order, as the loop adds them)
-      for (int lane = 0; lane < 4; ++lane) {
-        pushLeft += left[lane];
-        pushRight += right[lane];
-      }
-      const __m128 looksAhead =
-          _mm_castsi128_ps(_mm_loadu_si128(reinterpret_cast<const __m128i*>(&q.looksAhead[k])));
-      aheadMax = _mm_max_ps(aheadMax, _mm_and_ps(looksAhead, closeness));
-    }
-    // (a maximum of values >= 0, none -0, in any order)
-    aheadMax = _mm_max_ps(aheadMax, _mm_movehl_ps(aheadMax, aheadMax));
-    aheadMax = _mm_max_ss(aheadMax, _mm_shuffle_ps(aheadMax, aheadMax, 1));
-    ahead = std::max(ahead, _mm_cvtss_f32(aheadMax));
-    return k;
-  }
-#endif
-
   std::shared_ptr<const WanderSettings> settings_;
   float preferredTurn_;
 };
@@ -224,15 +226,9 @@ class WanderPlugin : public Plugin {
     settings->noiseDeg = static_cast<float>(env.config.getReal("gWanderNoiseDeg"));
     for (const RaySpec& spec : env.world.rays) {
       const float angle = spec.angleDeg * kDegToRad;
-      settings->rays.push_back({spec.forward, spec.lateral, std::cos(angle), std::sin(angle)});
-    }
-    RayQuads& quads = settings->quads;
-    for (size_t k = 0; k < settings->rays.size() / 4 * 4; ++k) {
-      const RayGeometry& ray = settings->rays[k];
-      quads.lateral.push_back(ray.lateral);
-      quads.sinAngle.push_back(ray.sinAngle);
-      quads.frontness.push_back(0.5f * (1.0f + ray.cosAngle));
-      quads.looksAhead.push_back(ray.cosAngle > 0.5f ? ~uint32_t{0} : 0u);
+      const float cosAngle = std::cos(angle);
+      settings->rays.push_back(
+          {spec.forward, spec.lateral, cosAngle, std::sin(angle), 0.5f * (1.0f + cosAngle)});
     }
     settings_ = std::move(settings);
 
@@ -248,7 +244,34 @@ class WanderPlugin : public Plugin {
   std::unique_ptr<Controller> makeController(int robot) override {
     // a fixed left or right habit per robot, from the plugin's own stream
     Rng habit = Rng::stream(seed_, StreamKind::PluginWorld, static_cast<uint64_t>(robot));
-    return std::make_unique<WanderController>(settings_, habit.below(2) == 0 ? -1.0f : 1.0f);
+    const float preferredTurn = habit.below(2) == 0 ? -1.0f : 1.0f;
+    if (static_cast<size_t>(robot) >= preferredTurn_.size())
+      preferredTurn_.resize(static_cast<size_t>(robot) + 1, 0.0f);
+    preferredTurn_[static_cast<size_t>(robot)] = preferredTurn;
+    return std::make_unique<WanderController>(settings_, preferredTurn);
+  }
+
+  // the control phase four robots at a time (their readings side by side in vectors): a
+  // wander run's controllers took 30 ns a robot-step one by one
+  bool controlsRanges() const override { return true; }
+  void controlRange(int begin, int end, const RobotSensors* sensors, Actuators* out,
+                    RobotContext* ctx) override {
+    const WanderSettings& s = *settings_;
+    const int n = end - begin;
+    int j = 0;
+#if defined(__SSE2__)
+    for (; j + 4 <= n; j += 4) {
+      const RobotSensors* four = sensors + j;
+      const bool alike = four[1].count == four[0].count && four[2].count == four[0].count &&
+                         four[3].count == four[0].count && four[1].range == four[0].range &&
+                         four[2].range == four[0].range && four[3].range == four[0].range;
+      if (!alike) break;
+      fourWanderSteps(s, &preferredTurn_[static_cast<size_t>(begin + j)], four, out + j, ctx + j);
+    }
+#endif
+    for (; j < n; ++j) {
+      wanderStep(s, preferredTurn_[static_cast<size_t>(begin + j)], sensors[j], out[j], ctx[j]);
+    }
   }
 
   void onConsume(const Consumption& event) override {
@@ -289,6 +312,7 @@ class WanderPlugin : public Plugin {
  private:
   uint64_t seed_;
   std::shared_ptr<const WanderSettings> settings_;
+  std::vector<float> preferredTurn_;  // per robot, its controller's habit
   std::unique_ptr<CsvFile> csv_;
   int64_t positive_ = 0, negative_ = 0;  // this epoch
   int64_t totalPositive_ = 0, totalNegative_ = 0;

@@ -199,10 +199,29 @@ Actuators wanderRule(const std::vector<RaySpec>& rays, const std::vector<RayHit>
   return out;
 }
 
-// the controller reads four rays at a time where it can (the kind a byte of a padded word);
-// whatever the layout's size and whatever the padding holds, it gives the plain rule's
-// actuators to the bit
-TEST_F(WanderTest, FourRaysAtATimeGiveThePlainRuleToTheBit) {
+// the readings of ROBOTS robots of RAYS rays each: random kinds and distances (in and beyond the
+// range, some at 0 and at the range exactly), garbage in the padding after each kind
+std::vector<RayHit> randomHits(Rng& draw, int robots, int rays, float range) {
+  std::vector<RayHit> hits(static_cast<size_t>(robots) * rays);
+  for (RayHit& hit : hits) {
+    const int kind = static_cast<int>(draw.below(4));
+    const int pick = static_cast<int>(draw.below(10));
+    const float distance = pick == 0   ? 0.0f
+                           : pick == 1 ? range
+                                       : static_cast<float>(draw.uniform() * 1.2 * range);
+    hit = RayHit{distance, static_cast<HitKind>(kind), kind == 3 ? 1 : -1,
+                 static_cast<int32_t>(draw.below(100))};
+    const uint8_t padding[3] = {static_cast<uint8_t>(draw.below(256)),
+                                static_cast<uint8_t>(draw.below(256)),
+                                static_cast<uint8_t>(draw.below(256))};
+    std::memcpy(reinterpret_cast<unsigned char*>(&hit) + offsetof(RayHit, kind) + 1, padding, 3);
+  }
+  return hits;
+}
+
+// whatever the layout's size and whatever the padding after a reading's kind holds, the
+// controller gives the plain rule's actuators to the bit
+TEST_F(WanderTest, TheControllerGivesThePlainRuleToTheBit) {
   const std::vector<std::string> layouts = {
       kDefaultSensorLayout,                                        // 8: two quads
       "0,-8,0; 0,8,0; 0,0,-90; 0,0,-45; 0,0,45; 0,0,90; 0,0,180",  // 7: a quad and three
@@ -215,22 +234,7 @@ TEST_F(WanderTest, FourRaysAtATimeGiveThePlainRuleToTheBit) {
     const float range = world_.sensorRange;
     int compared = 0;
     for (int round = 0; round < 3000; ++round) {
-      for (RayHit& hit : hits_) {
-        const int kind = static_cast<int>(draw.below(4));
-        // distances in and beyond the range, some at 0 and at the range exactly
-        const int pick = static_cast<int>(draw.below(10));
-        const float distance = pick == 0   ? 0.0f
-                               : pick == 1 ? range
-                                           : static_cast<float>(draw.uniform() * 1.2 * range);
-        hit = RayHit{distance, static_cast<HitKind>(kind), kind == 3 ? 1 : -1,
-                     static_cast<int32_t>(draw.below(100))};
-        // garbage in the three padding bytes after the kind
-        const uint8_t padding[3] = {static_cast<uint8_t>(draw.below(256)),
-                                    static_cast<uint8_t>(draw.below(256)),
-                                    static_cast<uint8_t>(draw.below(256))};
-        std::memcpy(reinterpret_cast<unsigned char*>(&hit) + offsetof(RayHit, kind) + 1, padding,
-                    3);
-      }
+      hits_ = randomHits(draw, 1, static_cast<int>(world_.rays.size()), range);
       const Actuators got = step();
       const Actuators right =
           wanderRule(world_.rays, hits_, range, world_.maxTranslation, world_.maxRotationDeg, 1.0f);
@@ -247,6 +251,63 @@ TEST_F(WanderTest, FourRaysAtATimeGiveThePlainRuleToTheBit) {
     }
     // most rounds steer the same with either habit, so the rotation was truly compared
     EXPECT_GT(compared, 1000) << layout;
+  }
+}
+
+// the engine hands the plugin ranges of robots (four at a time in vectors, the rest one by
+// one): every robot gets, to the bit, what its own controller gives it, noise draws included,
+// for ranges of any length and start, and for readings of unlike lengths (one by one then)
+TEST_F(WanderTest, RangesOfRobotsGetWhatEachRobotsControllerGives) {
+  for (const std::string& layout :
+       {std::string(kDefaultSensorLayout), std::string("0,0,-30; 0,0,30; 0,0,150")}) {
+    make("gWanderNoiseDeg = 5\n", layout);
+    constexpr int kRobots = 13;
+    std::vector<std::unique_ptr<Controller>> controllers;
+    for (int i = 0; i < kRobots; ++i) controllers.push_back(plugin_->makeController(i));
+    const int rays = static_cast<int>(world_.rays.size());
+    const float range = world_.sensorRange;
+    std::vector<Rng> ranged, alone;
+    for (int i = 0; i < kRobots; ++i) ranged.emplace_back(1000 + i);
+    alone = ranged;
+    Rng draw(99);
+    int differentTurns = 0;
+    for (int round = 0; round < 400; ++round) {
+      const std::vector<RayHit> hits = randomHits(draw, kRobots, rays, range);
+      // a range [begin, end) of the robots; every fifth round robot begin + 1 sees a ray less
+      const int begin = static_cast<int>(draw.below(kRobots));
+      const int end = begin + 1 + static_cast<int>(draw.below(kRobots - begin));
+      const int shortOne = round % 5 == 0 ? begin + 1 : -1;
+      std::vector<RobotSensors> sensors;
+      std::vector<RobotContext> contexts(static_cast<size_t>(end - begin));
+      for (int i = begin; i < end; ++i) {
+        sensors.push_back(RobotSensors{&hits[static_cast<size_t>(i) * rays],
+                                       i == shortOne ? rays - 1 : rays, range});
+        contexts[static_cast<size_t>(i - begin)].robot = i;
+        contexts[static_cast<size_t>(i - begin)].rng = &ranged[static_cast<size_t>(i)];
+      }
+      std::vector<Actuators> got(static_cast<size_t>(end - begin));
+      plugin_->controlRange(begin, end, sensors.data(), got.data(), contexts.data());
+      for (int i = begin; i < end; ++i) {
+        RobotContext ctx;
+        ctx.robot = i;
+        ctx.rng = &alone[static_cast<size_t>(i)];
+        Actuators want;
+        controllers[static_cast<size_t>(i)]->control(sensors[static_cast<size_t>(i - begin)],
+                                                     want, ctx);
+        const Actuators& have = got[static_cast<size_t>(i - begin)];
+        ASSERT_EQ(std::memcmp(&have.translation, &want.translation, sizeof(float)), 0)
+            << layout << " round " << round << " robot " << i;
+        ASSERT_EQ(std::memcmp(&have.rotation, &want.rotation, sizeof(float)), 0)
+            << layout << " round " << round << " robot " << i << ": " << have.rotation << " vs "
+            << want.rotation;
+        differentTurns += have.rotation != got[0].rotation ? 1 : 0;
+      }
+    }
+    // the streams stayed in step: as many draws ranged as alone
+    for (int i = 0; i < kRobots; ++i)
+      EXPECT_EQ(ranged[static_cast<size_t>(i)].next(), alone[static_cast<size_t>(i)].next());
+    // (and the robots were not all steered alike)
+    EXPECT_GT(differentTurns, 1000) << layout;
   }
 }
 
