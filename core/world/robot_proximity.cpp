@@ -2,6 +2,8 @@
 #include "world/robot_proximity.h"
 
 #include <algorithm>
+#include <limits>
+#include <vector>
 
 #include "world/avx512_target.h"
 
@@ -81,28 +83,34 @@ SWARMSIM_AVX512 int withinAvx512(const float* x, const float* y, int n, int i, f
 
 SWARMSIM_AVX512 void withinAllAvx512(const float* x, const float* y, int n, float radius2,
                                      int words, uint64_t* rows) {
-  std::fill(rows, rows + static_cast<size_t>(n) * static_cast<size_t>(words), uint64_t{0});
+  // the positions copied into whole vectors, NaN after the last robot (never within)
+  const int blocks = (n + 15) / 16;
+  thread_local std::vector<float> padded;
+  padded.assign(static_cast<size_t>(blocks) * 32, std::numeric_limits<float>::quiet_NaN());
+  float* px = padded.data();
+  float* py = padded.data() + static_cast<size_t>(blocks) * 16;
+  std::copy(x, x + n, px);
+  std::copy(y, y + n, py);
   const __m512 limit = _mm512_set1_ps(radius2);
-  const __m512i lanes = _mm512_set_epi32(15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0);
   for (int i = 0; i < n; ++i) {
-    // robot i against the robots j > i, sixteen at a time: row i's bits as they come, then
-    // bit i of each one found (a few per robot)
-    const __m512 px = _mm512_set1_ps(x[i]), py = _mm512_set1_ps(y[i]);
+    // robot i against every robot, sixteen at a time, its row's words as they come (each
+    // gathered in a register, stored once), then its own bit cleared: each pair is tested
+    // from both sides (the same float both ways), which costs less than testing it once and
+    // setting bit i in each row found, whose loop mispredicted its exits
+    const __m512 xi = _mm512_set1_ps(x[i]), yi = _mm512_set1_ps(y[i]);
     uint64_t* row = rows + static_cast<size_t>(i) * words;
-    const uint64_t bitI = uint64_t{1} << (i % 64);
-    for (int first = i / 16 * 16; first < n; first += 16) {
-      __m512 d2;
-      const __mmask16 others = othersFrom(x, y, n, i, first, px, py, d2);
-      const __mmask16 after = _mm512_cmpgt_epi32_mask(
-          _mm512_add_epi32(lanes, _mm512_set1_epi32(first)), _mm512_set1_epi32(i));
-      const unsigned near =
-          _mm512_mask_cmp_ps_mask(static_cast<__mmask16>(others & after), d2, limit, _CMP_LE_OQ);
-      row[first / 64] |= static_cast<uint64_t>(near) << (first % 64);
-      for (unsigned bits = near; bits != 0; bits &= bits - 1) {
-        const int j = first + __builtin_ctz(bits);
-        rows[static_cast<size_t>(j) * words + i / 64] |= bitI;
+    int b = 0;
+    for (int w = 0; w < words; ++w) {
+      uint64_t bits = 0;
+      for (int k = 0; k < 4 && b < blocks; ++k, ++b) {
+        const __m512 dx = _mm512_sub_ps(_mm512_loadu_ps(px + 16 * b), xi);
+        const __m512 dy = _mm512_sub_ps(_mm512_loadu_ps(py + 16 * b), yi);
+        const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
+        bits |= static_cast<uint64_t>(_mm512_cmp_ps_mask(d2, limit, _CMP_LE_OQ)) << (16 * k);
       }
+      row[w] = bits;
     }
+    row[i / 64] &= ~(uint64_t{1} << (i % 64));
   }
 }
 

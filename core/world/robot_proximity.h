@@ -17,8 +17,8 @@ inline constexpr int kPairwiseRobots = 256;
 int robotsWithin(const float* x, const float* y, int n, int i, float radius2, int32_t* out);
 // robotsWithin of every robot at once, as bits: robot j is within RADIUS2 of robot i when bit
 // j % 64 of ROWS[i * WORDS + j / 64] is set (WORDS >= (N + 63) / 64; every row's words are
-// written). Each pair is tested once: its squared distance is the same float both ways, so the
-// rows hold exactly robotsWithin's sets
+// written). Each pair is tested from both sides, its squared distance the same float both
+// ways, so the rows hold exactly robotsWithin's sets
 void robotsWithinAll(const float* x, const float* y, int n, float radius2, int words,
                      uint64_t* rows);
 // F(j) for every robot j whose bit is set in the WORDS words of ROW (robotsWithinAll's), in

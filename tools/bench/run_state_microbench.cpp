@@ -13,8 +13,10 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "bench_run.h"
+#include "world/robot_proximity.h"
 
 namespace swarmsim {
 namespace {
@@ -101,6 +103,23 @@ void observeInRun(benchmark::State& state, const std::string& name) {
   state.SetItemsProcessed(state.iterations() * found->params().robotCount);
 }
 
+// every robot's neighbours within mEDEA_rf's broadcast range (robotsWithinAll, 128 px: the
+// table Simulation::neighbors reads) on a run's positions, timed. Items per second are
+// robot-steps per second
+void neighboursInRun(benchmark::State& state, const std::string& name) {
+  BenchRun* found = warmRunOrSkip(state, name);
+  if (found == nullptr) return;
+  const RobotArrays& robots = found->sim().world().robots();
+  const int n = found->params().robotCount, words = (n + 63) / 64;
+  std::vector<uint64_t> rows(static_cast<size_t>(n) * static_cast<size_t>(words));
+  for (auto _ : state) {
+    robotsWithinAll(robots.x.data(), robots.y.data(), n, 128.0f * 128.0f, words, rows.data());
+    benchmark::DoNotOptimize(rows.data());
+  }
+  state.SetItemsProcessed(state.iterations() * n);
+}
+
+BENCHMARK_CAPTURE(neighboursInRun, medea_abundant, std::string("medea-evo_il-abundant"));
 BENCHMARK_CAPTURE(observeInRun, medea_balanced, std::string("medea-evo_il-balanced"));
 BENCHMARK_CAPTURE(observeInRun, medea_abundant, std::string("medea-evo_il-abundant"));
 BENCHMARK_CAPTURE(controlInRun, wander_2x1150, std::string("wander-2x1150"));
