@@ -51,6 +51,8 @@ gEnergyStepBase = 0.5
 gEnergyRx = 0.0305
 gEnergyTx = 0.01379
 gEnergyTxAmp = 0.000614
+gEnergyStepSpeeds = absolute
+gEnergyMax = 0
 gRfIncludeSelf = true
 gRfDeviation = population
 gMutationSigma = 0.1
@@ -64,6 +66,9 @@ gInitialLearningRate = 1.02
 gRandomInitialLearningRate = false
 gLearningRateMin = 1
 gLearningRateMax = 1.5
+gLearningValue = token
+gLearningValueMinStart = 0
+gLearningValueMaxStart = 0
 
 # measurements (SPEC 9): the end value over the final 10,000 iterations
 gEndWindow = 10000

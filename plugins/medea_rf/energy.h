@@ -10,14 +10,25 @@ struct EnergyCosts {
   double receive = 0.0305;        // gEnergyRx: a_rx, per genome received
   double transmit = 0.01379;      // gEnergyTx: a_tx, per transmission
   double transmitAmp = 0.000614;  // gEnergyTxAmp: a_tx_amp, per transmission and px^2
+  bool absoluteSpeeds = true;     // gEnergyStepSpeeds: E_step on |v| (else on signed v)
+  double cap = 0;                 // gEnergyMax: no robot holds more energy (0: no cap)
 };
 
 // E_step = base + (|v_rot| / v_rot_max + |v_trans| / v_trans_max) / 4, on the commanded
-// speeds after clamping
+// speeds after clamping (or, with signed speeds, on v_rot and v_trans as they are: moving
+// backwards or turning right then pays less than the base)
 inline double stepCost(const EnergyCosts& costs, double translation, double rotation,
                        double maxTranslation, double maxRotation) {
+  if (!costs.absoluteSpeeds) {
+    return costs.stepBase + (rotation / maxRotation + translation / maxTranslation) / 4.0;
+  }
   return costs.stepBase +
          (std::fabs(rotation) / maxRotation + std::fabs(translation) / maxTranslation) / 4.0;
+}
+
+// ENERGY held to the cap, when there is one
+inline double capped(const EnergyCosts& costs, double energy) {
+  return costs.cap > 0 && energy > costs.cap ? costs.cap : energy;
 }
 
 // what the receiver of one transmission pays: a_rx

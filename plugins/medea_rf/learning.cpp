@@ -38,22 +38,22 @@ LearningState::LearningState(int tokenTypes)
       lastValue_(static_cast<size_t>(tokenTypes), 0.0) {}
 
 void LearningState::startLife(const LearningRule& rule, const GenomeLayout& layout,
-                              const std::vector<double>& genes) {
+                              const std::vector<double>& genes, double valueMin, double valueMax) {
   if (genes.size() != layout.size) {
     throw std::invalid_argument("LearningState: genome size does not match the layout");
   }
   rule_ = &rule;
   layout_ = &layout;
   genes_ = &genes;
-  // nothing met yet; every counter and the value bounds at 0
+  // nothing met yet; every counter at 0, the value bounds where they start
   std::fill(known_.begin(), known_.end(), uint8_t{0});
   unknown_ = static_cast<int>(known_.size());
   std::fill(multiplier_.begin(), multiplier_.end(), 0.0);
   std::fill(count_.begin(), count_.end(), 0.0);
   std::fill(lastValue_.begin(), lastValue_.end(), 0.0);
   total_ = 0;
-  minValue_ = 0;
-  maxValue_ = 0;
+  minValue_ = valueMin;
+  maxValue_ = valueMax;
   // LR and LS for this life
   learningRate_ = layout.hasLearningRate ? genes[layout.learningRateIndex] : rule.fixedLearningRate;
   learningSign_ = layout.hasLearningSign && genes[layout.learningSignIndex] < 0 ? -1.0 : 1.0;
@@ -87,10 +87,9 @@ void LearningState::meet(int type, Rng& rng) {
   }
 }
 
-void LearningState::consume(int type, double value, Rng& rng) {
+void LearningState::learn(int type, double value) {
   if (!rule_->learns) return;
   const size_t x = static_cast<size_t>(type);
-  if (!known_[x]) meet(type, rng);
   // the counts and the values seen this life
   count_[x] += 1;
   total_ += 1;
@@ -98,7 +97,7 @@ void LearningState::consume(int type, double value, Rng& rng) {
   minValue_ = std::min(minValue_, value);
   maxValue_ = std::max(maxValue_, value);
   const double spread = maxValue_ - minValue_;
-  if (spread <= 0) return;  // only a value of 0 seen so far: nothing to learn from
+  if (spread <= 0) return;  // only one value seen (0 at first): nothing to learn from
   // every known multiplier moves by LS (LR - C_y / C_total) V_y / (V_max - V_min)
   for (size_t y = 0; y < known_.size(); ++y) {
     if (!known_[y]) continue;

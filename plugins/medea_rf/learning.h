@@ -10,7 +10,8 @@
 //
 // A robot meets type x the first time a ray hits a type-x token or it consumes one: m_x gets
 // its initial value, C_x = 0, V_x = 0. On consuming a type-x token of value v: C_x += 1,
-// C_total += 1, V_x = v, V_min = min(V_min, v), V_max = max(V_max, v) (both start at 0), then
+// C_total += 1, V_x = v, V_min = min(V_min, v), V_max = max(V_max, v) (both start at 0, or at
+// gLearningValueMinStart and gLearningValueMaxStart), then
 // every known m_y <- clamp(m_y + LS (LR - C_y / C_total) V_y / (V_max - V_min), -1, 1).
 // LS = +1 when the gene is >= 0, else -1. Nothing is written back to the genome.
 #pragma once
@@ -38,16 +39,28 @@ struct LearningRule {
 class LearningState {
  public:
   explicit LearningState(int tokenTypes);
-  // a new life: nothing known, counters and V_min / V_max at 0, LR and LS from the genome
+  // a new life: nothing known, counters at 0, V_min and V_max at VALUEMIN and VALUEMAX
+  // (SPEC 12: both 0), LR and LS from the genome
   void startLife(const LearningRule& rule, const GenomeLayout& layout,
-                 const std::vector<double>& genes);
+                 const std::vector<double>& genes, double valueMin = 0, double valueMax = 0);
   // the token input for a ray that hits a type-X token (meets X if it is new; il draws from RNG)
   double multiplierSeen(int type, Rng& rng) {
-    if (!known_[static_cast<size_t>(type)]) meet(type, rng);
+    see(type, rng);
     return multiplier_[static_cast<size_t>(type)];
   }
+  // type X seen (by a ray or a consumption): met now if it is new (il draws from RNG)
+  void see(int type, Rng& rng) {
+    if (!known_[static_cast<size_t>(type)]) meet(type, rng);
+  }
   // a type-X token of VALUE was consumed
-  void consume(int type, double value, Rng& rng);
+  void consume(int type, double value, Rng& rng) {
+    if (!rule_->learns) return;
+    see(type, rng);
+    learn(type, value);
+  }
+  // the update of a consumption of a type-X token, met already, with V_x = VALUE (consume's
+  // second half: with gLearningValue = step it runs at the end of the step)
+  void learn(int type, double value);
 
   bool known(int type) const { return known_[static_cast<size_t>(type)] != 0; }
   // every type met already (multiplierSeen then draws nothing), and the multipliers by type

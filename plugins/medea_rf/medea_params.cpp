@@ -24,12 +24,22 @@ std::vector<KeyDecl> medeaKeys() {
       realKey("gEnergyTx", 0.01379, 0.0, kBig, "a_tx: energy per transmission"),
       realKey("gEnergyTxAmp", 0.000614, 0.0, kBig,
               "a_tx_amp: energy per transmission and squared px of distance"),
+      choiceKey("gEnergyStepSpeeds", "absolute", {"absolute", "signed"},
+                "E_step on the speeds' absolute values (|v_rot|, |v_trans|) or on the signed "
+                "speeds"),
+      realKey("gEnergyMax", 0.0, 0.0, kBig,
+              "energy cap: tokens never lift a robot's energy above it (0: no cap)"),
       realKey("gMutationSigma", 0.1, 0.0, kBig, "sd of the Gaussian mutation of every gene"),
       boolKey("gRfIncludeSelf", true,
               "the rf neighbourhood includes the robot itself (else only its active neighbours)"),
       choiceKey("gRfDeviation", "population", {"population", "sample"},
                 "standard deviation of rf: population (divide by n) or sample (n - 1)"),
       realKey("gRouletteEpsilon", 1e-6, 0.0, kBig, "roulette weights are rf - min(rf) + this"),
+      choiceKey("gLearningValue", "token", {"token", "step"},
+                "V_x of a consumed token: its own value, or the robot's whole energy change "
+                "over that step (E_step, E_com and every token of the step)"),
+      realKey("gLearningValueMinStart", 0.0, -kBig, kBig, "V_min at the start of a life"),
+      realKey("gLearningValueMaxStart", 0.0, -kBig, kBig, "V_max at the start of a life"),
       realKey("gInitialLearningRate", 1.02, 0.0, kBig,
               "LR of il, and the starting LR gene of evo_il"),
       boolKey("gRandomInitialLearningRate", false,
@@ -65,10 +75,16 @@ MedeaParams MedeaParams::from(const Config& config, const WorldParams& world) {
   p.energy.receive = config.getReal("gEnergyRx");
   p.energy.transmit = config.getReal("gEnergyTx");
   p.energy.transmitAmp = config.getReal("gEnergyTxAmp");
+  p.energy.absoluteSpeeds = config.getString("gEnergyStepSpeeds") == "absolute";
+  p.energy.cap = config.getReal("gEnergyMax");
   p.mutationSigma = config.getReal("gMutationSigma");
   p.rouletteEpsilon = config.getReal("gRouletteEpsilon");
   p.rf.includeSelf = config.getBool("gRfIncludeSelf");
   p.rf.sampleSd = config.getString("gRfDeviation") == "sample";
+  p.learningValue =
+      config.getString("gLearningValue") == "step" ? LearningValue::Step : LearningValue::Token;
+  p.valueMinStart = config.getReal("gLearningValueMinStart");
+  p.valueMaxStart = config.getReal("gLearningValueMaxStart");
   p.initialLearningRate = config.getReal("gInitialLearningRate");
   p.randomInitialLearningRate = config.getBool("gRandomInitialLearningRate");
   p.learningRateRange = {config.getReal("gLearningRateMin"), config.getReal("gLearningRateMax")};
@@ -110,6 +126,17 @@ void MedeaParams::check() const {
                       " lies outside [gLearningRateMin, gLearningRateMax] = [" +
                       text(learningRateRange.min) + ", " + text(learningRateRange.max) +
                       "]; expected a starting LR gene inside its range");
+  }
+  if (energy.cap > 0 && energy.cap < startEnergy) {
+    throw ConfigError("key 'gEnergyMax': " + text(energy.cap) +
+                      " is below gStartEnergy = " + text(startEnergy) +
+                      "; expected 0 (no cap) or a cap of at least the "
+                      "start energy");
+  }
+  if (valueMinStart > valueMaxStart) {
+    throw ConfigError("key 'gLearningValueMinStart': " + text(valueMinStart) +
+                      " is above gLearningValueMaxStart = " + text(valueMaxStart) +
+                      "; expected V_min to start no higher than V_max");
   }
   if (maxTranslation <= 0 || maxRotationDeg <= 0) {
     throw ConfigError(

@@ -13,6 +13,9 @@
 namespace swarmsim::medea {
 
 enum class CommunicationCost { NewGenome, EveryNeighbour };
+// what V_x of a consumed type-x token is (SPEC 7, 12): the token's own value, or the robot's
+// whole energy change over the step it was consumed in
+enum class LearningValue { Token, Step };
 
 // every key the plugin reads, with type, default (SPEC 8 and 12), range and a one-line doc
 std::vector<KeyDecl> medeaKeys();
@@ -27,6 +30,8 @@ struct MedeaParams {
   double mutationSigma = 0.1;
   double rouletteEpsilon = 1e-6;
   RfOptions rf;
+  LearningValue learningValue = LearningValue::Token;
+  double valueMinStart = 0, valueMaxStart = 0;  // V_min and V_max at the start of a life
   double initialLearningRate = 1.02;
   bool randomInitialLearningRate = false;
   GeneRange learningRateRange{1.0, 1.5};

@@ -95,6 +95,10 @@ void MedeaPlugin::onStep(WorldView& world) {
   double* energy = world.energy();
   endLives(energy);
   exchangeGenomes(world);
+  if (setup_->params.learningValue == LearningValue::Step) {
+    for (size_t robot = 0; robot < agents_.size(); ++robot)
+      agents_[robot].learnFromStep(energy[robot]);
+  }
   endLives(energy);
   loadGenomes(energy);
   ++steps_;

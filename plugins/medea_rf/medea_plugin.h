@@ -4,8 +4,8 @@
 // number of threads):
 //   control  (engine, maybe parallel) each robot with a genome senses, runs its network, pays
 //            E_step and ages by one; a robot without one stands still (status Stopped)
-//   consume  (engine) token values are credited; the robot's learning state and the
-//            epoch / season counts see each token
+//   consume  (engine) token values are credited (held to gEnergyMax); the robot's learning
+//            state and the epoch / season counts see each token
 //   onStep   (single-threaded)
 //     1. lives end: every robot with lifetime > gMaxLifetime or energy <= 0 loses its genome
 //     2. snapshot: who is active and every active robot's δE, taken before any exchange
@@ -13,7 +13,9 @@
 //        gCommunicationRange computes rf over itself and those robots (from the snapshot) and
 //        offers (genome, rf) to every robot in range, active or not. Offers reach inboxes in
 //        ascending sender index (the only order-sensitive thing: the order of inbox entries).
-//     4. E_com: each side of a paid transmission pays (gCommunicationCost), all at once
+//     4. E_com: each side of a paid transmission pays (gCommunicationCost), all at once;
+//        with gLearningValue = step, each active robot then learns from the tokens it
+//        consumed this step, V_x = its energy change over the whole step
 //     5. lives end again for robots that E_com left with energy <= 0
 //     6. load: every robot without a genome and with a non-empty inbox draws an entry by
 //        roulette wheel, mutates it and starts a new life (active from t + 1)

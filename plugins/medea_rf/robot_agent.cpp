@@ -66,6 +66,7 @@ bool RobotAgent::beginControl(const RobotSensors& sensors, Actuators& out, Robot
   }
   *ctx.status = RobotStatus::Active;
   lifetime_ += 1;
+  energyAtStepStart_ = *ctx.energy;
 
   // inputs, per ray r: [2r] proximity = distance / range (1 when nothing is hit),
   // [2r + 1] the hit token type's multiplier m_x (0 when the ray does not hit a token)
@@ -107,18 +108,34 @@ void RobotAgent::endControl(const float* outputs, Actuators& out, RobotContext& 
 }
 
 void RobotAgent::consume(const Consumption& event, RobotContext& ctx) {
+  const MedeaParams& p = setup_->params;
+  *ctx.energy = capped(p.energy, *ctx.energy);
   if (!active()) return;
-  learning_.consume(event.tokenType, event.value, *ctx.rng);
+  if (p.learningValue == LearningValue::Token) {
+    learning_.consume(event.tokenType, event.value, *ctx.rng);
+    return;
+  }
+  // (met now, so that the draw of il's initial multiplier comes from the controller's stream)
+  learning_.see(event.tokenType, *ctx.rng);
+  consumed_.push_back(event.tokenType);
+}
+
+void RobotAgent::learnFromStep(double energy) {
+  if (!active()) return;
+  const double change = energy - energyAtStepStart_;
+  for (int32_t type : consumed_) learning_.learn(type, change);
+  consumed_.clear();
 }
 
 void RobotAgent::endLife(bool starved) {
   genome_.reset();
   diedStarving_ = starved;
+  consumed_.clear();
 }
 
 void RobotAgent::load(GenomePtr genome, double& energy) {
   if (active()) throw std::logic_error("RobotAgent::load: the robot still holds a genome");
-  if (diedStarving_) energy = setup_->params.startEnergy;
+  if (diedStarving_ || energy <= 0) energy = setup_->params.startEnergy;
   startLife(std::move(genome), energy);
   inbox_.clear();
 }
@@ -129,7 +146,9 @@ void RobotAgent::startLife(GenomePtr genome, double energy) {
   energyAtLoad_ = energy;
   diedStarving_ = false;
   network_.load(std::span<const double>(genome_->genes.data(), setup_->layout.weights));
-  learning_.startLife(setup_->rule, setup_->layout, genome_->genes);
+  consumed_.clear();
+  learning_.startLife(setup_->rule, setup_->layout, genome_->genes, setup_->params.valueMinStart,
+                      setup_->params.valueMaxStart);
 }
 
 }  // namespace swarmsim::medea

@@ -40,8 +40,13 @@ class RobotAgent {
   static void controlPair(RobotAgent& a, const RobotSensors& sensorsA, Actuators& outA,
                           RobotContext& ctxA, RobotAgent& b, const RobotSensors& sensorsB,
                           Actuators& outB, RobotContext& ctxB);
-  // a token was consumed (its value is already in the energy account)
+  // a token was consumed (its value is already in the energy account, which this holds to
+  // gEnergyMax): the learning update, or with gLearningValue = step its type kept for
+  // learnFromStep
   void consume(const Consumption& event, RobotContext& ctx);
+  // gLearningValue = step, at the end of the step (after E_com): the learning update of each
+  // token consumed this step, in order, with V_x = ENERGY minus the energy at the step's start
+  void learnFromStep(double energy);
 
   bool active() const { return genome_ != nullptr; }
   const GenomePtr& genome() const { return genome_; }
@@ -58,7 +63,9 @@ class RobotAgent {
   // end of life: the genome is removed and the robot stops (its inbox stays)
   void endLife(bool starved);
   // a new life with GENOME: lifetime 0, δE 0, learning and context reset, inbox emptied;
-  // ENERGY is refilled to the start energy when the last life ended with energy <= 0
+  // ENERGY is refilled to the start energy when the last life ended with energy <= 0, or
+  // when it is <= 0 now (a life that ended by age, then paid for receptions while waiting):
+  // a life never starts with energy <= 0
   void load(GenomePtr genome, double& energy);
   // the life counter for the next genome id
   uint64_t nextLife() { return ++lives_; }
@@ -79,6 +86,8 @@ class RobotAgent {
   int64_t lifetime_ = 0;
   uint64_t lives_ = 0;
   double energyAtLoad_ = 0;
+  double energyAtStepStart_ = 0;   // before this step's E_step
+  std::vector<int32_t> consumed_;  // gLearningValue = step: the types consumed this step
   bool diedStarving_ = false;
   int networkRays_ = 0;  // the rays the network reads (two inputs each)
 };

@@ -27,6 +27,25 @@ TEST(StepCost, PartialSpeedsUseAbsoluteValues) {
   EXPECT_DOUBLE_EQ(stepCost(kCosts, 0.5, 0, 2, 30), 0.5625);
 }
 
+TEST(StepCost, SignedSpeedsWhenAsked) {
+  EnergyCosts signedCosts;
+  signedCosts.absoluteSpeeds = false;
+  // 0.5 + (-15/30 + 2/2) / 4 = 0.625 (absolute: 0.5 + (0.5 + 1) / 4 = 0.875)
+  EXPECT_DOUBLE_EQ(stepCost(signedCosts, 2, -15, 2, 30), 0.625);
+  EXPECT_DOUBLE_EQ(stepCost(kCosts, 2, -15, 2, 30), 0.875);
+  // backwards and turning right at full speed: 0.5 + (-1 - 1) / 4 = 0
+  EXPECT_DOUBLE_EQ(stepCost(signedCosts, -2, -30, 2, 30), 0.0);
+}
+
+TEST(EnergyCap, HoldsEnergyToTheCapWhenThereIsOne) {
+  EXPECT_DOUBLE_EQ(capped(kCosts, 1e6), 1e6);  // gEnergyMax = 0: no cap
+  EnergyCosts cap;
+  cap.cap = 600;
+  EXPECT_DOUBLE_EQ(capped(cap, 1125), 600);
+  EXPECT_DOUBLE_EQ(capped(cap, 599.5), 599.5);
+  EXPECT_DOUBLE_EQ(capped(cap, -3), -3);
+}
+
 TEST(CommunicationCost, KnownTransmissions) {
   // a robot that receives 2 new genomes and sends to receivers 10 px and 100 px away:
   // 2 * 0.0305 + (0.01379 + 0.000614 * 100) + (0.01379 + 0.000614 * 10000)

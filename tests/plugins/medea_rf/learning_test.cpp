@@ -60,6 +60,28 @@ TEST(Learning, BalancedEnvironmentSteps) {
   EXPECT_EQ(state.total(), 3);
 }
 
+TEST(Learning, TheValueBoundsStartWhereTheyAreSet) {
+  // V_min = -1000 and V_max = 1000 at the start of the life (gLearningValueMinStart and
+  // gLearningValueMaxStart): the first +625 token moves m_0 by (1.02 - 1) * 625 / 2000
+  const EvoIlGenome g(0.1, -0.2, 1.02, 0.3);
+  const LearningRule rule = LearningRule::of(LearningMode::EvoIl, 1.02);
+  LearningState state(2);
+  state.startLife(rule, g.layout, g.genes, -1000, 1000);
+  Rng rng(1);
+  state.consume(0, 625, rng);
+  EXPECT_EQ(state.minValue(), -1000);
+  EXPECT_EQ(state.maxValue(), 1000);
+  EXPECT_NEAR(state.multiplier(0), 0.1 + 0.02 * 625.0 / 2000.0, 1e-12);
+  // a value beyond them widens them: -1400 gives V_min -1400, spread 2400
+  state.consume(1, -1400, rng);
+  EXPECT_EQ(state.minValue(), -1400);
+  EXPECT_NEAR(state.multiplier(1), -0.2 + (1.02 - 0.5) * -1400.0 / 2400.0, 1e-12);
+  // a new life starts them again
+  state.startLife(rule, g.layout, g.genes, -1000, 1000);
+  EXPECT_EQ(state.minValue(), -1000);
+  EXPECT_EQ(state.total(), 0);
+}
+
 TEST(Learning, NegativeSignReversesTheSteps) {
   const EvoIlGenome g(0.0, 0.0, 1.02, -0.01);
   const LearningRule rule = LearningRule::of(LearningMode::EvoIl, 1.02);

@@ -165,6 +165,76 @@ TEST(MedeaPlugin, AnOldRobotKeepsItsEnergyWhenItLoads) {
   EXPECT_EQ(zero.lifetime(), 0);
 }
 
+TEST(MedeaPlugin, ALifeNeverStartsWithEnergyAtOrBelowZero) {
+  // a life that ended by age, its energy then spent on receptions while waiting: the load
+  // refills it as after a death by energy loss
+  TestWorld world(testParams(1), "", "refill");
+  RobotAgent& zero = world.plugin->agent(0);
+  const GenomePtr parent = zero.genome();
+  zero.endLife(false);
+  double energy = -0.0305;
+  zero.load(parent, energy);
+  EXPECT_EQ(energy, kStart);
+  // with energy left, it keeps it
+  zero.endLife(false);
+  energy = 12.5;
+  zero.load(parent, energy);
+  EXPECT_EQ(energy, 12.5);
+}
+
+TEST(MedeaPlugin, TheEnergyCapHoldsTokensBack) {
+  TestWorld world(testParams(1), "gEnergyMax = 800\n", "cap");
+  world.consumeNext(0, 0, 625);
+  world.step();
+  // 500 - E_step + 625 held to 800
+  EXPECT_EQ(world.energy()[0], 800.0);
+  EXPECT_EQ(world.plugin->agent(0).deltaEnergy(world.energy()[0]), 300.0);
+}
+
+// the type-0 multiplier of a lone il robot after it consumed a +625 token in its first step, V_min
+// and V_max starting at -1000 and 1000 (so the step is 0.02 LS V / 2000), with V_x by
+// gLearningValue (VALUE: "token" or "step"); its E_step into PAID
+double multiplierAfterOneToken(const std::string& value, double& paid, double& before) {
+  TestWorld world(testParams(1),
+                  "gLearningMode = il\ngLearningValue = " + value +
+                      "\ngLearningValueMinStart = -1000\ngLearningValueMaxStart = 1000\n",
+                  "value_" + value);
+  world.consumeNext(0, 0, 625);
+  world.step();
+  const LearningState& learning = world.plugin->agent(0).learning();
+  paid = stepCostOf(world.last[0]);
+  // (il: the initial multiplier drawn when the token was met; undo the step to find it)
+  const double v = value == "token" ? 625.0 : 625.0 - paid;
+  before = learning.multiplier(0) - learning.learningSign() * 0.02 * v / 2000.0;
+  EXPECT_NEAR(learning.lastValue(0), v, 1e-9);
+  EXPECT_EQ(learning.maxValue(), 1000.0);
+  return learning.multiplier(0);
+}
+
+TEST(MedeaPlugin, LearningValueIsTheTokenOrTheWholeStep) {
+  double paidToken = 0, paidStep = 0, beforeToken = 0, beforeStep = 0;
+  const double token = multiplierAfterOneToken("token", paidToken, beforeToken);
+  const double step = multiplierAfterOneToken("step", paidStep, beforeStep);
+  // the same robot, stream and first step either way: the same initial multiplier, and the
+  // step's V_x is 625 minus that step's E_step (no neighbours: no E_com)
+  EXPECT_EQ(paidToken, paidStep);
+  EXPECT_NEAR(beforeToken, beforeStep, 1e-12);
+  EXPECT_GT(paidStep, 0.5);
+  EXPECT_NE(token, step);
+  EXPECT_NEAR(std::fabs(token - step), 0.02 * paidStep / 2000.0, 1e-12);
+}
+
+TEST(MedeaParams, RejectsACapBelowTheStartEnergyAndCrossedValueBounds) {
+  MedeaParams p;
+  p.energy.cap = 400;
+  EXPECT_THROW(p.check(), ConfigError);
+  p.energy.cap = 500;
+  EXPECT_NO_THROW(p.check());
+  p.valueMinStart = 1;
+  p.valueMaxStart = 0;
+  EXPECT_THROW(p.check(), ConfigError);
+}
+
 std::string readFile(const std::filesystem::path& path) {
   std::ifstream in(path);
   std::stringstream text;

@@ -99,8 +99,23 @@ class TestWorld : public WorldView {
         plugin->controlRange(b, e, sensors.data() + b, last.data() + b, contexts.data() + b);
       }
     }
+    // the consume phase: each token given to consumeNext credited, then told to the robot's
+    // controller and to the plugin
+    for (const Consumption& c : consumptions_) {
+      const size_t r = static_cast<size_t>(c.robot);
+      energy_[r] += c.value;
+      Consumption event = c;
+      event.iteration = iteration_;
+      controllers[r]->onConsume(event, contexts[r]);
+      plugin->onConsume(event);
+    }
+    consumptions_.clear();
     plugin->onStep(*this);
     ++iteration_;
+  }
+  // ROBOT consumes a token of TYPE and VALUE in the next step
+  void consumeNext(int robot, int type, double value) {
+    consumptions_.push_back(Consumption{robot, type, 0, value, 0});
   }
   // what every robot's rays see from now on
   void see(const std::vector<RayHit>& hits) {
@@ -154,6 +169,7 @@ class TestWorld : public WorldView {
   std::vector<RobotStatus> status_;
   std::vector<RayHit> rays_;
   std::vector<std::vector<RayHit>> each_;
+  std::vector<Consumption> consumptions_;
   int64_t iteration_ = 0;
 };
 
