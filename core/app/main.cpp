@@ -81,8 +81,19 @@ int main(int argc, char** argv) {
       ("print-config", "print the resolved configuration (defaults included) and exit");
   po::variables_map vm;
   try {
-    po::store(po::command_line_parser(argc, argv).options(options).run(), vm);
+    // (no positional arguments: a stray word is an error, not silently dropped)
+    std::vector<std::string> stray;
+    po::options_description parsed;
+    parsed.add(options).add_options()("stray", po::value(&stray));
+    po::positional_options_description rest;
+    rest.add("stray", -1);
+    po::store(po::command_line_parser(argc, argv).options(parsed).positional(rest).run(), vm);
     po::notify(vm);
+    if (!stray.empty()) {
+      std::cerr << "swarmsim: unexpected argument '" << stray.front()
+                << "' (options start with - or --; see swarmsim --help)\n";
+      return 2;
+    }
   } catch (const po::error& err) {
     std::cerr << "swarmsim: " << err.what() << " (see swarmsim --help)\n";
     return 2;

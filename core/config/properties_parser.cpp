@@ -45,6 +45,16 @@ class PropertiesReader {
   void readFile(const fs::path& file, const SourceLocation* from) {
     const std::string name = file.string();
     checkNoCycle(file, name, from);
+    // (a file reached twice without a cycle, say two files importing one base: its keys would
+    // be given twice, each "first" at itself; said here as what it is)
+    const auto [first, isNew] =
+        readAt_.emplace(identity(file), from ? from->str() : std::string("the command line"));
+    if (!isNew) {
+      throw ConfigError((from ? from->str() + ": " : std::string()) + "'" + name +
+                        "' is imported a second time (first by " + first->second +
+                        "); a file may be read once");
+    }
+    result.files.push_back(name);
     std::ifstream in(file, std::ios::binary);
     if (!in || fs::is_directory(file)) {
       if (from) {
@@ -145,6 +155,7 @@ class PropertiesReader {
   }
 
   std::map<std::string, size_t> firstIndex_;  // key -> its entry
+  std::map<fs::path, std::string> readAt_;    // file read -> where it was imported
   std::vector<std::string> chainNames_;       // the files being read, outermost first
   std::vector<fs::path> chainIds_;            // the same, as canonical paths
 };
@@ -184,6 +195,7 @@ void applyOverrides(RawProperties& raw, const std::vector<std::string>& override
     bool replaced = false;
     for (RawEntry& entry : raw.entries) {
       if (entry.key != key) continue;
+      if (entry.where.line > 0) raw.overridden.push_back(entry);  // (a file's, not a --set's)
       entry.value = value;
       entry.where = commandLine;
       replaced = true;

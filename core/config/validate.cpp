@@ -148,6 +148,16 @@ Config validate(const Schema& schema, const RawProperties& raw) {
     config.items.emplace(
         entry.key, Config::Item{decl->type, toValue(*decl, entry.value, entry.where), entry.where});
   }
+  // a value a --set replaced must have been good too: a file is valid on its own
+  for (const RawEntry& entry : raw.overridden) {
+    const KeyDecl* decl = schema.find(entry.key);
+    if (!decl) throw ConfigError(unknownKeyMessage(schema, entry));
+    const std::string problem = checkValue(*decl, entry.value);
+    if (!problem.empty()) {
+      throw ConfigError(entry.where.str() + ": key '" + entry.key + "': " + problem +
+                        " (even where --set replaces it)");
+    }
+  }
   // keys not given take their default; a required key must have been given
   for (const KeyDecl& decl : schema.keys()) {
     if (config.items.count(decl.name) != 0) continue;

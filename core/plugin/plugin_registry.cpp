@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <set>
 #include <sstream>
@@ -109,6 +110,15 @@ std::string PluginRegistry::namesFound() const {
 }
 
 PluginInfo PluginRegistry::load(const std::string& name, const std::string& where) const {
+  // a name, not a path: it only ever picks NAME.so in a folder of the plugin path
+  const bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-';
+  });
+  if (!plain) {
+    throw ConfigError(
+        where + ": value '" + name +
+        "' is not a plugin name (letters, digits, '_' and '-'; found: " + namesFound() + ")");
+  }
   for (const auto& folder : folders_) {
     const fs::path file = folder / (name + ".so");
     std::error_code ec;

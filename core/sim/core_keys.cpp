@@ -36,7 +36,7 @@ std::vector<KeyDecl> coreKeys() {
       pathKey("gEnvironmentImageFilename", std::nullopt,
               "PNG of walls and obstacles: every non-white pixel is a wall"),
       pathKey("gBackgroundImageFilename", "",
-              "optional PNG drawn under everything in snapshots (\"\" = plain white)"),
+              "optional PNG drawn under everything in snapshots (no value: plain white)"),
       // the robots
       intKey("gInitialNumberOfRobots", 100, 1, 100000, "robots in the arena"),
       realKey("gRobotDiameter", 32, 1, 512, "robot body diameter in px"),

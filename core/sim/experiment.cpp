@@ -45,9 +45,9 @@ auto withImage(const Experiment& e, const std::string& key, F&& f) {
 }
 
 // --out, checked before anything is written: an existing one must be an empty directory (or
-// --force, which never wipes the folder we stand in or the experiment's own files); a new one
-// must be creatable: its nearest existing ancestor is a writable directory
-void checkOutDir(const fs::path& dir, bool force, const fs::path& properties) {
+// --force, which never wipes the folder we stand in or any file the run reads, INPUTS); a new
+// one must be creatable: its nearest existing ancestor is a writable directory
+void checkOutDir(const fs::path& dir, bool force, const std::vector<fs::path>& inputs) {
   std::error_code ec;
   if (fs::exists(dir, ec)) {
     if (!fs::is_directory(dir, ec)) {
@@ -70,16 +70,26 @@ void checkOutDir(const fs::path& dir, bool force, const fs::path& properties) {
                       " is not writable");
   }
   if (force && fs::exists(absolute, ec)) {
-    const fs::path cwd = fs::current_path();
-    const fs::path props = fs::absolute(properties).lexically_normal();
+    // (compared as real paths, so that a link or a '..' cannot hide a file inside)
+    const auto real = [](const fs::path& p) {
+      std::error_code error;
+      const fs::path canonical = fs::weakly_canonical(fs::absolute(p), error);
+      return error ? fs::absolute(p).lexically_normal() : canonical;
+    };
+    const fs::path folder = real(absolute);
     const auto inside = [&](const fs::path& p) {
-      const auto rel = p.lexically_relative(absolute);
+      const auto rel = real(p).lexically_relative(folder);
       return !rel.empty() && *rel.begin() != "..";
     };
-    if (inside(cwd) || inside(props)) {
+    if (inside(fs::current_path())) {
       throw ConfigError(dir.string() +
-                        ": --force refuses to empty a folder holding the current directory or "
-                        "the experiment file");
+                        ": --force refuses to empty a folder holding the current directory");
+    }
+    for (const fs::path& input : inputs) {
+      if (inside(input)) {
+        throw ConfigError(dir.string() + ": --force refuses to empty a folder holding " +
+                          input.string() + ", which this run reads");
+      }
     }
   }
 }
@@ -113,6 +123,11 @@ Experiment loadExperiment(const fs::path& file, const std::vector<std::string>& 
   e.schema.add(e.plugin.descriptor->keys());
   e.config = validate(e.schema, raw);
   e.params = worldParamsFrom(e.config);
+  for (const std::string& read : raw.files) e.inputs.emplace_back(read);
+  for (const char* image : {"gEnvironmentImageFilename", "gBackgroundImageFilename"}) {
+    if (!e.config.getPath(image).empty()) e.inputs.push_back(e.config.getPath(image));
+  }
+  e.inputs.push_back(e.plugin.file);
   return e;
 }
 
@@ -148,7 +163,7 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     }
     outDir = request.outDir.empty() ? defaultRunDir(e->plugin.name, e->params.seed)
                                     : request.outDir;
-    checkOutDir(outDir, request.force, request.properties);
+    checkOutDir(outDir, request.force, e->inputs);
   } catch (const ConfigError& err) {
     std::cerr << "swarmsim: " << err.what() << "\n";
     return 2;

@@ -21,6 +21,8 @@ struct Experiment {
   WorldParams params;
   PluginInfo plugin;
   bool seedDrawn = false;  // gRandomSeed was -1: a seed was drawn and recorded
+  // every file the run reads: the properties and their imports, the images, the plugin
+  std::vector<std::filesystem::path> inputs;
 };
 
 // reads FILE, applies OVERRIDES (KEY=VALUE), loads the plugin named by gController and

@@ -88,12 +88,14 @@ struct RawEntry {
 // the result of reading a file and its imports: every entry, with where it came from.
 struct RawProperties {
   std::vector<RawEntry> entries;
+  std::vector<RawEntry> overridden;  // file entries a --set replaced: still checked
+  std::vector<std::string> files;    // every file read, the top-level one first
   std::string file;  // the top-level file name, for messages about keys it lacks ("" if none)
   const RawEntry* find(std::string_view key) const;
 };
 
-// reads FILE and its import(...)s. Syntax errors, import cycles, missing files and keys given
-// twice (in one file or across imports) throw ConfigError.
+// reads FILE and its import(...)s. Syntax errors, import cycles, a file imported twice,
+// missing files and keys given twice (in one file or across imports) throw ConfigError.
 RawProperties parsePropertiesFile(const std::filesystem::path& file);
 RawProperties parsePropertiesText(std::string_view text, const std::string& fileName,
                                   const std::filesystem::path& baseDir);

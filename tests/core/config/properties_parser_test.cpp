@@ -167,12 +167,30 @@ TEST(PropertiesFile, DuplicateAcrossImportNamesBothPlaces) {
                          dir.name("base.properties") + ":3); use --set to override");
 }
 
-TEST(PropertiesFile, SameFileImportedTwiceGivesDuplicateKeys) {
+TEST(PropertiesFile, SameFileImportedTwiceIsNamedAsSuch) {
   TempDir dir;
   dir.write("common.properties", "gC = 1\n");
   dir.write("top.properties", "import(common.properties)\nimport(common.properties)\n");
-  EXPECT_CONTAINS(configErrorOf([&] { parsePropertiesFile(dir.path() / "top.properties"); }),
-                  "key 'gC' given twice");
+  EXPECT_EQ(configErrorOf([&] { parsePropertiesFile(dir.path() / "top.properties"); }),
+            dir.name("top.properties") + ":2: '" + dir.name("common.properties") +
+                "' is imported a second time (first by " + dir.name("top.properties") +
+                ":1); a file may be read once");
+  // also through two files importing one base
+  dir.write("a.properties", "import(common.properties)\n");
+  dir.write("b.properties", "import(common.properties)\n");
+  dir.write("both.properties", "import(a.properties)\nimport(b.properties)\n");
+  EXPECT_CONTAINS(configErrorOf([&] { parsePropertiesFile(dir.path() / "both.properties"); }),
+                  "' is imported a second time (first by " + dir.name("a.properties") + ":1)");
+}
+
+TEST(PropertiesFile, ListsEveryFileRead) {
+  TempDir dir;
+  dir.write("base.properties", "gA = 1\n");
+  dir.write("top.properties", "import(base.properties)\ngB = 2\n");
+  const RawProperties raw = parsePropertiesFile(dir.path() / "top.properties");
+  ASSERT_EQ(raw.files.size(), 2u);
+  EXPECT_EQ(raw.files[0], dir.name("top.properties"));
+  EXPECT_EQ(raw.files[1], dir.name("base.properties"));
 }
 
 TEST(Overrides, ReplaceOrAdd) {

@@ -116,6 +116,17 @@ TEST(Validate, EmptyValueOnlyForStrings) {
   EXPECT_EQ(validate(testSchema(), fromText("gName =")).getString("gName"), "");
 }
 
+TEST(Validate, AFileValueIsCheckedEvenWhereSetReplacesIt) {
+  RawProperties raw = fromText("gMaxIt = 1.5\n");
+  applyOverrides(raw, {"gMaxIt=7"});
+  EXPECT_EQ(configErrorOf([&] { validate(testSchema(), raw); }),
+            "config/x.properties:1: key 'gMaxIt': value '1.5' is not an integer (even where --set "
+            "replaces it)");
+  RawProperties good = fromText("gMaxIt = 5\n");
+  applyOverrides(good, {"gMaxIt=7"});
+  EXPECT_EQ(validate(testSchema(), good).getInt("gMaxIt"), 7);
+}
+
 TEST(Validate, OverridesReportTheCommandLine) {
   RawProperties raw = fromText("gMaxIt = 5\n");
   applyOverrides(raw, {"gMaxIt=abc"});
