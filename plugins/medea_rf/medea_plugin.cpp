@@ -187,7 +187,7 @@ SwarmSample MedeaPlugin::sample(WorldView& world) const {
   const double* energy = world.energy();
   SwarmSample s;
   // sums over the robots holding a genome
-  double energySum = 0, rateSum = 0, signSum = 0;
+  double energySum = 0, rateSum = 0, signSum = 0, signGeneSum = 0;
   std::vector<double> multiplierSum(static_cast<size_t>(layout.tokenTypes), 0.0);
   for (size_t robot = 0; robot < agents_.size(); ++robot) {
     const RobotAgent& a = agents_[robot];
@@ -201,7 +201,10 @@ SwarmSample MedeaPlugin::sample(WorldView& world) const {
       }
     }
     if (layout.hasLearningRate) rateSum += genes[layout.learningRateIndex];
-    if (layout.hasLearningSign) signSum += genes[layout.learningSignIndex] < 0 ? -1.0 : 1.0;
+    if (layout.hasLearningSign) {
+      signSum += genes[layout.learningSignIndex] < 0 ? -1.0 : 1.0;
+      signGeneSum += genes[layout.learningSignIndex];
+    }
   }
   // means; empty when no robot is active or the variant lacks the gene
   s.meanMultiplier.assign(multiplierSum.size(), std::nullopt);
@@ -212,7 +215,10 @@ SwarmSample MedeaPlugin::sample(WorldView& world) const {
     for (size_t t = 0; t < multiplierSum.size(); ++t) s.meanMultiplier[t] = multiplierSum[t] / n;
   }
   if (layout.hasLearningRate) s.meanLearningRate = rateSum / n;
-  if (layout.hasLearningSign) s.meanLearningSign = signSum / n;
+  if (layout.hasLearningSign) {
+    s.meanLearningSign = signSum / n;
+    s.meanLearningSignGene = signGeneSum / n;
+  }
   return s;
 }
 

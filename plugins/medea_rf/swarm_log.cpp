@@ -26,6 +26,7 @@ std::vector<std::string> epochHeader(int tokenTypes) {
   }
   header.push_back("mean_learning_rate");
   header.push_back("mean_learning_sign");
+  header.push_back("mean_learning_sign_gene");
   return header;
 }
 
@@ -93,6 +94,7 @@ void SwarmLog::endEpoch(int64_t epoch, int64_t last, const SwarmSample& sample) 
   }
   row.push_back(cell(sample.meanLearningRate));
   row.push_back(cell(sample.meanLearningSign));
+  row.push_back(cell(sample.meanLearningSignGene));
   epochs_.addRow(row);
   epochs_.flush();
   writeSeasons(last);

@@ -22,6 +22,7 @@ struct SwarmSample {
   std::vector<std::optional<double>> meanMultiplier;  // per type: the m_x genes (evo, evo_il)
   std::optional<double> meanLearningRate;             // the LR gene (evo_il)
   std::optional<double> meanLearningSign;             // sign of the LS gene (il, evo_il)
+  std::optional<double> meanLearningSignGene;         // the LS gene itself (il, evo_il)
 };
 
 struct LogSetup {

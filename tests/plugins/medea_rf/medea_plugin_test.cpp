@@ -7,6 +7,8 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "energy.h"
 #include "medea_test_world.h"
@@ -242,6 +244,34 @@ std::string readFile(const std::filesystem::path& path) {
   return text.str();
 }
 
+TEST(MedeaPlugin, EpochRowsHoldTheMeansOfTheLearningGenes) {
+  // evo_il: the last three columns are the means of LR, of the LS sign and of the LS gene
+  TestWorld world(testParams(3), "gLearningMode = evo_il\n", "gene_means");
+  for (int r = 0; r < 3; ++r) world.place(r, 100.0f + 300.0f * static_cast<float>(r), 500);
+  for (int t = 0; t < 10; ++t) world.step();
+  world.plugin->onEpoch(world, 1);
+  double rate = 0, sign = 0, gene = 0;
+  const GenomeLayout& layout = world.plugin->setup().layout;
+  for (int r = 0; r < 3; ++r) {
+    const std::vector<double>& genes = world.plugin->agent(r).genome()->genes;
+    rate += genes[layout.learningRateIndex] / 3;
+    sign += (genes[layout.learningSignIndex] < 0 ? -1.0 : 1.0) / 3;
+    gene += genes[layout.learningSignIndex] / 3;
+  }
+  std::istringstream lines(readFile(world.testOutput().dir() / "epochs.csv"));
+  std::string header, row;
+  std::getline(lines, header);
+  std::getline(lines, row);
+  std::vector<std::string> cells;
+  std::stringstream cellsOf(row);
+  for (std::string cell; std::getline(cellsOf, cell, ',');) cells.push_back(cell);
+  ASSERT_GE(cells.size(), 3u);
+  EXPECT_NEAR(std::stod(cells[cells.size() - 3]), rate, 1e-12);
+  EXPECT_NEAR(std::stod(cells[cells.size() - 2]), sign, 1e-12);
+  EXPECT_NEAR(std::stod(cells[cells.size() - 1]), gene, 1e-12);
+  EXPECT_NE(sign, gene);
+}
+
 TEST(MedeaPlugin, EpochRowsCountTokensLivesAndLoads) {
   TestWorld world(testParams(2), "gLearningMode = evo\n", "epochs");
   world.place(0, 100, 100);
@@ -268,7 +298,8 @@ TEST(MedeaPlugin, EpochRowsCountTokensLivesAndLoads) {
             "iteration,epoch,season,positive_type,positive_tokens,negative_tokens,"
             "total_token_ratio,active_robots,mean_energy,mean_delta_e,lives_ended_energy,"
             "lives_ended_age,genomes_loaded,mean_initial_multiplier_0,"
-            "mean_initial_multiplier_1,mean_learning_rate,mean_learning_sign");
+            "mean_initial_multiplier_1,mean_learning_rate,mean_learning_sign,"
+            "mean_learning_sign_gene");
   EXPECT_EQ(first.rfind("10,1,0,0,0,0,,2,", 0), 0u) << first;
   // epoch 2: 2 positive, 1 negative, ratio 2/3, one robot active, one life ended by energy
   EXPECT_EQ(second.rfind("20,2,0,0,2,1,0.6666666666666666,1,", 0), 0u) << second;
