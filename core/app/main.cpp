@@ -2,7 +2,7 @@
 //
 //   swarmsim -l FILE.properties [--set KEY=VALUE]... [--seed N] [--iterations N] [--out DIR]
 //            [--force] [--log-level LEVEL] [--quiet]
-//   swarmsim --help | --version | --list-plugins | --query PLUGIN
+//   swarmsim --help | --version | --list-plugins | --query PLUGIN | --core-keys
 //   swarmsim -l FILE.properties --print-config
 //
 // Exit codes: 0 success, 2 bad usage or bad input (one line on stderr, nothing written),

@@ -2,7 +2,10 @@
 
 #include <SDL.h>
 #include <SDL_image.h>
+#include <fcntl.h>
 #include <unistd.h>
+
+#include <cstdlib>
 
 #include <cmath>
 #include <numbers>
@@ -70,6 +73,10 @@ void SnapshotRenderer::SurfaceDeleter::operator()(SDL_Surface* surface) const {
 
 SnapshotRenderer::SnapshotRenderer(const Arena& arena, const std::filesystem::path& backgroundImage)
     : width_(arena.width()), height_(arena.height()) {
+  // headless: everything is drawn on software surfaces, which need no video subsystem and no
+  // display; should anything in SDL start video, it gets the dummy driver unless the user
+  // chose one
+  ::setenv("SDL_VIDEODRIVER", "dummy", 0);
   base_.reset(newSurface(width_, height_));
   image_.reset(newSurface(width_, height_));
   SDL_FillRect(base_.get(), nullptr, kBackgroundColour);
@@ -180,6 +187,12 @@ void SnapshotRenderer::savePng(const std::filesystem::path& path) const {
     std::error_code ignored;
     std::filesystem::remove(temp, ignored);
     throw std::runtime_error(path.string() + ": cannot write PNG: " + SDL_GetError());
+  }
+  // (on disk before the rename makes it visible, as writeFileAtomic does)
+  const int fd = ::open(temp.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
   }
   std::error_code error;
   std::filesystem::rename(temp, path, error);

@@ -94,7 +94,8 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
     }
     laneWalk(lanes, stream, n, range, hits);
     // the walls up to each ray's nearest disc, and the readings (the rays the gate does not
-    // clear in an arena without wall boxes are marched here)
+    // clear in an arena without wall boxes go through castWalls here: its wall index, or the
+    // march)
     RayHit* readings = out + first;
     const int marched =
         laneFinish(walls, ox, oy, dx, dy, hits, scene.tokenType, n, readings, march);

@@ -1,5 +1,5 @@
 // ray_caster.cpp — the fast ray caster: grid walks for circles, then the walls up to the hit
-// (wall boxes, or the march of wall_march.cpp).
+// (wall boxes, a WallIndex of them, or the march of wall_march.cpp).
 #include "sense/ray_caster.h"
 
 #include "sense/nearest_hit.h"

@@ -1,9 +1,11 @@
-// grid.h — a uniform grid over circle centres, for neighbour, overlap and ray queries.
+// grid.h — a uniform grid over circle centres: the overlaps of a large swarm's moves (over
+// kPairwiseRobots) and the placement of robots. (Rays and tokens use RayGrid, neighbour queries
+// Simulation's own cells.)
 //
 // Each item is binned by its centre only; a query for "circles of radius R touching a region"
-// widens the region by R. Items can be inserted and removed one at a time (tokens change a few
-// per step) or the whole grid rebuilt (robots move every step). Within a cell items are kept in
-// no particular order: every query that must be deterministic breaks ties by item index.
+// widens the region by R. Items can be inserted and removed one at a time (a robot going back
+// to where it was) or the whole grid rebuilt (robots move every step). Within a cell items are kept
+// in no particular order: every query that must be deterministic breaks ties by item index.
 #pragma once
 
 #include <algorithm>

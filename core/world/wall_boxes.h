@@ -5,14 +5,15 @@
 // the rows below), and the outside of the image into up to four more (none on a side whose edge
 // is all wall). A ray's first wall is then the
 // nearest box it enters: per box the slab test, with each face crossing computed from the origin
-// exactly as the pixel march computes it ((edge - origin) / direction in float), so the distance
-// is the march's own. The two differ only where a ray passes exactly through a box's corner
-// (a tie of two float crossings): the march counts the touch when it steps across x first, the
-// boxes never. The distance field at a half-pixel lattice point (what Arena::clearance reads)
-// is the lattice's own: the distance to the nearest box from the same whole squared distance in
-// lattice units, so the same float, without reading the large lattice. The study's
-// walled square is four boxes (its edges are wall); an arena that needs more than kMaxBoxes has
-// none, and its rays march and its clearances read the lattice.
+// exactly as the pixel march computes it ((edge - origin) times the direction's inverse in
+// float, crossing()), so the distance is the march's own. The two differ only where a ray passes
+// exactly through a box's corner (a tie of two float crossings): the march counts the touch when it
+// steps across x first, the boxes never. The distance field at a half-pixel lattice point (what
+// Arena::clearance reads) is the lattice's own: the distance to the nearest box from the same whole
+// squared distance in lattice units, so the same float, without reading the large lattice. The
+// study's walled square is four boxes (its edges are wall); an arena that needs more than kMaxBoxes
+// has none here: its rays go through a WallIndex of the same boxes (wall_index.h) and its
+// clearances read the lattice.
 #pragma once
 
 #include <cstddef>
