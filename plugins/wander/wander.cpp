@@ -80,6 +80,14 @@ struct RayGeometry {
   float frontness;  // how far ahead the ray looks: 0.5 (1 + cos), 1 straight ahead, 0 backwards
 };
 
+#if defined(__SSE2__)
+// a ray's constants as vectors of four, for fourWanderSteps: lateral origin, sine, frontness,
+// and whether it looks ahead (cos > 0.5: all bits set)
+struct RayVectors {
+  __m128 lateral, sinAngle, frontness, looksAhead;
+};
+#endif
+
 struct WanderSettings {
   float maxTranslation = 0;
   float maxRotationDeg = 0;
@@ -87,6 +95,9 @@ struct WanderSettings {
   float turnGain = 0;
   float noiseDeg = 0;
   std::vector<RayGeometry> rays;
+#if defined(__SSE2__)
+  std::vector<RayVectors> rayVectors;  // the same rays
+#endif
 };
 
 // the plain rule for one robot with habit PREFERREDTURN (its side when both push alike)
@@ -163,14 +174,13 @@ void fourWanderSteps(const WanderSettings& s, const float* preferredTurn,
     const __m128 nearness =
         _mm_min_ps(_mm_max_ps(_mm_sub_ps(one, _mm_div_ps(distance, range)), zero), one);
     const __m128 closeness = _mm_and_ps(obstacle, _mm_mul_ps(nearness, nearness));
-    const RayGeometry& ray = s.rays[k];
-    const __m128 push = _mm_mul_ps(closeness, _mm_set1_ps(ray.frontness));
-    const __m128 hitLateral =
-        _mm_add_ps(_mm_set1_ps(ray.lateral), _mm_mul_ps(distance, _mm_set1_ps(ray.sinAngle)));
+    const RayVectors& ray = s.rayVectors[static_cast<size_t>(k)];
+    const __m128 push = _mm_mul_ps(closeness, ray.frontness);
+    const __m128 hitLateral = _mm_add_ps(ray.lateral, _mm_mul_ps(distance, ray.sinAngle));
     pushLeft = _mm_add_ps(pushLeft, _mm_and_ps(_mm_cmpgt_ps(hitLateral, zero), push));
     pushRight = _mm_add_ps(pushRight, _mm_and_ps(_mm_cmplt_ps(hitLateral, zero), push));
     // (a ray not looking ahead offers +0, which leaves the maximum as it is)
-    if (ray.cosAngle > 0.5f) ahead = _mm_max_ps(ahead, closeness);
+    ahead = _mm_max_ps(ahead, _mm_and_ps(ray.looksAhead, closeness));
   }
 
   // the escape, the turn and the speeds, as wanderStep's selects
@@ -229,6 +239,12 @@ class WanderPlugin : public Plugin {
       const float cosAngle = std::cos(angle);
       settings->rays.push_back(
           {spec.forward, spec.lateral, cosAngle, std::sin(angle), 0.5f * (1.0f + cosAngle)});
+#if defined(__SSE2__)
+      const RayGeometry& ray = settings->rays.back();
+      settings->rayVectors.push_back(
+          {_mm_set1_ps(ray.lateral), _mm_set1_ps(ray.sinAngle), _mm_set1_ps(ray.frontness),
+           _mm_castsi128_ps(_mm_set1_epi32(ray.cosAngle > 0.5f ? -1 : 0))});
+#endif
     }
     settings_ = std::move(settings);
 
