@@ -111,6 +111,25 @@ class CampaignTest(unittest.TestCase):
         self.assertEqual(campaign.levels("environment"), ["scarce", "balanced", "abundant", "rich"])
         self.assertEqual(campaign.levels("season_length"), [0, 100, 5000, 15000])
 
+    def test_a_campaign_json_is_the_design(self):
+        # the levels and the missing experiments are those of the campaign that was run
+        write_campaign(self.root, {"scarce-s0-il": [(1, 0.7)], "scarce-s0-evo": [(1, 0.6)]})
+        (self.root / "campaign.json").write_text(json.dumps({"experiments": [
+            {"name": "scarce-s0-il"}, {"name": "scarce-s0-evo"}, {"name": "scarce-s5000-evo"}]}))
+        campaign = load_campaign(self.root)
+        self.assertEqual(campaign.levels("environment"), ["scarce"])
+        self.assertEqual(campaign.levels("season_length"), [0, 5000])
+        self.assertEqual(campaign.levels("variant"), ["il", "evo"])
+        self.assertEqual(campaign.planned, ["scarce-s0-il", "scarce-s0-evo", "scarce-s5000-evo"])
+
+    def test_the_end_window_is_the_runs_own(self):
+        write_campaign(self.root, {"scarce-s0-il": [(1, 0.7), (2, 0.6)]})
+        for seed in (1, 2):
+            config = self.root / "scarce-s0-il" / f"seed-{seed}" / "config.properties"
+            text = config.read_text() if config.exists() else ""
+            config.write_text(text + "gEndWindow = 1000\n")
+        self.assertEqual(load_campaign(self.root).end_window_text(), "the final 1,000 iterations")
+
     def test_skipped_output_folder_is_not_read(self):
         write_campaign(self.root, {"balanced-s0-evo": [(1, 0.7)]})
         write_run(self.root / "analysis" / "seed-1", seed=1)
@@ -169,6 +188,13 @@ class BadInputTest(unittest.TestCase):
     def test_empty_csv(self):
         (self.run_dir / "epochs.csv").write_text("")
         self.assert_input_error("epochs.csv: empty file")
+
+    def test_a_number_that_is_not_finite_in_run_json(self):
+        path = self.run_dir / "run.json"
+        document = json.loads(path.read_text())
+        document["results"]["end_total_token_ratio"] = float("nan")
+        path.write_text(json.dumps(document))
+        self.assert_input_error("results.end_total_token_ratio is nan, expected a finite number")
 
     def test_malformed_run_json(self):
         (self.run_dir / "run.json").write_text('{"status": "complete",')

@@ -1,6 +1,7 @@
 """Failed runs and status counts on a tiny real campaign: a run swarmsim refuses
 (exit 2) is reported with its log path and does not stop the others; status
-counts done/failed/to do; campaign.json records the resolved spec."""
+counts done/failed/to do; campaign.json records the resolved spec. A bad key or
+value is refused before anything is written."""
 
 import json
 import re
@@ -13,9 +14,10 @@ ITERATIONS = 200
 SMALL_SWARM = {"gInitialNumberOfRobots": "20"}
 
 
-def wander_copy(speed: str = "1.0") -> str:
-    """config/wander.properties with its data paths made absolute and the given speed."""
-    data_dir = WANDER_PROPERTIES.parent.parent / "data"
+def wander_copy(speed: str = "1.0", data_dir=None) -> str:
+    """config/wander.properties with its data paths made absolute (into DATA_DIR, by default
+    the project's data/) and the given speed."""
+    data_dir = data_dir or WANDER_PROPERTIES.parent.parent / "data"
     text = WANDER_PROPERTIES.read_text().replace("../data/", f"{data_dir}/")
     assert "gWanderSpeed = 1.0" in text
     return text.replace("gWanderSpeed = 1.0", f"gWanderSpeed = {speed}")
@@ -24,9 +26,10 @@ def wander_copy(speed: str = "1.0") -> str:
 class FailedRunTest(CampaignTestCase):
     def setUp(self):
         super().setUp()
-        # an experiment swarmsim must refuse: the wander setup with a speed that is no number
+        # an experiment whose runs swarmsim refuses when they start (its arena image is not
+        # there; the campaign's check of every key and value before it starts passes it)
         self.broken = self.folder / "broken.properties"
-        self.broken.write_text(wander_copy(speed="fast"))
+        self.broken.write_text(wander_copy(data_dir=self.folder / "no-data"))
         self.spec = write_spec(self.folder, [WANDER_PROPERTIES, self.broken], [1, 2], ITERATIONS,
                                SMALL_SWARM)
         self.campaign_dir = self.folder / "campaign"
@@ -45,7 +48,7 @@ class FailedRunTest(CampaignTestCase):
             log = match.group(1)
             self.assertTrue(log.endswith(("log.txt", ".output.txt")), log)
             with open(log) as log_file:
-                self.assertIn("gWanderSpeed", log_file.read())
+                self.assertIn("gEnvironmentImageFilename", log_file.read())
 
         # status: counts and the failed runs with their logs
         status = campaign("status", self.spec)
@@ -75,6 +78,16 @@ class FailedRunTest(CampaignTestCase):
         refused = campaign("run", self.spec)
         self.assertEqual(refused.returncode, 2)
         self.assertIn("experiment broken: properties file changed", refused.stderr)
+
+    # a key or value swarmsim would refuse is one error before anything is written
+    def test_bad_value_is_refused_before_any_run(self):
+        self.broken.write_text(wander_copy(speed="fast"))
+        result = campaign("run", self.spec, "--jobs", "2")
+        self.assertEqual(result.returncode, 2, result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        self.assertIn("campaign: experiment broken: swarmsim: ", result.stderr)
+        self.assertIn("key 'gWanderSpeed': value 'fast' is not a finite real number", result.stderr)
+        self.assertFalse(self.campaign_dir.exists())
 
     # the manifest lists the resolved spec and every run dir
     def test_manifest(self):

@@ -91,9 +91,11 @@ class JobScriptTest(CampaignTestCase):
         self.assertEqual(unknown.returncode, 2)
         self.assertIn("task 5 is not in", unknown.stderr)
 
-    # a task whose swarmsim fails (a bad override: exit 2) leaves the failure note status reads
+    # a task whose swarmsim fails (an arena image that is not there: exit 2) leaves the failure
+    # note status reads
     def test_failed_task(self):
-        spec_path = write_spec(self.folder, [WANDER_PROPERTIES], [1, 2], 100, {"gWanderSpeed": "fast"})
+        spec_path = write_spec(self.folder, [WANDER_PROPERTIES], [1, 2], 100,
+                               {"gEnvironmentImageFilename": str(self.folder / "no-arena.png")})
         result = campaign("run", spec_path, "--backend", "slurm", "--dry-run")
         self.assertEqual(result.returncode, 0, result.stderr)
         [script] = (self.folder / "campaign" / "slurm").glob("*/job.sh")
@@ -106,7 +108,7 @@ class JobScriptTest(CampaignTestCase):
         [failed] = status["failed_runs"]
         self.assertEqual((failed["seed"], failed["reason"]), (2, "swarmsim exited with code 2 (Slurm job 77)"))
         with open(failed["log"]) as log:
-            self.assertIn("gWanderSpeed", log.read())
+            self.assertIn("gEnvironmentImageFilename", log.read())
 
     # with Slurm jobs on record and no Slurm to ask, nothing runs: they might still be running
     def test_unreachable_slurm_blocks_runs(self):

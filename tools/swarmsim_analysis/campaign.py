@@ -5,6 +5,7 @@ run is kept in the list with the reason it is excluded, so the report can name i
 """
 
 from dataclasses import dataclass, field
+import json
 from pathlib import Path
 import re
 
@@ -52,6 +53,9 @@ class Campaign:
     path: Path
     runs: list[Run]
     notes: list[str]
+    # the experiments the campaign was run with (its campaign.json), None without one: the
+    # design is then the study's (SPEC 8) plus what the folder holds
+    planned: list[str] | None = None
 
     # experiment names: the factorial ones in table order, then the others
     def experiments(self) -> list[str]:
@@ -77,7 +81,36 @@ class Campaign:
     def levels(self, factor: str) -> list:
         choose = {"environment": environment_levels, "season_length": season_length_levels,
                   "variant": variant_levels}[factor]
-        return choose(self.present(factor))
+        levels = choose(self.present(factor))
+        if self.planned is None:
+            return levels
+        # (a campaign of its own: the levels it ran, in the study's order)
+        wanted = {getattr(factors, factor) for factors in map(parse_experiment_name, self.planned)
+                  if factors is not None} | self.present(factor)
+        return [level for level in levels + sorted(wanted - set(levels), key=str)
+                if level in wanted]
+
+    # the end window of the runs (gEndWindow of their config.properties; None: not recorded)
+    def end_windows(self) -> list[int]:
+        found = set()
+        for run in self.runs:
+            value = (run.properties or {}).get("gEndWindow") if run.included else None
+            if value is not None:
+                try:
+                    found.add(int(float(value)))
+                except ValueError:
+                    pass
+        return sorted(found)
+
+    # "the final 10,000 iterations", as the runs' gEndWindow says
+    def end_window_text(self) -> str:
+        windows = self.end_windows()
+        if len(windows) == 1:
+            return f"the final {windows[0]:,} iterations"
+        if not windows:
+            return "the final gEndWindow iterations"
+        return (f"the final gEndWindow iterations ({windows[0]:,} to {windows[-1]:,}: "
+                "it varies between runs)")
 
     # the end values of the used runs of one experiment (None: no such experiment)
     def end_values(self, factors: Factors) -> list[float] | None:
@@ -116,7 +149,19 @@ def load_campaign(path: Path, skip=()) -> Campaign:
     if not runs:
         raise InputError(f"{path}: not a campaign folder: no <experiment>/seed-<n>/ run folders")
     notes.extend(_configuration_notes(runs))
-    return Campaign(path=path, runs=runs, notes=notes)
+    return Campaign(path=path, runs=runs, notes=notes, planned=_planned(path))
+
+
+# the experiment names of the campaign.json tools/campaign wrote into PATH, or None
+def _planned(path: Path) -> list[str] | None:
+    manifest = path / "campaign.json"
+    if not manifest.is_file():
+        return None
+    try:
+        document = json.loads(manifest.read_text(encoding="utf-8"))
+        return [str(e["name"]) for e in document["experiments"]]
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError) as error:
+        raise InputError(f"{manifest}: not a campaign.json of tools/campaign ({error})") from None
 
 
 # one run folder; NOTES collects anything odd that does not exclude the run

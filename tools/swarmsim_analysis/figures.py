@@ -160,7 +160,7 @@ def end_value_boxplots(campaign: Campaign, out_dir: Path) -> list[Path]:
             axes[r][c].set_title(f"{environment} · {season_label(season_length)}", fontsize=9)
             if c == 0:
                 axes[r][c].set_ylabel("end totalTokenRatio")
-    figure.suptitle("End totalTokenRatio per experiment (final 10,000 iterations)")
+    figure.suptitle(f"End totalTokenRatio per experiment\n({campaign.end_window_text()})")
     written = save_figure(figure, out_dir, "end_values_boxplots")
     # experiments outside the factorial design get a figure of their own
     others = [name for name in campaign.experiments()

@@ -45,8 +45,10 @@ def read_run_json(path: Path) -> dict:
     if not isinstance(results, dict):
         raise InputError(f"{path}: 'results' is not an object")
     for key, value in results.items():
-        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))):
-            raise InputError(f"{path}: results.{key} is {value!r}, expected a number or null")
+        if value is not None and (isinstance(value, bool) or not isinstance(value, (int, float))
+                                  or not math.isfinite(value)):
+            raise InputError(f"{path}: results.{key} is {value!r}, expected a finite number "
+                             "or null")
     info["results"] = results
     return info
 

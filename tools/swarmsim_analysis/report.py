@@ -10,7 +10,7 @@ from .render import table_markdown
 from .tables import Table
 
 METHOD = f"""\
-Each comparison takes the end values (totalTokenRatio over the final 10,000 iterations, from
+Each comparison takes the end values (totalTokenRatio over END_WINDOW, from
 `results.end_total_token_ratio` of run.json) of two experiments and follows Segura et al. (2016)
 with α = {stats.ALPHA}: Shapiro–Wilk on each sample; if both are normal, Levene's test
 (centred on the **mean**, Levene's original test — it is only reached for normal samples), then
@@ -28,8 +28,8 @@ one-way ANOVA when the variances are equal, Welch's t-test when not; otherwise K
 - Samples of fewer than 3 values skip Shapiro–Wilk (treated as not normal); a comparison needs
   at least {stats.MIN_SAMPLE_SIZE} values per sample, otherwise the cell is n/a with the reason.
 - Only runs whose run.json says "complete", and that have epochs.csv and seasons.csv, are used.
-  A complete run whose end value is undefined (nothing collected in the final 10,000
-  iterations) is used in the figures of p − n but has no end value for the tests.
+  A complete run whose end value is undefined (nothing collected in END_WINDOW) is used in
+  the figures of p − n but has no end value for the tests.
 - Tests: ANOVA, Welch, KW = Kruskal–Wallis, none = all values identical.
 """
 
@@ -61,7 +61,8 @@ def report_markdown(campaign: Campaign, tables: list[Table], figures: list[Path]
         "## Missing run folders", "", _missing(campaign), ""]
     if campaign.notes:
         sections += ["## Notes", ""] + [f"- {note}" for note in campaign.notes] + [""]
-    sections += ["## Method", "", METHOD, "## Files", "", FILES]
+    sections += ["## Method", "", METHOD.replace("END_WINDOW", campaign.end_window_text()),
+                 "## Files", "", FILES]
     for table in tables:
         sections += [f"## Table {table.number}", "", table_markdown(table),
                      f"LaTeX: [`tables/{table.slug}.tex`](tables/{table.slug}.tex)", ""]
@@ -98,15 +99,17 @@ def _undefined(campaign: Campaign) -> str:
     if not undefined:
         return "None."
     return "\n".join(f"- `{run.experiment}/seed-{run.seed}`: results.end_total_token_ratio is "
-                     "null (no token collected in the final 10,000 iterations); left out of "
+                     f"null (no token collected in {campaign.end_window_text()}); left out of "
                      "the tests" for run in undefined)
 
 
-# experiments of the design without any folder, and seeds other factorial experiments have
+# experiments of the design (the campaign's own, from its campaign.json, else the study's)
+# without any folder, and seeds other factorial experiments have
 def _missing(campaign: Campaign) -> str:
     present = set(campaign.experiments())
-    design = [experiment_name(Factors(e, s, v)) for e in campaign.levels("environment")
-              for s in campaign.levels("season_length") for v in campaign.levels("variant")]
+    design = campaign.planned if campaign.planned is not None else [
+        experiment_name(Factors(e, s, v)) for e in campaign.levels("environment")
+        for s in campaign.levels("season_length") for v in campaign.levels("variant")]
     absent = [name for name in design if name not in present]
     factorial = [name for name in campaign.experiments()
                  if campaign.runs_of(name)[0].factors is not None]

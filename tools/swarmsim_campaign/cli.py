@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import subprocess
 import sys
 from pathlib import Path
 
@@ -62,6 +63,7 @@ def main(argv: list[str] | None = None) -> int:
         spec = load_spec(arguments.spec)
         if arguments.dir:
             spec = spec.with_campaign_dir(Path(arguments.dir))
+        check_campaign_dir(spec.campaign_dir)
         if getattr(arguments, "binary", None):
             spec = spec.with_binary(Path(arguments.binary))
         if arguments.command == "status":
@@ -73,10 +75,46 @@ def main(argv: list[str] | None = None) -> int:
     except (CampaignBusy, SlurmError) as error:
         print(f"campaign: {error}", file=sys.stderr)
         return EXIT_BUSY if isinstance(error, CampaignBusy) else EXIT_FAILED_RUNS
+    except OSError as error:
+        # (a folder that cannot be made or written, say): one line, not a traceback
+        print(f"campaign: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     except BrokenPipeError:
         # the reader of our output went away (e.g. `| head`): stop quietly
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         return EXIT_OK
+
+
+def check_campaign_dir(campaign_dir: Path) -> None:
+    """The campaign folder is a directory, or can be made: its nearest existing ancestor is a
+    writable directory."""
+    if campaign_dir.exists():
+        if not campaign_dir.is_dir():
+            raise SpecError(f"{campaign_dir}: the campaign folder exists and is not a directory")
+        return
+    ancestor = campaign_dir
+    while not ancestor.exists():
+        ancestor = ancestor.parent
+    if not ancestor.is_dir() or not os.access(ancestor, os.W_OK | os.X_OK):
+        raise SpecError(f"{campaign_dir}: the campaign folder cannot be made "
+                        f"({ancestor} is not a writable directory)")
+
+
+def check_experiments(spec: CampaignSpec) -> None:
+    """Every experiment file with the spec's overrides, read by swarmsim itself before anything
+    is written (--print-config checks every key and value and writes nothing): a misspelled
+    or bad override is one error, not a failure of every run."""
+    for experiment in spec.experiments:
+        command = [str(spec.binary), "-l", str(experiment.properties)]
+        for key, value in spec.overrides:
+            command += ["--set", f"{key}={value}"]
+        command += ["--seed", str(spec.seeds[0]), "--iterations", str(spec.iterations),
+                    "--print-config"]
+        result = subprocess.run(command, capture_output=True, text=True, check=False)
+        if result.returncode != 0:
+            lines = result.stderr.strip().splitlines()
+            why = lines[-1] if lines else f"swarmsim exited with code {result.returncode}"
+            raise SpecError(f"experiment {experiment.name}: {why}")
 
 
 def status_command(spec: CampaignSpec, arguments) -> int:
@@ -90,6 +128,7 @@ def run_command(spec: CampaignSpec, arguments) -> int:
         raise SpecError("--jobs must be at least 1")
     if not os.access(spec.binary, os.X_OK):
         raise SpecError(f"simulator {spec.binary} not found or not executable (build it first)")
+    check_experiments(spec)
     runs = spec.runs()
     pending = [run for run in runs if not is_complete(run.run_dir)]
     if arguments.dry_run and arguments.backend == "local":

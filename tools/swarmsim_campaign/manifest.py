@@ -154,11 +154,21 @@ def local_runner_active(campaign_dir: Path) -> bool:
 # ---- Slurm jobs submitted for this campaign ---------------------------------
 
 def recorded_slurm_jobs(campaign_dir: Path) -> list[dict]:
+    path = runner_dir(campaign_dir) / SLURM_JOBS_FILE
     try:
-        with open(runner_dir(campaign_dir) / SLURM_JOBS_FILE, encoding="utf-8") as jobs_file:
-            return json.load(jobs_file)
+        with open(path, encoding="utf-8") as jobs_file:
+            jobs = json.load(jobs_file)
     except FileNotFoundError:
         return []
+    except (json.JSONDecodeError, UnicodeDecodeError) as error:
+        raise SpecError(f"{path}: not the runner's list of Slurm jobs ({error}); if no job of "
+                        "this campaign is queued or running, remove it") from None
+    if not isinstance(jobs, list) or not all(isinstance(job, dict) and "job_id" in job
+                                             for job in jobs):
+        raise SpecError(f"{path}: not the runner's list of Slurm jobs (a list of jobs with "
+                        "job_id expected); if no job of this campaign is queued or running, "
+                        "remove it")
+    return jobs
 
 
 def record_slurm_job(campaign_dir: Path, job_id: str, script: Path, tasks: int) -> None:

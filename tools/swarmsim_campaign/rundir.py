@@ -59,13 +59,16 @@ def is_complete(run_dir: Path) -> bool:
 
 
 def run_state(run_dir: Path) -> RunState:
-    """What the files say about a run (a stale "running" still reads RUNNING)."""
+    """What the files say about a run (a stale "running" without a failure note still reads
+    RUNNING)."""
     document = read_run_json(run_dir)
     if document is not None:
         status = document.get("status")
         if status == "complete":
             return RunState.DONE
-        if status == "running":
+        # (a runner's failure note beside a run.json still "running": its swarmsim died, say
+        # by kill -9, before it could write its end; the note goes when the run starts again)
+        if status == "running" and not failure_path(run_dir).exists():
             return RunState.RUNNING
         return RunState.FAILED
     if failure_path(run_dir).exists():

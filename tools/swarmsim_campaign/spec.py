@@ -23,6 +23,8 @@ class SpecError(Exception):
 
 # the fields each table of a spec may hold
 CAMPAIGN_FIELDS = {"name", "root", "dir", "binary", "iterations", "seeds", "overrides"}
+# keys every run's command line sets from the spec (--iterations, --seed), not overridable
+SET_BY_CAMPAIGN = {"gMaxIt": "campaign.iterations", "gRandomSeed": "campaign.seeds"}
 EXPERIMENT_FIELDS = {"files", "pattern", "factors"}
 TOP_LEVEL_FIELDS = {"campaign", "experiments"}
 SEED_RANGE_FIELDS = {"first", "last"}
@@ -109,7 +111,7 @@ def load_spec(spec_path: str | Path) -> CampaignSpec:
     problems: list[str] = []
     spec = _resolve(spec_path, document, problems)
     if problems:
-        raise SpecError(f"{spec_path}: invalid campaign spec:\n  " + "\n  ".join(problems))
+        raise SpecError(f"{spec_path}: invalid campaign spec: " + "; ".join(problems))
     assert spec is not None
     return spec
 
@@ -216,6 +218,10 @@ def _overrides(value, problems: list[str]) -> tuple[tuple[str, str], ...]:
         return ()
     pairs = []
     for key, setting in value.items():
+        if key in SET_BY_CAMPAIGN:
+            problems.append(f"campaign.overrides.{key}: set by {SET_BY_CAMPAIGN[key]} "
+                            "(every run passes it, so an override would never apply)")
+            continue
         if isinstance(setting, bool):
             pairs.append((key, "true" if setting else "false"))
         elif isinstance(setting, (str, int, float)):
