@@ -10,6 +10,7 @@ import unittest
 HERE = Path(__file__).resolve().parent
 sys.path[:0] = [str(HERE.parents[1] / "tools"), str(HERE / "data")]
 from fixture_campaign import write_campaign, write_run  # noqa: E402
+from swarmsim_analysis import report  # noqa: E402
 from swarmsim_analysis.campaign import load_campaign  # noqa: E402
 from swarmsim_analysis.design import Factors, parse_experiment_name  # noqa: E402
 from swarmsim_analysis.logs import InputError, read_epochs, read_properties  # noqa: E402
@@ -114,13 +115,19 @@ class CampaignTest(unittest.TestCase):
     def test_a_campaign_json_is_the_design(self):
         # the levels and the missing experiments are those of the campaign that was run
         write_campaign(self.root, {"scarce-s0-il": [(1, 0.7)], "scarce-s0-evo": [(1, 0.6)]})
-        (self.root / "campaign.json").write_text(json.dumps({"experiments": [
+        (self.root / "campaign.json").write_text(json.dumps({"seeds": [1, 2], "experiments": [
             {"name": "scarce-s0-il"}, {"name": "scarce-s0-evo"}, {"name": "scarce-s5000-evo"}]}))
         campaign = load_campaign(self.root)
         self.assertEqual(campaign.levels("environment"), ["scarce"])
         self.assertEqual(campaign.levels("season_length"), [0, 5000])
         self.assertEqual(campaign.levels("variant"), ["il", "evo"])
         self.assertEqual(campaign.planned, ["scarce-s0-il", "scarce-s0-evo", "scarce-s5000-evo"])
+        self.assertEqual(campaign.planned_seeds, [1, 2])
+        # the report names what the campaign lacks: an experiment, and seed 2 of both others
+        missing = report._missing(campaign)
+        self.assertIn("1 experiment(s) of the design have no folder: `scarce-s5000-evo`", missing)
+        self.assertIn("`scarce-s0-il` has no folder for seed(s) 2, which the campaign has",
+                      missing)
 
     def test_the_end_window_is_the_runs_own(self):
         write_campaign(self.root, {"scarce-s0-il": [(1, 0.7), (2, 0.6)]})

@@ -56,6 +56,7 @@ class Campaign:
     # the experiments the campaign was run with (its campaign.json), None without one: the
     # design is then the study's (SPEC 8) plus what the folder holds
     planned: list[str] | None = None
+    planned_seeds: list[int] | None = None  # and its seeds
 
     # experiment names: the factorial ones in table order, then the others
     def experiments(self) -> list[str]:
@@ -149,18 +150,22 @@ def load_campaign(path: Path, skip=()) -> Campaign:
     if not runs:
         raise InputError(f"{path}: not a campaign folder: no <experiment>/seed-<n>/ run folders")
     notes.extend(_configuration_notes(runs))
-    return Campaign(path=path, runs=runs, notes=notes, planned=_planned(path))
+    planned, planned_seeds = _planned(path)
+    return Campaign(path=path, runs=runs, notes=notes, planned=planned,
+                    planned_seeds=planned_seeds)
 
 
-# the experiment names of the campaign.json tools/campaign wrote into PATH, or None
-def _planned(path: Path) -> list[str] | None:
+# the experiment names and seeds of the campaign.json tools/campaign wrote into PATH, or None
+def _planned(path: Path) -> tuple[list[str] | None, list[int] | None]:
     manifest = path / "campaign.json"
     if not manifest.is_file():
-        return None
+        return None, None
     try:
         document = json.loads(manifest.read_text(encoding="utf-8"))
-        return [str(e["name"]) for e in document["experiments"]]
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError) as error:
+        return ([str(e["name"]) for e in document["experiments"]],
+                [int(seed) for seed in document["seeds"]])
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, KeyError, TypeError,
+            ValueError) as error:
         raise InputError(f"{manifest}: not a campaign.json of tools/campaign ({error})") from None
 
 

@@ -113,7 +113,8 @@ def _missing(campaign: Campaign) -> str:
     absent = [name for name in design if name not in present]
     factorial = [name for name in campaign.experiments()
                  if campaign.runs_of(name)[0].factors is not None]
-    seeds = {run.seed for run in campaign.factorial_runs()}
+    seeds = set(campaign.planned_seeds) if campaign.planned_seeds is not None else {
+        run.seed for run in campaign.factorial_runs()}
     lines = []
     if absent:
         lines.append(f"- {len(absent)} experiment(s) of the design have no folder: "
@@ -122,9 +123,12 @@ def _missing(campaign: Campaign) -> str:
         lacking = sorted(seeds - {run.seed for run in campaign.runs_of(name)})
         if lacking:
             lines.append(f"- `{name}` has no folder for seed(s) {_seed_ranges(lacking)}, "
-                         "which other experiments have")
-    return "\n".join(lines) if lines else "None: every experiment of the design has a folder " \
-        "for every seed found."
+                         + ("which the campaign has" if campaign.planned_seeds is not None
+                            else "which other experiments have"))
+    if lines:
+        return "\n".join(lines)
+    return "None: every experiment of the design has a folder for every seed " + (
+        "of the campaign." if campaign.planned_seeds is not None else "found.")
 
 
 # "1-5, 8" for [1, 2, 3, 4, 5, 8]
