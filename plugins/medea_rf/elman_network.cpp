@@ -106,16 +106,19 @@ template <int N>
                                               float* const (&column)[N], int fed,
                                               Sixteen (&hidden)[N]) {
   Sixteen evenFed[N] = {}, oddFed[N] = {}, evenContext[N] = {}, oddContext[N] = {};
-  int j = 0;
-  for (; j + 1 < fed; j += 2) {
+  // columns J and J + 1 of each network into its EVEN and ODD chains
+  const auto addPair = [&](int j, Sixteen(&even)[N], Sixteen(&odd)[N])
+      __attribute__((always_inline)) {
     for (int n = 0; n < N; ++n) {
-      Sixteen even, odd;
-      loadVector(hiddenColumns[n] + 16 * j, even);
-      loadVector(hiddenColumns[n] + 16 * (j + 1), odd);
-      evenFed[n] += even * column[n][j];
-      oddFed[n] += odd * column[n][j + 1];
+      Sixteen first, second;
+      loadVector(hiddenColumns[n] + 16 * j, first);
+      loadVector(hiddenColumns[n] + 16 * (j + 1), second);
+      even[n] += first * column[n][j];
+      odd[n] += second * column[n][j + 1];
     }
-  }
+  };
+  int j = 0;
+  for (; j + 1 < fed; j += 2) addPair(j, evenFed, oddFed);
   if (j < fed) {
     for (int n = 0; n < N; ++n) {
       Sixteen even;
@@ -123,15 +126,7 @@ template <int N>
       evenFed[n] += even * column[n][j];
     }
   }
-  for (int k = fed; k < fed + 16; k += 2) {
-    for (int n = 0; n < N; ++n) {
-      Sixteen even, odd;
-      loadVector(hiddenColumns[n] + 16 * k, even);
-      loadVector(hiddenColumns[n] + 16 * (k + 1), odd);
-      evenContext[n] += even * column[n][k];
-      oddContext[n] += odd * column[n][k + 1];
-    }
-  }
+  for (int k = fed; k < fed + 16; k += 2) addPair(k, evenContext, oddContext);
   for (int n = 0; n < N; ++n) {
     tanhInto<Sixteen, SixteenBits>((evenFed[n] + oddFed[n]) + (evenContext[n] + oddContext[n]),
                                    hidden[n]);
