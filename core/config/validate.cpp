@@ -132,32 +132,30 @@ std::string checkValue(const KeyDecl& decl, const std::string& text) {
 
 Config validate(const Schema& schema, const RawProperties& raw) {
   Config config;
-  // every entry must be a known key with a good value, and given once
-  for (const RawEntry& entry : raw.entries) {
+  // ENTRY's declaration, its key known and its value good (NOTE follows the value's problem)
+  const auto checkedDecl = [&](const RawEntry& entry, const char* note) -> const KeyDecl& {
     const KeyDecl* decl = schema.find(entry.key);
     if (!decl) throw ConfigError(unknownKeyMessage(schema, entry));
     const std::string problem = checkValue(*decl, entry.value);
     if (!problem.empty()) {
-      throw ConfigError(entry.where.str() + ": key '" + entry.key + "': " + problem);
+      throw ConfigError(entry.where.str() + ": key '" + entry.key + "': " + problem + note);
     }
+    return *decl;
+  };
+  // every entry must be a known key with a good value, and given once
+  for (const RawEntry& entry : raw.entries) {
+    const KeyDecl& decl = checkedDecl(entry, "");
     const auto earlier = config.items.find(entry.key);
     if (earlier != config.items.end()) {
       throw ConfigError(entry.where.str() + ": key '" + entry.key + "' given twice (first at " +
                         earlier->second.where.str() + "); use --set to override");
     }
     config.items.emplace(
-        entry.key, Config::Item{decl->type, toValue(*decl, entry.value, entry.where), entry.where});
+        entry.key, Config::Item{decl.type, toValue(decl, entry.value, entry.where), entry.where});
   }
   // a value a --set replaced must have been good too: a file is valid on its own
-  for (const RawEntry& entry : raw.overridden) {
-    const KeyDecl* decl = schema.find(entry.key);
-    if (!decl) throw ConfigError(unknownKeyMessage(schema, entry));
-    const std::string problem = checkValue(*decl, entry.value);
-    if (!problem.empty()) {
-      throw ConfigError(entry.where.str() + ": key '" + entry.key + "': " + problem +
-                        " (even where --set replaces it)");
-    }
-  }
+  for (const RawEntry& entry : raw.overridden)
+    checkedDecl(entry, " (even where --set replaces it)");
   // keys not given take their default; a required key must have been given
   for (const KeyDecl& decl : schema.keys()) {
     if (config.items.count(decl.name) != 0) continue;

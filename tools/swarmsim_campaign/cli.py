@@ -105,11 +105,7 @@ def check_experiments(spec: CampaignSpec) -> None:
     is written (--print-config checks every key and value and writes nothing): a misspelled
     or bad override is one error, not a failure of every run."""
     for experiment in spec.experiments:
-        command = [str(spec.binary), "-l", str(experiment.properties)]
-        for key, value in spec.overrides:
-            command += ["--set", f"{key}={value}"]
-        command += ["--seed", str(spec.seeds[0]), "--iterations", str(spec.iterations),
-                    "--print-config"]
+        command = spec.experiment_command(experiment, spec.seeds[0]) + ["--print-config"]
         result = subprocess.run(command, capture_output=True, text=True, check=False)
         if result.returncode != 0:
             lines = result.stderr.strip().splitlines()

@@ -76,14 +76,18 @@ class CampaignSpec:
             for seed in self.seeds
         ]
 
-    def swarmsim_command(self, run: Run) -> list[str]:
-        """The argv that runs one run (its run dir must be absent or cleared)."""
-        command = [str(self.binary), "-l", str(run.experiment.properties)]
+    def experiment_command(self, experiment: Experiment, seed: int) -> list[str]:
+        """swarmsim on one experiment with the overrides, the seed and the iterations (what
+        a run adds after it says where and how)."""
+        command = [str(self.binary), "-l", str(experiment.properties)]
         for key, value in self.overrides:
             command += ["--set", f"{key}={value}"]
-        command += ["--seed", str(run.seed), "--iterations", str(self.iterations),
-                    "--out", str(run.run_dir), "--force", "--quiet"]
-        return command
+        return command + ["--seed", str(seed), "--iterations", str(self.iterations)]
+
+    def swarmsim_command(self, run: Run) -> list[str]:
+        """The argv that runs one run (its run dir must be absent or cleared)."""
+        return self.experiment_command(run.experiment, run.seed) + [
+            "--out", str(run.run_dir), "--force", "--quiet"]
 
     def with_campaign_dir(self, campaign_dir: Path) -> "CampaignSpec":
         return dataclasses.replace(self, campaign_dir=campaign_dir.resolve())
