@@ -100,6 +100,15 @@ SWARMSIM_AVX512_INLINE __mmask16 blocksOf(unsigned rays) {
   return static_cast<__mmask16>(kBlocksOf[rays & 0xFu]);
 }
 
+// four floats from each of A, B, C, D as one vector, A's in block 0. Inserted from memory,
+// not loaded whole and shuffled: the shuffles share two of the four vector pipes, which the
+// walk's steps keep busy (AMD Zen 4: senseInRun 4.5-5.5% faster than eight shuffles)
+SWARMSIM_AVX512_INLINE __m512 quarters(const float* a, const float* b, const float* c,
+                                       const float* d) {
+  const __m512 ab = _mm512_insertf32x4(_mm512_castps128_ps512(_mm_load_ps(a)), _mm_load_ps(b), 1);
+  return _mm512_insertf32x4(_mm512_insertf32x4(ab, _mm_load_ps(c), 2), _mm_load_ps(d), 3);
+}
+
 // the answers of landed rays, in landing order, until written to LaneHits (Stream::flush)
 inline constexpr int kLogSize = 64;
 struct AnswerLog {
@@ -243,25 +252,22 @@ struct Flight {
 
     const __mmask16 live = _mm512_cmpgt_epi32_mask(ray, none);
 
-    // each ray's current group (one cache line) and what RayGrid::laneLine() says of it (the
-    // lines read slot by slot: their 64 bytes whole, then turned into x, y, r and key vectors)
+    // each ray's current group (one cache line) and what RayGrid::laneLine() says of it
     alignas(64) int32_t lineAt[16];
     _mm512_store_si512(lineAt, line);
     const __m512i info = _mm512_i32gather_epi32(line, grid.lines, 4);
     for (int g = 0; g < 4; ++g) {
-      const __m512 line0 = _mm512_load_ps(grid.groups[lineAt[4 * g]].x);
-      const __m512 line1 = _mm512_load_ps(grid.groups[lineAt[4 * g + 1]].x);
-      const __m512 line2 = _mm512_load_ps(grid.groups[lineAt[4 * g + 2]].x);
-      const __m512 line3 = _mm512_load_ps(grid.groups[lineAt[4 * g + 3]].x);
-      const __m512 xy01 = _mm512_shuffle_f32x4(line0, line1, _MM_SHUFFLE(1, 0, 1, 0));
-      const __m512 xy23 = _mm512_shuffle_f32x4(line2, line3, _MM_SHUFFLE(1, 0, 1, 0));
-      const __m512 rk01 = _mm512_shuffle_f32x4(line0, line1, _MM_SHUFFLE(3, 2, 3, 2));
-      const __m512 rk23 = _mm512_shuffle_f32x4(line2, line3, _MM_SHUFFLE(3, 2, 3, 2));
-      const __m512 X = _mm512_shuffle_f32x4(xy01, xy23, _MM_SHUFFLE(2, 0, 2, 0));
-      const __m512 Y = _mm512_shuffle_f32x4(xy01, xy23, _MM_SHUFFLE(3, 1, 3, 1));
-      const __m512 R = _mm512_shuffle_f32x4(rk01, rk23, _MM_SHUFFLE(2, 0, 2, 0));
-      const __m512i KEY =
-          _mm512_castps_si512(_mm512_shuffle_f32x4(rk01, rk23, _MM_SHUFFLE(3, 1, 3, 1)));
+      // the four rays' groups as x, y, r and key vectors, ray 4g + b's in block b
+      const RayGrid::Group& g0 = grid.groups[lineAt[4 * g]];
+      const RayGrid::Group& g1 = grid.groups[lineAt[4 * g + 1]];
+      const RayGrid::Group& g2 = grid.groups[lineAt[4 * g + 2]];
+      const RayGrid::Group& g3 = grid.groups[lineAt[4 * g + 3]];
+      const __m512 X = quarters(g0.x, g1.x, g2.x, g3.x);
+      const __m512 Y = quarters(g0.y, g1.y, g2.y, g3.y);
+      const __m512 R = quarters(g0.r, g1.r, g2.r, g3.r);
+      const __m512i KEY = _mm512_castps_si512(
+          quarters(reinterpret_cast<const float*>(g0.key), reinterpret_cast<const float*>(g1.key),
+                   reinterpret_cast<const float*>(g2.key), reinterpret_cast<const float*>(g3.key)));
       // ray 4g + b's origin, direction and skipped key over block b
       const __m512i spread =
           _mm512_add_epi32(_mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3),
