@@ -98,6 +98,10 @@ class MiniatureCampaignTest(unittest.TestCase):
         self.assertIn("- `scarce-s5000-baseline` has no folder for seed(s) 3, which", report)
         for number in (1, 2, 3, 4):
             self.assertIn(f"**Table {number}.", report)
+        # two runs per experiment: the p-values are flagged as unreliable
+        self.assertIn("- **small samples**: 4 experiment(s) have fewer than 10 runs with an end "
+                      "value (the fewest: 1)", report)
+        self.assertIn("where the exact rank test gives 0.1. Below\n  10 runs", report)
         self.assertIn("![p_minus_n_s5000](figures/p_minus_n_s5000.png)", report)
         self.assertIn("Levene's test\n(centred on the **mean**", report)
         # a cell that cannot be computed says so, and why
@@ -125,6 +129,20 @@ class BadInputTest(unittest.TestCase):
         self.assertIn("epochs.csv:1: header lacks column(s) season", result.stderr)
 
 
+class SampleSizeWarningTest(unittest.TestCase):
+    # ten runs in each experiment: no warning of small samples
+    def test_no_warning_from_ten_runs_up(self):
+        with tempfile.TemporaryDirectory() as folder:
+            root = Path(folder) / "campaign"
+            write_campaign(root, {
+                "scarce-s5000-baseline": [(seed, 0.5 + 0.01 * seed) for seed in range(1, 11)],
+                "scarce-s5000-evo": [(seed, 0.7 + 0.01 * seed) for seed in range(1, 11)]})
+            result = analyze(root, "--out", root / "out")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            report = (root / "out" / "report.md").read_text()
+        self.assertNotIn("**small samples**", report)
+
+
 class SeasonSeriesTest(unittest.TestCase):
     # seasons 0..3, positive types 0,1,0,1; each pair is pooled: (30+10 - 10-30) / 80 = 0
     def test_pairs_pool_both_colourings(self):
@@ -145,6 +163,17 @@ class SeasonSeriesTest(unittest.TestCase):
             "negative_tokens": [1, 3, 0], "normalised_p_minus_n": [0.5, -0.5, 1.0]})
         _, per_cycle = run_season_series(seasons, 2)
         self.assertEqual(len(per_cycle), 1)
+
+    # a run of 20,000 iterations with seasons of 15,000: its second season is 5,000 long, so
+    # the pair is not a full cycle (pooled, it would weigh season 0 three times as much)
+    def test_cycle_with_a_cut_short_season_is_dropped(self):
+        seasons = pd.DataFrame({
+            "season": [0, 1], "start_iteration": [0, 15000], "end_iteration": [14999, 19999],
+            "positive_type": [0, 1], "positive_tokens": [8894, 3462],
+            "negative_tokens": [7391, 2852], "normalised_p_minus_n": [0.0923, 0.0966]})
+        per_season, per_cycle = run_season_series(seasons, 2)
+        self.assertEqual(len(per_season), 2)
+        self.assertEqual(len(per_cycle), 0)
 
 
 if __name__ == "__main__":

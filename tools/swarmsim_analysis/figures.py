@@ -37,13 +37,17 @@ def run_season_series(seasons: pd.DataFrame, type_count: int):
         "iteration": (seasons["start_iteration"] + seasons["end_iteration"]) / 2,
         "positive_type": seasons["positive_type"],
         "value": seasons["normalised_p_minus_n"]})
-    # a cycle: type_count consecutive seasons, one of each colouring, pooled
+    # a cycle: type_count consecutive full-length seasons, one of each colouring, pooled (a
+    # season the run's end cut short would weigh its colouring less; every season but the
+    # last is as long as the longest)
     cycle = seasons["season"].astype(int) // type_count
-    pooled = seasons.assign(cycle=cycle).groupby("cycle").agg(
-        seasons=("season", "count"), start=("start_iteration", "min"),
+    length = seasons["end_iteration"] - seasons["start_iteration"]
+    full = (length == length.max()).astype(int)
+    pooled = seasons.assign(cycle=cycle, full=full).groupby("cycle").agg(
+        seasons=("season", "count"), full=("full", "sum"), start=("start_iteration", "min"),
         end=("end_iteration", "max"), positive=("positive_tokens", "sum"),
         negative=("negative_tokens", "sum"))
-    pooled = pooled[pooled["seasons"] == type_count]
+    pooled = pooled[(pooled["seasons"] == type_count) & (pooled["full"] == type_count)]
     total = pooled["positive"] + pooled["negative"]
     per_cycle = pd.DataFrame({
         "cycle": pooled.index.to_numpy(),

@@ -31,7 +31,14 @@ one-way ANOVA when the variances are equal, Welch's t-test when not; otherwise K
   A complete run whose end value is undefined (nothing collected in END_WINDOW) is used in
   the figures of p − n but has no end value for the tests.
 - Tests: ANOVA, Welch, KW = Kruskal–Wallis, none = all values identical.
+- p-values are the tests' usual ones (Kruskal–Wallis from its χ² approximation), meant for
+  samples like the study's 30 runs. With small samples they come out too small: 3 runs against
+  3 that do not overlap give p = 0.0495 (bold, ↑↑↑) where the exact rank test gives 0.1. Below
+  SMALL_SAMPLE runs per experiment, read the marks as a check of the pipeline, not as results.
 """
+
+# below this many end values in an experiment, the report warns that its p-values mislead
+SMALL_SAMPLE = 10
 
 
 FILES = """\
@@ -55,13 +62,15 @@ def report_markdown(campaign: Campaign, tables: list[Table], figures: list[Path]
         f"- generated: {datetime.now(timezone.utc).strftime('%Y-%m-%d %H:%M UTC')}",
         f"- experiments: {len(campaign.experiments())}; run folders: {len(campaign.runs)}; "
         f"used (complete): {len(used)}; excluded: {len(campaign.runs) - len(used)}",
+        *_small_samples(campaign),
         "", "## Runs per experiment", "", _census(campaign), "",
         "## Excluded runs", "", _excluded(campaign), "",
         "## Complete runs without an end value", "", _undefined(campaign), "",
         "## Missing run folders", "", _missing(campaign), ""]
     if campaign.notes:
         sections += ["## Notes", ""] + [f"- {note}" for note in campaign.notes] + [""]
-    sections += ["## Method", "", METHOD.replace("END_WINDOW", campaign.end_window_text()),
+    method = METHOD.replace("END_WINDOW", campaign.end_window_text())
+    sections += ["## Method", "", method.replace("SMALL_SAMPLE", str(SMALL_SAMPLE)),
                  "## Files", "", FILES]
     for table in tables:
         sections += [f"## Table {table.number}", "", table_markdown(table),
@@ -72,6 +81,23 @@ def report_markdown(campaign: Campaign, tables: list[Table], figures: list[Path]
         pdf = png.with_suffix(".pdf").relative_to(out_dir).as_posix()
         sections += [f"![{png.stem}]({relative})", "", f"`{png.stem}` — [PDF]({pdf})", ""]
     return "\n".join(sections) + "\n"
+
+
+# a line warning of small samples, when an experiment with end values has fewer than
+# SMALL_SAMPLE of them
+def _small_samples(campaign: Campaign) -> list[str]:
+    sizes = {}
+    for name in campaign.experiments():
+        valued = [run for run in campaign.runs_of(name)
+                  if run.included and run.end_value is not None]
+        if valued:
+            sizes[name] = len(valued)
+    if not sizes or min(sizes.values()) >= SMALL_SAMPLE:
+        return []
+    smallest = min(sizes.values())
+    return [f"- **small samples**: {sum(1 for n in sizes.values() if n < SMALL_SAMPLE)} "
+            f"experiment(s) have fewer than {SMALL_SAMPLE} runs with an end value (the fewest: "
+            f"{smallest}); their p-values and marks are not reliable (see Method)"]
 
 
 def _census(campaign: Campaign) -> str:
