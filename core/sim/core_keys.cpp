@@ -50,8 +50,9 @@ std::vector<KeyDecl> coreKeys() {
       intKey("gTokenTypes", 2, 1, 64, "number of token types (colours)"),
       intKey("gTokenCount", 300, 0, 1000000, "tokens per type"),
       realKey("gTokenRadius", 4, 0.5, 256, "token radius in px"),
-      intKey("gTokenRespawnDelay", 500, 0, kMaxInt,
-             "iterations before a consumed token reappears at a new random free place"),
+      intKey("gTokenRespawnDelay", 500, 1, kMaxInt,
+             "iterations before a consumed token reappears at a new random free place: consumed "
+             "at t, it can be seen and consumed again from t + this (1: the next iteration)"),
       realKey("gTokenValue", 625, -1e12, 1e12, "energy value of the positive token type"),
       realKey("gTokenNegativeValue", -400, -1e12, 1e12, "energy value of every other type"),
       intKey("gSeasonLength", 0, 0, kMaxInt,

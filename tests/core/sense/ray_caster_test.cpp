@@ -210,6 +210,10 @@ int compareRandomRays(const Arena& arena, const RayScene& scene, int count, uint
       ++nearTies;
     } else {
       EXPECT_EQ(fast.type, ref.type) << where;
+      // a disc's distance is exact ray-circle geometry on both sides: far closer than 1 px
+      if (ref.kind == HitKind::Robot || ref.kind == HitKind::Token) {
+        EXPECT_NEAR(fast.distance, ref.distance, 0.01) << where;
+      }
     }
     if (::testing::Test::HasFailure()) break;
   }

@@ -7,7 +7,9 @@
 
 #include <cmath>
 
+#include "sense/ray_caster.h"
 #include "swarmsim/config.h"
+#include "swarmsim/rng.h"
 #include "world_test_util.h"
 
 namespace swarmsim {
@@ -46,9 +48,52 @@ TEST(World, PlacementIsFreeAndDeterministic) {
       ASSERT_GE(distance(t.x[k], t.y[k], a.robots().x[i], a.robots().y[i]),
                 p.robotRadius + p.tokenRadius);
     }
+    for (size_t j = k + 1; j < t.x.size(); ++j) {
+      ASSERT_GE(distance(t.x[k], t.y[k], t.x[j], t.y[j]), 2 * p.tokenRadius)
+          << "tokens " << k << " and " << j << " overlap";
+    }
   }
   EXPECT_EQ(a.liveTokens(0), 300);
   EXPECT_EQ(a.liveTokens(1), 300);
+}
+
+TEST(World, SensedRaysFollowTheLayoutGeometryAndMatchTheExactReference) {
+  // the study's world and SPEC 3's layout, robots at random headings; each reading against
+  // the exact reference cast from the ray geometry worked out here in double precision:
+  // origin = centre + forward * (cos h, sin h) + lateral * (-sin h, cos h), direction h + angle
+  const Arena arena = Arena::load(SWARMSIM_SOURCE_DIR "/data/arena_square.png", 1024, 1024);
+  WorldParams p = test::smallParams(1024, 100, 1150);
+  p.rays = parseSensorLayout(kDefaultSensorLayout);
+  p.sensorRange = 196;
+  World w(p, arena, 3);
+  Rng headings(17);
+  for (float& h : w.robots().headingDeg) h = static_cast<float>(headings.uniform(0.0, 360.0));
+  w.sense(0, p.robotCount);
+  const RayScene scene = w.rayScene();
+  const size_t rays = p.rays.size();
+  int discs = 0, walls = 0;
+  for (int i = 0; i < p.robotCount; ++i) {
+    const double h = w.robots().headingDeg[i] * M_PI / 180.0;
+    for (size_t k = 0; k < rays; ++k) {
+      const RaySpec& ray = p.rays[k];
+      const double ox = w.robots().x[i] + ray.forward * std::cos(h) - ray.lateral * std::sin(h);
+      const double oy = w.robots().y[i] + ray.forward * std::sin(h) + ray.lateral * std::cos(h);
+      const double a = h + ray.angleDeg * M_PI / 180.0;
+      const RayHit ref = castReference(arena, scene, static_cast<float>(ox), static_cast<float>(oy),
+                                       static_cast<float>(std::cos(a)),
+                                       static_cast<float>(std::sin(a)), p.sensorRange, i);
+      const RayHit& got = w.robots().hits[static_cast<size_t>(i) * rays + k];
+      ASSERT_EQ(got.kind, ref.kind) << "robot " << i << " ray " << k;
+      ASSERT_EQ(got.index, ref.index) << "robot " << i << " ray " << k;
+      ASSERT_EQ(got.type, ref.type) << "robot " << i << " ray " << k;
+      ASSERT_NEAR(got.distance, ref.distance, 0.01) << "robot " << i << " ray " << k;
+      discs += ref.kind == HitKind::Robot || ref.kind == HitKind::Token;
+      walls += ref.kind == HitKind::Wall;
+    }
+  }
+  // (the world is dense enough that most rays meet a token, and some meet walls)
+  EXPECT_GT(discs, 400);
+  EXPECT_GT(walls, 10);
 }
 
 TEST(World, TooFullArenaIsAClearError) {
@@ -262,7 +307,11 @@ TEST(World, TokenRespawnsAfterTheDelayAtANewFreePlace) {
     ASSERT_FALSE(w.tokens().alive[0]) << "back too early, at " << w.iteration();
   }
   ASSERT_TRUE(w.tokens().alive[0]);
-  EXPECT_TRUE(w.tokens().x[0] != tx || w.tokens().y[0] != ty) << "respawned at the same place";
+  // a new draw over the arena, not the old place nudged (of the 248 x 248 px it may take, the
+  // 16 px around the old place are 0.3%; this seed's draw lands far away)
+  EXPECT_GE(distance(w.tokens().x[0], w.tokens().y[0], tx, ty), 16.0f)
+      << "respawned at (" << w.tokens().x[0] << ", " << w.tokens().y[0] << "), it was at (" << tx
+      << ", " << ty << ")";
   const auto& r = w.robots();
   EXPECT_GE(distance(w.tokens().x[0], w.tokens().y[0], r.x[0], r.y[0]), 20.0f);
   EXPECT_GE(w.arena().clearance(w.tokens().x[0], w.tokens().y[0]), 4.0f);
@@ -303,6 +352,18 @@ TEST(World, ConsumptionUsesTheSeasonOfItsIteration) {
   w.move();
   w.consume([&](const Consumption& c) { credited = c.value; });
   EXPECT_DOUBLE_EQ(credited, -400);  // type 0 turned negative at 5000
+}
+
+TEST(World, ConsumptionInTheLastIterationOfASeasonUsesThatSeason) {
+  TokenWorld tw(500, 5000);
+  World& w = *tw.w;
+  while (w.iteration() < 4999) w.advance();  // the last iteration of season 0
+  tw.aimAt(0);
+  double credited = 0;
+  w.move();
+  w.consume([&](const Consumption& c) { credited = c.value; });
+  EXPECT_DOUBLE_EQ(credited, 625);  // type 0 is still positive (not the season of 5000)
+  EXPECT_DOUBLE_EQ(w.robots().energy[0], 625);
 }
 
 TEST(World, ATokenUnderTwoRobotsGoesToTheNearest) {
