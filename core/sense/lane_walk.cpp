@@ -291,8 +291,10 @@ struct Flight {
           _mm512_sub_ps(_mm512_add_ps(_mm512_mul_ps(fx, fx), _mm512_mul_ps(fy, fy)), r2);
       const __m512 along = _mm512_add_ps(_mm512_mul_ps(fx, DX), _mm512_mul_ps(fy, DY));
       const __mmask16 inside = _mm512_cmp_ps_mask(outside, zero, _CMP_LE_OS);
-      const __mmask16 ahead =
-          _mm512_cmp_ps_mask(along, zero, _CMP_GT_OS) & _mm512_cmp_ps_mask(disc, zero, _CMP_GE_OS);
+      // (nor its test that the line meets the disc, disc >= 0: where it does not, the square
+      // root is the processor's default NaN, whose sign bit makes the entry's bits the largest
+      // of all, so the minimum drops it as it drops the +inf of a miss)
+      const __mmask16 ahead = _mm512_cmp_ps_mask(along, zero, _CMP_GT_OS);
       const __mmask16 self = _mm512_cmpeq_epi32_mask(KEY, IGNORE);
       const __mmask16 hit = static_cast<__mmask16>(~self & (inside | ahead));
       const __m512 entry = _mm512_div_ps(outside, _mm512_add_ps(along, _mm512_sqrt_ps(disc)));
