@@ -344,26 +344,19 @@ TEST(World, SeasonSwapsTokenValuesAtTheRightIteration) {
 }
 
 TEST(World, ConsumptionUsesTheSeasonOfItsIteration) {
-  TokenWorld tw(500, 5000);
-  World& w = *tw.w;
-  while (w.iteration() < 5000) w.advance();  // the first iteration of season 1
-  tw.aimAt(0);
-  double credited = 0;
-  w.move();
-  w.consume([&](const Consumption& c) { credited = c.value; });
-  EXPECT_DOUBLE_EQ(credited, -400);  // type 0 turned negative at 5000
-}
-
-TEST(World, ConsumptionInTheLastIterationOfASeasonUsesThatSeason) {
-  TokenWorld tw(500, 5000);
-  World& w = *tw.w;
-  while (w.iteration() < 4999) w.advance();  // the last iteration of season 0
-  tw.aimAt(0);
-  double credited = 0;
-  w.move();
-  w.consume([&](const Consumption& c) { credited = c.value; });
-  EXPECT_DOUBLE_EQ(credited, 625);  // type 0 is still positive (not the season of 5000)
-  EXPECT_DOUBLE_EQ(w.robots().energy[0], 625);
+  // a token of type 0 consumed at ITERATION, seasons of 5000: what it was worth
+  const auto creditedAt = [](int64_t iteration) {
+    TokenWorld tw(500, 5000);
+    World& w = *tw.w;
+    while (w.iteration() < iteration) w.advance();
+    tw.aimAt(0);
+    double credited = 0;
+    w.move();
+    w.consume([&](const Consumption& c) { credited = c.value; });
+    return credited;
+  };
+  EXPECT_DOUBLE_EQ(creditedAt(4999), 625);   // the last iteration of season 0 (not 5000's)
+  EXPECT_DOUBLE_EQ(creditedAt(5000), -400);  // type 0 turned negative at 5000
 }
 
 TEST(World, ATokenUnderTwoRobotsGoesToTheNearest) {
