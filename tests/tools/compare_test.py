@@ -53,7 +53,7 @@ class CompareTest(unittest.TestCase):
         self.assertEqual(done.returncode, 0, done.stdout + done.stderr)
         self.assertIn("micro-benchmarks (median of 1 alternating runs", done.stdout)
         self.assertNotIn("robot-steps per second", done.stdout)
-        rows = [re.match(r"^\s+(\S+)\s+([\d.]+)\s+([\d.]+)\s+(\w+)\s+([\d.]+)$", line)
+        rows = [re.match(r"^\s+(\S+)\s+([\d.]+)\s+([\d.]+)\s+(\w+)\s+([\d.]+)\s+([\d.]+)$", line)
                 for line in done.stdout.splitlines()]
         rows = [m for m in rows if m]
         self.assertEqual([m.group(1) for m in rows], ["BM_ElmanStep"], done.stdout)
@@ -61,6 +61,8 @@ class CompareTest(unittest.TestCase):
         self.assertGreater(this, 0)
         self.assertEqual(rows[0].group(4), "ns")
         self.assertAlmostEqual(float(rows[0].group(5)), other / this, places=2)
+        # one round: its own ratio is the paired median
+        self.assertAlmostEqual(float(rows[0].group(6)), other / this, places=2)
 
     def test_bad_usage_is_exit_2_with_a_reason(self):
         cases = (((), "--rev REV or --build DIR"),
