@@ -9,6 +9,9 @@ from .design import Factors, experiment_name
 from .render import table_markdown
 from .tables import Table
 
+# below this many end values in an experiment, the report warns that its p-values mislead
+SMALL_SAMPLE = 10
+
 METHOD = f"""\
 Each comparison takes the end values (totalTokenRatio over END_WINDOW, from
 `results.end_total_token_ratio` of run.json) of two experiments and follows Segura et al. (2016)
@@ -34,11 +37,8 @@ one-way ANOVA when the variances are equal, Welch's t-test when not; otherwise K
 - p-values are the tests' usual ones (Kruskal–Wallis from its χ² approximation), meant for
   samples like the study's 30 runs. With small samples they come out too small: 3 runs against
   3 that do not overlap give p = 0.0495 (bold, ↑↑↑) where the exact rank test gives 0.1. Below
-  SMALL_SAMPLE runs per experiment, read the marks as a check of the pipeline, not as results.
+  {SMALL_SAMPLE} runs per experiment, read the marks as a check of the pipeline, not as results.
 """
-
-# below this many end values in an experiment, the report warns that its p-values mislead
-SMALL_SAMPLE = 10
 
 
 FILES = """\
@@ -69,8 +69,7 @@ def report_markdown(campaign: Campaign, tables: list[Table], figures: list[Path]
         "## Missing run folders", "", _missing(campaign), ""]
     if campaign.notes:
         sections += ["## Notes", ""] + [f"- {note}" for note in campaign.notes] + [""]
-    method = METHOD.replace("END_WINDOW", campaign.end_window_text())
-    sections += ["## Method", "", method.replace("SMALL_SAMPLE", str(SMALL_SAMPLE)),
+    sections += ["## Method", "", METHOD.replace("END_WINDOW", campaign.end_window_text()),
                  "## Files", "", FILES]
     for table in tables:
         sections += [f"## Table {table.number}", "", table_markdown(table),
@@ -86,18 +85,14 @@ def report_markdown(campaign: Campaign, tables: list[Table], figures: list[Path]
 # a line warning of small samples, when an experiment with end values has fewer than
 # SMALL_SAMPLE of them
 def _small_samples(campaign: Campaign) -> list[str]:
-    sizes = {}
-    for name in campaign.experiments():
-        valued = [run for run in campaign.runs_of(name)
-                  if run.included and run.end_value is not None]
-        if valued:
-            sizes[name] = len(valued)
-    if not sizes or min(sizes.values()) >= SMALL_SAMPLE:
+    sizes = [sum(run.has_end_value for run in campaign.runs_of(name))
+             for name in campaign.experiments()]
+    small = [n for n in sizes if 0 < n < SMALL_SAMPLE]
+    if not small:
         return []
-    smallest = min(sizes.values())
-    return [f"- **small samples**: {sum(1 for n in sizes.values() if n < SMALL_SAMPLE)} "
-            f"experiment(s) have fewer than {SMALL_SAMPLE} runs with an end value (the fewest: "
-            f"{smallest}); their p-values and marks are not reliable (see Method)"]
+    return [f"- **small samples**: {len(small)} experiment(s) have fewer than {SMALL_SAMPLE} "
+            f"runs with an end value (the fewest: {min(small)}); their p-values and marks are "
+            "not reliable (see Method)"]
 
 
 def _census(campaign: Campaign) -> str:
@@ -106,7 +101,7 @@ def _census(campaign: Campaign) -> str:
     for name in campaign.experiments():
         runs = campaign.runs_of(name)
         used = [run for run in runs if run.included]
-        valued = [run for run in used if run.end_value is not None]
+        valued = [run for run in used if run.has_end_value]
         lines.append(f"| {name} | {len(runs)} | {len(used)} | {len(valued)} | "
                      f"{len(runs) - len(used)} | {_seed_ranges([run.seed for run in used])} |")
     return "\n".join(lines)
