@@ -177,6 +177,10 @@ class RayGrid {
     if (i >= where.size()) where.resize(i + 1, Entry{0, 0, 0, kNoKey});
     where[i] = Entry{x, y, r, key};
     forCells(x, y, r, [&](int c) { add(c, Entry{x, y, r, key}); });
+    if (rankOf(key) == kRobotRank) {
+      RobotSlots& slots = slotsOf(key);
+      cellBoxes(&x, &y, 1, r, &slots.columns, &slots.rows);
+    }
   }
   void remove(int32_t key) {
     Entry& at = whereOf(key)[static_cast<size_t>(indexOf(key))];
@@ -186,24 +190,41 @@ class RayGrid {
   // robots 0..count-1, of radius R, at new centres: a disc that stays in the same cells is
   // updated in place, one that changes cells leaves and enters
   void moveRobots(const float* x, const float* y, int count, float r) {
+    // the cells of every robot's new box first, in a loop the compiler vectorises: its columns
+    // and its rows, each pair packed as first | last << 16 (cellBoxes)
+    const size_t n = static_cast<size_t>(std::max(count, 0));
+    if (boxColumns_.size() < n) {
+      boxColumns_.resize(n);
+      boxRows_.resize(n);
+    }
+    cellBoxes(x, y, count, r, boxColumns_.data(), boxRows_.data());
     for (int32_t i = 0; i < count; ++i) {
+      const size_t at_ = static_cast<size_t>(i);
       const int32_t key = robotKey(i);
       if (!contains(key)) {
         insert(key, x[i], y[i], r);
         continue;
       }
-      Entry& at = where_[0][static_cast<size_t>(i)];
+      Entry& at = where_[0][at_];
       if (at.x == x[i] && at.y == y[i]) continue;
-      if (sameCells(at.x, at.y, x[i], y[i], r)) {
-        // (where the robot sits in its cells is known, unless it spans more than kSlots)
-        const RobotSlots& slots = robotSlots_[static_cast<size_t>(i)];
-        if (slots.count >= 0) {
-          for (int k = 0; k < slots.count; ++k) setCentre(slots.cell[k], slots.lane[k], x[i], y[i]);
-        } else {
-          forCells(x[i], y[i], r, [&](int c) { update(c, key, x[i], y[i]); });
+      const RobotSlots& slots = robotSlots_[at_];
+      if (boxColumns_[at_] != slots.columns || boxRows_[at_] != slots.rows) {
+        moveAcross(key, at, x[i], y[i], r);
+      } else if (slots.count >= 0) {
+        // the same cells, its lanes known: all kSlots centres written, those past its count
+        // into the spare group (no branch on how many cells the robot spans, a coin flip)
+        Group* groups = groups_.data();
+        const size_t spare = groups_.size() - 1;
+        for (int k = 0; k < RobotSlots::kSlots; ++k) {
+          const bool used = k < slots.count;
+          const size_t group =
+              used ? groupBase(slots.cell[k]) + static_cast<size_t>(slots.lane[k] / kLanes) : spare;
+          const int lane = used ? slots.lane[k] % kLanes : 0;
+          groups[group].x[lane] = x[i];
+          groups[group].y[lane] = y[i];
         }
       } else {
-        moveAcross(key, at, x[i], y[i], r);
+        forCells(x[i], y[i], r, [&](int c) { update(c, key, x[i], y[i]); });
       }
       at.x = x[i];
       at.y = y[i];
@@ -244,6 +265,8 @@ class RayGrid {
         if (cx < ox0 || cx > ox1 || cy < oy0 || cy > oy1) add(cy * cells_.nx + cx, moved);
       }
     }
+    RobotSlots& now = slotsOf(key);
+    cellBoxes(&x, &y, 1, r, &now.columns, &now.rows);
   }
 
   std::vector<Entry>& whereOf(int32_t key) {
@@ -260,9 +283,17 @@ class RayGrid {
     for (int cy = y0; cy <= y1; ++cy)
       for (int cx = x0; cx <= x1; ++cx) f(cy * cells_.nx + cx);
   }
-  bool sameCells(float ax, float ay, float bx, float by, float r) const {
-    return cellX(ax - r) == cellX(bx - r) && cellX(ax + r) == cellX(bx + r) &&
-           cellY(ay - r) == cellY(by - r) && cellY(ay + r) == cellY(by + r);
+  // the columns and rows of the boxes of discs of radius R at X[i], Y[i], i < COUNT, each as
+  // first | last << 16
+  void cellBoxes(const float* x, const float* y, int count, float r, uint32_t* columns,
+                 uint32_t* rows) const {
+    const CellLayout cells = cells_;
+    for (int i = 0; i < count; ++i) {
+      columns[i] = static_cast<uint32_t>(cells.cellX(x[i] - r)) |
+                   static_cast<uint32_t>(cells.cellX(x[i] + r)) << 16;
+      rows[i] = static_cast<uint32_t>(cells.cellY(y[i] - r)) |
+                static_cast<uint32_t>(cells.cellY(y[i] + r)) << 16;
+    }
   }
 
   static constexpr int kInitialCapacity = 8;
@@ -306,7 +337,8 @@ class RayGrid {
     old.swap(groups_);
     const int before = capacity_;
     capacity_ = capacity;
-    groups_.assign(groupBase(static_cast<int>(count_.size())), Group{});
+    // (and one spare group past the cells, which moveRobots writes where a robot has no slot)
+    groups_.assign(groupBase(static_cast<int>(count_.size())) + 1, Group{});
     for (size_t c = 0; c < count_.size(); ++c) {
       const int cell = static_cast<int>(c);
       for (int lane = 0; lane < capacity; ++lane) set(cell, lane, kEmpty);
@@ -365,8 +397,10 @@ class RayGrid {
   // the box spans more cells (then its lanes are searched). Lanes survive relayout().
   struct RobotSlots {
     static constexpr int kSlots = 4;
-    int32_t cell[kSlots], lane[kSlots];
+    int32_t cell[kSlots] = {}, lane[kSlots] = {};
     int count = 0;
+    // the columns and rows of the cells it sits in, as cellBoxes() packs them
+    uint32_t columns = 0, rows = 0;
     void add(int c, int l) {
       if (count < 0) return;
       if (count == kSlots) {
@@ -409,6 +443,7 @@ class RayGrid {
   const uint8_t* nearWallSource_ = nullptr;  // the flags setNearWall() copied
   std::vector<Entry> where_[2];              // robots, tokens: where each was inserted
   std::vector<RobotSlots> robotSlots_;       // per robot index
+  std::vector<uint32_t> boxColumns_, boxRows_;  // moveRobots' scratch: the new boxes
 };
 
 }  // namespace swarmsim

@@ -98,6 +98,9 @@ class World {
   RayGrid rayGrid_;
   // per robot: its heading's cos and sin (headingCosSin), written by sense and by move
   std::vector<float> cosHeading_, sinHeading_;
+  // the headings cosHeading_ and sinHeading_ hold (NaN: none yet), so that sense need not
+  // compute again what move just did
+  std::vector<float> trigHeading_;
   // per ray of the layout: cos and sin of its angle to the heading
   std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)

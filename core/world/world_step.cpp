@@ -1,6 +1,7 @@
 // world_step.cpp — the engine's phases of one iteration: sense, move, consume, world.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "world/heading_trig.h"
 #include "world/robot_proximity.h"
@@ -9,9 +10,15 @@
 namespace swarmsim {
 
 void World::sense(int begin, int end) {
-  // the robot frames: heading direction (c, s), lateral direction (-s, c)
-  headingCosSin(robots_.headingDeg.data() + begin, end - begin, cosHeading_.data() + begin,
-                sinHeading_.data() + begin);
+  // the robot frames: heading direction (c, s), lateral direction (-s, c); usually move has
+  // just computed them (the same function of headings with the same bits: the same bits)
+  const float* heading = robots_.headingDeg.data();
+  const size_t bytes = static_cast<size_t>(end - begin) * sizeof(float);
+  if (end > begin && std::memcmp(heading + begin, trigHeading_.data() + begin, bytes) != 0) {
+    headingCosSin(heading + begin, end - begin, cosHeading_.data() + begin,
+                  sinHeading_.data() + begin);
+    std::copy(heading + begin, heading + end, trigHeading_.data() + begin);
+  }
   const size_t rays = params_.rays.size();
   caster_.castFans(rayScene(), begin, end, robots_.x.data(), robots_.y.data(), cosHeading_.data(),
                    sinHeading_.data(), params_.rays.data(), rayCos_.data(), raySin_.data(),
@@ -33,6 +40,7 @@ void World::move() {
     robots_.headingDeg[i] = heading;
   }
   headingCosSin(robots_.headingDeg.data(), n, cosHeading_.data(), sinHeading_.data());
+  std::copy(robots_.headingDeg.begin(), robots_.headingDeg.begin() + n, trigHeading_.begin());
   // then propose the translated position; a move into a wall is refused outright
   for (int i = 0; i < n; ++i) {
     oldX_[i] = robots_.x[i];
