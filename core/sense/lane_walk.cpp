@@ -279,7 +279,7 @@ struct Flight {
       const __m512i IGNORE = _mm512_permutexvar_epi32(spread, ignore);
       // the disc test of RayCaster's laneTest, operation for operation, but without its cut
       // to the ray's nearest so far (along - r <= limit, along + r >= 0; the one-ray walk uses
-      // it to skip the division): a disc beyond that limit enters beyond it too (its entry is
+      // it to skip the square root): a disc beyond that limit enters beyond it too (its entry is
       // at least along - r), which the minimum below drops, and from inside a disc along is at
       // least -r; so the same nearest hits, 4-7% faster (senseLive). (Only an entry rounded
       // below along - r, within an ulp of a limit that along - r exceeds, could differ.)
@@ -287,17 +287,15 @@ struct Flight {
       const __m512 r2 = _mm512_mul_ps(R, R);
       const __m512 across = _mm512_sub_ps(_mm512_mul_ps(fx, DY), _mm512_mul_ps(fy, DX));
       const __m512 disc = _mm512_sub_ps(r2, _mm512_mul_ps(across, across));
-      const __m512 outside =
-          _mm512_sub_ps(_mm512_add_ps(_mm512_mul_ps(fx, fx), _mm512_mul_ps(fy, fy)), r2);
       const __m512 along = _mm512_add_ps(_mm512_mul_ps(fx, DX), _mm512_mul_ps(fy, DY));
-      const __mmask16 inside = _mm512_cmp_ps_mask(outside, zero, _CMP_LE_OS);
+      const __mmask16 inside = _mm512_cmp_ps_mask(_mm512_mul_ps(along, along), disc, _CMP_LE_OS);
       // (nor its test that the line meets the disc, disc >= 0: where it does not, the square
       // root is the processor's default NaN, whose sign bit makes the entry's bits the largest
       // of all, so the minimum drops it as it drops the +inf of a miss)
       const __mmask16 ahead = _mm512_cmp_ps_mask(along, zero, _CMP_GT_OS);
       const __mmask16 self = _mm512_cmpeq_epi32_mask(KEY, IGNORE);
       const __mmask16 hit = static_cast<__mmask16>(~self & (inside | ahead));
-      const __m512 entry = _mm512_div_ps(outside, _mm512_add_ps(along, _mm512_sqrt_ps(disc)));
+      const __m512 entry = _mm512_sub_ps(along, _mm512_sqrt_ps(disc));
       const __m512 t = _mm512_mask_mov_ps(inf, hit, _mm512_mask_mov_ps(entry, inside, zero));
       // the ray's nearest of its four and of what it met before, as one 64-bit minimum
       const __m512i tBits = _mm512_castps_si512(t);

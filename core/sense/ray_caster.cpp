@@ -33,16 +33,16 @@ struct DiscTest {
     // the squared half-chord from the cross product, which keeps its precision at grazing
     const float across = fx * dy - fy * dx;
     const float disc = radius2 - across * across;
-    const float outside = fx * fx + fy * fy - radius2;
-    // the line misses the disc and the origin is outside it (most discs of a cell)
-    if (disc < 0 && outside > 0) return;
+    // the line misses the disc (most discs of a cell)
+    if (disc < 0) return;
     const float along = fx * dx + fy * dy;
     // entirely behind the origin, or cannot come before the nearest hit
     if (along + radius < 0 || along - radius > best.t) return;
+    // from outside (the centre's distance along the ray beyond the half-chord), the entry
     float t = 0;
-    if (outside > 0) {
+    if (!(along * along <= disc)) {
       if (along <= 0) return;
-      t = outside / (along + std::sqrt(disc));  // along - sqrt(disc) without cancellation
+      t = along - std::sqrt(disc);
     }
     best.offer(t, rank, i);
   }
@@ -75,7 +75,7 @@ inline void offerDisc(const RayLanes& ray, float x, float y, float r, int32_t ke
 // all clear for most groups), then the distances of those lanes. The same single-precision
 // operations in the same order, so every lane's distance is the one DiscTest computes.
 struct LaneTest {
-  __m128 inside, hit, outside, along, disc;
+  __m128 inside, hit, along, disc;
 };
 
 inline LaneTest laneTest(const RayGrid::CellView& cell, int first, const RayLanes& ray,
@@ -90,11 +90,10 @@ inline LaneTest laneTest(const RayGrid::CellView& cell, int first, const RayLane
   const __m128 across = _mm_sub_ps(_mm_mul_ps(fx, ray.dy), _mm_mul_ps(fy, ray.dx));
   LaneTest lanes;
   lanes.disc = _mm_sub_ps(r2, _mm_mul_ps(across, across));
-  lanes.outside = _mm_sub_ps(_mm_add_ps(_mm_mul_ps(fx, fx), _mm_mul_ps(fy, fy)), r2);
   lanes.along = _mm_add_ps(_mm_mul_ps(fx, ray.dx), _mm_mul_ps(fy, ray.dy));
-  // a hit: origin inside, or the line crosses the disc ahead; within [0, limit]; not the
-  // ignored robot (NaN lanes fail every comparison)
-  lanes.inside = _mm_cmple_ps(lanes.outside, zero);
+  // a hit: origin inside (along^2 + across^2 <= r^2, as along^2 <= disc), or the line crosses
+  // the disc ahead; within [0, limit]; not the ignored robot (NaN lanes fail every comparison)
+  lanes.inside = _mm_cmple_ps(_mm_mul_ps(lanes.along, lanes.along), lanes.disc);
   const __m128 ahead = _mm_and_ps(_mm_cmpgt_ps(lanes.along, zero), _mm_cmpge_ps(lanes.disc, zero));
   const __m128 inRange = _mm_and_ps(_mm_cmpge_ps(_mm_add_ps(lanes.along, r), zero),
                                     _mm_cmple_ps(_mm_sub_ps(lanes.along, r), limit));
@@ -105,8 +104,8 @@ inline LaneTest laneTest(const RayGrid::CellView& cell, int first, const RayLane
 
 // the distance to each lane's disc, +inf for lanes that miss
 inline __m128 laneDistances(const LaneTest& lanes) {
-  // the entry distance, along - sqrt(disc) without cancellation; 0 from inside
-  const __m128 entry = _mm_div_ps(lanes.outside, _mm_add_ps(lanes.along, _mm_sqrt_ps(lanes.disc)));
+  // the entry distance, along - sqrt(disc); 0 from inside
+  const __m128 entry = _mm_sub_ps(lanes.along, _mm_sqrt_ps(lanes.disc));
   const __m128 t = _mm_andnot_ps(lanes.inside, entry);
   return _mm_or_ps(_mm_and_ps(lanes.hit, t), _mm_andnot_ps(lanes.hit, _mm_set1_ps(kInf)));
 }
