@@ -289,14 +289,15 @@ struct Flight {
       const __m512 disc = _mm512_sub_ps(r2, _mm512_mul_ps(across, across));
       const __m512 along = _mm512_add_ps(_mm512_mul_ps(fx, DX), _mm512_mul_ps(fy, DY));
       const __mmask16 inside = _mm512_cmp_ps_mask(_mm512_mul_ps(along, along), disc, _CMP_LE_OS);
-      // (nor its test that the line meets the disc, disc >= 0: where it does not, the square
-      // root is the processor's default NaN, whose sign bit makes the entry's bits the largest
-      // of all, so the minimum drops it as it drops the +inf of a miss)
-      const __mmask16 ahead = _mm512_cmp_ps_mask(along, zero, _CMP_GT_OS);
+      // (nor its tests that the line meets the disc, disc >= 0, and that the disc lies ahead,
+      // along > 0, where the origin is outside it: where the line misses, the square root is
+      // the processor's default NaN, and behind the origin the entry is negative (along <= 0
+      // from outside leaves along^2 > disc, so along - sqrt(disc) < 0); both have the sign bit
+      // set, which makes the entry's bits larger than every distance, so the minimum drops
+      // them as it drops the +inf of the ray's own robot)
       const __mmask16 self = _mm512_cmpeq_epi32_mask(KEY, IGNORE);
-      const __mmask16 hit = static_cast<__mmask16>(~self & (inside | ahead));
       const __m512 entry = _mm512_sub_ps(along, _mm512_sqrt_ps(disc));
-      const __m512 t = _mm512_mask_mov_ps(inf, hit, _mm512_mask_mov_ps(entry, inside, zero));
+      const __m512 t = _mm512_mask_mov_ps(_mm512_mask_mov_ps(entry, inside, zero), self, inf);
       // the ray's nearest of its four and of what it met before, as one 64-bit minimum
       const __m512i tBits = _mm512_castps_si512(t);
       __m512i pairs =
