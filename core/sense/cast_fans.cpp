@@ -92,7 +92,7 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
       cx[q] = cy[q] = 0;
       nextX[q] = nextY[q] = stepX[q] = stepY[q] = kInf;
     }
-    laneWalk(lanes, stream, n, range, hits);
+    laneWalk(lanes, stream, n, range, hits, scene.clearOrigins);
     // the walls up to each ray's nearest disc, and the readings (the rays the gate does not
     // clear in an arena without wall boxes go through castWalls here: its wall index, or the
     // march)

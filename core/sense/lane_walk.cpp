@@ -240,7 +240,9 @@ struct Flight {
     if (stream.next > n) stream.next = n;
   }
 
-  // each ray's current group tested, then its walk one group on
+  // each ray's current group tested, then its walk one group on (CLEAR: laneWalk's
+  // clearOrigins)
+  template <bool Clear>
   SWARMSIM_AVX512_INLINE void step(const LaneGrid& grid) {
     const __m512 zero = _mm512_setzero_ps();
     const __m512 inf = _mm512_set1_ps(__builtin_inff());
@@ -276,7 +278,8 @@ struct Flight {
       const __m512 OY = _mm512_permutexvar_ps(spread, oy);
       const __m512 DX = _mm512_permutexvar_ps(spread, dx);
       const __m512 DY = _mm512_permutexvar_ps(spread, dy);
-      const __m512i IGNORE = _mm512_permutexvar_epi32(spread, ignore);
+      [[maybe_unused]] __m512i IGNORE;
+      if constexpr (!Clear) IGNORE = _mm512_permutexvar_epi32(spread, ignore);
       // the disc test of RayCaster's laneTest, operation for operation, but without its cut
       // to the ray's nearest so far (along - r <= limit, along + r >= 0; the one-ray walk uses
       // it to skip the square root): a disc beyond that limit enters beyond it too (its entry is
@@ -288,16 +291,22 @@ struct Flight {
       const __m512 across = _mm512_sub_ps(_mm512_mul_ps(fx, DY), _mm512_mul_ps(fy, DX));
       const __m512 disc = _mm512_sub_ps(r2, _mm512_mul_ps(across, across));
       const __m512 along = _mm512_add_ps(_mm512_mul_ps(fx, DX), _mm512_mul_ps(fy, DY));
-      const __mmask16 inside = _mm512_cmp_ps_mask(_mm512_mul_ps(along, along), disc, _CMP_LE_OS);
+      const __m512 entry = _mm512_sub_ps(along, _mm512_sqrt_ps(disc));
       // (nor its tests that the line meets the disc, disc >= 0, and that the disc lies ahead,
       // along > 0, where the origin is outside it: where the line misses, the square root is
       // the processor's default NaN, and behind the origin the entry is negative (along <= 0
       // from outside leaves along^2 > disc, so along - sqrt(disc) < 0); both have the sign bit
       // set, which makes the entry's bits larger than every distance, so the minimum drops
       // them as it drops the +inf of the ray's own robot)
-      const __mmask16 self = _mm512_cmpeq_epi32_mask(KEY, IGNORE);
-      const __m512 entry = _mm512_sub_ps(along, _mm512_sqrt_ps(disc));
-      const __m512 t = _mm512_mask_mov_ps(_mm512_mask_mov_ps(entry, inside, zero), self, inf);
+      __m512 t = entry;
+      if constexpr (!Clear) {
+        // 0 from inside a disc (along^2 + across^2 <= r^2, as along^2 <= disc), and +inf for
+        // the ray's own robot. (Where the origins are clear, the only disc holding one is its
+        // own robot's, whose entry is then negative: dropped like the rest)
+        const __mmask16 inside = _mm512_cmp_ps_mask(_mm512_mul_ps(along, along), disc, _CMP_LE_OS);
+        const __mmask16 self = _mm512_cmpeq_epi32_mask(KEY, IGNORE);
+        t = _mm512_mask_mov_ps(_mm512_mask_mov_ps(entry, inside, zero), self, inf);
+      }
       // the ray's nearest of its four and of what it met before, as one 64-bit minimum
       const __m512i tBits = _mm512_castps_si512(t);
       __m512i pairs =
@@ -340,8 +349,11 @@ struct Flight {
 
 }  // namespace
 
-SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n, float range,
-                              const LaneHits& out) {
+namespace {
+
+template <bool Clear>
+SWARMSIM_AVX512_INLINE void walkAll(const LaneGrid& grid, const LaneRays& rays, int n, float range,
+                                    const LaneHits& out) {
   // two flights, their steps interleaved: two independent chains of loads and tests for the
   // processor to overlap (one is 13-15% slower, three 3-5%), as two named flights rather
   // than an array of two, so that the compiler writes out both steps and keeps more of the
@@ -354,10 +366,21 @@ SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n,
     if (first.stopped != 0) first.land(stream);
     if (second.stopped != 0) second.land(stream);
     if (!first.live() && !second.live()) break;
-    first.step(grid);
-    second.step(grid);
+    first.step<Clear>(grid);
+    second.step<Clear>(grid);
   }
   stream.flush();
+}
+
+}  // namespace
+
+SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n, float range,
+                              const LaneHits& out, bool clearOrigins) {
+  if (clearOrigins) {
+    walkAll<true>(grid, rays, n, range, out);
+  } else {
+    walkAll<false>(grid, rays, n, range, out);
+  }
 }
 
 #else
@@ -366,7 +389,7 @@ void laneGeometry(const LaneLayout&, int, int, const float*, const float*, const
                   const float*, float*, float*, float*, float*, int32_t*) {}
 void laneStarts(float, float, int, int, const float*, const float*, const float*, const float*, int,
                 const LaneStarts&) {}
-void laneWalk(const LaneGrid&, const LaneRays&, int, float, const LaneHits&) {}
+void laneWalk(const LaneGrid&, const LaneRays&, int, float, const LaneHits&, bool) {}
 int laneFinish(const LaneWalls&, const float*, const float*, const float*, const float*,
                const LaneHits&, const int32_t*, int, RayHit*, int32_t*) {
   return 0;

@@ -77,8 +77,14 @@ bool laneWalkSupported();
 // only where laneWalkSupported()
 void laneStarts(float cell, float inverse, int nx, int ny, const float* ox, const float* oy,
                 const float* dx, const float* dy, int n, const LaneStarts& out);
-// walks the N rays of RAYS through GRID up to RANGE into OUT; only where laneWalkSupported()
-void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n, float range, const LaneHits& out);
+// walks the N rays of RAYS through GRID up to RANGE into OUT; only where laneWalkSupported().
+// CLEARORIGINS: the caller guarantees that every ray's origin lies inside the disc of its
+// ignored key, at least 1 px from its edge, and inside no other disc of the grid (a robot's
+// rays from within its body, robots not overlapping, no token under a robot): the walk then
+// skips the tests for "origin inside a disc" and for the ignored key, whose entry from such an
+// origin is negative and dropped like a miss; the same answers
+void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n, float range, const LaneHits& out,
+              bool clearOrigins);
 
 // the walls as laneFinish reads them: the arena's block map (RayCaster::finish's gate: a ray
 // whose segment lies in a disc around its midpoint that the map clears meets no wall) and its

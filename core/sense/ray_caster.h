@@ -37,6 +37,10 @@ struct RayScene {
   const uint8_t* tokenAlive = nullptr;  // null = every token is live
   // robots and live tokens by cell; null: every robot and live token is tested
   const RayGrid* grid = nullptr;
+  // every cast ray starts inside its own robot's body, at least 1 px from its edge, and in no
+  // other disc (see laneWalk): the world's sensing with a layout of such origins, since robots
+  // never overlap and no token lies under a robot when the rays are cast
+  bool clearOrigins = false;
 };
 
 class RayCaster {

@@ -101,6 +101,7 @@ class World {
   // the headings cosHeading_ and sinHeading_ hold (NaN: none yet), so that sense need not
   // compute again what move just did
   std::vector<float> trigHeading_;
+  bool clearOrigins_ = false;  // the layout's rays start well inside the body (rayScene())
   // per ray of the layout: cos and sin of its angle to the heading
   std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)

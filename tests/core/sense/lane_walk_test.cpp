@@ -2,6 +2,7 @@
 // fans (castFan) to the bit: the same hit, kind, index and type for every ray.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <filesystem>
@@ -50,25 +51,39 @@ struct Fans {
   int count() const { return static_cast<int>(rays.size()); }
 };
 
-// every robot's fan both ways; returns how many rays hit something other than nothing
+// every robot's fan both ways; returns how many rays hit something other than nothing. Where
+// the layout's origins lie within the bodies, at least 1 px from the edge (the world's
+// RandomWorld places no robot on another and no token under a robot), also with
+// RayScene::clearOrigins, the lane walk's shortcut for such origins
 int expectSameFans(const Arena& arena, const RandomWorld& world, const Fans& fans, float range,
                    float casterCell) {
   const RayCaster caster(arena, range, casterCell);
-  const RayScene scene = world.scene();
   const int robots = static_cast<int>(fans.x.size()), count = fans.count();
-  std::vector<RayHit> lanes(static_cast<size_t>(robots * count));
-  caster.castFans(scene, 0, robots, fans.x.data(), fans.y.data(), fans.c.data(), fans.s.data(),
-                  fans.rays.data(), fans.rayCos.data(), fans.raySin.data(), count, range,
-                  lanes.data());
-  int hits = 0;
-  std::vector<RayHit> one(static_cast<size_t>(count));
+  std::vector<RayHit> one(static_cast<size_t>(robots * count));
   for (int i = 0; i < robots; ++i) {
-    caster.castFan(scene, fans.x[i], fans.y[i], fans.c[i], fans.s[i], fans.rays.data(),
-                   fans.rayCos.data(), fans.raySin.data(), count, range, i, one.data());
-    for (int k = 0; k < count; ++k) {
-      const RayHit& a = lanes[static_cast<size_t>(i * count + k)];
-      const RayHit& b = one[static_cast<size_t>(k)];
-      SCOPED_TRACE("robot " + std::to_string(i) + " ray " + std::to_string(k));
+    caster.castFan(world.scene(), fans.x[i], fans.y[i], fans.c[i], fans.s[i], fans.rays.data(),
+                   fans.rayCos.data(), fans.raySin.data(), count, range, i,
+                   one.data() + static_cast<size_t>(i * count));
+  }
+  const float inner = world.robotRadius - 1;
+  const bool clearLayout = std::all_of(fans.rays.begin(), fans.rays.end(), [&](const RaySpec& r) {
+    return r.forward * r.forward + r.lateral * r.lateral <= inner * inner;
+  });
+  int hits = 0;
+  for (const bool clear : {false, true}) {
+    if (clear && !clearLayout) continue;
+    RayScene scene = world.scene();
+    scene.clearOrigins = clear;
+    std::vector<RayHit> lanes(static_cast<size_t>(robots * count));
+    caster.castFans(scene, 0, robots, fans.x.data(), fans.y.data(), fans.c.data(), fans.s.data(),
+                    fans.rays.data(), fans.rayCos.data(), fans.raySin.data(), count, range,
+                    lanes.data());
+    hits = 0;
+    for (size_t q = 0; q < lanes.size(); ++q) {
+      const RayHit& a = lanes[q];
+      const RayHit& b = one[q];
+      SCOPED_TRACE("robot " + std::to_string(q / static_cast<size_t>(count)) + " ray " +
+                   std::to_string(q % static_cast<size_t>(count)) + (clear ? " (clear)" : ""));
       EXPECT_EQ(std::bit_cast<uint32_t>(a.distance), std::bit_cast<uint32_t>(b.distance))
           << a.distance << " vs " << b.distance;
       EXPECT_EQ(a.kind, b.kind);
