@@ -185,7 +185,8 @@ struct Flight {
   }
 
   // the rays that stopped give their answers and their slots to the stream's next rays (past
-  // its end: the padding, no ray)
+  // its end: the padding, no ray); CLEAR: step's
+  template <bool Clear>
   SWARMSIM_AVX512_INLINE void land(Stream& stream) {
     const LaneRays& rays = stream.rays;
     const int n = stream.n;
@@ -218,7 +219,7 @@ struct Flight {
     SWARMSIM_TAKE_F(oy, oy);
     SWARMSIM_TAKE_F(dx, dx);
     SWARMSIM_TAKE_F(dy, dy);
-    SWARMSIM_TAKE_I(ignore, ignoreKey);
+    if constexpr (!Clear) SWARMSIM_TAKE_I(ignore, ignoreKey);  // (unread where origins are clear)
     SWARMSIM_TAKE_I(cx, cx);
     SWARMSIM_TAKE_I(cy, cy);
     SWARMSIM_TAKE_F(nextX, nextX);
@@ -363,8 +364,8 @@ SWARMSIM_AVX512_INLINE void walkAll(const LaneGrid& grid, const LaneRays& rays, 
   first.start();
   second.start();
   for (;;) {
-    if (first.stopped != 0) first.land(stream);
-    if (second.stopped != 0) second.land(stream);
+    if (first.stopped != 0) first.land<Clear>(stream);
+    if (second.stopped != 0) second.land<Clear>(stream);
     if (!first.live() && !second.live()) break;
     first.step<Clear>(grid);
     second.step<Clear>(grid);
