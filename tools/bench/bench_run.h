@@ -44,7 +44,8 @@ inline std::vector<BenchCase> standardBenchCases() {
   return cases;
 }
 
-// a started simulation of case C (seed 1, no snapshots, ITERATIONS as gMaxIt)
+// a started simulation of case C (seed 1 and no snapshots unless its overrides say otherwise,
+// ITERATIONS as gMaxIt)
 class BenchRun {
  public:
   BenchRun(const BenchCase& c, int64_t iterations, const PluginRegistry& registry)
@@ -67,11 +68,11 @@ class BenchRun {
   const WorldParams& params() const { return experiment_.params; }
 
  private:
+  // (seed 1 and no snapshots unless the case says otherwise: a later --set wins)
   static std::vector<std::string> overridesOf(const BenchCase& c, int64_t iterations) {
-    std::vector<std::string> overrides = c.overrides;
-    overrides.push_back("gSnapshots=false");
+    std::vector<std::string> overrides = {"gSnapshots=false", "gRandomSeed=1"};
+    overrides.insert(overrides.end(), c.overrides.begin(), c.overrides.end());
     overrides.push_back("gMaxIt=" + std::to_string(iterations));
-    overrides.push_back("gRandomSeed=1");
     return overrides;
   }
   // a folder of its own per run (several may be alive in one process)
