@@ -74,6 +74,7 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
                         boxes.usable() ? boxes.boxes().data() : nullptr,
                         static_cast<int>(boxes.boxes().size())};
   alignas(64) int32_t march[kStream];
+  const LaneTokenTypes tokenTypes{scene.tokenType, scene.tokensPerType, scene.tokenTypes};
   const int robotsPerStream = kStream / count;
   for (int from = begin; from < end; from += robotsPerStream) {
     const int to = std::min(end, from + robotsPerStream);
@@ -97,8 +98,7 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
     // clear in an arena without wall boxes go through castWalls here: its wall index, or the
     // march)
     RayHit* readings = out + first;
-    const int marched =
-        laneFinish(walls, ox, oy, dx, dy, hits, scene.tokenType, n, readings, march);
+    const int marched = laneFinish(walls, ox, oy, dx, dy, hits, tokenTypes, n, readings, march);
     for (int k = 0; k < marched; ++k) {
       const int q = march[k];
       const float wallT = castWalls(ox[q], oy[q], dx[q], dy[q], readings[q].distance);

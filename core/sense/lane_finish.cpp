@@ -72,7 +72,11 @@ SWARMSIM_AVX512_INLINE __mmask16 inImage(__m512 x, __m512 y, __m512 width, __m51
 
 SWARMSIM_AVX512 int laneFinish(const LaneWalls& walls, const float* ox, const float* oy,
                                const float* dx, const float* dy, const LaneHits& hits,
-                               const int32_t* tokenType, int n, RayHit* out, int32_t* march) {
+                               const LaneTokenTypes& types, int n, RayHit* out, int32_t* march) {
+  // (a type worked out by compares where there are few: the gather's latency held up the
+  // readings' shuffles)
+  constexpr int kComparedTypes = 8;
+  const bool compared = types.perType > 0 && types.types <= kComparedTypes;
   const __m512 zero = _mm512_setzero_ps(), half = _mm512_set1_ps(0.5f);
   const __m512 margin = _mm512_set1_ps(walls.margin), none = _mm512_set1_ps(-1.0f);
   const __m512 width = _mm512_set1_ps(walls.width), height = _mm512_set1_ps(walls.height);
@@ -140,7 +144,18 @@ SWARMSIM_AVX512 int laneFinish(const LaneWalls& walls, const float* ox, const fl
                                                 static_cast<__mmask16>(nothing | wall), minusOne);
     const __m512i kind = _mm512_and_si512(_mm512_add_epi32(rank, one), three);
     const __mmask16 token = static_cast<__mmask16>(_mm512_cmpeq_epi32_mask(rank, tokenRank) & m);
-    const __m512i type = _mm512_mask_i32gather_epi32(minusOne, token, index, tokenType, 4);
+    __m512i type;
+    if (compared) {
+      type = _mm512_maskz_mov_epi32(token, _mm512_setzero_si512());
+      for (int k = 1; k < types.types; ++k) {
+        const __mmask16 beyond =
+            _mm512_mask_cmpge_epi32_mask(token, index, _mm512_set1_epi32(k * types.perType));
+        type = _mm512_mask_add_epi32(type, beyond, type, one);
+      }
+      type = _mm512_mask_mov_epi32(minusOne, token, type);
+    } else {
+      type = _mm512_mask_i32gather_epi32(minusOne, token, index, types.type, 4);
+    }
     // four readings per 128-bit block: distance, kind (its upper bytes 0), type, index
     const __m512i d = _mm512_castps_si512(t);
     const __m512i dk0 = _mm512_unpacklo_epi32(d, kind), dk1 = _mm512_unpackhi_epi32(d, kind);

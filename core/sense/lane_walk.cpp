@@ -392,7 +392,7 @@ void laneStarts(float, float, int, int, const float*, const float*, const float*
                 const LaneStarts&) {}
 void laneWalk(const LaneGrid&, const LaneRays&, int, float, const LaneHits&, bool) {}
 int laneFinish(const LaneWalls&, const float*, const float*, const float*, const float*,
-               const LaneHits&, const int32_t*, int, RayHit*, int32_t*) {
+               const LaneHits&, const LaneTokenTypes&, int, RayHit*, int32_t*) {
   return 0;
 }
 

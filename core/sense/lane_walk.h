@@ -97,13 +97,19 @@ struct LaneWalls {
   const WallBoxes::Box* boxes;  // nullptr: the arena's walls must be marched
   int boxCount;
 };
+// the token types as laneFinish reads them: TYPE[t] for token t, or, where PERTYPE > 0, the
+// tokens in type-major order (t / perType, of TYPES types; the same values)
+struct LaneTokenTypes {
+  const int32_t* type;
+  int perType, types;
+};
 // the readings OUT of the N rays from OX, OY along DX, DY whose nearest discs laneWalk left in
-// HITS: RayCaster::finish's, sixteen rays at a time, token types from TOKENTYPE. A ray whose
+// HITS: RayCaster::finish's, sixteen rays at a time, token types from TYPES. A ray whose
 // walls the gate does not clear meets the nearest wall box up to its disc; without boxes its
 // number is listed in MARCH instead (room for N), its reading left at its disc's for the
 // caller to march. Returns how many were listed; only where laneWalkSupported()
 int laneFinish(const LaneWalls& walls, const float* ox, const float* oy, const float* dx,
-               const float* dy, const LaneHits& hits, const int32_t* tokenType, int n, RayHit* out,
-               int32_t* march);
+               const float* dy, const LaneHits& hits, const LaneTokenTypes& types, int n,
+               RayHit* out, int32_t* march);
 
 }  // namespace swarmsim

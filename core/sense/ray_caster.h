@@ -41,6 +41,10 @@ struct RayScene {
   // other disc (see laneWalk): the world's sensing with a layout of such origins, since robots
   // never overlap and no token lies under a robot when the rays are cast
   bool clearOrigins = false;
+  // tokens in type-major order, TOKENSPERTYPE of each of TOKENTYPES types (token t of type
+  // t / tokensPerType, as tokenType says too), which lets the lane walks' readings work a
+  // token's type out instead of gathering it; 0: only tokenType tells
+  int tokensPerType = 0, tokenTypes = 0;
 };
 
 class RayCaster {

@@ -213,6 +213,9 @@ RayScene World::rayScene() const {
   s.tokenAlive = tokens_.alive.data();
   s.grid = &rayGrid_;
   s.clearOrigins = clearOrigins_;
+  // (placed type-major: token t is of type t / gTokenCount)
+  s.tokensPerType = params_.tokenCount;
+  s.tokenTypes = params_.tokenTypes;
   return s;
 }
 

@@ -54,26 +54,36 @@ struct Fans {
 // every robot's fan both ways; returns how many rays hit something other than nothing. Where
 // the layout's origins lie within the bodies, at least 1 px from the edge (the world's
 // RandomWorld places no robot on another and no token under a robot), also with
-// RayScene::clearOrigins, the lane walk's shortcut for such origins
+// RayScene::clearOrigins, the lane walk's shortcut for such origins; and with the tokens'
+// types type-major (RayScene::tokensPerType, which the readings work out instead of reading)
 int expectSameFans(const Arena& arena, const RandomWorld& world, const Fans& fans, float range,
                    float casterCell) {
   const RayCaster caster(arena, range, casterCell);
   const int robots = static_cast<int>(fans.x.size()), count = fans.count();
-  std::vector<RayHit> one(static_cast<size_t>(robots * count));
-  for (int i = 0; i < robots; ++i) {
-    caster.castFan(world.scene(), fans.x[i], fans.y[i], fans.c[i], fans.s[i], fans.rays.data(),
-                   fans.rayCos.data(), fans.raySin.data(), count, range, i,
-                   one.data() + static_cast<size_t>(i * count));
-  }
   const float inner = world.robotRadius - 1;
   const bool clearLayout = std::all_of(fans.rays.begin(), fans.rays.end(), [&](const RaySpec& r) {
     return r.forward * r.forward + r.lateral * r.lateral <= inner * inner;
   });
+  // (the type-major types: ceil(tokens / 3) of each of 3 types)
+  const int perType = (static_cast<int>(world.tokenX.size()) + 2) / 3;
+  std::vector<int32_t> typeMajor(world.tokenX.size());
+  for (size_t t = 0; t < typeMajor.size(); ++t) typeMajor[t] = static_cast<int32_t>(t) / perType;
   int hits = 0;
-  for (const bool clear : {false, true}) {
-    if (clear && !clearLayout) continue;
+  for (int mode = 0; mode < 3; ++mode) {
+    if (mode == 1 && !clearLayout) continue;
     RayScene scene = world.scene();
-    scene.clearOrigins = clear;
+    scene.clearOrigins = mode == 1 && clearLayout;
+    if (mode == 2) {
+      scene.tokenType = typeMajor.data();
+      scene.tokensPerType = perType;
+      scene.tokenTypes = 3;
+    }
+    std::vector<RayHit> one(static_cast<size_t>(robots * count));
+    for (int i = 0; i < robots; ++i) {
+      caster.castFan(scene, fans.x[i], fans.y[i], fans.c[i], fans.s[i], fans.rays.data(),
+                     fans.rayCos.data(), fans.raySin.data(), count, range, i,
+                     one.data() + static_cast<size_t>(i * count));
+    }
     std::vector<RayHit> lanes(static_cast<size_t>(robots * count));
     caster.castFans(scene, 0, robots, fans.x.data(), fans.y.data(), fans.c.data(), fans.s.data(),
                     fans.rays.data(), fans.rayCos.data(), fans.raySin.data(), count, range,
@@ -83,7 +93,8 @@ int expectSameFans(const Arena& arena, const RandomWorld& world, const Fans& fan
       const RayHit& a = lanes[q];
       const RayHit& b = one[q];
       SCOPED_TRACE("robot " + std::to_string(q / static_cast<size_t>(count)) + " ray " +
-                   std::to_string(q % static_cast<size_t>(count)) + (clear ? " (clear)" : ""));
+                   std::to_string(q % static_cast<size_t>(count)) + " mode " +
+                   std::to_string(mode));
       EXPECT_EQ(std::bit_cast<uint32_t>(a.distance), std::bit_cast<uint32_t>(b.distance))
           << a.distance << " vs " << b.distance;
       EXPECT_EQ(a.kind, b.kind);
