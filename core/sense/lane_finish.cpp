@@ -146,7 +146,7 @@ SWARMSIM_AVX512 int laneFinish(const LaneWalls& walls, const float* ox, const fl
     const __mmask16 token = static_cast<__mmask16>(_mm512_cmpeq_epi32_mask(rank, tokenRank) & m);
     __m512i type;
     if (compared) {
-      type = _mm512_maskz_mov_epi32(token, _mm512_setzero_si512());
+      type = _mm512_setzero_si512();
       for (int k = 1; k < types.types; ++k) {
         const __mmask16 beyond =
             _mm512_mask_cmpge_epi32_mask(token, index, _mm512_set1_epi32(k * types.perType));

@@ -47,6 +47,18 @@ struct RayScene {
   int tokensPerType = 0, tokenTypes = 0;
 };
 
+// whether every ray of the layout RAYS starts within a robot body of radius ROBOTRADIUS, at
+// least 1 px from its edge: where robots never overlap and no token lies under a robot, the
+// condition of RayScene::clearOrigins
+inline bool originsWellInside(const std::vector<RaySpec>& rays, float robotRadius) {
+  const float inner = robotRadius - 1.0f;
+  if (!(inner > 0)) return false;
+  for (const RaySpec& ray : rays) {
+    if (!(ray.forward * ray.forward + ray.lateral * ray.lateral <= inner * inner)) return false;
+  }
+  return true;
+}
+
 class RayCaster {
  public:
   // ARENA must outlive the caster; MAXRANGE is the longest range cast() will be asked for.

@@ -199,16 +199,16 @@ class RayGrid {
     }
     cellBoxes(x, y, count, r, boxColumns_.data(), boxRows_.data());
     for (int32_t i = 0; i < count; ++i) {
-      const size_t at_ = static_cast<size_t>(i);
+      const size_t robot = static_cast<size_t>(i);
       const int32_t key = robotKey(i);
       if (!contains(key)) {
         insert(key, x[i], y[i], r);
         continue;
       }
-      Entry& at = where_[0][at_];
+      Entry& at = where_[0][robot];
       if (at.x == x[i] && at.y == y[i]) continue;
-      const RobotSlots& slots = robotSlots_[at_];
-      if (boxColumns_[at_] != slots.columns || boxRows_[at_] != slots.rows) {
+      const RobotSlots& slots = robotSlots_[robot];
+      if (boxColumns_[robot] != slots.columns || boxRows_[robot] != slots.rows) {
         moveAcross(key, at, x[i], y[i], r);
       } else if (slots.count >= 0) {
         // the same cells, its lanes known: all kSlots centres written, those past its count
@@ -265,8 +265,9 @@ class RayGrid {
         if (cx < ox0 || cx > ox1 || cy < oy0 || cy > oy1) add(cy * cells_.nx + cx, moved);
       }
     }
-    RobotSlots& now = slotsOf(key);
-    cellBoxes(&x, &y, 1, r, &now.columns, &now.rows);
+    // (slots still refers to the robot's entry: adding a robot's disc never grows the slots)
+    slots.columns = packedSpan(nx0, nx1);
+    slots.rows = packedSpan(ny0, ny1);
   }
 
   std::vector<Entry>& whereOf(int32_t key) {
@@ -283,16 +284,18 @@ class RayGrid {
     for (int cy = y0; cy <= y1; ++cy)
       for (int cx = x0; cx <= x1; ++cx) f(cy * cells_.nx + cx);
   }
-  // the columns and rows of the boxes of discs of radius R at X[i], Y[i], i < COUNT, each as
-  // first | last << 16
+  // a span of columns or rows, FIRST to LAST, as one number: first | last << 16
+  static uint32_t packedSpan(int first, int last) {
+    return static_cast<uint32_t>(first) | static_cast<uint32_t>(last) << 16;
+  }
+  // the columns and rows of the boxes of discs of radius R at X[i], Y[i], i < COUNT, each
+  // span packed (packedSpan)
   void cellBoxes(const float* x, const float* y, int count, float r, uint32_t* columns,
                  uint32_t* rows) const {
     const CellLayout cells = cells_;
     for (int i = 0; i < count; ++i) {
-      columns[i] = static_cast<uint32_t>(cells.cellX(x[i] - r)) |
-                   static_cast<uint32_t>(cells.cellX(x[i] + r)) << 16;
-      rows[i] = static_cast<uint32_t>(cells.cellY(y[i] - r)) |
-                static_cast<uint32_t>(cells.cellY(y[i] + r)) << 16;
+      columns[i] = packedSpan(cells.cellX(x[i] - r), cells.cellX(x[i] + r));
+      rows[i] = packedSpan(cells.cellY(y[i] - r), cells.cellY(y[i] + r));
     }
   }
 
@@ -399,7 +402,7 @@ class RayGrid {
     static constexpr int kSlots = 4;
     int32_t cell[kSlots] = {}, lane[kSlots] = {};
     int count = 0;
-    // the columns and rows of the cells it sits in, as cellBoxes() packs them
+    // the columns and rows of the cells it sits in, as packedSpan() packs them
     uint32_t columns = 0, rows = 0;
     void add(int c, int l) {
       if (count < 0) return;

@@ -44,13 +44,9 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
       closePairs_(2 * params.robotRadius, closePairSkin(params)) {
   const int n = params.robotCount;
   const size_t rays = params.rays.size();
-  // the layout's origins within the body, at least 1 px from its edge: as robots never overlap
-  // and no token lies under a robot, no other disc holds one (RayScene::clearOrigins)
-  const float inner = params.robotRadius - 1.0f;
-  clearOrigins_ =
-      inner > 0 && std::all_of(params.rays.begin(), params.rays.end(), [&](const RaySpec& ray) {
-        return ray.forward * ray.forward + ray.lateral * ray.lateral <= inner * inner;
-      });
+  // the layout's origins well inside the body: as robots never overlap and no token lies
+  // under a robot, no other disc holds one (RayScene::clearOrigins)
+  clearOrigins_ = originsWellInside(params.rays, params.robotRadius);
   // robots: arrays sized once
   robots_.x.resize(n);
   robots_.y.resize(n);

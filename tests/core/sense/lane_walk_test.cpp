@@ -2,7 +2,6 @@
 // fans (castFan) to the bit: the same hit, kind, index and type for every ray.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <filesystem>
@@ -60,10 +59,7 @@ int expectSameFans(const Arena& arena, const RandomWorld& world, const Fans& fan
                    float casterCell) {
   const RayCaster caster(arena, range, casterCell);
   const int robots = static_cast<int>(fans.x.size()), count = fans.count();
-  const float inner = world.robotRadius - 1;
-  const bool clearLayout = std::all_of(fans.rays.begin(), fans.rays.end(), [&](const RaySpec& r) {
-    return r.forward * r.forward + r.lateral * r.lateral <= inner * inner;
-  });
+  const bool clearLayout = originsWellInside(fans.rays, world.robotRadius);
   // (the type-major types: ceil(tokens / 3) of each of 3 types)
   const int perType = (static_cast<int>(world.tokenX.size()) + 2) / 3;
   std::vector<int32_t> typeMajor(world.tokenX.size());

@@ -89,6 +89,17 @@ TEST(RayCaster, TokenAheadIsHitAtItsNearSide) {
   expectBoth(arena, hand.scene(), 100, 100, -1, 0, 90, -1, HitKind::Nothing, 90, -1, -1);
 }
 
+TEST(RayCaster, OriginsWellInsideTheBodyAreAtLeastAPixelFromItsEdge) {
+  // SPEC 3's layout starts every ray 8 px or less from the centre of a 16 px body
+  EXPECT_TRUE(originsWellInside(parseSensorLayout(kDefaultSensorLayout), 16));
+  // 15 px out is 1 px from the edge; 15.5 px, or an origin on the edge, is not
+  EXPECT_TRUE(originsWellInside(parseSensorLayout("0,15,90; -9,12,180"), 16));
+  EXPECT_FALSE(originsWellInside(parseSensorLayout("0,0,0; 15.5,0,0"), 16));
+  EXPECT_FALSE(originsWellInside(parseSensorLayout("16,0,0"), 16));
+  // a body of 1 px radius has no such inside
+  EXPECT_FALSE(originsWellInside(parseSensorLayout("0,0,0"), 1));
+}
+
 TEST(RayCaster, OwnRobotIsIgnoredOthersAreNot) {
   const Arena arena = columnArena(400, 300, 400);
   HandScene hand;
