@@ -3,9 +3,10 @@
 //
 // The same single-precision operations per lane as RayCaster::finish and WallBoxes::cast, in
 // the same order, so the same bits. What changes is the loop: the one-ray code tests a ray's
-// four boxes in one vector, here one box is tested against sixteen rays, and the gate and the
-// box test run for every ray, masked, instead of a branch that is mispredicted for one ray in
-// six.
+// four boxes in one vector, here one box is tested against sixteen rays. The gate runs for
+// every ray, masked; the rays it does not clear (one in seven in a wander run) are listed and
+// their boxes tested sixteen listed rays at a time, instead of the boxes for all sixteen rays
+// of every vector holding one such ray (seven vectors in ten; sense 1.4-5% faster).
 #include <limits>
 
 #include "sense/lane_walk.h"
@@ -119,29 +120,17 @@ SWARMSIM_AVX512 int laneFinish(const LaneWalls& walls, const float* ox, const fl
     const __m512 clearance = _mm512_mask_i32gather_ps(zero, mapped, block, walls.blockClearance, 4);
     const __mmask16 clear = _mm512_cmp_ps_mask(clearance, _mm512_add_ps(h, margin), _CMP_GE_OQ);
     const __mmask16 wallsAhead = static_cast<__mmask16>(near & ~clear & m);
-    // the nearest wall up to the disc: the boxes (0 from outside the image), or the march
-    __mmask16 wall = 0;
-    __m512 wallT = none;
-    if (wallsAhead != 0) {
-      if (walls.boxes != nullptr) {
-        const __m512 least = nearestBox(walls.boxes, walls.boxCount, x, y, ux, uy);
-        wallT = _mm512_mask_mov_ps(none, _mm512_cmp_ps_mask(least, t, _CMP_LE_OQ), least);
-        wallT = _mm512_mask_mov_ps(zero, inImage(x, y, width, height), wallT);
-        wall = static_cast<__mmask16>(wallsAhead & _mm512_cmp_ps_mask(wallT, zero, _CMP_GE_OQ));
-      } else {
-        _mm512_mask_compressstoreu_epi32(march + marched, wallsAhead,
-                                         _mm512_add_epi32(lane, _mm512_set1_epi32(q)));
-        marched += __builtin_popcount(wallsAhead);
-      }
-    }
-    // the reading: the wall's, else the disc's (rank 3 and index -1 for nothing); the kind
-    // from the rank (walls 0 -> 1, robots 1 -> 2, tokens 2 -> 3, nothing 3 -> 0)
-    t = _mm512_mask_mov_ps(t, wall, wallT);
-    const __m512i rank =
-        _mm512_maskz_srai_epi32(static_cast<__mmask16>(~wall), key, RayGrid::kRankShift);
+    // (listed: the boxes are tested below for the listed rays only, sixteen at a time, or
+    // the caller marches them)
+    _mm512_mask_compressstoreu_epi32(march + marched, wallsAhead,
+                                     _mm512_add_epi32(lane, _mm512_set1_epi32(q)));
+    marched += __builtin_popcount(wallsAhead);
+    // the disc's reading (rank 3 and index -1 for nothing); the kind from the rank (robots
+    // 1 -> 2, tokens 2 -> 3, nothing 3 -> 0)
+    const __m512i rank = _mm512_srai_epi32(key, RayGrid::kRankShift);
     const __mmask16 nothing = _mm512_cmpeq_epi32_mask(key, nothingKey);
-    const __m512i index = _mm512_mask_mov_epi32(_mm512_and_si512(key, indexMask),
-                                                static_cast<__mmask16>(nothing | wall), minusOne);
+    const __m512i index =
+        _mm512_mask_mov_epi32(_mm512_and_si512(key, indexMask), nothing, minusOne);
     const __m512i kind = _mm512_and_si512(_mm512_add_epi32(rank, one), three);
     const __mmask16 token = static_cast<__mmask16>(_mm512_cmpeq_epi32_mask(rank, tokenRank) & m);
     __m512i type;
@@ -182,7 +171,32 @@ SWARMSIM_AVX512 int laneFinish(const LaneWalls& walls, const float* ox, const fl
       _mm512_mask_storeu_epi32(out + q + 4 * k, words, readings[k]);
     }
   }
-  return marched;
+  if (walls.boxes == nullptr) return marched;
+  // the listed rays' nearest wall boxes up to their discs (0 from outside the image): a wall
+  // nearer than the disc is the reading (kind 1, type and index -1)
+  for (int first = 0; first < marched; first += 16) {
+    const int left = marched - first;
+    const __mmask16 m =
+        left >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << left) - 1u);
+    const __m512i ray = _mm512_maskz_loadu_epi32(m, march + first);
+    const __m512 x = _mm512_mask_i32gather_ps(zero, m, ray, ox, 4);
+    const __m512 y = _mm512_mask_i32gather_ps(zero, m, ray, oy, 4);
+    const __m512 ux = _mm512_mask_i32gather_ps(zero, m, ray, dx, 4);
+    const __m512 uy = _mm512_mask_i32gather_ps(zero, m, ray, dy, 4);
+    const __m512 t = _mm512_mask_i32gather_ps(zero, m, ray, hits.t, 4);
+    const __m512 least = nearestBox(walls.boxes, walls.boxCount, x, y, ux, uy);
+    __m512 wallT = _mm512_mask_mov_ps(none, _mm512_cmp_ps_mask(least, t, _CMP_LE_OQ), least);
+    wallT = _mm512_mask_mov_ps(zero, inImage(x, y, width, height), wallT);
+    alignas(64) float wallAt[16];
+    _mm512_store_ps(wallAt, wallT);
+    unsigned wall = static_cast<unsigned>(m & _mm512_cmp_ps_mask(wallT, zero, _CMP_GE_OQ));
+    while (wall != 0) {
+      const int k = __builtin_ctz(wall);
+      wall &= wall - 1;
+      out[march[first + k]] = RayHit{wallAt[k], HitKind::Wall, -1, -1};
+    }
+  }
+  return 0;
 }
 
 #endif

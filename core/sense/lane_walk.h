@@ -106,8 +106,8 @@ struct LaneTokenTypes {
 // the readings OUT of the N rays from OX, OY along DX, DY whose nearest discs laneWalk left in
 // HITS: RayCaster::finish's, sixteen rays at a time, token types from TYPES. A ray whose
 // walls the gate does not clear meets the nearest wall box up to its disc; without boxes its
-// number is listed in MARCH instead (room for N), its reading left at its disc's for the
-// caller to march. Returns how many were listed; only where laneWalkSupported()
+// number is left in MARCH instead (room for N), its reading at its disc's for the caller to
+// march. Returns how many are left to march (0 with boxes); only where laneWalkSupported()
 int laneFinish(const LaneWalls& walls, const float* ox, const float* oy, const float* dx,
                const float* dy, const LaneHits& hits, const LaneTokenTypes& types, int n,
                RayHit* out, int32_t* march);

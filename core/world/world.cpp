@@ -77,7 +77,7 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   nearAnchorX_.assign(n, 0.0f);
   nearAnchorY_.assign(n, 0.0f);
   nearCount_.assign(n, -1);
-  nearTokens_.assign(static_cast<size_t>(n) * kNearTokens, -1);
+  nearLists_.resize(n);
   // grids: robot centres binned at a cell of one diameter; discs for rays at kRayCellSize
   const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
   robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));
@@ -150,16 +150,21 @@ void World::addNearToken(int32_t token, float x, float y) {
     if (nearCount_[i] < 0) continue;
     const float dx = x - nearAnchorX_[i], dy = y - nearAnchorY_[i];
     if (!(dx * dx + dy * dy < reach * reach)) continue;
-    nearCount_[i] =
-        addToNearList(&nearTokens_[static_cast<size_t>(i) * kNearTokens], nearCount_[i], token);
+    nearCount_[i] = addToNearList(nearLists_[i], nearCount_[i], token, x, y);
   }
 }
 
-int World::addToNearList(int32_t* list, int count, int32_t token) {
-  if (std::find(list, list + count, token) != list + count) return count;
-  if (count == kNearTokens) return -1;
-  list[count] = token;
-  return count + 1;
+int World::addToNearList(NearList& list, int count, int32_t token, float x, float y) {
+  const int32_t* at = std::find(list.token, list.token + count, token);
+  if (at == list.token + count) {
+    if (count == kNearTokens) return -1;
+    ++count;
+  }
+  const auto k = at - list.token;
+  list.token[k] = token;
+  list.x[k] = x;
+  list.y[k] = y;
+  return count;
 }
 
 bool World::tokenSpotFree(float x, float y) const {

@@ -119,10 +119,20 @@ class World {
   static constexpr float kNearMargin = 16.0f, kNearDrift = 14.0f;
   std::vector<float> nearAnchorX_, nearAnchorY_;
   std::vector<int32_t> nearCount_;
-  std::vector<int32_t> nearTokens_;  // robot i's list from i * kNearTokens
+  // a list: its tokens and a copy of their centres, which a step tests four at a time without
+  // reading the tokens' own arrays; NaN past the count and where the robot ate the token. A
+  // copy may be stale (the token eaten elsewhere and back at a new place beyond the anchor's
+  // reach), so a token it finds is tested again from the token's own centre and liveness
+  struct NearList {
+    alignas(16) float x[kNearTokens];
+    alignas(16) float y[kNearTokens];
+    int32_t token[kNearTokens];
+  };
+  std::vector<NearList> nearLists_;  // robot i's is nearLists_[i]
   void addNearToken(int32_t token, float x, float y);
-  // TOKEN onto the near list LIST of COUNT tokens, once: the new count, or -1 when it is full
-  static int addToNearList(int32_t* list, int count, int32_t token);
+  // TOKEN at (X, Y) onto LIST of COUNT tokens, once (a token already there gets the new
+  // centre): the new count, or -1 when it is full
+  static int addToNearList(NearList& list, int count, int32_t token, float x, float y);
   struct Claim {
     int32_t token;
     float distance2;

@@ -2,12 +2,48 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "world/heading_trig.h"
 #include "world/robot_proximity.h"
 #include "world/world.h"
 
 namespace swarmsim {
+
+namespace {
+
+// a near list's place past its count, or of a token its robot ate: within reach of nothing
+constexpr float kNoCentre = std::numeric_limits<float>::quiet_NaN();
+
+// the entries k of a near list (centres LX[k], LY[k], NaN for none) within reach of (X, Y), as
+// bit k: dx * dx + dy * dy < REACH2, four at a time where SSE2 runs
+template <int N>
+inline uint32_t nearListWithin(const float (&lx)[N], const float (&ly)[N], float x, float y,
+                               float reach2) {
+  static_assert(N % 4 == 0 && N <= 32, "whole vectors of four, as bits of one word");
+  uint32_t bits = 0;
+#if defined(__SSE2__)
+  const __m128 px = _mm_set1_ps(x), py = _mm_set1_ps(y), limit = _mm_set1_ps(reach2);
+  for (int k = 0; k < N; k += 4) {
+    const __m128 dx = _mm_sub_ps(_mm_load_ps(lx + k), px);
+    const __m128 dy = _mm_sub_ps(_mm_load_ps(ly + k), py);
+    const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
+    bits |= static_cast<uint32_t>(_mm_movemask_ps(_mm_cmplt_ps(d2, limit))) << k;
+  }
+#else
+  for (int k = 0; k < N; ++k) {
+    const float dx = lx[k] - x, dy = ly[k] - y;
+    bits |= static_cast<uint32_t>(dx * dx + dy * dy < reach2) << k;
+  }
+#endif
+  return bits;
+}
+
+}  // namespace
 
 void World::sense(int begin, int end) {
   // the robot frames: heading direction (c, s), lateral direction (-s, c); usually move has
@@ -155,11 +191,15 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
     if (!moved_[i]) continue;
     const float x = robots_.x[i], y = robots_.y[i];
     const float ax = x - nearAnchorX_[i], ay = y - nearAnchorY_[i];
-    int32_t* list = &nearTokens_[static_cast<size_t>(i) * kNearTokens];
+    NearList& list = nearLists_[i];
     if (nearCount_[i] >= 0 && ax * ax + ay * ay <= drift2) {
-      // (each as the grid tests it: dx * dx + dy * dy below (token radius + body)^2)
-      for (int k = 0; k < nearCount_[i]; ++k) {
-        const int32_t t = list[k];
+      // the copies within reach, all of the list at once (no branch per token, whose outcome
+      // the predictor cannot guess), then each of those from the token's own centre (each as
+      // the grid tests it: dx * dx + dy * dy below (token radius + body)^2)
+      uint32_t within = nearListWithin(list.x, list.y, x, y, reach * reach);
+      while (within != 0) {
+        const int32_t t = list.token[__builtin_ctz(within)];
+        within &= within - 1;
         const float dx = tokens_.x[t] - x, dy = tokens_.y[t] - y;
         const float d2 = dx * dx + dy * dy;
         if (tokens_.alive[t] && d2 < reach * reach) claims_.push_back({t, d2, i});
@@ -173,8 +213,12 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
                                 [&](int32_t key, float d2) {
                                   const int32_t t = RayGrid::indexOf(key);
                                   if (d2 < reach * reach) claims_.push_back({t, d2, i});
-                                  if (count >= 0) count = addToNearList(list, count, t);
+                                  if (count >= 0) {
+                                    count =
+                                        addToNearList(list, count, t, tokens_.x[t], tokens_.y[t]);
+                                  }
                                 });
+    for (int k = std::max(count, 0); k < kNearTokens; ++k) list.x[k] = list.y[k] = kNoCentre;
     nearCount_[i] = count;
     nearAnchorX_[i] = x;
     nearAnchorY_[i] = y;
@@ -201,6 +245,13 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
     rayGrid_.remove(RayGrid::tokenKey(c.token));
     respawns_.push_back({iteration_ + params_.respawnDelay, c.token});
     robots_.energy[c.robot] += value;
+    // (off its eater's list, which would otherwise find it again at every step the robot
+    // still covers the place)
+    if (nearCount_[c.robot] > 0) {
+      NearList& list = nearLists_[c.robot];
+      const int32_t* at = std::find(list.token, list.token + nearCount_[c.robot], c.token);
+      if (at != list.token + nearCount_[c.robot]) list.x[at - list.token] = kNoCentre;
+    }
     onEvent(Consumption{c.robot, type, c.token, value, iteration_});
   }
 }
