@@ -52,7 +52,12 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
     grid.laneLinesFor(wallCells, lines.data());
     laneLines = lines.data();
   }
-  const LaneGrid lanes{grid.groups(), per, laneLines, grid.nx(), grid.ny()};
+  LaneGrid lanes{grid.groups(), per, laneLines, grid.nx(), grid.ny()};
+  float robotR = 0, tokenR = 0;
+  lanes.sharedRadii =
+      grid.sharedRadius(kRobotRank, robotR) && grid.sharedRadius(kTokenRank, tokenR);
+  lanes.robotR2 = robotR * robotR;
+  lanes.tokenR2 = tokenR * tokenR;
   const LaneRays stream{ox, oy, dx, dy, ignore, cx, cy, nextX, nextY, stepX, stepY};
   const LaneHits hits{hitT, hitKey, nearWall};
   const LaneStarts starts{cx, cy, nextX, nextY, stepX, stepY};

@@ -242,8 +242,8 @@ struct Flight {
   }
 
   // each ray's current group tested, then its walk one group on (CLEAR: laneWalk's
-  // clearOrigins)
-  template <bool Clear>
+  // clearOrigins; SHARED: the grid's sharedRadii)
+  template <bool Clear, bool Shared>
   SWARMSIM_AVX512_INLINE void step(const LaneGrid& grid) {
     const __m512 zero = _mm512_setzero_ps();
     const __m512 inf = _mm512_set1_ps(__builtin_inff());
@@ -267,10 +267,23 @@ struct Flight {
       const RayGrid::Group& g3 = grid.groups[lineAt[4 * g + 3]];
       const __m512 X = quarters(g0.x, g1.x, g2.x, g3.x);
       const __m512 Y = quarters(g0.y, g1.y, g2.y, g3.y);
-      const __m512 R = quarters(g0.r, g1.r, g2.r, g3.r);
       const __m512i KEY = _mm512_castps_si512(
           quarters(reinterpret_cast<const float*>(g0.key), reinterpret_cast<const float*>(g1.key),
                    reinterpret_cast<const float*>(g2.key), reinterpret_cast<const float*>(g3.key)));
+      // the squared radii: by rank where the grid's are shared (a robot's key is below every
+      // token's; an empty lane's NaN centre fails whatever its radius), which saves the
+      // loads and inserts of the radii (senseInRun, median of 9 paired ratios: wander
+      // 1.016-1.027 faster, mEDEA_rf within 1-3% either way)
+      __m512 r2;
+      if constexpr (Shared) {
+        const __mmask16 robots =
+            _mm512_cmplt_epi32_mask(KEY, _mm512_set1_epi32(kTokenRank << RayGrid::kRankShift));
+        r2 = _mm512_mask_blend_ps(robots, _mm512_set1_ps(grid.tokenR2),
+                                  _mm512_set1_ps(grid.robotR2));
+      } else {
+        const __m512 R = quarters(g0.r, g1.r, g2.r, g3.r);
+        r2 = _mm512_mul_ps(R, R);
+      }
       // ray 4g + b's origin, direction and skipped key over block b
       const __m512i spread =
           _mm512_add_epi32(_mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3),
@@ -288,7 +301,6 @@ struct Flight {
       // least -r; so the same nearest hits, 4-7% faster (senseLive). (Only an entry rounded
       // below along - r, within an ulp of a limit that along - r exceeds, could differ.)
       const __m512 fx = _mm512_sub_ps(X, OX), fy = _mm512_sub_ps(Y, OY);
-      const __m512 r2 = _mm512_mul_ps(R, R);
       const __m512 across = _mm512_sub_ps(_mm512_mul_ps(fx, DY), _mm512_mul_ps(fy, DX));
       const __m512 disc = _mm512_sub_ps(r2, _mm512_mul_ps(across, across));
       const __m512 along = _mm512_add_ps(_mm512_mul_ps(fx, DX), _mm512_mul_ps(fy, DY));
@@ -352,7 +364,7 @@ struct Flight {
 
 namespace {
 
-template <bool Clear>
+template <bool Clear, bool Shared>
 SWARMSIM_AVX512_INLINE void walkAll(const LaneGrid& grid, const LaneRays& rays, int n, float range,
                                     const LaneHits& out) {
   // two flights, their steps interleaved: two independent chains of loads and tests for the
@@ -367,8 +379,8 @@ SWARMSIM_AVX512_INLINE void walkAll(const LaneGrid& grid, const LaneRays& rays, 
     if (first.stopped != 0) first.land<Clear>(stream);
     if (second.stopped != 0) second.land<Clear>(stream);
     if (!first.live() && !second.live()) break;
-    first.step<Clear>(grid);
-    second.step<Clear>(grid);
+    first.step<Clear, Shared>(grid);
+    second.step<Clear, Shared>(grid);
   }
   stream.flush();
 }
@@ -377,10 +389,14 @@ SWARMSIM_AVX512_INLINE void walkAll(const LaneGrid& grid, const LaneRays& rays, 
 
 SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n, float range,
                               const LaneHits& out, bool clearOrigins) {
-  if (clearOrigins) {
-    walkAll<true>(grid, rays, n, range, out);
+  if (clearOrigins && grid.sharedRadii) {
+    walkAll<true, true>(grid, rays, n, range, out);
+  } else if (clearOrigins) {
+    walkAll<true, false>(grid, rays, n, range, out);
+  } else if (grid.sharedRadii) {
+    walkAll<false, true>(grid, rays, n, range, out);
   } else {
-    walkAll<false>(grid, rays, n, range, out);
+    walkAll<false, false>(grid, rays, n, range, out);
   }
 }
 

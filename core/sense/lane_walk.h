@@ -42,6 +42,10 @@ struct LaneGrid {
   int groupsPerCell;
   const int32_t* lines;  // per group (the same index), RayGrid::laneLine(...)
   int nx, ny;
+  // where every robot has one radius and every token one (RayGrid::sharedRadius): their
+  // squares, r * r, taken by a disc's rank instead of its loaded radius (the same bits)
+  bool sharedRadii = false;
+  float robotR2 = 0, tokenR2 = 0;
 };
 
 // per ray: the nearest disc hit no further than the range (its distance and key; the range and

@@ -76,6 +76,7 @@ class RayGrid {
     where_[0].clear();
     where_[1].clear();
     robotSlots_.clear();
+    radii_[0] = radii_[1] = Radius{};
   }
 
   int nx() const { return cells_.nx; }
@@ -164,6 +165,15 @@ class RayGrid {
     });
   }
 
+  // the radius R every disc of rank RANK (robots, tokens) was inserted with since reset(),
+  // when they all had the same, or when there was none (R is then 0); false when radii
+  // differed. (The lane walks then take a disc's radius from its key instead of loading it)
+  bool sharedRadius(int rank, float& r) const {
+    const Radius& of = radii_[rank == kRobotRank ? 0 : 1];
+    r = of.r;
+    return !of.mixed;
+  }
+
   bool contains(int32_t key) const {
     const auto& where = whereOf(key);
     const size_t i = static_cast<size_t>(indexOf(key));
@@ -176,6 +186,10 @@ class RayGrid {
     const size_t i = static_cast<size_t>(indexOf(key));
     if (i >= where.size()) where.resize(i + 1, Entry{0, 0, 0, kNoKey});
     where[i] = Entry{x, y, r, key};
+    Radius& radius = radii_[rankOf(key) == kRobotRank ? 0 : 1];
+    radius.mixed |= radius.seen && !(radius.r == r);
+    radius.r = radius.seen ? radius.r : r;
+    radius.seen = true;
     forCells(x, y, r, [&](int c) { add(c, Entry{x, y, r, key}); });
     if (rankOf(key) == kRobotRank) {
       RobotSlots& slots = slotsOf(key);
@@ -446,6 +460,12 @@ class RayGrid {
   const uint8_t* nearWallSource_ = nullptr;  // the flags setNearWall() copied
   std::vector<Entry> where_[2];              // robots, tokens: where each was inserted
   std::vector<RobotSlots> robotSlots_;       // per robot index
+  // robots', tokens' radius since reset() (sharedRadius)
+  struct Radius {
+    float r = 0;
+    bool seen = false, mixed = false;
+  };
+  Radius radii_[2];
   std::vector<uint32_t> boxColumns_, boxRows_;  // moveRobots' scratch: the new boxes
 };
 

@@ -205,6 +205,36 @@ TEST(LaneWalk, RobotsInsideTheirNeighboursAndTokensUnderOrigins) {
   expectSameFans(arena, lone, loneFans, 196, 32);
 }
 
+TEST(LaneWalk, TokensOfUnlikeRadiiKeepTheirOwn) {
+  // a token of radius 7 among tokens of 4: the grid's radii are no longer shared, and the
+  // lane walks load each disc's own (the forward ray from the centre meets it at 40 - 7 px)
+  const Arena arena = dataArena("arena_small.png", 256, 256);
+  RandomWorld world(arena, 0, 0, 1, 32, 1);
+  world.robotX = {100};
+  world.robotY = {100};
+  world.tokenX = {140, 100};
+  world.tokenY = {100, 160};
+  world.tokenType = {0, 0};
+  world.grid.moveRobots(world.robotX.data(), world.robotY.data(), 1, world.robotRadius);
+  world.grid.insert(RayGrid::tokenKey(0), 140, 100, 7);
+  world.grid.insert(RayGrid::tokenKey(1), 100, 160, world.tokenRadius);
+  float r = 0;
+  EXPECT_FALSE(world.grid.sharedRadius(kTokenRank, r));
+  EXPECT_TRUE(world.grid.sharedRadius(kRobotRank, r));
+  Fans fans("0,0,0; 0,0,90; 0,3,0", world, 1, false);
+  fans.c = {1};
+  fans.s = {0};
+  expectSameFans(arena, world, fans, 196, 32);
+  const RayCaster caster(arena, 196, 32);
+  std::vector<RayHit> out(3);
+  caster.castFans(world.scene(), 0, 1, fans.x.data(), fans.y.data(), fans.c.data(), fans.s.data(),
+                  fans.rays.data(), fans.rayCos.data(), fans.raySin.data(), 3, 196, out.data());
+  EXPECT_EQ(out[0].kind, HitKind::Token);
+  EXPECT_EQ(out[0].distance, 33.0f);
+  EXPECT_EQ(out[1].kind, HitKind::Token);
+  EXPECT_EQ(out[1].distance, 56.0f);
+}
+
 // robots at the edges of ARENA (256 x 256), the first ray of the first four starting outside
 // the image: castFans is castFan, and those rays read a wall at 0
 void expectOutsideOriginsMatch(const Arena& arena) {

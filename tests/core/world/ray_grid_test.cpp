@@ -55,6 +55,31 @@ TEST(RayGrid, ADiscIsInEveryCellItsBoxOverlapsWithItsRadius) {
   EXPECT_TRUE(keysOf(grid, 1).empty());
 }
 
+TEST(RayGrid, TellsWhetherEachKindSharesOneRadius) {
+  RayGrid grid(256, 256, 64);
+  float r = -1;
+  // none yet: shared, 0
+  EXPECT_TRUE(grid.sharedRadius(kTokenRank, r));
+  EXPECT_EQ(r, 0.0f);
+  grid.insert(RayGrid::tokenKey(0), 30, 30, 4);
+  grid.insert(RayGrid::tokenKey(1), 90, 30, 4);
+  grid.insert(RayGrid::robotKey(0), 100, 100, 16);
+  EXPECT_TRUE(grid.sharedRadius(kTokenRank, r));
+  EXPECT_EQ(r, 4.0f);
+  EXPECT_TRUE(grid.sharedRadius(kRobotRank, r));
+  EXPECT_EQ(r, 16.0f);
+  // one token of another radius: the tokens' no longer, the robots' still; even once it left
+  grid.insert(RayGrid::tokenKey(2), 150, 30, 4.5f);
+  EXPECT_FALSE(grid.sharedRadius(kTokenRank, r));
+  EXPECT_TRUE(grid.sharedRadius(kRobotRank, r));
+  grid.remove(RayGrid::tokenKey(2));
+  EXPECT_FALSE(grid.sharedRadius(kTokenRank, r));
+  // until the grid starts again
+  grid.reset(256, 256, 64);
+  EXPECT_TRUE(grid.sharedRadius(kTokenRank, r));
+  EXPECT_EQ(r, 0.0f);
+}
+
 // the grid's lane-walk words are RayGrid::laneLine() of every group: a further group holds
 // discs, and the cell's wall flag (NEAR, one per cell)
 void expectLaneLines(const RayGrid& grid, const std::vector<uint8_t>& near) {
