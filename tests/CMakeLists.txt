@@ -31,8 +31,9 @@ foreach(file ${SWARMSIM_PYTHON_TESTS})
   add_test(NAME python.${stem}
     COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/tools -p ${stem}.py -v
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # (SWARMSIM_NO_BUILD: the tools under test take the build as it is, tools/build)
   set_tests_properties(python.${stem} PROPERTIES LABELS "python;release-only" TIMEOUT 900
-    ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")
+    ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy;SWARMSIM_NO_BUILD=1")
 endforeach()
 
 # the out-of-tree plugin project: install into a temporary prefix, build prj/template, run it
