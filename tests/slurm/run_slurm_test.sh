@@ -46,8 +46,10 @@ cleanup() {
   if ((${#daemon_pids[@]})); then
     scancel --quiet --user=root >/dev/null 2>&1 || true
     for pid in "${daemon_pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+    # (SIGKILL only to a daemon still there after 5 s: once it is gone, its pid may already
+    # be another process's; this machine's pid_max is 32768)
     for pid in "${daemon_pids[@]}"; do
-      for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
+      for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || continue 2; sleep 0.1; done
       kill -9 "$pid" 2>/dev/null || true
     done
   fi
