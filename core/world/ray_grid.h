@@ -169,7 +169,7 @@ class RayGrid {
   // when they all had the same, or when there was none (R is then 0); false when radii
   // differed. (The lane walks then take a disc's radius from its key instead of loading it)
   bool sharedRadius(int rank, float& r) const {
-    const Radius& of = radii_[rank == kRobotRank ? 0 : 1];
+    const Radius& of = radii_[kindOf(rank)];
     r = of.r;
     return !of.mixed;
   }
@@ -186,7 +186,7 @@ class RayGrid {
     const size_t i = static_cast<size_t>(indexOf(key));
     if (i >= where.size()) where.resize(i + 1, Entry{0, 0, 0, kNoKey});
     where[i] = Entry{x, y, r, key};
-    Radius& radius = radii_[rankOf(key) == kRobotRank ? 0 : 1];
+    Radius& radius = radii_[kindOf(rankOf(key))];
     radius.mixed |= radius.seen && !(radius.r == r);
     radius.r = radius.seen ? radius.r : r;
     radius.seen = true;
@@ -284,11 +284,15 @@ class RayGrid {
     slots.rows = packedSpan(ny0, ny1);
   }
 
+  // the index of rank RANK's kind in where_ and radii_: robots 0, tokens 1
+  static int kindOf(int rank) {
+    return rank == kRobotRank ? 0 : 1;
+  }
   std::vector<Entry>& whereOf(int32_t key) {
-    return where_[rankOf(key) == kRobotRank ? 0 : 1];
+    return where_[kindOf(rankOf(key))];
   }
   const std::vector<Entry>& whereOf(int32_t key) const {
-    return where_[rankOf(key) == kRobotRank ? 0 : 1];
+    return where_[kindOf(rankOf(key))];
   }
 
   template <class F>

@@ -96,7 +96,6 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   tokens_.y.resize(total);
   tokens_.type.resize(total);
   tokens_.alive.assign(total, 0);
-  nearStamp_.assign(total, 0);
   liveByType_.assign(params.tokenTypes, 0);
   for (int32_t t = 0; t < total; ++t) {
     tokens_.type[t] = t / params.tokenCount;

@@ -129,10 +129,6 @@ class World {
     int32_t token[kNearTokens];
   };
   std::vector<NearList> nearLists_;  // robot i's is nearLists_[i]
-  // per token: the number of the list making that last took it (a making takes a token met
-  // in several cells once)
-  std::vector<uint32_t> nearStamp_;
-  uint32_t nearStampNow_ = 0;
   void addNearToken(int32_t token, float x, float y);
   // TOKEN at (X, Y) onto LIST of COUNT tokens, once (a token already there gets the new
   // centre): the new count, or -1 when it is full

@@ -206,29 +206,17 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
       }
       continue;
     }
-    // (a token may come from several cells: taken once, the first time, by its stamp; a list
-    // that does not fit is none)
-    if (++nearStampNow_ == 0) {
-      std::fill(nearStamp_.begin(), nearStamp_.end(), 0u);
-      nearStampNow_ = 1;
-    }
+    // (a token may come from several cells: duplicate claims are merged below, the list
+    // holds it once; a list that does not fit is none)
     int count = 0;
-    rayGrid_.forEachOverlapping(x, y, params_.robotRadius + kNearMargin, kTokenRank,
-                                [&](int32_t key, float d2) {
-                                  const int32_t t = RayGrid::indexOf(key);
-                                  if (nearStamp_[t] == nearStampNow_) return;
-                                  nearStamp_[t] = nearStampNow_;
-                                  if (d2 < reach * reach) claims_.push_back({t, d2, i});
-                                  if (count < 0) return;
-                                  if (count == kNearTokens) {
-                                    count = -1;
-                                    return;
-                                  }
-                                  list.token[count] = t;
-                                  list.x[count] = tokens_.x[t];
-                                  list.y[count] = tokens_.y[t];
-                                  ++count;
-                                });
+    rayGrid_.forEachOverlapping(
+        x, y, params_.robotRadius + kNearMargin, kTokenRank, [&](int32_t key, float d2) {
+          const int32_t t = RayGrid::indexOf(key);
+          if (d2 < reach * reach) claims_.push_back({t, d2, i});
+          if (count >= 0) {
+            count = addToNearList(list, count, t, tokens_.x[t], tokens_.y[t]);
+          }
+        });
     for (int k = std::max(count, 0); k < kNearTokens; ++k) list.x[k] = list.y[k] = kNoCentre;
     nearCount_[i] = count;
     nearAnchorX_[i] = x;
