@@ -2,7 +2,8 @@
 //
 // One entry per distinct sender genome, identified by its unique id (never by comparing
 // genes); a repeat only updates the stored rf to the newest value; the robot's own genome is
-// never stored. Entries stay in the order they first arrived.
+// never stored. Entries stay in the order they first arrived. With gInboxKey = sender an
+// entry is a sender robot's instead, its genome replaced when that robot sends a new one.
 //
 // Nearly every offer repeats a genome already held (a neighbour offers its genome every step),
 // so a small table of hints, indexed by a hash of the id, remembers which entry last held an
@@ -23,29 +24,14 @@ namespace swarmsim::medea {
 class Inbox {
  public:
   // stores GENOME with RF and returns true, or updates the rf of the entry already holding it
-  // (or ignores the robot's own genome, id OWN) and returns false
+  // (or ignores the robot's own genome, id OWN) and returns false (gInboxKey = genome)
   bool offer(const GenomePtr& genome, double rf, uint64_t own) {
-    const uint64_t id = genome->id;
-    if (id == own) return false;
-    // the hinted entry first (a stale hint points past the end or at another id)
-    uint32_t& hint = hints_[hintSlot(id)];
-    if (hint < ids_.size() && ids_[hint] == id) {
-      rf_[hint] = rf;
-      return false;
-    }
-    // else every entry; the hint now points at the one found, or at the new one
-    for (size_t e = 0; e < ids_.size(); ++e) {
-      if (ids_[e] == id) {
-        rf_[e] = rf;
-        hint = static_cast<uint32_t>(e);
-        return false;
-      }
-    }
-    hint = static_cast<uint32_t>(ids_.size());
-    ids_.push_back(id);
-    rf_.push_back(rf);
-    genomes_.push_back(genome);
-    return true;
+    return offerKeyed<false>(genome, rf, own, genome->id);
+  }
+  // gInboxKey = sender: one entry per SENDER robot, as Roborobo's mEDEA keeps them. A sender's
+  // new genome replaces its entry in place (stored: true); its genome again only updates the rf
+  bool offerFromSender(const GenomePtr& genome, double rf, uint64_t own, uint64_t sender) {
+    return offerKeyed<true>(genome, rf, own, sender);
   }
   // empties the list (stale hints are harmless: each is checked before use)
   void clear() {
@@ -66,7 +52,36 @@ class Inbox {
   }
 
  private:
-  std::vector<uint64_t> ids_;  // searched on every receipt: kept apart, contiguous
+  // the entry keyed KEY (the genome id, or with BYSENDER the sender) takes GENOME and RF
+  template <bool kBySender>
+  bool offerKeyed(const GenomePtr& genome, double rf, uint64_t own, uint64_t key) {
+    if (genome->id == own) return false;
+    // the hinted entry first (a stale hint points past the end or at another key)
+    uint32_t& hint = hints_[hintSlot(key)];
+    if (hint < ids_.size() && ids_[hint] == key) return update<kBySender>(hint, genome, rf);
+    // else every entry; the hint now points at the one found, or at the new one
+    for (size_t e = 0; e < ids_.size(); ++e) {
+      if (ids_[e] == key) {
+        hint = static_cast<uint32_t>(e);
+        return update<kBySender>(e, genome, rf);
+      }
+    }
+    hint = static_cast<uint32_t>(ids_.size());
+    ids_.push_back(key);
+    rf_.push_back(rf);
+    genomes_.push_back(genome);
+    return true;
+  }
+  // ENTRY, of the same key, takes RF, and GENOME when it is another one (only by sender)
+  template <bool kBySender>
+  bool update(size_t entry, const GenomePtr& genome, double rf) {
+    rf_[entry] = rf;
+    if (!kBySender || genomes_[entry]->id == genome->id) return false;
+    genomes_[entry] = genome;
+    return true;
+  }
+
+  std::vector<uint64_t> ids_;  // entry keys, searched on every receipt: kept apart, contiguous
   std::vector<double> rf_;
   std::vector<GenomePtr> genomes_;
   std::array<uint32_t, size_t{1} << kHintBits> hints_{};  // entry indices, maybe stale

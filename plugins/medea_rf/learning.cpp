@@ -6,10 +6,12 @@
 
 namespace swarmsim::medea {
 
-LearningRule LearningRule::of(LearningMode mode, double fixedLearningRate) {
+LearningRule LearningRule::of(LearningMode mode, double fixedLearningRate,
+                              LearningOptions options) {
   LearningRule rule;
   rule.mode = mode;
   rule.fixedLearningRate = fixedLearningRate;
+  rule.options = options;
   switch (mode) {
     case LearningMode::Baseline:
       rule.initial = Initial::One;
@@ -38,7 +40,8 @@ LearningState::LearningState(int tokenTypes)
       lastValue_(static_cast<size_t>(tokenTypes), 0.0) {}
 
 void LearningState::startLife(const LearningRule& rule, const GenomeLayout& layout,
-                              const std::vector<double>& genes, double valueMin, double valueMax) {
+                              const std::vector<double>& genes, double valueMin, double valueMax,
+                              Rng* loadRng) {
   if (genes.size() != layout.size) {
     throw std::invalid_argument("LearningState: genome size does not match the layout");
   }
@@ -65,6 +68,11 @@ void LearningState::startLife(const LearningRule& rule, const GenomeLayout& layo
           rule.initial == LearningRule::Initial::Gene ? genes[layout.multiplierIndex + x] : 1.0;
     }
     unknown_ = 0;
+  } else if (rule.options.meetAllAtLoad) {
+    if (loadRng == nullptr) {
+      throw std::invalid_argument("LearningState: meeting every type at load needs a stream");
+    }
+    for (size_t x = 0; x < known_.size(); ++x) meet(static_cast<int>(x), *loadRng);
   }
 }
 
@@ -98,12 +106,15 @@ void LearningState::learn(int type, double value) {
   maxValue_ = std::max(maxValue_, value);
   const double spread = maxValue_ - minValue_;
   if (spread <= 0) return;  // only one value seen (0 at first): nothing to learn from
-  // every known multiplier moves by LS (LR - C_y / C_total) V_y / (V_max - V_min)
+  // every known multiplier moves by LS (LR - C_y / C_total) V_y / (V_max - V_min), V_y its
+  // type's own last value or (updateByConsumedValue) the value just consumed for all of them
+  const LearningOptions& options = rule_->options;
   for (size_t y = 0; y < known_.size(); ++y) {
     if (!known_[y]) continue;
-    const double step =
-        learningSign_ * (learningRate_ - count_[y] / total_) * lastValue_[y] / spread;
-    multiplier_[y] = std::clamp(multiplier_[y] + step, -1.0, 1.0);
+    const double v = options.updateByConsumedValue ? value : lastValue_[y];
+    const double step = learningSign_ * (learningRate_ - count_[y] / total_) * v / spread;
+    multiplier_[y] = options.clamp ? std::clamp(multiplier_[y] + step, -1.0, 1.0)
+                                   : multiplier_[y] + step;
   }
 }
 

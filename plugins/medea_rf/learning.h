@@ -14,6 +14,12 @@
 // gLearningValueMinStart and gLearningValueMaxStart), then
 // every known m_y <- clamp(m_y + LS (LR - C_y / C_total) V_y / (V_max - V_min), -1, 1).
 // LS = +1 when the gene is >= 0, else -1. Nothing is written back to the genome.
+//
+// Three readings of the paper are options (LearningOptions, one key each, the defaults above):
+// the update's value V_y is each type's own last value or, for every m_y, the value of the
+// token just consumed (gLearningUpdateValue); the clamp to [-1, 1] is applied or not
+// (gMultiplierClamp); a type is met at first sight or every type when the genome is loaded
+// (gInitialMultiplierDraw: il's random draws then come from the load's stream).
 #pragma once
 
 #include <cstdint>
@@ -24,6 +30,13 @@
 
 namespace swarmsim::medea {
 
+// the readings of the update the paper leaves open (defaults: the rule above)
+struct LearningOptions {
+  bool updateByConsumedValue = false;  // gLearningUpdateValue = consumed: every m_y moves by V_x
+  bool clamp = true;                   // gMultiplierClamp: m_y held to [-1, 1] after each update
+  bool meetAllAtLoad = false;          // gInitialMultiplierDraw = load: every type met at load
+};
+
 // the variant's rule (immutable, shared by all robots)
 struct LearningRule {
   enum class Initial { One, Uniform, Gene };
@@ -31,8 +44,10 @@ struct LearningRule {
   Initial initial = Initial::One;
   bool learns = false;
   double fixedLearningRate = 1.02;  // il: LR (evo_il reads its gene)
+  LearningOptions options;
 
-  static LearningRule of(LearningMode mode, double fixedLearningRate);
+  static LearningRule of(LearningMode mode, double fixedLearningRate,
+                         LearningOptions options = {});
 };
 
 // one robot's learning state over one life
@@ -40,9 +55,11 @@ class LearningState {
  public:
   explicit LearningState(int tokenTypes);
   // a new life: nothing known, counters at 0, V_min and V_max at VALUEMIN and VALUEMAX
-  // (SPEC 12: both 0), LR and LS from the genome
+  // (SPEC 12: both 0), LR and LS from the genome; with meetAllAtLoad every type is met now,
+  // il drawing from LOADRNG (required then)
   void startLife(const LearningRule& rule, const GenomeLayout& layout,
-                 const std::vector<double>& genes, double valueMin = 0, double valueMax = 0);
+                 const std::vector<double>& genes, double valueMin = 0, double valueMax = 0,
+                 Rng* loadRng = nullptr);
   // the token input for a ray that hits a type-X token (meets X if it is new; il draws from RNG)
   double multiplierSeen(int type, Rng& rng) {
     see(type, rng);

@@ -38,6 +38,22 @@ std::vector<KeyDecl> medeaKeys() {
       choiceKey("gLearningValue", "token", {"token", "step"},
                 "V_x of a consumed token: its own value, or the robot's whole energy change "
                 "over that step (E_step, E_com and every token of the step)"),
+      choiceKey("gLearningUpdateValue", "own", {"own", "consumed"},
+                "the value that moves each multiplier m_y: its own type's last value V_y, or "
+                "for every m_y the value of the token just consumed"),
+      boolKey("gMultiplierClamp", true,
+              "multipliers are held to [-1, 1] after each update (false: the update as "
+              "printed, unbounded)"),
+      choiceKey("gInitialMultiplierDraw", "first-sight", {"first-sight", "load"},
+                "when a type gets its initial multiplier (il's random draw, evo_il's gene): "
+                "at its first sight in a life, or for every type when the genome is loaded; "
+                "no effect in baseline and evo"),
+      choiceKey("gDeltaEnergy", "net", {"net", "flows"},
+                "delta E under an energy cap: the capped net change since the load, or energy "
+                "gained minus energy lost (needs gEnergyMax > 0)"),
+      choiceKey("gInboxKey", "genome", {"genome", "sender"},
+                "one inbox entry per distinct genome, or per sender robot (a sender's new "
+                "genome replaces its entry, as in Roborobo's mEDEA)"),
       realKey("gLearningValueMinStart", 0.0, -kBig, kBig, "V_min at the start of a life"),
       realKey("gLearningValueMaxStart", 0.0, -kBig, kBig, "V_max at the start of a life"),
       realKey("gInitialLearningRate", 1.02, 0.0, kBig,
@@ -83,6 +99,12 @@ MedeaParams MedeaParams::from(const Config& config, const WorldParams& world) {
   p.rf.sampleSd = config.getString("gRfDeviation") == "sample";
   p.learningValue =
       config.getString("gLearningValue") == "step" ? LearningValue::Step : LearningValue::Token;
+  p.learning.updateByConsumedValue = config.getString("gLearningUpdateValue") == "consumed";
+  p.learning.clamp = config.getBool("gMultiplierClamp");
+  p.learning.meetAllAtLoad = config.getString("gInitialMultiplierDraw") == "load";
+  p.deltaEnergy =
+      config.getString("gDeltaEnergy") == "flows" ? DeltaEnergy::Flows : DeltaEnergy::Net;
+  p.inboxKey = config.getString("gInboxKey") == "sender" ? InboxKey::Sender : InboxKey::Genome;
   p.valueMinStart = config.getReal("gLearningValueMinStart");
   p.valueMaxStart = config.getReal("gLearningValueMaxStart");
   p.initialLearningRate = config.getReal("gInitialLearningRate");
@@ -132,6 +154,11 @@ void MedeaParams::check() const {
                       " is below gStartEnergy = " + text(startEnergy) +
                       "; expected 0 (no cap) or a cap of at least the "
                       "start energy");
+  }
+  if (deltaEnergy == DeltaEnergy::Flows && energy.cap <= 0) {
+    throw ConfigError(
+        "key 'gDeltaEnergy': flows differs from net only under an energy cap, and gEnergyMax "
+        "is 0; expected net, or a cap (gEnergyMax >= gStartEnergy)");
   }
   if (valueMinStart > valueMaxStart) {
     throw ConfigError("key 'gLearningValueMinStart': " + text(valueMinStart) +

@@ -6,6 +6,7 @@
 
 #include "energy.h"
 #include "genome.h"
+#include "learning.h"
 #include "relative_fitness.h"
 #include "swarmsim/config.h"
 #include "swarmsim/world_params.h"
@@ -16,6 +17,11 @@ enum class CommunicationCost { NewGenome, EveryNeighbour };
 // what V_x of a consumed type-x token is (SPEC 7, 12): the token's own value, or the robot's
 // whole energy change over the step it was consumed in
 enum class LearningValue { Token, Step };
+// what δE counts under an energy cap: the capped net change, or energy gained minus energy
+// lost (what the cap cuts off is not a loss)
+enum class DeltaEnergy { Net, Flows };
+// what an inbox entry is: a distinct genome, or a sender robot (Roborobo's mEDEA)
+enum class InboxKey { Genome, Sender };
 
 // every key the plugin reads, with type, default (SPEC 8 and 12), range and a one-line doc
 std::vector<KeyDecl> medeaKeys();
@@ -31,6 +37,9 @@ struct MedeaParams {
   double rouletteEpsilon = 1e-6;
   RfOptions rf;
   LearningValue learningValue = LearningValue::Token;
+  LearningOptions learning;  // gLearningUpdateValue, gMultiplierClamp, gInitialMultiplierDraw
+  DeltaEnergy deltaEnergy = DeltaEnergy::Net;
+  InboxKey inboxKey = InboxKey::Genome;
   double valueMinStart = 0, valueMaxStart = 0;  // V_min and V_max at the start of a life
   double initialLearningRate = 1.02;
   bool randomInitialLearningRate = false;

@@ -124,6 +124,7 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
   double* energy = world.energy();
   const float range = static_cast<float>(p.communicationRange);
   const bool payEveryone = p.communicationCost == CommunicationCost::EveryNeighbour;
+  const bool bySender = p.inboxKey == InboxKey::Sender;
   const size_t robots = agents_.size();
 
   // the snapshot every broadcast of this step is computed from
@@ -152,7 +153,9 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
     const GenomePtr& genome = agents_[sender].genome();
     for (int other : neighbours_) {
       const size_t receiver = static_cast<size_t>(other);
-      const bool stored = agents_[receiver].inbox().offer(genome, rf, ownId_[receiver]);
+      Inbox& inbox = agents_[receiver].inbox();
+      const bool stored = bySender ? inbox.offerFromSender(genome, rf, ownId_[receiver], sender)
+                                   : inbox.offer(genome, rf, ownId_[receiver]);
       if (!stored && !payEveryone) continue;
       const double dx = static_cast<double>(x[sender]) - static_cast<double>(x[receiver]);
       const double dy = static_cast<double>(y[sender]) - static_cast<double>(y[receiver]);

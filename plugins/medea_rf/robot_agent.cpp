@@ -16,7 +16,7 @@ SwarmSetup SwarmSetup::make(const MedeaParams& params) {
   setup.shape = NetworkShape{2 * params.rays, params.hiddenUnits, 2};
   setup.layout = GenomeLayout::make(params.mode, setup.shape.weightCount(), params.tokenTypes,
                                     params.weightRange, params.learningRateRange);
-  setup.rule = LearningRule::of(params.mode, params.initialLearningRate);
+  setup.rule = LearningRule::of(params.mode, params.initialLearningRate, params.learning);
   return setup;
 }
 
@@ -109,7 +109,10 @@ void RobotAgent::endControl(const float* outputs, Actuators& out, RobotContext& 
 
 void RobotAgent::consume(const Consumption& event, RobotContext& ctx) {
   const MedeaParams& p = setup_->params;
-  *ctx.energy = capped(p.energy, *ctx.energy);
+  // (what the cap cuts off, which gDeltaEnergy = flows does not count as a loss)
+  const double uncapped = *ctx.energy;
+  *ctx.energy = capped(p.energy, uncapped);
+  cutByCap_ += uncapped - *ctx.energy;
   if (!active()) return;
   if (p.learningValue == LearningValue::Token) {
     learning_.consume(event.tokenType, event.value, *ctx.rng);
@@ -144,11 +147,12 @@ void RobotAgent::startLife(GenomePtr genome, double energy) {
   genome_ = std::move(genome);
   lifetime_ = 0;
   energyAtLoad_ = energy;
+  cutByCap_ = 0;
   diedStarving_ = false;
   network_.load(std::span<const double>(genome_->genes.data(), setup_->layout.weights));
   consumed_.clear();
   learning_.startLife(setup_->rule, setup_->layout, genome_->genes, setup_->params.valueMinStart,
-                      setup_->params.valueMaxStart);
+                      setup_->params.valueMaxStart, &rng_);
 }
 
 }  // namespace swarmsim::medea

@@ -52,8 +52,12 @@ class RobotAgent {
   const GenomePtr& genome() const { return genome_; }
   int64_t lifetime() const { return lifetime_; }
   uint64_t lives() const { return lives_; }
-  // δE: the energy gained minus the energy lost since the genome was loaded
-  double deltaEnergy(double energy) const { return energy - energyAtLoad_; }
+  // δE: the energy gained minus the energy lost since the genome was loaded (gDeltaEnergy:
+  // net, the change of ENERGY, or flows, the change plus what the cap cut off)
+  double deltaEnergy(double energy) const {
+    const double change = energy - energyAtLoad_;
+    return setup_->params.deltaEnergy == DeltaEnergy::Flows ? change + cutByCap_ : change;
+  }
   bool diedStarving() const { return diedStarving_; }
   const LearningState& learning() const { return learning_; }
   Inbox& inbox() { return inbox_; }
@@ -86,6 +90,7 @@ class RobotAgent {
   int64_t lifetime_ = 0;
   uint64_t lives_ = 0;
   double energyAtLoad_ = 0;
+  double cutByCap_ = 0;            // energy the cap cut off this life
   double energyAtStepStart_ = 0;   // before this step's E_step
   std::vector<int32_t> consumed_;  // gLearningValue = step: the types consumed this step
   bool diedStarving_ = false;

@@ -1,4 +1,5 @@
-// inbox_test.cpp — one entry per genome id, in order of first arrival; hints never misdirect.
+// inbox_test.cpp — one entry per genome id (or per sender), in order of first arrival; hints
+// never misdirect.
 #include "inbox.h"
 
 #include <gtest/gtest.h>
@@ -118,6 +119,32 @@ TEST(Inbox, MatchesThePlainScanOnRandomOffers) {
     EXPECT_EQ(inbox.genome(e)->id, plain.ids[e]);
     EXPECT_EQ(inbox.rf()[e], plain.rf[e]);
   }
+}
+
+TEST(Inbox, BySenderASendersNewGenomeReplacesItsEntry) {
+  // gInboxKey = sender: robot 5 sends its life-0 genome, then again, then its life-1 genome
+  Inbox inbox;
+  const uint64_t own = genomeId(0, 0);
+  const GenomePtr first = genomeWithId(genomeId(5, 0)), next = genomeWithId(genomeId(5, 1));
+  const GenomePtr seven = genomeWithId(genomeId(7, 0));
+  EXPECT_TRUE(inbox.offerFromSender(first, 0.5, own, 5));
+  EXPECT_TRUE(inbox.offerFromSender(seven, -1.0, own, 7));
+  EXPECT_FALSE(inbox.offerFromSender(first, 0.7, own, 5));  // the same genome: only the rf
+  EXPECT_EQ(inbox.rf()[0], 0.7);
+  EXPECT_TRUE(inbox.offerFromSender(next, 0.9, own, 5));  // new genome: stored, in place
+  ASSERT_EQ(inbox.size(), 2u);
+  EXPECT_EQ(inbox.genome(0), next);
+  EXPECT_EQ(inbox.rf()[0], 0.9);
+  EXPECT_EQ(inbox.genome(1), seven);
+  // by genome the same offers keep both of robot 5's genomes
+  Inbox byGenome;
+  byGenome.offer(first, 0.5, own);
+  byGenome.offer(seven, -1.0, own);
+  byGenome.offer(next, 0.9, own);
+  EXPECT_EQ(byGenome.size(), 3u);
+  // the receiver's own genome is refused either way
+  EXPECT_FALSE(inbox.offerFromSender(genomeWithId(own), 1.0, own, 9));
+  EXPECT_EQ(inbox.size(), 2u);
 }
 
 }  // namespace
