@@ -59,7 +59,11 @@ void LearningState::startLife(const LearningRule& rule, const GenomeLayout& layo
   maxValue_ = valueMax;
   // LR and LS for this life
   learningRate_ = layout.hasLearningRate ? genes[layout.learningRateIndex] : rule.fixedLearningRate;
-  learningSign_ = layout.hasLearningSign && genes[layout.learningSignIndex] < 0 ? -1.0 : 1.0;
+  if (layout.hasLearningSign && rule.options.signIsGene) {
+    learningSign_ = genes[layout.learningSignIndex];
+  } else {
+    learningSign_ = layout.hasLearningSign && genes[layout.learningSignIndex] < 0 ? -1.0 : 1.0;
+  }
   // without learning the multipliers never change: every type is known from the start
   if (!rule.learns) {
     for (size_t x = 0; x < known_.size(); ++x) {

@@ -19,7 +19,8 @@
 // the update's value V_y is each type's own last value or, for every m_y, the value of the
 // token just consumed (gLearningUpdateValue); the clamp to [-1, 1] is applied or not
 // (gMultiplierClamp); a type is met at first sight or every type when the genome is loaded
-// (gInitialMultiplierDraw: il's random draws then come from the load's stream).
+// (gInitialMultiplierDraw: il's random draws then come from the load's stream); LS is the
+// sign of its gene or the gene's value itself (gLearningSign).
 #pragma once
 
 #include <cstdint>
@@ -35,6 +36,7 @@ struct LearningOptions {
   bool updateByConsumedValue = false;  // gLearningUpdateValue = consumed: every m_y moves by V_x
   bool clamp = true;                   // gMultiplierClamp: m_y held to [-1, 1] after each update
   bool meetAllAtLoad = false;          // gInitialMultiplierDraw = load: every type met at load
+  bool signIsGene = false;             // gLearningSign = gene: LS is the gene's value, not its sign
 };
 
 // the variant's rule (immutable, shared by all robots)

@@ -48,6 +48,9 @@ std::vector<KeyDecl> medeaKeys() {
                 "when a type gets its initial multiplier (il's random draw, evo_il's gene): "
                 "at its first sight in a life, or for every type when the genome is loaded; "
                 "no effect in baseline and evo"),
+      choiceKey("gLearningSign", "sign", {"sign", "gene"},
+                "LS of il and evo_il: the sign of the LS gene (+1 or -1), or the gene's value "
+                "in [-1, 1] itself"),
       choiceKey("gDeltaEnergy", "net", {"net", "flows"},
                 "delta E under an energy cap: the capped net change since the load, or energy "
                 "gained minus energy lost (needs gEnergyMax > 0)"),
@@ -102,6 +105,7 @@ MedeaParams MedeaParams::from(const Config& config, const WorldParams& world) {
   p.learning.updateByConsumedValue = config.getString("gLearningUpdateValue") == "consumed";
   p.learning.clamp = config.getBool("gMultiplierClamp");
   p.learning.meetAllAtLoad = config.getString("gInitialMultiplierDraw") == "load";
+  p.learning.signIsGene = config.getString("gLearningSign") == "gene";
   p.deltaEnergy =
       config.getString("gDeltaEnergy") == "flows" ? DeltaEnergy::Flows : DeltaEnergy::Net;
   p.inboxKey = config.getString("gInboxKey") == "sender" ? InboxKey::Sender : InboxKey::Genome;

@@ -1,5 +1,6 @@
 // learning_readings_test.cpp — the readings of the update the paper leaves open
-// (LearningOptions: gLearningUpdateValue, gMultiplierClamp, gInitialMultiplierDraw), with the
+// (LearningOptions: gLearningUpdateValue, gMultiplierClamp, gInitialMultiplierDraw,
+// gLearningSign), with the
 // numbers worked by hand.
 #include <gtest/gtest.h>
 
@@ -103,11 +104,30 @@ TEST(LearningReadings, IlDrawsEveryInitialMultiplierAtLoad) {
   EXPECT_DOUBLE_EQ(state.multiplier(1), m1);
 }
 
+TEST(LearningReadings, TheSignCanBeTheGenesValue) {
+  // gLearningSign = gene: LS = 0.3 (the gene), not +1. m_0 = 0.1, LR 1.02:
+  //   +625 first: m_0 += 0.3 * (1.02 - 1) * 625 / 625 = 0.006 -> 0.106
+  //   then -400:  m_1 = -0.2 + 0.3 * (1.02 - 1/2) * -400 / 1025 = -0.2 - 62.4 / 1025
+  LearningOptions options;
+  options.signIsGene = true;
+  const LearningRule rule = evoIl(options);
+  const EvoIlGenome g(0.1, -0.2, 1.02, 0.3);
+  LearningState state(2);
+  state.startLife(rule, g.layout, g.genes);
+  EXPECT_EQ(state.learningSign(), 0.3);
+  Rng rng(1);
+  state.consume(0, 625, rng);
+  EXPECT_NEAR(state.multiplier(0), 0.106, 1e-12);
+  state.consume(1, -400, rng);
+  EXPECT_NEAR(state.multiplier(1), -0.2 - 62.4 / 1025.0, 1e-12);
+}
+
 TEST(LearningReadings, TheDefaultsAreTheRuleAsBefore) {
   const LearningOptions options;
   EXPECT_FALSE(options.updateByConsumedValue);
   EXPECT_TRUE(options.clamp);
   EXPECT_FALSE(options.meetAllAtLoad);
+  EXPECT_FALSE(options.signIsGene);
 }
 
 }  // namespace
