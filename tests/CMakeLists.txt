@@ -69,3 +69,11 @@ add_test(NAME build.scalar_fallback
     ${PROJECT_SOURCE_DIR}/core/sense/lane_finish.cpp ${PROJECT_SOURCE_DIR}/core/sense/cast_fans.cpp
     ${PROJECT_SOURCE_DIR}/core/world/world.cpp ${PROJECT_SOURCE_DIR}/core/world/world_step.cpp)
 set_tests_properties(build.scalar_fallback PROPERTIES LABELS "release-only" TIMEOUT 120)
+
+# the state hashes of fixed runs (wander, the four mEDEA_rf variants, every reading key), pinned
+add_test(NAME determinism.pinned_hashes
+  COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/determinism
+    -p pinned_hashes_test.py -v
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(determinism.pinned_hashes PROPERTIES LABELS "release-only" TIMEOUT 300
+  ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")
