@@ -1,4 +1,4 @@
-// elman_network.h — the controller network of SPEC 4: an Elman recurrent network.
+// elman_network.h — the controller network of MODEL.md §5: an Elman recurrent network.
 //
 // inputs (+ a bias input fixed at 1) and the previous hidden activations (the context) feed
 // one hidden layer of tanh units; the new hidden activations feed the tanh outputs.

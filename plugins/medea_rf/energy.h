@@ -1,4 +1,4 @@
-// energy.h — the energy costs of SPEC 5 and 12.
+// energy.h — the energy costs of MODEL.md §6.
 #pragma once
 
 #include <cmath>

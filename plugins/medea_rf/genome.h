@@ -61,7 +61,7 @@ inline uint64_t genomeId(int robot, uint64_t life) {
 }
 
 // the initial genome: every gene uniform in its range, except the LR gene, which starts at
-// initialLearningRate unless randomLearningRate (SPEC 7 table: "starts 1.02")
+// initialLearningRate unless randomLearningRate (MODEL.md §8.4: it starts at 1.02)
 std::vector<double> randomGenes(const GenomeLayout& layout, double initialLearningRate,
                                 bool randomLearningRate, Rng& rng);
 

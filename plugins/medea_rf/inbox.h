@@ -1,4 +1,4 @@
-// inbox.h — a robot's list of received genomes (SPEC 6.3).
+// inbox.h — a robot's list of received genomes (MODEL.md §7.3).
 //
 // One entry per distinct sender genome, identified by its unique id (never by comparing
 // genes); a repeat only updates the stored rf to the newest value; the robot's own genome is

@@ -1,4 +1,4 @@
-// learning.h — individual learning of SPEC 7: per-type token multipliers m_x.
+// learning.h — individual learning of MODEL.md §8: per-type token multipliers m_x.
 //
 // The four variants are one strategy object, LearningRule, chosen by gLearningMode:
 //
@@ -40,7 +40,7 @@ class LearningState {
  public:
   explicit LearningState(int tokenTypes);
   // a new life: nothing known, counters at 0, V_min and V_max at VALUEMIN and VALUEMAX
-  // (SPEC 12: both 0), LR and LS from the genome
+  // (MODEL.md §8.3: both 0), LR and LS from the genome
   void startLife(const LearningRule& rule, const GenomeLayout& layout,
                  const std::vector<double>& genes, double valueMin = 0, double valueMax = 0);
   // the token input for a ray that hits a type-X token (meets X if it is new; il draws from RNG)

@@ -11,7 +11,7 @@ std::vector<KeyDecl> medeaKeys() {
   constexpr double kBig = 1e12;
   return {
       choiceKey("gLearningMode", "baseline", {"baseline", "il", "evo", "evo_il"},
-                "individual learning variant (SPEC 7): baseline, il, evo or evo_il"),
+                "individual learning variant (MODEL.md §8.1): baseline, il, evo or evo_il"),
       realKey("gStartEnergy", 500.0, 1e-9, kBig, "energy of a robot at the start of a life"),
       intKey("gMaxLifetime", 2500, 1, kBig, "a life ends when its lifetime exceeds this"),
       realKey("gCommunicationRange", 128.0, 0.0, kBig,
@@ -104,7 +104,7 @@ MedeaParams MedeaParams::from(const Config& config, const WorldParams& world) {
 }
 
 void MedeaParams::check() const {
-  // SPEC 4: 16 network inputs, two per ray (proximity, token input)
+  // MODEL.md §5.1: 16 network inputs, two per ray (proximity, token input)
   if (rays != 8) {
     throw ConfigError("key 'gSensorLayout': " + std::to_string(rays) + " rays give " +
                       std::to_string(2 * rays) +

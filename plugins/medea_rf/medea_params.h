@@ -13,11 +13,11 @@
 namespace swarmsim::medea {
 
 enum class CommunicationCost { NewGenome, EveryNeighbour };
-// what V_x of a consumed type-x token is (SPEC 7, 12): the token's own value, or the robot's
+// what V_x of a consumed type-x token is (MODEL.md §8.3): the token's own value, or the robot's
 // whole energy change over the step it was consumed in
 enum class LearningValue { Token, Step };
 
-// every key the plugin reads, with type, default (SPEC 8 and 12), range and a one-line doc
+// every key the plugin reads, with type, default (MODEL.md §14.2), range and a one-line doc
 std::vector<KeyDecl> medeaKeys();
 
 struct MedeaParams {

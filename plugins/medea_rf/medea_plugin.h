@@ -1,4 +1,4 @@
-// medea_plugin.h — mEDEA_rf (SPEC 6) with individual learning (SPEC 7) as a swarmsim plugin.
+// medea_plugin.h — mEDEA_rf (MODEL.md §7) with individual learning (§8) as a swarmsim plugin.
 //
 // Order of effects within iteration t (deterministic, independent of robot order and of the
 // number of threads):

@@ -1,4 +1,4 @@
-// ray_inputs.h — the network's inputs from a robot's readings (SPEC 4), once every token type
+// ray_inputs.h — the network inputs from a robot's readings (MODEL.md §5.1), once every token type
 // has been met (before that, RobotAgent::control asks its learning state ray by ray).
 //
 // Per ray r: input 2r the proximity, distance / range (as distance times PERRANGE = 1 / range)

@@ -1,11 +1,11 @@
-// relative_fitness.h — rf of SPEC 6.2 with the SPEC 12 defaults.
+// relative_fitness.h — rf of MODEL.md §7.2 with its default readings (§13).
 #pragma once
 
 #include <span>
 
 namespace swarmsim::medea {
 
-// the SPEC 12 choices, each a key: gRfIncludeSelf, gRfDeviation
+// the choices of MODEL.md §13, each a key: gRfIncludeSelf, gRfDeviation
 struct RfOptions {
   bool includeSelf = true;  // sub = the robot and its active neighbours (else: neighbours only)
   bool sampleSd = false;    // population sd (else: sample sd, n - 1)

@@ -1,4 +1,4 @@
-// selection.h — the roulette wheel on relative fitness (SPEC 6.5 and 12).
+// selection.h — the roulette wheel on relative fitness (MODEL.md §7.4).
 #pragma once
 
 #include <cstddef>

@@ -1,4 +1,4 @@
-// swarm_log.h — the measurements of SPEC 9: epochs.csv, seasons.csv and run.json results.
+// swarm_log.h — the measurements of MODEL.md §11: epochs.csv, seasons.csv and run.json results.
 //
 // A token counts as positive when its credited value is > 0. Counts are attributed to the
 // iteration whose consume phase collected them. Undefined ratios (nothing collected) are

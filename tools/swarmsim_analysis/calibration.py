@@ -1,4 +1,4 @@
-"""tools/calibrate: the environment calibration sweep of SPEC section 11.
+"""tools/calibrate: the environment calibration sweep of MODEL.md §12.
 
 A grid of token count × token value is run with the mEDEA_rf Baseline controller (static
 seasons) by the real simulator binary, one run folder per grid point and seed:
@@ -228,7 +228,7 @@ def measure_rows(measures: list[RunMeasure]) -> list[dict]:
 def parse_arguments(argv):
     parser = argparse.ArgumentParser(
         prog="calibrate", description="Sweep token count × token value with the mEDEA_rf "
-        "Baseline controller and draw mean δE with its δE = 0 contour (SPEC section 11).")
+        "Baseline controller and draw mean δE with its δE = 0 contour (MODEL.md §12).")
     parser.add_argument("--counts", default=DEFAULT_COUNTS, help="tokens per type, "
                         f"comma-separated (default {DEFAULT_COUNTS})")
     parser.add_argument("--values", default=DEFAULT_VALUES, help="positive token values, "

@@ -54,7 +54,7 @@ class Campaign:
     runs: list[Run]
     notes: list[str]
     # the experiments the campaign was run with (its campaign.json), None without one: the
-    # design is then the study's (SPEC 8) plus what the folder holds
+    # design is then the study's (MODEL.md §10) plus what the folder holds
     planned: list[str] | None = None
     planned_seeds: list[int] | None = None  # and its seeds
 

@@ -1,4 +1,4 @@
-"""The study design of SPEC section 8: factors, their levels, and experiment names."""
+"""The study design of MODEL.md §10: factors, their levels, and experiment names."""
 
 from dataclasses import dataclass
 import re

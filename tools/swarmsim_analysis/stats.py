@@ -1,4 +1,4 @@
-"""Two-sample comparison of run end values, as in SPEC section 10.
+"""Two-sample comparison of run end values, as in MODEL.md §11.4.
 
 The procedure follows Segura et al. (2016), with alpha = 0.05:
 

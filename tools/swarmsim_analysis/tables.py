@@ -1,4 +1,4 @@
-"""The four tables of SPEC section 10, as format-neutral models (render.py writes them out).
+"""The four tables of MODEL.md §11.4, as format-neutral models (render.py writes them out).
 
 Table 1: median end totalTokenRatio of IL, EVO and EVO+IL per environment × season length,
          each with its arrow against Baseline.

@@ -18,7 +18,7 @@ struct RaySpec {
   float angleDeg = 0;  // direction relative to the heading
 };
 
-// SPEC 3: two parallel rays forward (origins +-8 px to the side), two backward, and one at
+// MODEL.md §3.3: two parallel rays forward (origins +-8 px to the side), two backward, and one at
 // each of -90, -45, +45, +90 degrees. Format: "forward,lateral,angle" separated by ';'.
 inline constexpr const char* kDefaultSensorLayout =
     "0,-8,0; 0,8,0; 0,-8,180; 0,8,180; 0,0,-90; 0,0,-45; 0,0,45; 0,0,90";

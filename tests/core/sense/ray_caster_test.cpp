@@ -90,7 +90,7 @@ TEST(RayCaster, TokenAheadIsHitAtItsNearSide) {
 }
 
 TEST(RayCaster, OriginsWellInsideTheBodyAreAtLeastAPixelFromItsEdge) {
-  // SPEC 3's layout starts every ray 8 px or less from the centre of a 16 px body
+  // MODEL.md §3.3's layout starts every ray 8 px or less from the centre of a 16 px body
   EXPECT_TRUE(originsWellInside(parseSensorLayout(kDefaultSensorLayout), 16));
   // 15 px out is 1 px from the edge; 15.5 px, or an origin on the edge, is not
   EXPECT_TRUE(originsWellInside(parseSensorLayout("0,15,90; -9,12,180"), 16));

@@ -58,7 +58,7 @@ TEST(World, PlacementIsFreeAndDeterministic) {
 }
 
 TEST(World, SensedRaysFollowTheLayoutGeometryAndMatchTheExactReference) {
-  // the study's world and SPEC 3's layout, robots at random headings; each reading against
+  // the study's world and MODEL.md §3.3's layout, robots at random headings; each reading against
   // the exact reference cast from the ray geometry worked out here in double precision:
   // origin = centre + forward * (cos h, sin h) + lateral * (-sin h, cos h), direction h + angle
   const Arena arena = Arena::load(SWARMSIM_SOURCE_DIR "/data/arena_square.png", 1024, 1024);

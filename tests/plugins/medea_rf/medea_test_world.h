@@ -173,7 +173,7 @@ class TestWorld : public WorldView {
   int64_t iteration_ = 0;
 };
 
-// world parameters of SPEC 8 for N robots
+// world parameters of MODEL.md §10 for N robots
 inline WorldParams testParams(int robots) {
   WorldParams params;
   params.robotCount = robots;
