@@ -1,4 +1,4 @@
-// learning.h — individual learning of SPEC 7: per-type token multipliers m_x.
+// learning.h — individual learning of MODEL.md §8: per-type token multipliers m_x.
 //
 // The four variants are one strategy object, LearningRule, chosen by gLearningMode:
 //
@@ -57,8 +57,8 @@ class LearningState {
  public:
   explicit LearningState(int tokenTypes);
   // a new life: nothing known, counters at 0, V_min and V_max at VALUEMIN and VALUEMAX
-  // (SPEC 12: both 0), LR and LS from the genome; with meetAllAtLoad every type is met now,
-  // il drawing from LOADRNG (required then)
+  // (MODEL.md §8.3: both 0), LR and LS from the genome; with meetAllAtLoad every type is met
+  // now, il drawing from LOADRNG (required then)
   void startLife(const LearningRule& rule, const GenomeLayout& layout,
                  const std::vector<double>& genes, double valueMin = 0, double valueMax = 0,
                  Rng* loadRng = nullptr);
