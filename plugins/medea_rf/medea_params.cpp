@@ -54,6 +54,9 @@ std::vector<KeyDecl> medeaKeys() {
       choiceKey("gDeltaEnergy", "net", {"net", "flows"},
                 "delta E under an energy cap: the capped net change since the load, or energy "
                 "gained minus energy lost (needs gEnergyMax > 0)"),
+      choiceKey("gEnergyAtLoad", "keep", {"keep", "start"},
+                "energy when a genome is loaded: what the robot holds (the start energy only "
+                "after a death by energy loss, or at or below 0), or the start energy always"),
       choiceKey("gInboxKey", "genome", {"genome", "sender"},
                 "one inbox entry per distinct genome, or per sender robot (a sender's new "
                 "genome replaces its entry, as in Roborobo's mEDEA)"),
@@ -109,6 +112,8 @@ MedeaParams MedeaParams::from(const Config& config, const WorldParams& world) {
   p.deltaEnergy =
       config.getString("gDeltaEnergy") == "flows" ? DeltaEnergy::Flows : DeltaEnergy::Net;
   p.inboxKey = config.getString("gInboxKey") == "sender" ? InboxKey::Sender : InboxKey::Genome;
+  p.energyAtLoad =
+      config.getString("gEnergyAtLoad") == "start" ? EnergyAtLoad::Start : EnergyAtLoad::Keep;
   p.valueMinStart = config.getReal("gLearningValueMinStart");
   p.valueMaxStart = config.getReal("gLearningValueMaxStart");
   p.initialLearningRate = config.getReal("gInitialLearningRate");

@@ -20,6 +20,9 @@ enum class LearningValue { Token, Step };
 // what δE counts under an energy cap: the capped net change, or energy gained minus energy
 // lost (what the cap cuts off is not a loss)
 enum class DeltaEnergy { Net, Flows };
+// a life's energy at load: what the robot holds (refilled only after a death by energy loss),
+// or the start energy every time
+enum class EnergyAtLoad { Keep, Start };
 // what an inbox entry is: a distinct genome, or a sender robot (Roborobo's mEDEA)
 enum class InboxKey { Genome, Sender };
 
@@ -40,6 +43,7 @@ struct MedeaParams {
   LearningOptions learning;  // gLearningUpdateValue, gMultiplierClamp, gInitialMultiplierDraw
   DeltaEnergy deltaEnergy = DeltaEnergy::Net;
   InboxKey inboxKey = InboxKey::Genome;
+  EnergyAtLoad energyAtLoad = EnergyAtLoad::Keep;
   double valueMinStart = 0, valueMaxStart = 0;  // V_min and V_max at the start of a life
   double initialLearningRate = 1.02;
   bool randomInitialLearningRate = false;

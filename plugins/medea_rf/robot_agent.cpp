@@ -138,7 +138,10 @@ void RobotAgent::endLife(bool starved) {
 
 void RobotAgent::load(GenomePtr genome, double& energy) {
   if (active()) throw std::logic_error("RobotAgent::load: the robot still holds a genome");
-  if (diedStarving_ || energy <= 0) energy = setup_->params.startEnergy;
+  const MedeaParams& p = setup_->params;
+  if (p.energyAtLoad == EnergyAtLoad::Start || diedStarving_ || energy <= 0) {
+    energy = p.startEnergy;
+  }
   startLife(std::move(genome), energy);
   inbox_.clear();
 }

@@ -69,7 +69,7 @@ class RobotAgent {
   // a new life with GENOME: lifetime 0, δE 0, learning and context reset, inbox emptied;
   // ENERGY is refilled to the start energy when the last life ended with energy <= 0, or
   // when it is <= 0 now (a life that ended by age, then paid for receptions while waiting):
-  // a life never starts with energy <= 0
+  // a life never starts with energy <= 0; with gEnergyAtLoad = start it is refilled always
   void load(GenomePtr genome, double& energy);
   // the life counter for the next genome id
   uint64_t nextLife() { return ++lives_; }

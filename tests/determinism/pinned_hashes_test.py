@@ -39,6 +39,8 @@ CASES = {
     "evo_il, inbox by sender": (GECCO + "balanced-s5000-evo_il.properties", 3000, ["gInboxKey=sender"]),
     "evo_il, cap 500, delta E as flows": (
         GECCO + "scarce-s0-evo_il.properties", 3000, ["gEnergyMax=500", "gDeltaEnergy=flows"]),
+    "evo_il, start energy at every load": (
+        GECCO + "scarce-s0-evo_il.properties", 3000, ["gEnergyAtLoad=start"]),
     "baseline, every neighbour pays, 5 px robots": (
         GECCO + "abundant-s0-baseline.properties", 3000,
         ["gCommunicationCost=every-neighbour", "gRobotDiameter=5"]),
@@ -57,6 +59,7 @@ PINNED = {
     "evo_il, LS the gene's value": "95b617d7a76b9b4c",
     "evo_il, inbox by sender": "56de65c030fe457e",
     "evo_il, cap 500, delta E as flows": "c7bea059ceb00eff",
+    "evo_il, start energy at every load": "e461ea62d62afd85",
     "baseline, every neighbour pays, 5 px robots": "70ad3ac458ca2054",
 }
 

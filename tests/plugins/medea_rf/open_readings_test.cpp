@@ -1,5 +1,6 @@
 // open_readings_test.cpp — the swarm-level readings the paper leaves open: what δE counts under
-// an energy cap (gDeltaEnergy) and what an inbox entry is (gInboxKey), on the small test world.
+// an energy cap (gDeltaEnergy), what an inbox entry is (gInboxKey) and a life's energy at load
+// (gEnergyAtLoad), on the small test world.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -81,23 +82,47 @@ TEST(OpenReadings, AnInboxEntryIsAGenomeOrASender) {
   EXPECT_NEAR(bySenderPaid, expected, 1e-9);
 }
 
+TEST(OpenReadings, ALoadKeepsTheEnergyOrRefillsItAlways) {
+  // two robots whose lives end by age (gMaxLifetime = 2) in the third step, each loading the
+  // other's genome at once: robot 0 holds 500 - (three E_step) - the first step's E_com
+  for (const std::string mode : {"keep", "start"}) {
+    TestWorld world(testParams(2), "gMaxLifetime = 2\ngEnergyAtLoad = " + mode + "\n",
+                    "load_" + mode);
+    world.place(0, 100, 100);
+    world.place(1, 200, 100);
+    world.step();
+    world.step();
+    const double before = world.energy()[0];
+    world.step();
+    ASSERT_EQ(world.plugin->agent(0).genome()->id, genomeId(0, 1));
+    const double kept = before - stepCostOf(world.last[0]);
+    EXPECT_LT(kept, 500.0);
+    EXPECT_NEAR(world.energy()[0], mode == "keep" ? kept : 500.0, 1e-9) << mode;
+    EXPECT_EQ(world.plugin->agent(0).deltaEnergy(world.energy()[0]), 0.0);
+  }
+}
+
 TEST(OpenReadings, TheKeysParseToTheirOptions) {
   const Config config = testing::medeaConfig(
       "gLearningUpdateValue = consumed\ngMultiplierClamp = false\n"
       "gInitialMultiplierDraw = load\ngInboxKey = sender\ngDeltaEnergy = flows\n"
-      "gEnergyMax = 900\n");
+      "gEnergyMax = 900\ngEnergyAtLoad = start\ngLearningSign = gene\n");
   const MedeaParams p = MedeaParams::from(config, testParams(2));
   EXPECT_TRUE(p.learning.updateByConsumedValue);
   EXPECT_FALSE(p.learning.clamp);
   EXPECT_TRUE(p.learning.meetAllAtLoad);
   EXPECT_EQ(p.inboxKey, InboxKey::Sender);
   EXPECT_EQ(p.deltaEnergy, DeltaEnergy::Flows);
+  EXPECT_EQ(p.energyAtLoad, EnergyAtLoad::Start);
+  EXPECT_TRUE(p.learning.signIsGene);
   const MedeaParams defaults = MedeaParams::from(testing::medeaConfig(""), testParams(2));
   EXPECT_FALSE(defaults.learning.updateByConsumedValue);
   EXPECT_TRUE(defaults.learning.clamp);
   EXPECT_FALSE(defaults.learning.meetAllAtLoad);
   EXPECT_EQ(defaults.inboxKey, InboxKey::Genome);
   EXPECT_EQ(defaults.deltaEnergy, DeltaEnergy::Net);
+  EXPECT_EQ(defaults.energyAtLoad, EnergyAtLoad::Keep);
+  EXPECT_FALSE(defaults.learning.signIsGene);
 }
 
 }  // namespace
