@@ -1,0 +1,128 @@
+#!/usr/bin/python3
+"""The sensitivity study: each reading the paper leaves open, its alternative against the default.
+
+Every alternative is one campaign of all 36 experiments, 10 seeds, 200,000 iterations, named
+sensitivity-<name>. One whose alternative changes the energy balance gets its own environments
+first: the paper's token counts with the values on the neutral line found again under it.
+
+  prj/gecco2017/sensitivity.py specs            write prj/gecco2017/campaigns/sensitivity-*.toml
+  prj/gecco2017/sensitivity.py calibrate NAME   find NAME's neutral line (runs/calibration-NAME)
+                                                and write config/gecco2017-sensitivity/NAME/
+  prj/gecco2017/sensitivity.py list             the alternatives, one a line
+
+Run from the repository root. docs/MODEL.md §13 gives the paper's sentence behind each reading.
+"""
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+CAMPAIGNS = ROOT / "prj" / "gecco2017" / "campaigns"
+SEEDS = 10
+ITERATIONS = 200000
+# the neutral-line search (as for config/gecco2017-calibrated/, prj/gecco2017/README.md)
+ROOT_SEARCH = ["--roots", "--counts", "300,625,1150", "--values", "300,425,550,700,900,1150",
+               "--seeds", "8", "--tolerance", "0.01", "--max-seeds", "64", "--jobs", "2"]
+
+# name: (the --set pairs, whether the energy balance moves: then its own neutral line)
+ALTERNATIVES = {
+    "gLearningValue-step": ({"gLearningValue": "step"}, False),
+    "gLearningUpdateValue-consumed": ({"gLearningUpdateValue": "consumed"}, False),
+    "gMultiplierClamp-false": ({"gMultiplierClamp": "false"}, False),
+    "gInitialMultiplierDraw-load": ({"gInitialMultiplierDraw": "load"}, False),
+    "gLearningSign-gene": ({"gLearningSign": "gene"}, False),
+    "gInboxKey-sender": ({"gInboxKey": "sender"}, False),
+    "gEnergyAtLoad-start": ({"gEnergyAtLoad": "start"}, True),
+    "gEnergyMax-500": ({"gEnergyMax": "500"}, True),
+    "gEnergyMax-500-gDeltaEnergy-flows": ({"gEnergyMax": "500", "gDeltaEnergy": "flows"}, True),
+    "gCommunicationCost-every-neighbour": ({"gCommunicationCost": "every-neighbour"}, True),
+    "gRobotDiameter-5": ({"gRobotDiameter": "5"}, True),
+    "gEnergyStepSpeeds-signed": ({"gEnergyStepSpeeds": "signed"}, True),
+}
+
+SPEC = """\
+# sensitivity-{name}: {settings_text} against the default;
+# all 36 experiments, {seeds} seeds, {iterations:,} iterations, in {environments}.
+# Written by prj/gecco2017/sensitivity.py specs; the default arm is the calibrated campaign.
+# Run it:  tools/campaign run prj/gecco2017/campaigns/sensitivity-{name}.toml
+
+[campaign]
+name = "gecco2017-sensitivity-{name}"
+root = "../../.."
+dir = "runs/gecco2017-sensitivity-{name}"
+binary = "build/swarmsim"
+iterations = {iterations}
+seeds = {{ first = 1, last = {seeds} }}
+
+[campaign.overrides]
+
+[experiments]
+pattern = "{config}/{{environment}}-s{{season}}-{{variant}}.properties"
+
+[experiments.factors]
+environment = ["scarce", "balanced", "abundant"]
+season = [0, 5000, 15000]
+variant = ["baseline", "il", "evo", "evo_il"]
+{key_factors}
+[experiments.control]
+variant = "baseline"
+"""
+
+
+def config_set(name: str) -> str:
+    settings, energy = ALTERNATIVES[name]
+    return f"config/gecco2017-sensitivity/{name}" if energy else "config/gecco2017-calibrated"
+
+
+def write_specs():
+    CAMPAIGNS.mkdir(parents=True, exist_ok=True)
+    for name, (settings, energy) in ALTERNATIVES.items():
+        text = SPEC.format(
+            name=name, seeds=SEEDS, iterations=ITERATIONS, config=config_set(name),
+            settings_text=", ".join(f"{k} = {v}" for k, v in settings.items()),
+            environments=("environments on the neutral line found again under it"
+                          if energy else "the calibrated environments"),
+            key_factors="".join(f'{k} = ["{v}"]\n' for k, v in settings.items()))
+        (CAMPAIGNS / f"sensitivity-{name}.toml").write_text(text)
+    print(f"wrote {len(ALTERNATIVES)} specs into {CAMPAIGNS}")
+
+
+def calibrate(name: str) -> int:
+    settings, energy = ALTERNATIVES[name]
+    if not energy:
+        print(f"sensitivity: {name} does not move the energy balance; it runs in "
+              "config/gecco2017-calibrated/", file=sys.stderr)
+        return 2
+    out = ROOT / "runs" / f"calibration-{name}"
+    command = [str(ROOT / "tools" / "calibrate"), *ROOT_SEARCH, "--out", str(out)]
+    for key, value in settings.items():
+        command += ["--set", f"{key}={value}"]
+    done = subprocess.run(command, cwd=ROOT)
+    if done.returncode != 0:
+        return done.returncode
+    return subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "gen_gecco2017_configs.py"),
+                           "--calibration", str(out / "roots.json"),
+                           "--out", str(ROOT / config_set(name))], cwd=ROOT).returncode
+
+
+def main(argv) -> int:
+    if argv == ["specs"]:
+        write_specs()
+        return 0
+    if argv == ["list"]:
+        for name, (settings, energy) in ALTERNATIVES.items():
+            print(f"{name}\t{' '.join(f'{k}={v}' for k, v in settings.items())}\t"
+                  f"{'own neutral line' if energy else 'calibrated environments'}")
+        return 0
+    if len(argv) == 2 and argv[0] == "calibrate":
+        if argv[1] not in ALTERNATIVES:
+            print(f"sensitivity: unknown alternative '{argv[1]}' (list: "
+                  f"prj/gecco2017/sensitivity.py list)", file=sys.stderr)
+            return 2
+        return calibrate(argv[1])
+    print("usage: prj/gecco2017/sensitivity.py specs | list | calibrate NAME", file=sys.stderr)
+    return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
