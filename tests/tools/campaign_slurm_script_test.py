@@ -27,7 +27,8 @@ class TaskTableTest(CampaignTestCase):
         for task_id, run in enumerate(runs):
             self.assertEqual(rows[task_id], {
                 "task_id": str(task_id), "experiment": "wander", "seed": str(run.seed),
-                "run_dir": str(run.run_dir), "properties": str(WANDER_PROPERTIES)})
+                "run_dir": str(run.run_dir), "properties": str(WANDER_PROPERTIES),
+                "settings": ""})
 
     # the array covers exactly the K tasks and the options become #SBATCH lines
     def test_script_header(self):

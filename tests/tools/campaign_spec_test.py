@@ -140,7 +140,7 @@ class SpecParsingTest(CampaignTestCase):
         cases = {
             "": "exactly one of `files` or `pattern`",
             f'files = ["{WANDER_PROPERTIES}"]\npattern = "x"': "exactly one of",
-            'pattern = "{a}-{b}.properties"\nfactors = { a = ["x"] }': "differ from factors",
+            'pattern = "{a}-{b}.properties"\nfactors = { a = ["x"] }': "placeholder(s) b have no factor",
             'pattern = "{a}.properties"\nfactors = { a = [] }': "experiments.factors.a",
             f'files = ["{WANDER_PROPERTIES}", "{WANDER_PROPERTIES}"]': "repeat: wander",
         }

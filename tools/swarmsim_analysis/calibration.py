@@ -5,16 +5,23 @@ seasons) by the real simulator binary, one run folder per grid point and seed:
 
     OUT/runs/n<count>-v<value>/seed-<seed>/
 
-The measure of a run is its mean δE over robot lives: the epochs' mean_delta_e averaged with
-the lives ended in each epoch (lives_ended_energy + lives_ended_age) as weights. A grid point
-pools the lives of all its complete runs. Runs whose run.json already says "complete" are
-never run again, so an interrupted sweep resumes where it stopped.
+The measure of a run is its mean δE over robot lives, as SPEC 11 words it ("the difference
+between start and end energy"): δE of a life is its energy when it ends (by energy or by age)
+minus its energy when its genome was loaded; the epochs' mean_delta_e are averaged with the
+lives ended in each epoch (lives_ended_energy + lives_ended_age) as weights. Lives still
+running when the run stops are excluded: their δE is that of a part of a life, and lives end
+by age at the latest (gMaxLifetime), so each robot leaves out at most its one last life.
+A grid point pools the lives of all its complete runs. Runs whose run.json already says
+"complete" are never run again, so an interrupted sweep resumes where it stopped; an OUT
+folder records the base file and --set pairs its runs were made with (settings.json) and
+refuses others. --roots finds the δE = 0 value per count (calibration_roots.py).
 """
 
 import argparse
 from concurrent.futures import ThreadPoolExecutor
 import csv
 from dataclasses import dataclass
+import json
 import math
 from pathlib import Path
 import subprocess
@@ -23,7 +30,10 @@ import threading
 
 import numpy as np
 
-from .logs import InputError, read_epochs, read_run_json
+from tool_exit import UsageError, one_line, one_line_parser, run_tool, write_text_atomically
+
+from .logs import (InputError, epoch_rows_problem, property_number, read_epochs,
+                   read_properties, read_run_json)
 
 REPOSITORY = Path(__file__).resolve().parents[2]
 DEFAULT_COUNTS = "100,200,300,450,625,800,1000,1150,1400"
@@ -167,6 +177,11 @@ def measure_run(run: GridRun, iterations: int) -> RunMeasure:
     if not path.is_file():
         return RunMeasure(run, status, note="complete, but epochs.csv missing; excluded")
     epochs = read_epochs(path)
+    properties = read_properties(run.path / "config.properties") \
+        if (run.path / "config.properties").is_file() else {}
+    problem = epoch_rows_problem(epochs, iterations, property_number(properties, "gLogEpoch"))
+    if problem:
+        return RunMeasure(run, status, note=f"complete, but {problem}; excluded")
     lives = epochs["lives_ended_energy"].fillna(0) + epochs["lives_ended_age"].fillna(0)
     counted = (lives > 0) & epochs["mean_delta_e"].notna()
     total = float(lives[counted].sum())
@@ -202,11 +217,14 @@ def summarise(measures: list[RunMeasure]) -> list[dict]:
 
 
 def write_csv(path: Path, columns, rows: list[dict]):
-    with path.open("w", newline="", encoding="utf-8") as file:
-        writer = csv.DictWriter(file, fieldnames=columns)
-        writer.writeheader()
-        for row in rows:
-            writer.writerow({key: _cell_text(row.get(key)) for key in columns})
+    import io
+
+    text = io.StringIO()
+    writer = csv.DictWriter(text, fieldnames=columns, lineterminator="\n")
+    writer.writeheader()
+    for row in rows:
+        writer.writerow({key: _cell_text(row.get(key)) for key in columns})
+    write_text_atomically(path, text.getvalue())
 
 
 # empty for undefined, no ".0" on integral numbers
@@ -226,14 +244,17 @@ def measure_rows(measures: list[RunMeasure]) -> list[dict]:
 
 
 def parse_arguments(argv):
-    parser = argparse.ArgumentParser(
+    parser = one_line_parser(argparse.ArgumentParser)(
         prog="calibrate", description="Sweep token count × token value with the mEDEA_rf "
-        "Baseline controller and draw mean δE with its δE = 0 contour (SPEC section 11).")
+        "Baseline controller and draw mean δE with its δE = 0 contour (SPEC section 11); "
+        "with --roots, find for each count the value where mean δE = 0, with a 95%% interval.")
     parser.add_argument("--counts", default=DEFAULT_COUNTS, help="tokens per type, "
                         f"comma-separated (default {DEFAULT_COUNTS})")
     parser.add_argument("--values", default=DEFAULT_VALUES, help="positive token values, "
-                        f"comma-separated (default {DEFAULT_VALUES})")
-    parser.add_argument("--seeds", type=int, default=3, help="runs per grid point (default 3)")
+                        f"comma-separated (default {DEFAULT_VALUES}); --roots: the coarse "
+                        "scan that brackets each root")
+    parser.add_argument("--seeds", type=int, default=3, help="runs per grid point (default 3); "
+                        "--roots: the seeds the search starts with")
     parser.add_argument("--first-seed", type=int, default=1, help="seeds are first-seed.. "
                         "first-seed+seeds-1 (default 1)")
     parser.add_argument("--iterations", type=int, default=20000,
@@ -248,45 +269,110 @@ def parse_arguments(argv):
                         default=REPOSITORY / "config" / "gecco2017" / "base.properties",
                         help="base properties file (default config/gecco2017/base.properties)")
     parser.add_argument("--set", dest="settings", action="append", default=[],
-                        metavar="KEY=VALUE", help="one more --set for every run (repeatable)")
+                        metavar="KEY=VALUE", help="one more --set for every run (repeatable), "
+                        "e.g. gRobotDiameter=5 to find the line under another model")
     parser.add_argument("--plot-only", action="store_true",
                         help="run nothing; read the run folders there are and draw")
+    roots = parser.add_argument_group("--roots: the δE = 0 value per count")
+    roots.add_argument("--roots", action="store_true", help="find the neutral value of each "
+                       "count (writes roots.csv, roots.json and the points on the heat map)")
+    roots.add_argument("--tolerance", type=float, default=0.05, help="stop when the 95%% "
+                       "interval is within ± this share of the value (default 0.05)")
+    roots.add_argument("--step", type=float, default=0.1, help="local values at v·(1 ± step) "
+                       "around the estimate (default 0.1)")
+    roots.add_argument("--max-seeds", type=int, default=48, help="seeds per local value at "
+                       "most (default 48)")
+    roots.add_argument("--max-rounds", type=int, default=8, help="local rounds per count at "
+                       "most (default 8)")
     arguments = parser.parse_args(argv)
-    if arguments.seeds < 1 or arguments.iterations < 1 or arguments.jobs < 1:
-        parser.error("--seeds, --iterations and --jobs must be at least 1")
+    if arguments.seeds < 1 or arguments.iterations < 1 or arguments.jobs < 1 \
+            or arguments.max_seeds < 1 or arguments.max_rounds < 1:
+        parser.error("--seeds, --iterations, --jobs, --max-seeds and --max-rounds must be at "
+                     "least 1")
+    if not (0 < arguments.tolerance < 1 and 0 < arguments.step < 0.5):
+        parser.error("--tolerance must be in (0, 1) and --step in (0, 0.5)")
+    if arguments.roots and arguments.plot_only:
+        parser.error("--roots runs the simulator; it cannot be combined with --plot-only")
+    for setting in arguments.settings:
+        key, equals, _ = setting.partition("=")
+        if not equals or not key.strip():
+            parser.error(f"--set {one_line(setting)!r}: expected KEY=VALUE")
     return arguments
 
 
+SETTINGS_FILE = "settings.json"
+
+
+# an OUT folder's runs were made with one base file and one list of --set pairs
+def check_settings(out_dir: Path, base: Path, settings: list[str]):
+    recorded = {"base": str(base.resolve()), "settings": list(settings)}
+    path = out_dir / SETTINGS_FILE
+    if path.is_file():
+        try:
+            earlier = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, ValueError) as error:
+            raise InputError(f"{path}: unreadable ({error})") from None
+        if earlier != recorded:
+            raise InputError(f"{out_dir} holds runs made with base {earlier.get('base')} and "
+                             f"--set {earlier.get('settings')}, not {recorded['base']} and "
+                             f"{recorded['settings']}; use another --out")
+        return
+    out_dir.mkdir(parents=True, exist_ok=True)
+    write_text_atomically(path, json.dumps(recorded, indent=2) + "\n")
+
+
 def main(argv=None) -> int:
+    return run_tool("calibrate", _main, (InputError, SimulatorFailure, UsageError), argv)
+
+
+def _main(argv) -> int:
     from .calibration_figure import draw_heat_map  # matplotlib only when it is needed
+    from .calibration_search import search_roots
 
     arguments = parse_arguments(argv)
-    try:
-        counts = parse_list(arguments.counts, int, "counts")
-        values = parse_list(arguments.values, float, "values")
-        seeds = list(range(arguments.first_seed, arguments.first_seed + arguments.seeds))
+    counts = parse_list(arguments.counts, int, "counts")
+    values = parse_list(arguments.values, float, "values")
+    if any(v <= 0 for v in values):
+        raise InputError("--values: token values must be positive")
+    seeds = list(range(arguments.first_seed, arguments.first_seed + arguments.seeds))
+    failures = {}
+    if not arguments.plot_only:
+        for path, what in ((arguments.binary, "simulator binary"),
+                           (arguments.base, "base file")):
+            if not path.is_file():
+                raise InputError(f"{path}: no such {what}")
+        check_settings(arguments.out, arguments.base, arguments.settings)
+    roots = None
+    if arguments.roots:
+        roots, failures = search_roots(arguments, counts, values)
+        runs = sorted({run for run in _runs_under(arguments.out, counts)},
+                      key=lambda r: (r.token_count, r.token_value, r.seed))
+    else:
         runs = grid_runs(counts, values, seeds, arguments.out)
-        failures = {}
         if not arguments.plot_only:
-            for path, what in ((arguments.binary, "simulator binary"),
-                               (arguments.base, "base file")):
-                if not path.is_file():
-                    raise InputError(f"{path}: no such {what}")
             failures = run_missing(runs, arguments.binary, arguments.base, arguments.iterations,
                                    arguments.jobs, arguments.settings)
-        measures = [measure_run(run, arguments.iterations) for run in runs]
-        points = summarise(measures)
-        arguments.out.mkdir(parents=True, exist_ok=True)
-        write_csv(arguments.out / "calibration_runs.csv", RUN_COLUMNS, measure_rows(measures))
-        write_csv(arguments.out / "calibration.csv", POINT_COLUMNS, points)
-        figures = draw_heat_map(points, arguments.out)
-    except (InputError, SimulatorFailure) as error:
-        print(f"calibrate: error: {error}", file=sys.stderr)
-        return 2
+    measures = [measure_run(run, arguments.iterations) for run in runs]
+    points = summarise(measures)
+    arguments.out.mkdir(parents=True, exist_ok=True)
+    write_csv(arguments.out / "calibration_runs.csv", RUN_COLUMNS, measure_rows(measures))
+    write_csv(arguments.out / "calibration.csv", POINT_COLUMNS, points)
+    figures = draw_heat_map(points, arguments.out, roots)
     incomplete = [m for m in measures if m.mean_delta_e is None]
     print(f"calibrate: {len(measures) - len(incomplete)} of {len(measures)} runs measured; "
           f"wrote {arguments.out / 'calibration.csv'} and "
           f"{', '.join(str(path) for path in figures)}")
     for run, message in failures.items():
-        print(f"calibrate: failed: {run.path}: {message}", file=sys.stderr)
+        print(f"calibrate: failed: {run.path}: {one_line(message)}", file=sys.stderr)
     return 1 if failures else 0
+
+
+# every run folder of the given counts under OUT/runs (the roots search picks its values)
+def _runs_under(out_dir: Path, counts) -> list[GridRun]:
+    found = []
+    for count in counts:
+        for point_dir in (out_dir / "runs").glob(f"n{count}-v*"):
+            value = float(point_dir.name.split("-v", 1)[1])
+            for seed_dir in point_dir.glob("seed-*"):
+                found.append(GridRun(count, value, int(seed_dir.name[5:]), seed_dir))
+    return found

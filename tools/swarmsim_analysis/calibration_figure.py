@@ -41,7 +41,8 @@ def contour_problem(counts, values, delta_e) -> str | None:
     return None
 
 
-def draw_heat_map(points: list[dict], out_dir: Path) -> list[Path]:
+# ROOTS (calibration_roots.RootPoint): the δE = 0 values found by --roots, with their intervals
+def draw_heat_map(points: list[dict], out_dir: Path, roots=None) -> list[Path]:
     counts, values, delta_e = grid_arrays(points)
     figure, axis = plt.subplots(figsize=(7.5, 5.8), constrained_layout=True)
     finite = delta_e[np.isfinite(delta_e)]
@@ -85,11 +86,22 @@ def draw_heat_map(points: list[dict], out_dir: Path) -> list[Path]:
             dark = np.isfinite(measured) and abs(float(norm(measured)) - 0.5) > 0.3
             axis.text(counts[c], values[r], "–" if np.isnan(measured) else f"{measured:.0f}",
                       ha="center", va="center", fontsize=6, color="white" if dark else "black")
+    found = [root for root in roots or [] if root.value is not None]
+    if found:
+        # the roots, with their 95% intervals (none drawn when unbounded)
+        lows = [root.value - (root.low if root.low is not None else root.value) for root in found]
+        highs = [(root.high if root.high is not None else root.value) - root.value
+                 for root in found]
+        axis.errorbar([root.token_count for root in found], [root.value for root in found],
+                      yerr=[lows, highs], fmt="o", color="black", markerfacecolor="white",
+                      capsize=4, label="δE = 0 (--roots, 95% interval)")
+        axis.legend(loc="upper right", fontsize=8)
     axis.set_xlabel("tokens per type (gTokenCount)")
     axis.set_ylabel("positive token value (gTokenValue)")
     title = "Mean δE over robot lives, Baseline controller, static seasons"
     axis.set_title(title if problem is None else f"{title}\n({problem})", fontsize=10)
-    _pad_limits(axis, counts, values)
+    _pad_limits(axis, np.concatenate([counts, [r.token_count for r in found]]),
+                np.concatenate([values, [r.value for r in found]]))
     return save_figure(figure, out_dir, "calibration_heat_map")
 
 

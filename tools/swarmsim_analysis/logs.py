@@ -145,3 +145,20 @@ def property_number(properties: dict[str, str], key: str) -> float | None:
     except (KeyError, ValueError):
         return None
     return value if math.isfinite(value) else None
+
+
+# why an epochs.csv is not the whole log its run promised, or None when it is: a run of
+# ITERATIONS with a logging epoch of LOG_EPOCH writes iterations // log_epoch rows, epochs
+# 1..N without a gap (LOG_EPOCH None: the count is not checked, only the sequence)
+def epoch_rows_problem(epochs: pd.DataFrame, iterations, log_epoch) -> str | None:
+    numbers = [int(e) for e in epochs["epoch"].dropna()] if "epoch" in epochs else []
+    if len(numbers) != len(epochs) or numbers != list(range(1, len(numbers) + 1)):
+        gap = next((i + 1 for i, e in enumerate(numbers) if e != i + 1), len(numbers) + 1)
+        return (f"epochs.csv's epochs are not 1..{len(epochs)} in order "
+                f"(row {gap} breaks the sequence): the log is cut or mixed")
+    if isinstance(iterations, (int, float)) and log_epoch and log_epoch > 0:
+        expected = int(iterations // log_epoch)
+        if len(epochs) != expected:
+            return (f"epochs.csv has {len(epochs)} row(s), {expected} expected "
+                    f"({iterations:g} iterations / gLogEpoch {log_epoch:g}): the log is cut")
+    return None

@@ -1,8 +1,8 @@
 """Command line: `campaign run SPEC ...` and `campaign status SPEC ...`.
 
-Exit codes: 0 every run complete (or submitted), 1 some run failed, 2 bad
-spec or usage, 3 the campaign is busy (another runner or live Slurm jobs),
-128 + signal number when interrupted.
+Exit codes: 0 every run complete (or submitted), 1 some run failed (or an internal error),
+2 bad spec or usage, 3 the campaign is busy (another runner or live Slurm jobs), 128 + signal
+number when interrupted; every error is one line on stderr (tool_exit.py).
 """
 
 from __future__ import annotations
@@ -12,6 +12,8 @@ import os
 import subprocess
 import sys
 from pathlib import Path
+
+from tool_exit import UsageError, one_line, one_line_parser, run_tool
 
 from .local import Interrupted, print_dry_run, run_locally
 from .manifest import (SLURM_JOBS_FILE, CampaignBusy, CampaignLock, check_and_write_manifest,
@@ -28,7 +30,7 @@ FAILURES_LISTED = 20
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="campaign", description=
+    parser = one_line_parser(argparse.ArgumentParser)(prog="campaign", description=
                                      "Run a swarmsim campaign (experiments x seeds) and follow it.")
     commands = parser.add_subparsers(dest="command", required=True)
 
@@ -58,6 +60,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
+    return run_tool("campaign", _main, (SpecError, UsageError, OSError), argv, error_prefix="")
+
+
+def _main(argv: list[str] | None) -> int:
     arguments = build_parser().parse_args(argv)
     try:
         spec = load_spec(arguments.spec)
@@ -69,20 +75,9 @@ def main(argv: list[str] | None = None) -> int:
         if arguments.command == "status":
             return status_command(spec, arguments)
         return run_command(spec, arguments)
-    except SpecError as error:
-        print(f"campaign: {error}", file=sys.stderr)
-        return EXIT_BAD_INPUT
     except (CampaignBusy, SlurmError) as error:
-        print(f"campaign: {error}", file=sys.stderr)
+        print(f"campaign: {one_line(error)}", file=sys.stderr)
         return EXIT_BUSY if isinstance(error, CampaignBusy) else EXIT_FAILED_RUNS
-    except OSError as error:
-        # (a folder that cannot be made or written, say): one line, not a traceback
-        print(f"campaign: {error}", file=sys.stderr)
-        return EXIT_BAD_INPUT
-    except BrokenPipeError:
-        # the reader of our output went away (e.g. `| head`): stop quietly
-        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
-        return EXIT_OK
 
 
 def check_campaign_dir(campaign_dir: Path) -> None:
@@ -110,6 +105,8 @@ def check_experiments(spec: CampaignSpec) -> None:
         if result.returncode != 0:
             lines = result.stderr.strip().splitlines()
             why = lines[-1] if lines else f"swarmsim exited with code {result.returncode}"
+            if result.returncode != 2:
+                why = f"swarmsim --print-config exited with code {result.returncode}: {why}"
             raise SpecError(f"experiment {experiment.name}: {why}")
 
 

@@ -41,8 +41,11 @@ def manifest_document(spec: CampaignSpec) -> dict:
         "iterations": spec.iterations,
         "seeds": list(spec.seeds),
         "overrides": dict(spec.overrides),
+        # the factors, their levels and control levels (the analysis reads the design here)
+        "design": spec.design,
         "experiments": [
-            {"name": e.name, "properties": str(e.properties), "properties_sha256": e.properties_sha256}
+            {"name": e.name, "properties": str(e.properties), "properties_sha256": e.properties_sha256,
+             "levels": dict(e.levels), "settings": dict(e.settings)}
             for e in spec.experiments],
         "runs": [
             {"experiment": r.experiment.name, "seed": r.seed,

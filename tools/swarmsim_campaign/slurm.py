@@ -20,7 +20,9 @@ from .spec import CampaignSpec, Run
 
 TASK_TABLE = "tasks.tsv"
 JOB_SCRIPT = "job.sh"
-TASK_TABLE_COLUMNS = ("task_id", "experiment", "seed", "run_dir", "properties")
+# settings: the experiment's key-factor --set pairs, space-separated KEY=VALUE (the spec keeps
+# their levels to letters, digits and _ . + -, so they split safely)
+TASK_TABLE_COLUMNS = ("task_id", "experiment", "seed", "run_dir", "properties", "settings")
 
 
 class SlurmError(Exception):
@@ -58,11 +60,13 @@ class Submission:
 # ---- the task table ------------------------------------------------------
 
 def write_task_table(path: Path, runs: list[Run]) -> None:
-    """One line per task: task_id, experiment, seed, run_dir, properties (tab-separated)."""
+    """One line per task: task_id, experiment, seed, run_dir, properties, settings
+    (tab-separated)."""
     lines = ["\t".join(TASK_TABLE_COLUMNS)]
     for task_id, run in enumerate(runs):
         fields = (str(task_id), run.experiment.name, str(run.seed), str(run.run_dir),
-                  str(run.experiment.properties))
+                  str(run.experiment.properties),
+                  " ".join(f"{key}={value}" for key, value in run.experiment.settings))
         if any("\t" in field or "\n" in field for field in fields):
             raise SlurmError(f"{run.label}: a path holds a tab or newline")
         lines.append("\t".join(fields))
@@ -101,7 +105,9 @@ def job_script(spec: CampaignSpec, submission_folder: Path, tasks: int,
         'task_id="${SLURM_ARRAY_TASK_ID:?this script runs as a Slurm array task}"',
         "row=$(awk -F'\\t' -v id=\"$task_id\" 'NR > 1 && $1 == id' \"$task_table\")",
         'if [[ -z "$row" ]]; then echo "task $task_id is not in $task_table" >&2; exit 2; fi',
-        "IFS=$'\\t' read -r _ experiment seed run_dir properties <<< \"$row\"",
+        "IFS=$'\\t' read -r _ experiment seed run_dir properties settings <<< \"$row\"",
+        "experiment_sets=()",
+        'for setting in ${settings:-}; do experiment_sets+=(--set "$setting"); done',
         "",
         "is_complete() {",
         "  grep -Eq '\"status\"[[:space:]]*:[[:space:]]*\"complete\"' \"$run_dir/run.json\" 2>/dev/null",
@@ -121,7 +127,8 @@ def job_script(spec: CampaignSpec, submission_folder: Path, tasks: int,
         "",
         "# run swarmsim; done means exit 0 and run.json complete, as for the local runner",
         "exit_code=0",
-        f"{q(str(spec.binary))} -l \"$properties\" {set_flags} --seed \"$seed\" "
+        f"{q(str(spec.binary))} -l \"$properties\" {set_flags} "
+        '${experiment_sets[@]+"${experiment_sets[@]}"} --seed "$seed" '
         f"--iterations {spec.iterations} --out \"$run_dir\" --force --quiet "
         '> "$output" 2>&1 || exit_code=$?',
         'if [[ $exit_code -eq 0 ]] && is_complete; then',

@@ -10,11 +10,12 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
-import itertools
 import re
-import string
 import tomllib
 from pathlib import Path
+
+from .design import (SET_BY_CAMPAIGN, check_control, check_factors, combinations,
+                     design_document, key_suffix, level_text, pattern_placeholders)
 
 
 class SpecError(Exception):
@@ -23,22 +24,27 @@ class SpecError(Exception):
 
 # the fields each table of a spec may hold
 CAMPAIGN_FIELDS = {"name", "root", "dir", "binary", "iterations", "seeds", "overrides"}
-# keys every run's command line sets from the spec (--iterations, --seed), not overridable
-SET_BY_CAMPAIGN = {"gMaxIt": "campaign.iterations", "gRandomSeed": "campaign.seeds"}
-EXPERIMENT_FIELDS = {"files", "pattern", "factors"}
+EXPERIMENT_FIELDS = {"files", "pattern", "factors", "control"}
 TOP_LEVEL_FIELDS = {"campaign", "experiments"}
 SEED_RANGE_FIELDS = {"first", "last"}
 DEFAULT_BINARY = "build/swarmsim"
-MISSING_FILES_SHOWN = 10
+MISSING_FILES_SHOWN = 3
+# a campaign of more runs than this is refused at once (a typo such as last = 100000000
+# would otherwise fill memory with run records before anything starts)
+MAX_SEEDS = 100_000
+MAX_RUNS = 1_000_000
 
 
 @dataclasses.dataclass(frozen=True)
 class Experiment:
-    """One properties file, named by its file stem."""
+    """One properties file with the key factors' settings, named by its file stem and the
+    keys' levels (`balanced-s0-il.gLearningValue=step`)."""
 
     name: str
     properties: Path
     properties_sha256: str
+    settings: tuple[tuple[str, str], ...] = ()  # --set KEY=VALUE of its key factors
+    levels: tuple[tuple[str, object], ...] = ()  # (factor, level) of every factor
 
 
 @dataclasses.dataclass(frozen=True)
@@ -67,6 +73,7 @@ class CampaignSpec:
     seeds: tuple[int, ...]
     overrides: tuple[tuple[str, str], ...]
     experiments: tuple[Experiment, ...]
+    design: dict = dataclasses.field(default_factory=dict, compare=False)
 
     def runs(self) -> list[Run]:
         """Every run of the campaign, experiment-major, seeds ascending."""
@@ -80,7 +87,7 @@ class CampaignSpec:
         """swarmsim on one experiment with the overrides, the seed and the iterations (what
         a run adds after it says where and how)."""
         command = [str(self.binary), "-l", str(experiment.properties)]
-        for key, value in self.overrides:
+        for key, value in self.overrides + experiment.settings:
             command += ["--set", f"{key}={value}"]
         return command + ["--seed", str(seed), "--iterations", str(self.iterations)]
 
@@ -136,66 +143,94 @@ def _resolve(spec_path: Path, document: dict, problems: list[str]) -> CampaignSp
     seeds = _seeds(campaign.get("seeds", {"first": 1, "last": 30}), problems)
     overrides = _overrides(campaign.get("overrides", {}), problems)
 
-    # experiments: the properties files, each checked to exist
-    properties_files = _experiment_files(experiments_table, problems)
-    missing = [str(root / path) for path in properties_files if not (root / path).is_file()]
+    # experiments: the properties files (each checked to exist) times the key factors
+    planned = _planned_experiments(experiments_table, problems)
+    if planned is None:
+        return None
+    design, entries = planned
+    properties_files = list(dict.fromkeys(path for path, _, _ in entries))
+    missing = [path for path in properties_files if not (root / path).is_file()]
     if missing:
-        shown = missing[:MISSING_FILES_SHOWN]
-        more = f"\n    ... and {len(missing) - len(shown)} more" if len(missing) > len(shown) else ""
-        problems.append(f"{len(missing)} experiment file(s) missing:\n    "
-                        + "\n    ".join(shown) + more)
-    names = [Path(path).stem for path in properties_files]
+        problems += _levels_without_files(design, entries, set(missing))
+        shown = ", ".join(str(root / path) for path in missing[:MISSING_FILES_SHOWN])
+        more = f" and {len(missing) - MISSING_FILES_SHOWN} more" \
+            if len(missing) > MISSING_FILES_SHOWN else ""
+        problems.append(f"{len(missing)} experiment file(s) missing (of "
+                        f"{len(properties_files)}): {shown}{more}")
+    names = [name for _, name, _ in entries]
     duplicates = sorted({n for n in names if names.count(n) > 1})
     if duplicates:
         problems.append("experiment names (file stems) repeat: " + ", ".join(duplicates))
+    if seeds and len(entries) * len(seeds) > MAX_RUNS:
+        problems.append(f"{len(entries)} experiments x {len(seeds)} seeds = "
+                        f"{len(entries) * len(seeds):,} runs, more than the {MAX_RUNS:,} a "
+                        "campaign may hold")
     if problems:
         return None
+    hashes = {path: _sha256(root / path) for path in properties_files}
+    key_factors = [f["name"] for f in design["factors"] if f["kind"] == "key"]
     experiments = tuple(
-        Experiment(Path(path).stem, (root / path).resolve(), _sha256(root / path))
-        for path in properties_files)
+        Experiment(name, (root / path).resolve(), hashes[path],
+                   tuple((key, level_text(levels[key])) for key in key_factors),
+                   tuple(levels.items()))
+        for path, name, levels in entries)
     return CampaignSpec(spec_path, name, root, campaign_dir.resolve(), binary, iterations,
-                        seeds, overrides, experiments)
+                        seeds, overrides, experiments, design)
 
 
-def _experiment_files(table: dict, problems: list[str]) -> list[str]:
-    """Either `files = [...]` or `pattern` with `[experiments.factors]` lists."""
+def _levels_without_files(design: dict, entries, missing: set[str]) -> list[str]:
+    """`factor variant: level 'evo_ill' has no file` for each level all of whose files are
+    missing (a misspelled level, the usual cause)."""
+    found = []
+    for factor in design["factors"]:
+        if factor["kind"] != "file":
+            continue
+        for level in factor["levels"]:
+            paths = {path for path, _, levels in entries if levels.get(factor["name"]) == level}
+            if paths and paths <= missing:
+                found.append(f"experiments.factors.{factor['name']}: level "
+                             f"{level_text(level)!r} has no experiment file")
+    return found
+
+
+def _planned_experiments(table: dict, problems: list[str]):
+    """The design and one (properties path, experiment name, levels) per experiment, from
+    `files = [...]` or `pattern`, times the product of the key factors' levels."""
     has_files, has_pattern = "files" in table, "pattern" in table
     if has_files == has_pattern:
         problems.append("experiments: give exactly one of `files` or `pattern` (with `factors`)")
-        return []
-    if has_files:
-        files = table["files"]
-        if not (isinstance(files, list) and files and all(isinstance(f, str) for f in files)):
-            problems.append("experiments.files: must be a non-empty list of paths")
-            return []
-        if "factors" in table:
-            problems.append("experiments.factors: only used with `pattern`")
-        return files
-    return _expand_pattern(table.get("pattern"), table.get("factors"), problems)
-
-
-def _expand_pattern(pattern, factors, problems: list[str]) -> list[str]:
-    """The product of the factor values substituted into the {placeholders} of pattern."""
-    if not isinstance(pattern, str):
+        return None
+    pattern = table.get("pattern")
+    if has_pattern and not isinstance(pattern, str):
         problems.append("experiments.pattern: must be a string")
-        return []
-    if not isinstance(factors, dict) or not factors:
-        problems.append("experiments.factors: a table of factor = [values] is required with pattern")
-        return []
-    placeholders = {field for _, field, _, _ in string.Formatter().parse(pattern) if field}
-    if placeholders != set(factors):
-        problems.append(f"experiments: pattern placeholders {sorted(placeholders)} "
-                        f"differ from factors {sorted(factors)}")
-        return []
-    for factor, values in factors.items():
-        if not (isinstance(values, list) and values
-                and all(isinstance(v, (str, int)) and not isinstance(v, bool) for v in values)):
-            problems.append(f"experiments.factors.{factor}: must be a non-empty list "
-                            "of strings or integers")
-            return []
-    names = list(factors)
-    return [pattern.format(**dict(zip(names, combination)))
-            for combination in itertools.product(*(factors[n] for n in names))]
+        return None
+    factors = check_factors(table.get("factors"), pattern, problems)
+    if has_pattern and not factors:
+        problems.append("experiments.factors: a table of factor = [levels] is required with "
+                        "pattern")
+    files = table.get("files")
+    if has_files and not (isinstance(files, list) and files
+                          and all(isinstance(f, str) and f for f in files)):
+        problems.append("experiments.files: must be a non-empty list of paths")
+    if problems:
+        return None
+    if has_files:
+        # the files are a factor of their own, levelled by their stems
+        stems = [Path(path).stem for path in files]
+        factors = {"file": stems, **factors} if len(files) > 1 else factors
+    control = check_control(table.get("control"), factors, problems)
+    if problems:
+        return None
+    placeholders = pattern_placeholders(pattern) if has_pattern else {"file"}
+    key_factors = [name for name in factors if name not in placeholders]
+    entries = []
+    for levels in combinations(factors):
+        if has_pattern:
+            path = pattern.format(**{name: levels[name] for name in placeholders})
+        else:
+            path = files[stems.index(levels["file"])] if "file" in levels else files[0]
+        entries.append((path, Path(path).stem + key_suffix(levels, key_factors), levels))
+    return design_document(factors, control, pattern if has_pattern else None), entries
 
 
 def _seeds(value, problems: list[str]) -> tuple[int, ...]:
@@ -206,8 +241,17 @@ def _seeds(value, problems: list[str]) -> tuple[int, ...]:
         if not (_is_int(first) and _is_int(last) and 0 <= first <= last):
             problems.append("campaign.seeds: {first, last} must be integers with 0 <= first <= last")
             return ()
+        if last - first + 1 > MAX_SEEDS:
+            problems.append(f"campaign.seeds: {{first = {first}, last = {last}}} is "
+                            f"{last - first + 1:,} seeds, more than the {MAX_SEEDS:,} a "
+                            "campaign may hold")
+            return ()
         return tuple(range(first, last + 1))
     if isinstance(value, list) and value and all(_is_int(s) and s >= 0 for s in value):
+        if len(value) > MAX_SEEDS:
+            problems.append(f"campaign.seeds: {len(value):,} seeds, more than the "
+                            f"{MAX_SEEDS:,} a campaign may hold")
+            return ()
         if len(set(value)) != len(value):
             problems.append("campaign.seeds: a seed is listed twice")
         return tuple(value)
