@@ -12,7 +12,7 @@ sys.path[:0] = [str(HERE.parents[1] / "tools"), str(HERE / "data")]
 from fixture_campaign import write_campaign, write_run  # noqa: E402
 from swarmsim_analysis import report  # noqa: E402
 from swarmsim_analysis.campaign import load_campaign  # noqa: E402
-from swarmsim_analysis.design import Factors, parse_experiment_name  # noqa: E402
+from swarmsim_analysis.gecco2017 import Factors, parse_experiment_name  # noqa: E402
 from swarmsim_analysis.logs import InputError, read_epochs, read_properties  # noqa: E402
 
 

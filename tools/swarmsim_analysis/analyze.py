@@ -1,11 +1,18 @@
-"""tools/analyze: a campaign folder in; results.csv, epochs.csv, tables, figures, report.md out."""
+"""tools/analyze: a campaign folder in; results.csv, epochs.csv, tables, figures, report.md out.
+
+`tools/analyze --dependence FOLDER` instead builds the Markdown table of Table 1's arrows
+per results folder under FOLDER (dependence.py), from their results.csv alone.
+"""
 
 import argparse
 import csv
+import io
 from pathlib import Path
 import sys
 
 import pandas as pd
+
+from tool_exit import UsageError, one_line_parser, run_tool, write_text_atomically
 
 from .campaign import Campaign, load_campaign
 from .figures import all_figures
@@ -14,36 +21,53 @@ from .render import table_latex, table_markdown, tables_document
 from .report import report_markdown
 from .tables import all_tables
 
-RESULT_COLUMNS = ("experiment", "environment", "season_length", "variant", "seed", "status",
-                  "end_total_token_ratio", "excluded")
-FACTOR_COLUMNS = ("experiment", "environment", "season_length", "variant", "seed")
 COMPARISON_COLUMNS = ("table", "group", "a", "b", "n_a", "n_b", "median_a", "median_b", "test",
                       "statistic", "p_value", "direction", "vargha_delaney_a", "magnitude",
                       "arrow", "note")
+# run.json fields besides results that describe the run itself (not when or where it ran)
+RUN_FIELDS = ("iterations", "robots", "state_hash")
+END_VALUE = "end_total_token_ratio"
 
 
 def parse_arguments(argv):
-    parser = argparse.ArgumentParser(
+    parser = one_line_parser(argparse.ArgumentParser)(
         prog="analyze", description="Statistics, tables, figures and a report for a swarmsim "
-        "campaign folder (<campaign>/<experiment>/seed-<n>/).")
-    parser.add_argument("campaign", type=Path, help="the campaign folder")
+        "campaign folder (<campaign>/<experiment>/seed-<n>/); or, with --dependence, the "
+        "table of Table 1's arrows over several results folders.")
+    parser.add_argument("campaign", type=Path, help="the campaign folder (with --dependence: "
+                        "the folder holding one results folder per choice, each with its "
+                        "results.csv)")
     parser.add_argument("--out", type=Path, default=None,
-                        help="output folder (default: CAMPAIGN/analysis)")
+                        help="output folder (default: CAMPAIGN/analysis); with --dependence: "
+                        "a Markdown file (default: standard output)")
+    parser.add_argument("--dependence", action="store_true",
+                        help="print the Markdown table: one row per results folder, Table 1's "
+                        "arrows (IL, EVO, EVO+IL against Baseline) in the 9 cells")
     return parser.parse_args(argv)
 
 
 def main(argv=None) -> int:
+    return run_tool("analyze", _main, (InputError, UsageError), argv)
+
+
+def _main(argv) -> int:
     arguments = parse_arguments(argv)
+    if arguments.dependence:
+        from .dependence import dependence_markdown
+
+        text = dependence_markdown(arguments.campaign)
+        if arguments.out is None:
+            sys.stdout.write(text)
+        else:
+            write_text_atomically(arguments.out, text)
+            print(f"analyze: wrote {arguments.out}")
+        return 0
     out_dir = arguments.out or arguments.campaign / "analysis"
+    campaign = load_campaign(arguments.campaign, skip=[out_dir])
     try:
-        campaign = load_campaign(arguments.campaign, skip=[out_dir])
         written = analyze(campaign, out_dir)
-    except InputError as error:
-        print(f"analyze: error: {error}", file=sys.stderr)
-        return 2
     except OSError as error:
-        print(f"analyze: error: cannot write the output: {error}", file=sys.stderr)
-        return 2
+        raise InputError(f"cannot write the output in {out_dir}: {error}") from None
     used = sum(run.included for run in campaign.runs)
     print(f"analyze: {used} of {len(campaign.runs)} runs used; "
           f"{len(written)} files in {out_dir}; report: {out_dir / 'report.md'}")
@@ -56,76 +80,109 @@ def analyze(campaign: Campaign, out_dir: Path) -> list[Path]:
     (out_dir / "figures").mkdir(parents=True, exist_ok=True)
     written = [write_results(campaign, out_dir / "results.csv"),
                write_epochs(campaign, out_dir / "epochs.csv")]
-    # the four tables, in both formats, and every comparison behind them
+    # the tables, in both formats, and every comparison behind them
     tables = all_tables(campaign)
     for table in tables:
         for suffix, text in ((".md", table_markdown(table)), (".tex", table_latex(table))):
             path = out_dir / "tables" / f"{table.slug}{suffix}"
-            path.write_text(text, encoding="utf-8")
+            write_text_atomically(path, text)
             written.append(path)
-    (out_dir / "tables" / "tables.tex").write_text(tables_document(tables), encoding="utf-8")
+    write_text_atomically(out_dir / "tables" / "tables.tex", tables_document(tables))
     written.append(out_dir / "tables" / "tables.tex")
     written.append(write_comparisons(tables, out_dir / "comparisons.csv"))
+    if campaign.design.gecco_roles() is not None:
+        # Table 1 as data, from results.csv (as tools/analyze --dependence reads it)
+        from .dependence import table1_columns, table1_rows
+
+        rows = table1_rows(out_dir / "results.csv")
+        written.append(_write_csv(out_dir / "table1.csv", table1_columns(rows), rows))
     figures = all_figures(campaign, out_dir / "figures")
     written += figures
     report = out_dir / "report.md"
-    report.write_text(report_markdown(campaign, tables, figures, out_dir), encoding="utf-8")
+    write_text_atomically(report, report_markdown(campaign, tables, figures, out_dir))
     return written + [report]
 
 
-# one row per run folder, used or not
+# results.csv's columns: experiment, the design's factors, seed, then what the runs say
+def result_columns(campaign: Campaign) -> list[str]:
+    results = sorted({key for run in campaign.runs for key in run.info.get("results", {})}
+                     - {END_VALUE})
+    return (["experiment"] + campaign.design.names + ["seed", "status", "excluded", END_VALUE]
+            + results + [f for f in RUN_FIELDS if any(f in run.info for run in campaign.runs)])
+
+
+# one row per run folder, used or not; no path, time or host, so the same runs give the
+# same bytes
+def result_rows(campaign: Campaign) -> list[dict]:
+    rows = []
+    for name in campaign.experiments():
+        for run in campaign.runs_of(name):
+            row = {"experiment": run.experiment, "seed": run.seed, "status": run.status,
+                   "excluded": run.exclusion or "", **run.levels}
+            results = run.info.get("results", {})
+            row.update({key: value for key, value in results.items()})
+            row[END_VALUE] = run.end_value if run.included else results.get(END_VALUE)
+            row.update({f: run.info[f] for f in RUN_FIELDS if f in run.info})
+            rows.append(row)
+    return rows
+
+
 def write_results(campaign: Campaign, path: Path) -> Path:
-    with path.open("w", newline="", encoding="utf-8") as file:
-        writer = csv.writer(file)
-        writer.writerow(RESULT_COLUMNS)
-        for name in campaign.experiments():
-            for run in campaign.runs_of(name):
-                factors = run.factors
-                writer.writerow([
-                    run.experiment, factors.environment if factors else "",
-                    factors.season_length if factors else "", factors.variant if factors else "",
-                    run.seed, run.status,
-                    "" if run.end_value is None else repr(float(run.end_value)),
-                    run.exclusion or ""])
+    return _write_csv(path, result_columns(campaign), result_rows(campaign))
+
+
+def _cell(value) -> str:
+    if value is None or (isinstance(value, float) and value != value):
+        return ""
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+def _write_csv(path: Path, columns, rows) -> Path:
+    text = io.StringIO()
+    writer = csv.writer(text, lineterminator="\n")
+    writer.writerow(columns)
+    for row in rows:
+        writer.writerow([_cell(row.get(column)) for column in columns])
+    write_text_atomically(path, text.getvalue())
     return path
 
 
-# every epoch row of every used run, with the factor columns in front
+# every epoch row of every used run, with the factor columns in front (a factor named like
+# an epoch column, such as a spec's `season`, is written factor_<name>)
 def write_epochs(campaign: Campaign, path: Path) -> Path:
+    factor_columns = ["experiment"] + [f"factor_{n}" if n in EPOCH_COLUMNS else n
+                                       for n in campaign.design.names] + ["seed"]
+    levels_of = dict(zip(factor_columns[1:-1], campaign.design.names))
     frames = []
     for name in campaign.experiments():
         for run in campaign.runs_of(name):
             if not run.included:
                 continue
-            factors = run.factors
             frame = run.epochs.copy()
-            frame.insert(0, "seed", run.seed)
-            frame.insert(0, "variant", factors.variant if factors else "")
-            frame.insert(0, "season_length", factors.season_length if factors else "")
-            frame.insert(0, "environment", factors.environment if factors else "")
-            frame.insert(0, "experiment", run.experiment)
+            for k, column in enumerate(factor_columns):
+                value = {"experiment": run.experiment, "seed": run.seed}.get(
+                    column, run.levels.get(levels_of.get(column), ""))
+                frame.insert(k, column, value)
             frames.append(frame)
     if frames:
         epochs = pd.concat(frames, ignore_index=True, sort=False)
     else:
-        epochs = pd.DataFrame(columns=list(FACTOR_COLUMNS) + list(EPOCH_COLUMNS))
+        epochs = pd.DataFrame(columns=factor_columns + list(EPOCH_COLUMNS))
     # integral columns print without a decimal point; undefined cells stay empty
-    for column in epochs.columns[len(FACTOR_COLUMNS):]:
+    for column in epochs.columns[len(factor_columns):]:
         values = epochs[column]
         if values.notna().all() and (values == values.round()).all():
             epochs[column] = values.astype("int64")
-    epochs.to_csv(path, index=False, float_format="%.10g")
+    write_text_atomically(path, epochs.to_csv(index=False, float_format="%.10g",
+                                              lineterminator="\n"))
     return path
 
 
 def write_comparisons(tables, path: Path) -> Path:
-    with path.open("w", newline="", encoding="utf-8") as file:
-        writer = csv.DictWriter(file, fieldnames=COMPARISON_COLUMNS)
-        writer.writeheader()
-        for table in tables:
-            for record in table.comparisons:
-                writer.writerow(record)
-    return path
+    return _write_csv(path, COMPARISON_COLUMNS,
+                      [record for table in tables for record in table.comparisons])
 
 
 if __name__ == "__main__":

@@ -10,7 +10,7 @@ from matplotlib import colors  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .design import ENVIRONMENT_TOKENS  # noqa: E402
+from .gecco2017 import ENVIRONMENT_TOKENS  # noqa: E402
 from .figures import save_figure  # noqa: E402
 
 # cells are labelled with their value while the grid stays readable

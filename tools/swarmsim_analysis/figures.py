@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from .campaign import Campaign  # noqa: E402
-from .design import Factors, season_label, variant_label  # noqa: E402
+from .gecco2017 import Factors, season_label, variant_label  # noqa: E402
 
 # line style per positive token type; the solid line is every full cycle of colourings
 TYPE_STYLES = ("--", ":", "-.", (0, (5, 1, 1, 1)))
@@ -23,8 +23,10 @@ MARKER_BELOW_POINTS = 30
 
 def save_figure(figure, out_dir: Path, stem: str) -> list[Path]:
     paths = [out_dir / f"{stem}.png", out_dir / f"{stem}.pdf"]
-    figure.savefig(paths[0], dpi=130)
-    figure.savefig(paths[1])
+    # no date or software version in the files: the same runs give the same bytes
+    figure.savefig(paths[0], dpi=130, metadata={"Software": None})
+    figure.savefig(paths[1], metadata={"CreationDate": None, "Producer": None,
+                                       "Creator": None})
     plt.close(figure)
     return paths
 
@@ -86,7 +88,7 @@ def _type_count(runs) -> int:
 
 
 # one figure per dynamic season length: environments (rows) × variants (columns)
-def season_figures(campaign: Campaign, out_dir: Path) -> list[Path]:
+def season_figures(campaign: Campaign, out_dir: Path, suffix: str = "") -> list[Path]:
     written = []
     environments = campaign.levels("environment")
     variants = campaign.levels("variant")
@@ -117,7 +119,7 @@ def season_figures(campaign: Campaign, out_dir: Path) -> list[Path]:
             figure.get_layout_engine().set(rect=(0, strip, 1, 1 - strip))
             figure.legend(list(handles.values()), list(handles.keys()), loc="lower center",
                           ncol=len(handles), fontsize=8, frameon=False)
-        written += save_figure(figure, out_dir, f"p_minus_n_s{season_length}")
+        written += save_figure(figure, out_dir, f"p_minus_n_s{season_length}{suffix}")
     return written
 
 
@@ -148,7 +150,7 @@ def _marker(series) -> str | None:
 
 
 # box plots of end values: environments (rows) × season lengths (columns), a box per variant
-def end_value_boxplots(campaign: Campaign, out_dir: Path) -> list[Path]:
+def end_value_boxplots(campaign: Campaign, out_dir: Path, suffix: str = "") -> list[Path]:
     environments = campaign.levels("environment")
     season_lengths = campaign.levels("season_length")
     variants = campaign.levels("variant")
@@ -165,8 +167,13 @@ def end_value_boxplots(campaign: Campaign, out_dir: Path) -> list[Path]:
             if c == 0:
                 axes[r][c].set_ylabel("end totalTokenRatio")
     figure.suptitle(f"End totalTokenRatio per experiment\n({campaign.end_window_text()})")
-    written = save_figure(figure, out_dir, "end_values_boxplots")
-    # experiments outside the factorial design get a figure of their own
+    return save_figure(figure, out_dir, f"end_values_boxplots{suffix}")
+
+
+# experiments outside the GECCO factorial design (all of them, when the design has no GECCO
+# roles) get a box plot of their own
+def other_boxplots(campaign: Campaign, out_dir: Path) -> list[Path]:
+    written = []
     others = [name for name in campaign.experiments()
               if campaign.runs_of(name)[0].factors is None]
     if others:
@@ -200,5 +207,15 @@ def _box_axis(axis, samples, labels):
     axis.set_ylim(-0.05, 1.05)
 
 
+# the GECCO figures per combination of the extra factors' levels, then the others
 def all_figures(campaign: Campaign, out_dir: Path) -> list[Path]:
-    return season_figures(campaign, out_dir) + end_value_boxplots(campaign, out_dir)
+    from .control_tables import extra_level_combinations
+
+    written = []
+    if campaign.design.gecco_roles() is not None:
+        for levels in extra_level_combinations(campaign.design):
+            part = campaign.sliced(levels) if levels else campaign
+            suffix = "".join(f".{name}={level}" for name, level in levels.items())
+            written += season_figures(part, out_dir, suffix) + \
+                end_value_boxplots(part, out_dir, suffix)
+    return written + other_boxplots(campaign, out_dir)

@@ -1,11 +1,10 @@
 """report.md: the run census, every excluded run, the method, all tables and all figures."""
 
-from datetime import datetime, timezone
 from pathlib import Path
 
 from . import stats
 from .campaign import Campaign
-from .design import Factors, experiment_name
+from .gecco2017 import Factors, experiment_name
 from .render import table_markdown
 from .tables import Table
 
@@ -42,8 +41,11 @@ one-way ANOVA when the variances are equal, Welch's t-test when not; otherwise K
 
 
 FILES = """\
-- `results.csv`: one row per run folder (used or not) with its factors, status, end value and
-  the reason it is excluded, if it is.
+- `results.csv`: one row per run folder (used or not): its experiment, every factor, seed,
+  status, the reason it is excluded (if it is), the end value and the other results of its
+  run.json (no path, time or host: the same runs give the same file).
+- `table1.csv`: Table 1 as data (each learning variant against Baseline per environment ×
+  season cell: medians, test, p-value, Vargha–Delaney A, arrow), when the design has them.
 - `epochs.csv`: every epoch row of every used run, with the factor columns in front.
 - `comparisons.csv`: every comparison behind the tables (samples, sizes, medians, test,
   statistic, p-value, direction, A, magnitude, arrow), or why it could not be made.
@@ -58,12 +60,12 @@ def report_markdown(campaign: Campaign, tables: list[Table], figures: list[Path]
     used = [run for run in campaign.runs if run.included]
     sections = [
         "# swarmsim campaign analysis", "",
-        f"- campaign: `{campaign.path}`",
-        f"- generated: {datetime.now(timezone.utc).strftime('%Y-%m-%d %H:%M UTC')}",
+        f"- campaign: `{campaign.path.name}`",
         f"- experiments: {len(campaign.experiments())}; run folders: {len(campaign.runs)}; "
         f"used (complete): {len(used)}; excluded: {len(campaign.runs) - len(used)}",
         *_small_samples(campaign),
-        "", "## Runs per experiment", "", _census(campaign), "",
+        "", "## Design", "", _design(campaign), "",
+        "## Runs per experiment", "", _census(campaign), "",
         "## Excluded runs", "", _excluded(campaign), "",
         "## Complete runs without an end value", "", _undefined(campaign), "",
         "## Missing run folders", "", _missing(campaign), ""]
@@ -80,6 +82,24 @@ def report_markdown(campaign: Campaign, tables: list[Table], figures: list[Path]
         pdf = png.with_suffix(".pdf").relative_to(out_dir).as_posix()
         sections += [f"![{png.stem}]({relative})", "", f"`{png.stem}` — [PDF]({pdf})", ""]
     return "\n".join(sections) + "\n"
+
+
+# the factors, their levels and control levels, and where they were read
+def _design(campaign: Campaign) -> str:
+    design = campaign.design
+    lines = [f"From {design.source}. The GECCO tables 1–4 use environment, season and variant"
+             + (" (one set per combination of the other factors' levels)"
+                if design.gecco_roles() and design.extra_factors() else "")
+             + "; every other factor is compared level by level against its control."
+             if design.gecco_roles() else f"From {design.source}. Each factor is compared "
+             "level by level against its control.", "",
+             "| factor | kind | levels | control |", "|:--|:--|:--|:--|"]
+    kinds = {"file": "picks the properties file", "key": "model key (--set)",
+             "name": "from the experiment names"}
+    for factor in design.factors:
+        lines.append(f"| {factor.name} | {kinds.get(factor.kind, factor.kind)} | "
+                     f"{', '.join(map(str, factor.levels))} | {factor.control} |")
+    return "\n".join(lines)
 
 
 # a line warning of small samples, when an experiment with end values has fewer than

@@ -15,7 +15,7 @@ import numpy as np
 
 from . import stats
 from .campaign import Campaign
-from .design import Factors, experiment_name, season_label, variant_label
+from .gecco2017 import Factors, experiment_name, season_label, variant_label
 
 
 @dataclass
@@ -183,5 +183,28 @@ def _factors_with(levels: dict) -> Factors:
     return Factors(levels["environment"], levels["season_length"], levels["variant"])
 
 
+# the GECCO tables of one campaign (or slice of one), their slugs and titles marked with the
+# slice's levels of the extra factors
+def gecco_tables(campaign: Campaign) -> list[Table]:
+    tables = [median_table(campaign)] + [pairwise_table(campaign, n) for n in (2, 3, 4)]
+    if campaign.slice_levels:
+        suffix = "".join(f".{name}={level}" for name, level in campaign.slice_levels.items())
+        where = ", ".join(f"{name} = {level}" for name, level in campaign.slice_levels.items())
+        for table in tables:
+            table.slug += suffix
+            table.title += f" ({where})"
+            for record in table.comparisons:
+                record["group"] = f"{where}: {record['group']}"
+    return tables
+
+
+# every table: the GECCO tables 1-4 per combination of the extra factors' levels (when the
+# design has the study's three factors), then each extra factor's levels against its control
 def all_tables(campaign: Campaign) -> list[Table]:
-    return [median_table(campaign)] + [pairwise_table(campaign, n) for n in (2, 3, 4)]
+    from .control_tables import control_tables, extra_level_combinations
+
+    tables = []
+    if campaign.design.gecco_roles() is not None:
+        for levels in extra_level_combinations(campaign.design):
+            tables += gecco_tables(campaign.sliced(levels) if levels else campaign)
+    return tables + control_tables(campaign, first_number=5)
