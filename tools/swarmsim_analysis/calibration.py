@@ -129,6 +129,7 @@ def run_missing(runs, binary: Path, base: Path, iterations: int, jobs: int,
     failures, refused = {}, threading.Event()
     done = [0]
     lock = threading.Lock()
+    processes = set()  # the simulators running now, stopped if the sweep is interrupted
 
     def execute(run: GridRun):
         if refused.is_set():
@@ -136,14 +137,22 @@ def run_missing(runs, binary: Path, base: Path, iterations: int, jobs: int,
         force = run.path.exists()
         run.path.parent.mkdir(parents=True, exist_ok=True)
         command = simulator_command(binary, base, run, iterations, extra_settings, force)
-        result = subprocess.run(command, capture_output=True, text=True)
+        process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                   text=True)
+        with lock:
+            processes.add(process)
+        _, stderr = process.communicate()
+        with lock:
+            processes.discard(process)
+        if refused.is_set() and process.returncode < 0:
+            return  # (stopped by an interruption)
         message = None
-        if result.returncode == 2:
+        if process.returncode == 2:
             refused.set()
-            message = _last_line(result.stderr) or "bad input (exit code 2)"
+            message = _last_line(stderr) or "bad input (exit code 2)"
             failures[run] = f"refused: {message}"
-        elif result.returncode != 0:
-            message = _last_line(result.stderr) or f"exit code {result.returncode}"
+        elif process.returncode != 0:
+            message = _last_line(stderr) or f"exit code {process.returncode}"
             failures[run] = message
         elif run_status(run, iterations) != "complete":
             failures[run] = "the simulator exited 0 but left no complete run.json"
@@ -153,8 +162,18 @@ def run_missing(runs, binary: Path, base: Path, iterations: int, jobs: int,
             log(f"calibrate: [{done[0]}/{len(pending)}] n={run.token_count} "
                 f"v={number_text(run.token_value)} seed={run.seed}: {state}")
 
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+    pool = ThreadPoolExecutor(max_workers=max(1, jobs))
+    try:
         list(pool.map(execute, pending))
+    except BaseException:
+        # interrupted: start nothing more, stop what runs (its folder is rerun on resume)
+        refused.set()
+        with lock:
+            for process in processes:
+                process.kill()
+        pool.shutdown(wait=True, cancel_futures=True)
+        raise
+    pool.shutdown()
     if refused.is_set():
         message = next(m for m in failures.values() if m.startswith("refused: "))
         raise SimulatorFailure(f"{binary} refused the input: {message[len('refused: '):]}")
