@@ -67,7 +67,7 @@ class DeclaredDesignTest(unittest.TestCase):
         with (cls.cut / "config.properties").open("a") as file:
             file.write("gLogEpoch = 5000\n")
         cls.out = Path(cls.folder.name) / "summary"
-        cls.result = analyze(cls.root, "--out", cls.out)
+        cls.result = analyze(cls.root, "--out", cls.out, "--no-epochs")
 
     @classmethod
     def tearDownClass(cls):
@@ -76,6 +76,7 @@ class DeclaredDesignTest(unittest.TestCase):
     def test_exit_code(self):
         self.assertEqual(self.result.returncode, 0, self.result.stderr)
         self.assertIn("31 of 32 runs used", self.result.stdout)
+        self.assertFalse((self.out / "epochs.csv").exists())  # --no-epochs
 
     def test_results_csv_has_every_factor_and_result(self):
         rows = rows_of(self.out / "results.csv")
@@ -145,6 +146,7 @@ class GappedEpochsTest(unittest.TestCase):
             result = analyze(root)
             self.assertEqual(result.returncode, 0, result.stderr)
             rows = rows_of(root / "analysis" / "results.csv")
+            self.assertIn("factor_season", (root / "analysis" / "epochs.csv").read_text())
             [cut] = [r for r in rows if r["excluded"]]
             self.assertIn("epochs are not 1..3 in order (row 2 breaks the sequence)",
                           cut["excluded"])

@@ -54,7 +54,7 @@ class ReproducibleSummaryTest(unittest.TestCase):
                                          capture_output=True, text=True, timeout=600)
                 self.assertEqual(analyze.returncode, 0, analyze.stderr)
                 summaries.append(out)
-            for name in ("results.csv", "table1.csv", "report.md", "comparisons.csv",
+            for name in ("results.csv", "table1.csv", "report.md", "comparisons.csv", "epochs.csv",
                          "tables/table5_gLearningValue_vs_control.md"):
                 with self.subTest(name=name):
                     self.assertEqual((summaries[0] / name).read_bytes(),

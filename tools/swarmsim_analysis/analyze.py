@@ -40,6 +40,9 @@ def parse_arguments(argv):
     parser.add_argument("--out", type=Path, default=None,
                         help="output folder (default: CAMPAIGN/analysis); with --dependence: "
                         "a Markdown file (default: standard output)")
+    parser.add_argument("--no-epochs", action="store_true",
+                        help="do not write the long epochs.csv (e.g. for a summary committed "
+                        "to the repository: it is every epoch row of every run)")
     parser.add_argument("--dependence", action="store_true",
                         help="print the Markdown table: one row per results folder, Table 1's "
                         "arrows (IL, EVO, EVO+IL against Baseline) in the 9 cells")
@@ -65,7 +68,7 @@ def _main(argv) -> int:
     out_dir = arguments.out or arguments.campaign / "analysis"
     campaign = load_campaign(arguments.campaign, skip=[out_dir])
     try:
-        written = analyze(campaign, out_dir)
+        written = analyze(campaign, out_dir, epochs=not arguments.no_epochs)
     except OSError as error:
         raise InputError(f"cannot write the output in {out_dir}: {error}") from None
     used = sum(run.included for run in campaign.runs)
@@ -75,11 +78,12 @@ def _main(argv) -> int:
 
 
 # every output file of the analysis; returns their paths
-def analyze(campaign: Campaign, out_dir: Path) -> list[Path]:
+def analyze(campaign: Campaign, out_dir: Path, epochs: bool = True) -> list[Path]:
     (out_dir / "tables").mkdir(parents=True, exist_ok=True)
     (out_dir / "figures").mkdir(parents=True, exist_ok=True)
-    written = [write_results(campaign, out_dir / "results.csv"),
-               write_epochs(campaign, out_dir / "epochs.csv")]
+    written = [write_results(campaign, out_dir / "results.csv")]
+    if epochs:
+        written.append(write_epochs(campaign, out_dir / "epochs.csv"))
     # the tables, in both formats, and every comparison behind them
     tables = all_tables(campaign)
     for table in tables:

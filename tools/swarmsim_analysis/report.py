@@ -46,7 +46,8 @@ FILES = """\
   run.json (no path, time or host: the same runs give the same file).
 - `table1.csv`: Table 1 as data (each learning variant against Baseline per environment ×
   season cell: medians, test, p-value, Vargha–Delaney A, arrow), when the design has them.
-- `epochs.csv`: every epoch row of every used run, with the factor columns in front.
+- `epochs.csv` (unless `--no-epochs`): every epoch row of every used run, with the factor
+  columns in front (a factor named like an epoch column is written `factor_<name>`).
 - `comparisons.csv`: every comparison behind the tables (samples, sizes, medians, test,
   statistic, p-value, direction, A, magnitude, arrow), or why it could not be made.
 - `tables/*.md`, `tables/*.tex` (booktabs), and `tables/tables.tex`, a document with all four.
