@@ -376,7 +376,9 @@ def _main(argv) -> int:
     arguments.out.mkdir(parents=True, exist_ok=True)
     write_csv(arguments.out / "calibration_runs.csv", RUN_COLUMNS, measure_rows(measures))
     write_csv(arguments.out / "calibration.csv", POINT_COLUMNS, points)
-    figures = draw_heat_map(points, arguments.out, roots)
+    # (the heat map is the coarse grid; the search's own values are in the roots' fits)
+    grid_points = [p for p in points if p["token_value"] in values]
+    figures = draw_heat_map(grid_points, arguments.out, roots)
     incomplete = [m for m in measures if m.mean_delta_e is None]
     print(f"calibrate: {len(measures) - len(incomplete)} of {len(measures)} runs measured; "
           f"wrote {arguments.out / 'calibration.csv'} and "
