@@ -215,3 +215,30 @@ class KeyFactorRunTest(CampaignTestCase):
         self.assertIn("experiment balanced-s0-baseline.gLearningValue=stepp: swarmsim:", line)
         self.assertIn("stepp", line)
         self.assertFalse((self.folder / "campaign").exists())
+
+
+class FileFactorTest(CampaignTestCase):
+    needs_simulator = False
+
+    # several files form a factor `file` that picks the file and sets no key
+    def test_several_files_are_a_file_factor(self):
+        other = self.folder / "other.properties"
+        other.write_text(f"import({WANDER_PROPERTIES})\n")
+        path = self.folder / "spec.toml"
+        path.write_text(textwrap.dedent(f"""\
+            [campaign]
+            iterations = 10
+            seeds = [1]
+            [experiments]
+            files = [{toml_string(WANDER_PROPERTIES)}, {toml_string(other)}]
+            [experiments.factors]
+            gWanderSpeed = [0.5]
+            """), encoding="utf-8")
+        spec = load_spec(path)
+        self.assertEqual([e.name for e in spec.experiments],
+                         ["wander.gWanderSpeed=0.5", "other.gWanderSpeed=0.5"])
+        self.assertEqual([e.settings for e in spec.experiments],
+                         [(("gWanderSpeed", "0.5"),)] * 2)
+        self.assertEqual([(f["name"], f["kind"]) for f in spec.design["factors"]],
+                         [("file", "file"), ("gWanderSpeed", "key")])
+        self.assertEqual(spec.experiments[1].properties, other.resolve())

@@ -104,9 +104,10 @@ def key_suffix(levels: dict, key_factors: list[str]) -> str:
     return "".join(f".{key}={level_text(levels[key])}" for key in key_factors)
 
 
-def design_document(factors: dict[str, list], control: dict, pattern: str | None) -> dict:
-    """The design as campaign.json records it (the analysis reads it from there)."""
-    placeholders = pattern_placeholders(pattern) if pattern else set()
+def design_document(factors: dict[str, list], control: dict, file_factors: set[str]) -> dict:
+    """The design as campaign.json records it (the analysis reads it from there); FILE_FACTORS
+    are those that pick the properties file (the pattern's placeholders, or `file`)."""
+    placeholders = file_factors
     return {"factors": [{"name": name, "kind": "file" if name in placeholders else "key",
                          "levels": levels, "control": control[name]}
                         for name, levels in factors.items()]}

@@ -230,7 +230,7 @@ def _planned_experiments(table: dict, problems: list[str]):
         else:
             path = files[stems.index(levels["file"])] if "file" in levels else files[0]
         entries.append((path, Path(path).stem + key_suffix(levels, key_factors), levels))
-    return design_document(factors, control, pattern if has_pattern else None), entries
+    return design_document(factors, control, placeholders), entries
 
 
 def _seeds(value, problems: list[str]) -> tuple[int, ...]:
