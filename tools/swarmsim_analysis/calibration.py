@@ -297,8 +297,11 @@ def parse_arguments(argv):
                        "count (writes roots.csv, roots.json and the points on the heat map)")
     roots.add_argument("--tolerance", type=float, default=0.05, help="stop when the 95%% "
                        "interval is within ± this share of the value (default 0.05)")
-    roots.add_argument("--step", type=float, default=0.1, help="local values at v·(1 ± step) "
-                       "around the estimate (default 0.1)")
+    # (δE is convex in v, steeply above the line: a line fitted over ±10% put the root at
+    # n = 1150 at 474.5, where 5 seeds measured δE = -148; over ±3% at 482.6, δE = -6)
+    roots.add_argument("--step", type=float, default=0.03, help="local values at v·(1 ± step) "
+                       "around the estimate (default 0.03: the surface is convex, so a wider "
+                       "window biases the fitted line's root low)")
     roots.add_argument("--max-seeds", type=int, default=48, help="seeds per local value at "
                        "most (default 48)")
     roots.add_argument("--max-rounds", type=int, default=8, help="local rounds per count at "

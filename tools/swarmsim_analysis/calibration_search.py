@@ -5,6 +5,7 @@ The runs are the sweep's own (OUT/runs/n<count>-v<value>/seed-<n>/), so a grid a
 in one OUT folder share every run they have in common, and both resume.
 """
 
+import datetime
 import json
 from pathlib import Path
 import subprocess
@@ -74,11 +75,21 @@ def roots_document(arguments, points, seconds: float) -> dict:
                   "interval over seeds (tools/swarmsim_analysis/calibration_roots.py)",
         "command": _command_line(arguments),
         "commit": _commit(),
-        "base": str(arguments.base), "settings": list(arguments.settings),
+        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d"),
+        "base": _shown_path(arguments.base), "settings": list(arguments.settings),
         "iterations": arguments.iterations, "tolerance": arguments.tolerance,
         "step": arguments.step, "seconds": round(seconds, 1),
         "points": [root_row(p) for p in points],
     }
+
+
+def _shown_path(path: Path) -> str:
+    """PATH relative to the repository when it lies inside it (roots.json gets committed)"""
+    repository = Path(__file__).resolve().parents[2]
+    try:
+        return str(Path(path).resolve().relative_to(repository))
+    except ValueError:
+        return str(path)
 
 
 def _command_line(arguments) -> str:
