@@ -6,7 +6,8 @@ sensitivity-<name>. One whose alternative changes the energy balance gets its ow
 first: the paper's token counts with the values on the neutral line found again under it.
 
   prj/gecco2017/sensitivity.py specs            write prj/gecco2017/campaigns/sensitivity-*.toml
-  prj/gecco2017/sensitivity.py calibrate NAME   find NAME's neutral line (runs/calibration-NAME)
+  prj/gecco2017/sensitivity.py calibrate NAME [BINARY]
+                                                find NAME's neutral line (runs/calibration-NAME)
                                                 and write config/gecco2017-sensitivity/NAME/
   prj/gecco2017/sensitivity.py list             the alternatives, one a line
 
@@ -87,7 +88,7 @@ def write_specs():
     print(f"wrote {len(ALTERNATIVES)} specs into {CAMPAIGNS}")
 
 
-def calibrate(name: str) -> int:
+def calibrate(name: str, binary: str | None = None) -> int:
     settings, energy = ALTERNATIVES[name]
     if not energy:
         print(f"sensitivity: {name} does not move the energy balance; it runs in "
@@ -95,6 +96,8 @@ def calibrate(name: str) -> int:
         return 2
     out = ROOT / "runs" / f"calibration-{name}"
     command = [str(ROOT / "tools" / "calibrate"), *ROOT_SEARCH, "--out", str(out)]
+    if binary is not None:
+        command += ["--binary", binary]
     for key, value in settings.items():
         command += ["--set", f"{key}={value}"]
     done = subprocess.run(command, cwd=ROOT)
@@ -114,13 +117,14 @@ def main(argv) -> int:
             print(f"{name}\t{' '.join(f'{k}={v}' for k, v in settings.items())}\t"
                   f"{'own neutral line' if energy else 'calibrated environments'}")
         return 0
-    if len(argv) == 2 and argv[0] == "calibrate":
+    if len(argv) in (2, 3) and argv[0] == "calibrate":
         if argv[1] not in ALTERNATIVES:
             print(f"sensitivity: unknown alternative '{argv[1]}' (list: "
                   f"prj/gecco2017/sensitivity.py list)", file=sys.stderr)
             return 2
-        return calibrate(argv[1])
-    print("usage: prj/gecco2017/sensitivity.py specs | list | calibrate NAME", file=sys.stderr)
+        return calibrate(argv[1], argv[2] if len(argv) == 3 else None)
+    print("usage: prj/gecco2017/sensitivity.py specs | list | calibrate NAME [BINARY]",
+          file=sys.stderr)
     return 2
 
 
