@@ -12,7 +12,7 @@ import sys
 
 import pandas as pd
 
-from tool_exit import UsageError, one_line_parser, run_tool, write_text_atomically
+from tool_exit import UsageError, one_line, one_line_parser, run_tool, write_text_atomically
 
 from .campaign import Campaign, load_campaign
 from .figures import all_figures
@@ -27,6 +27,8 @@ COMPARISON_COLUMNS = ("table", "group", "a", "b", "n_a", "n_b", "median_a", "med
 # run.json fields besides results that describe the run itself (not when or where it ran)
 RUN_FIELDS = ("iterations", "robots", "state_hash")
 END_VALUE = "end_total_token_ratio"
+# the other reading of the paper's end value: the ratio of the last complete season
+SEASON_END_VALUE = "season_end_token_ratio"
 
 
 def parse_arguments(argv):
@@ -46,7 +48,24 @@ def parse_arguments(argv):
     parser.add_argument("--dependence", action="store_true",
                         help="print the Markdown table: one row per results folder, Table 1's "
                         "arrows (IL, EVO, EVO+IL against Baseline) in the 9 cells")
-    return parser.parse_args(argv)
+    parser.add_argument("--end-value", default=END_VALUE, choices=(END_VALUE, SEASON_END_VALUE),
+                        help="with --dependence: the results.csv column compared (default "
+                        f"{END_VALUE}, the final gEndWindow iterations; {SEASON_END_VALUE}: "
+                        "the last complete season)")
+    parser.add_argument("--seeds", default=None, metavar="FIRST-LAST",
+                        help="with --dependence: only these seeds of every folder (e.g. 1-10, "
+                        "to set a 30-seed campaign beside 10-seed ones)")
+    arguments = parser.parse_args(argv)
+    if not arguments.dependence and (arguments.seeds is not None
+                                     or arguments.end_value != END_VALUE):
+        raise UsageError("--seeds and --end-value go with --dependence")
+    if arguments.seeds is not None:
+        first, dash, last = arguments.seeds.partition("-")
+        if not (dash and first.isdigit() and last.isdigit() and int(first) <= int(last)):
+            raise UsageError(f"--seeds: expected FIRST-LAST with FIRST <= LAST, got "
+                             f"{one_line(arguments.seeds)}")
+        arguments.seeds = (int(first), int(last))
+    return arguments
 
 
 def main(argv=None) -> int:
@@ -58,7 +77,7 @@ def _main(argv) -> int:
     if arguments.dependence:
         from .dependence import dependence_markdown
 
-        text = dependence_markdown(arguments.campaign)
+        text = dependence_markdown(arguments.campaign, arguments.end_value, arguments.seeds)
         if arguments.out is None:
             sys.stdout.write(text)
         else:
@@ -111,8 +130,8 @@ def analyze(campaign: Campaign, out_dir: Path, epochs: bool = True) -> list[Path
 def result_columns(campaign: Campaign) -> list[str]:
     results = sorted({key for run in campaign.runs for key in run.info.get("results", {})}
                      - {END_VALUE})
-    return (["experiment"] + campaign.design.names + ["seed", "status", "excluded", END_VALUE]
-            + results + [f for f in RUN_FIELDS if any(f in run.info for run in campaign.runs)])
+    return (["experiment"] + campaign.design.names
+            + ["seed", "status", "excluded", END_VALUE, SEASON_END_VALUE] + results + [f for f in RUN_FIELDS if any(f in run.info for run in campaign.runs)])
 
 
 # one row per run folder, used or not; no path, time or host, so the same runs give the
@@ -126,6 +145,7 @@ def result_rows(campaign: Campaign) -> list[dict]:
             results = run.info.get("results", {})
             row.update({key: value for key, value in results.items()})
             row[END_VALUE] = run.end_value if run.included else results.get(END_VALUE)
+            row[SEASON_END_VALUE] = run.season_end_value if run.included else None
             row.update({f: run.info[f] for f in RUN_FIELDS if f in run.info})
             rows.append(row)
     return rows

@@ -18,7 +18,7 @@ from .design import SOURCE_NAMES, Design, design_from_manifest, design_from_name
 from .gecco2017 import (ENVIRONMENT_TOKENS, EXPERIMENT_NAME_FORM, Factors, environment_levels,
                         season_length_levels, variant_levels)
 from .logs import (EPOCH_COLUMNS, InputError, epoch_rows_problem, property_number, read_epochs,
-                   read_properties, read_run_json, read_seasons)
+                   read_properties, read_run_json, read_seasons, season_end_ratio)
 
 SEED_FOLDER = re.compile(r"^seed-(\d+)$")
 END_VALUE_KEY = "end_total_token_ratio"
@@ -41,6 +41,7 @@ class Run:
     epochs: pd.DataFrame | None = None
     seasons: pd.DataFrame | None = None
     levels: dict = field(default_factory=dict)  # {design factor: level}
+    season_end_value: float | None = None  # the ratio of the last complete season
 
     @property
     def included(self) -> bool:
@@ -279,6 +280,8 @@ def load_run(experiment: str, factors: Factors | None, seed_dir: Path, notes: li
         run.end_value = None
         return run
     run.seasons = read_seasons(seed_dir / "seasons.csv")
+    run.season_end_value = season_end_ratio(run.seasons,
+                                            property_number(run.properties, "gSeasonLength"))
     return run
 
 

@@ -69,12 +69,18 @@ def _is_number(text: str) -> bool:
         return False
 
 
-def table1_rows(path: Path) -> list[dict]:
-    """Table 1 of one results.csv: a row per (other levels, environment, season, variant)."""
+def table1_rows(path: Path, end_value: str = END_VALUE,
+                seeds: tuple[int, int] | None = None) -> list[dict]:
+    """Table 1 of one results.csv: a row per (other levels, environment, season, variant),
+    comparing the END_VALUE column of the runs whose seed is within SEEDS (all by default)."""
     factors, rows = read_results(path)
+    if rows and end_value not in rows[0]:
+        raise InputError(f"{path}:1: header lacks column '{end_value}'")
     roles = _roles(factors, path)
     extras = [f for f in factors if f not in roles.values()]
-    used = [row for row in rows if not row["excluded"] and row[END_VALUE] != ""]
+    if seeds is not None:
+        rows = [row for row in rows if seeds[0] <= int(row["seed"]) <= seeds[1]]
+    used = [row for row in rows if not row["excluded"] and row[end_value] != ""]
     combos = list(dict.fromkeys(tuple(row[f] for f in extras) for row in rows))
     table = []
     for combo in combos:
@@ -84,7 +90,7 @@ def table1_rows(path: Path) -> list[dict]:
                         roles["season_length"]: season}
 
                 def values(variant):
-                    return [float(r[END_VALUE]) for r in used if r[roles["variant"]] == variant
+                    return [float(r[end_value]) for r in used if r[roles["variant"]] == variant
                             and all(r[k] == v for k, v in cell.items())]
                 baseline = values("baseline")
                 for variant in LEARNING_VARIANTS:
@@ -126,10 +132,13 @@ def results_folders(folder: Path) -> list[Path]:
     return sorted(found, key=key)
 
 
-def dependence_markdown(folder: Path) -> str:
+def dependence_markdown(folder: Path, end_value: str = END_VALUE,
+                        seeds: tuple[int, int] | None = None) -> str:
     """One row per results folder (and per level of any extra factor in it), one column per
-    environment × season cell, the arrows of IL / EVO / EVO+IL against Baseline in each."""
-    tables = [(path.name, table1_rows(path / "results.csv")) for path in results_folders(folder)]
+    environment × season cell, the arrows of IL / EVO / EVO+IL against Baseline in each
+    (END_VALUE and SEEDS as table1_rows takes them)."""
+    tables = [(path.name, table1_rows(path / "results.csv", end_value, seeds))
+              for path in results_folders(folder)]
     cells = list(dict.fromkeys((r["environment"], r["season"]) for _, rows in tables
                                for r in rows))
     header = ["results"] + [f"{environment} {season_label(int(season))}"
@@ -150,5 +159,7 @@ def dependence_markdown(folder: Path) -> str:
     legend = (" / ".join(variant_label(v) for v in LEARNING_VARIANTS) + " against "
               f"{variant_label(VARIANTS[0])}, Table 1's arrows from each folder's results.csv "
               "(↑ higher, ↓ lower end totalTokenRatio; 1–3 arrows: small, medium, large "
-              "Vargha–Delaney effect; ↔ negligible or p ≥ 0.05; – no test).")
+              "Vargha–Delaney effect; ↔ negligible or p ≥ 0.05; – no test). End value: "
+              f"{end_value}" + (f"; seeds {seeds[0]}–{seeds[1]} of each folder" if seeds else
+                                "; every seed of each folder") + ".")
     return "\n".join(lines) + "\n\n" + legend + "\n"

@@ -119,6 +119,21 @@ def read_seasons(path: Path) -> pd.DataFrame:
     return read_numeric_csv(path, SEASON_COLUMNS)
 
 
+def season_end_ratio(seasons: pd.DataFrame, season_length: float | None) -> float | None:
+    """totalTokenRatio within the last complete season: the paper's "at the end of the
+    season" (docs/MODEL.md §11.3). A static run is one season, the whole run; a cut-short last
+    season does not count. None when no season is complete or nothing was collected in it."""
+    if seasons is None or seasons.empty:
+        return None
+    lengths = seasons["end_iteration"] - seasons["start_iteration"] + 1
+    complete = seasons if not season_length else seasons[lengths == season_length]
+    if complete.empty:
+        return None
+    last = complete.iloc[-1]
+    total = last["positive_tokens"] + last["negative_tokens"]
+    return None if total == 0 else float(last["positive_tokens"] / total)
+
+
 # key = value lines; '#' at the start or after a space starts a comment; import(...) lines
 # are skipped (config.properties is the resolved config, so it has none)
 def read_properties(path: Path) -> dict[str, str]:

@@ -52,7 +52,7 @@ def write_run(run_dir: Path, *, seed: int, environment="balanced", season_length
         progress = (season + 1) / (iterations // length)
         ratio = 0.5 + 0.4 * progress - (0.15 if season % 2 else 0.0)
         positive, negative = _tokens(rng, ratio, 300)
-        season_rows.append([season, season * length, (season + 1) * length, season % 2,
+        season_rows.append([season, season * length, (season + 1) * length - 1, season % 2,
                             positive, negative, (positive - negative) / (positive + negative)])
     lines = ["season,start_iteration,end_iteration,positive_type,positive_tokens,"
              "negative_tokens,normalised_p_minus_n"]
