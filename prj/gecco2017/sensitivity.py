@@ -13,6 +13,7 @@ first: the paper's token counts with the values on the neutral line found again 
 
 Run from the repository root. docs/MODEL.md §13 gives the paper's sentence behind each reading.
 """
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -21,9 +22,14 @@ ROOT = Path(__file__).resolve().parents[2]
 CAMPAIGNS = ROOT / "prj" / "gecco2017" / "campaigns"
 SEEDS = 10
 ITERATIONS = 200000
-# the neutral-line search (as for config/gecco2017-calibrated/, prj/gecco2017/README.md)
+# the neutral-line search: as for config/gecco2017-calibrated/ (prj/gecco2017/README.md), but
+# to ±2% (it took ±1%): a model with small robots or costly messages has noisier lives, and
+# 64 seeds did not always bring the interval within ±1% (the issue asks for ±5%)
 ROOT_SEARCH = ["--roots", "--counts", "300,625,1150", "--values", "300,425,550,700,900,1150",
-               "--seeds", "8", "--tolerance", "0.01", "--max-seeds", "64", "--jobs", "2"]
+               "--seeds", "8", "--tolerance", "0.02", "--step", "0.03", "--max-seeds", "64",
+               "--jobs", "2"]
+# where each alternative's search is kept (its config set names it as the source)
+CALIBRATION = ROOT / "prj" / "gecco2017" / "calibration"
 
 # name: (the --set pairs, whether the energy balance moves: then its own neutral line)
 ALTERNATIVES = {
@@ -103,8 +109,13 @@ def calibrate(name: str, binary: str | None = None) -> int:
     done = subprocess.run(command, cwd=ROOT)
     if done.returncode != 0:
         return done.returncode
+    # the search's record goes beside the calibrated set's, and the set names it
+    kept = CALIBRATION / name
+    kept.mkdir(parents=True, exist_ok=True)
+    for file in ("roots.json", "roots.csv"):
+        shutil.copyfile(out / file, kept / file)
     return subprocess.run(["/usr/bin/python3", str(ROOT / "tools" / "gen_gecco2017_configs.py"),
-                           "--calibration", str(out / "roots.json"),
+                           "--calibration", str(kept / "roots.json"),
                            "--out", str(ROOT / config_set(name))], cwd=ROOT).returncode
 
 
