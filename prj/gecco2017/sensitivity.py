@@ -40,7 +40,11 @@ ALTERNATIVES = {
     "gLearningSign-gene": ({"gLearningSign": "gene"}, False),
     "gInboxKey-sender": ({"gInboxKey": "sender"}, False),
     "gEnergyAtLoad-start": ({"gEnergyAtLoad": "start"}, True),
-    "gEnergyMax-500": ({"gEnergyMax": "500"}, True),
+    # (no neutral line: with a cap at the start energy and δE as the capped net change, a life
+    # that starts at 500 never ends above it, and the search finds mean δE < 0 at every value
+    # from 300 to 1150 at every count; so the cap runs in the calibrated environments, the
+    # same supply of energy, and its flows twin below gets a line of its own)
+    "gEnergyMax-500": ({"gEnergyMax": "500"}, False),
     "gEnergyMax-500-gDeltaEnergy-flows": ({"gEnergyMax": "500", "gDeltaEnergy": "flows"}, True),
     "gCommunicationCost-every-neighbour": ({"gCommunicationCost": "every-neighbour"}, True),
     "gRobotDiameter-5": ({"gRobotDiameter": "5"}, True),
@@ -97,8 +101,8 @@ def write_specs():
 def calibrate(name: str, binary: str | None = None) -> int:
     settings, energy = ALTERNATIVES[name]
     if not energy:
-        print(f"sensitivity: {name} does not move the energy balance; it runs in "
-              "config/gecco2017-calibrated/", file=sys.stderr)
+        print(f"sensitivity: {name} runs in config/gecco2017-calibrated/ (see ALTERNATIVES)",
+              file=sys.stderr)
         return 2
     out = ROOT / "runs" / f"calibration-{name}"
     command = [str(ROOT / "tools" / "calibrate"), *ROOT_SEARCH, "--out", str(out)]
