@@ -1,10 +1,9 @@
 // properties_parser.cpp — Roborobo-style .properties files: syntax, imports, duplicates, --set.
-#include <fstream>
 #include <map>
-#include <sstream>
 #include <system_error>
 #include <utility>
 
+#include "config/input_file.h"
 #include "config/text.h"
 #include "swarmsim/config.h"
 
@@ -14,10 +13,17 @@ namespace fs = std::filesystem;
 using config_text::isKeyName;
 using config_text::trim;
 
+namespace {
+// the limits of what is read: a properties file is a few KiB, an import chain a few deep
+constexpr size_t kMaxPropertiesBytes = size_t{16} << 20;
+constexpr size_t kMaxLineBytes = size_t{64} << 10;
+constexpr size_t kMaxImportDepth = 64;
+}  // namespace
+
 std::string SourceLocation::str() const {
   if (file.empty()) return "default";
-  if (line <= 0) return file;
-  return file + ":" + std::to_string(line);
+  if (line <= 0) return escapeText(file);
+  return escapeText(file) + ":" + std::to_string(line);
 }
 
 const RawEntry* RawProperties::find(std::string_view key) const {
@@ -44,27 +50,31 @@ class PropertiesReader {
   // reads FILE (its name as shown in messages); FROM is the import line, if any
   void readFile(const fs::path& file, const SourceLocation* from) {
     const std::string name = file.string();
+    const std::string at = from ? from->str() + ": " : std::string();
     checkNoCycle(file, name, from);
+    // imports nest at most kMaxImportDepth deep (a chain that long is a generated mistake)
+    if (chainNames_.size() >= kMaxImportDepth) {
+      throw ConfigError(at + "imports nest more than " + std::to_string(kMaxImportDepth) +
+                        " files deep (at " + quoteText(name) + ", from " +
+                        quoteText(chainNames_.front()) + "); expected a shallower import chain");
+    }
     // (a file reached twice without a cycle, say two files importing one base: its keys would
     // be given twice, each "first" at itself; said here as what it is)
     const auto [first, isNew] =
         readAt_.emplace(identity(file), from ? from->str() : std::string("the command line"));
     if (!isNew) {
-      throw ConfigError((from ? from->str() + ": " : std::string()) + "'" + name +
-                        "' is imported a second time (first by " + first->second +
-                        "); a file may be read once");
+      throw ConfigError(at + quoteText(name) + " is imported a second time (first by " +
+                        first->second + "); a file may be read once");
     }
     result.files.push_back(name);
-    std::ifstream in(file, std::ios::binary);
-    if (!in || fs::is_directory(file)) {
-      if (from) {
-        throw ConfigError(from->str() + ": cannot open imported file '" + name + "'");
-      }
-      throw ConfigError("cannot open properties file '" + name + "'");
+    // a regular file of at most kMaxPropertiesBytes (never a directory, FIFO or device)
+    std::string reason;
+    const std::optional<std::string> text = input_file::read(file, kMaxPropertiesBytes, reason);
+    if (!text) {
+      throw ConfigError(at + (from ? "cannot open imported file " : "cannot open properties file ") +
+                        quoteText(name) + ": " + reason + ", expected a properties file");
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    readText(text.str(), name, file.parent_path(), identity(file));
+    readText(*text, name, file.parent_path(), identity(file));
   }
 
   // reads TEXT, the content of the file NAME; imports are resolved against BASE_DIR
@@ -79,7 +89,12 @@ class PropertiesReader {
     while (start <= text.size()) {
       size_t end = text.find('\n', start);
       if (end == std::string_view::npos) end = text.size();
-      readLine(text.substr(start, end - start), SourceLocation{name, ++lineNumber}, baseDir);
+      const SourceLocation where{name, ++lineNumber};
+      if (end - start > kMaxLineBytes) {
+        throw ConfigError(where.str() + ": line is longer than " +
+                          input_file::sizeText(kMaxLineBytes) + "; expected 'key = value'");
+      }
+      readLine(text.substr(start, end - start), where, baseDir);
       start = end + 1;
     }
     chainNames_.pop_back();
@@ -93,8 +108,8 @@ class PropertiesReader {
       if (chainIds_[i] != id) continue;
       // the chain from the file that is imported again, back to itself
       std::string chain;
-      for (size_t j = i; j < chainNames_.size(); ++j) chain += chainNames_[j] + " -> ";
-      chain += name;
+      for (size_t j = i; j < chainNames_.size(); ++j) chain += escapeText(chainNames_[j]) + " -> ";
+      chain += escapeText(name);
       throw ConfigError((from ? from->str() + ": " : std::string()) + "import cycle: " + chain);
     }
   }
@@ -105,6 +120,14 @@ class PropertiesReader {
     if (hash != std::string_view::npos) line = line.substr(0, hash);
     line = trim(line);
     if (line.empty()) return;
+    // no control bytes: a NUL, a lone CR (old Mac line ends) or an escape sequence is not text
+    const size_t control = config_text::findControlByte(line);
+    if (control != std::string_view::npos) {
+      throw ConfigError(where.str() + ": control byte " +
+                        escapeText(line.substr(control, 1)) + " at column " +
+                        std::to_string(control + 1) + " in " + quoteText(line) +
+                        "; expected printable text (lines end with LF or CRLF)");
+    }
     if (isImport(line)) {
       readImport(line, where, baseDir);
       return;
@@ -112,13 +135,13 @@ class PropertiesReader {
     const size_t equals = line.find('=');
     if (equals == std::string_view::npos) {
       throw ConfigError(where.str() + ": syntax error: expected 'key = value' or 'import(path)'," +
-                        " got '" + std::string(line) + "'");
+                        " got " + quoteText(line));
     }
     const std::string key(trim(line.substr(0, equals)));
     if (key.empty()) throw ConfigError(where.str() + ": syntax error: no key before '='");
     if (!isKeyName(key)) {
-      throw ConfigError(where.str() + ": '" + key +
-                        "' is not a valid key name (letters, digits, '_' and '.', not starting " +
+      throw ConfigError(where.str() + ": " + quoteText(key) +
+                        " is not a valid key name (letters, digits, '_' and '.', not starting " +
                         "with a digit)");
     }
     add(RawEntry{key, std::string(trim(line.substr(equals + 1))), where});
@@ -134,8 +157,8 @@ class PropertiesReader {
   void readImport(std::string_view line, const SourceLocation& where, const fs::path& baseDir) {
     const std::string_view rest = trim(line.substr(6));
     if (rest.back() != ')') {
-      throw ConfigError(where.str() + ": syntax error: expected 'import(path)', got '" +
-                        std::string(line) + "'");
+      throw ConfigError(where.str() + ": syntax error: expected 'import(path)', got " +
+                        quoteText(line));
     }
     const std::string_view relative = trim(rest.substr(1, rest.size() - 2));
     if (relative.empty()) throw ConfigError(where.str() + ": import() needs a file path");
@@ -148,7 +171,8 @@ class PropertiesReader {
     const auto [first, isNew] = firstIndex_.emplace(entry.key, result.entries.size());
     if (!isNew) {
       const RawEntry& earlier = result.entries[first->second];
-      throw ConfigError(entry.where.str() + ": key '" + entry.key + "' given twice (first at " +
+      throw ConfigError(entry.where.str() + ": key " + quoteText(entry.key) +
+                        " given twice (first at " +
                         earlier.where.str() + "); use --set to override");
     }
     result.entries.push_back(std::move(entry));
@@ -178,29 +202,36 @@ RawProperties parsePropertiesText(std::string_view text, const std::string& file
 }
 
 void applyOverrides(RawProperties& raw, const std::vector<std::string>& overrides) {
+  // each key's entries, so that many --set options stay linear
+  std::map<std::string, std::vector<size_t>, std::less<>> entriesOf;
+  for (size_t i = 0; i < raw.entries.size(); ++i) entriesOf[raw.entries[i].key].push_back(i);
   for (const std::string& text : overrides) {
-    const std::string what = "--set '" + text + "': ";
+    const std::string what = "--set " + quoteText(text) + ": ";
     const size_t equals = text.find('=');
     if (equals == std::string::npos) throw ConfigError(what + "KEY=VALUE expected");
     const std::string key(trim(std::string_view(text).substr(0, equals)));
     if (!isKeyName(key)) {
-      throw ConfigError(what + "'" + key + "' is not a valid key name; KEY=VALUE expected");
+      throw ConfigError(what + quoteText(key) + " is not a valid key name; KEY=VALUE expected");
     }
     const std::string value(trim(std::string_view(text).substr(equals + 1)));
     if (!config_text::isWritableValue(value)) {
-      throw ConfigError(what + "a value cannot hold '#' or a line break; KEY=VALUE expected");
+      throw ConfigError(what +
+                        "a value cannot hold '#' or a control byte (a line break, NUL, an " +
+                        "escape); KEY=VALUE expected");
     }
     // replaces the entry from the files, or adds one; a later --set of the same key wins
     const SourceLocation commandLine{"command line", 0};
-    bool replaced = false;
-    for (RawEntry& entry : raw.entries) {
-      if (entry.key != key) continue;
+    std::vector<size_t>& indices = entriesOf[key];
+    for (const size_t i : indices) {
+      RawEntry& entry = raw.entries[i];
       if (entry.where.line > 0) raw.overridden.push_back(entry);  // (a file's, not a --set's)
       entry.value = value;
       entry.where = commandLine;
-      replaced = true;
     }
-    if (!replaced) raw.entries.push_back(RawEntry{key, value, commandLine});
+    if (indices.empty()) {
+      indices.push_back(raw.entries.size());
+      raw.entries.push_back(RawEntry{key, value, commandLine});
+    }
   }
 }
 

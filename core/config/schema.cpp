@@ -134,11 +134,17 @@ const KeyDecl* Schema::find(std::string_view name) const {
 }
 
 std::string Schema::closest(std::string_view name) const {
-  // close enough: at most max(2, a third of the name's length) edits; ties go to the first key
+  // close enough: at most max(2, a third of the name's length) edits; ties go to the first key.
+  // No key is near a name of over kMaxSuggestedLength characters: none is looked for
+  if (name.size() > kMaxSuggestedLength) return "";
   const size_t allowed = std::max<size_t>(2, name.size() / 3);
   const KeyDecl* best = nullptr;
   size_t bestDistance = allowed + 1;
   for (const KeyDecl& decl : keys_) {
+    // (the lengths alone differ by more edits than allowed)
+    const size_t gap = decl.name.size() > name.size() ? decl.name.size() - name.size()
+                                                      : name.size() - decl.name.size();
+    if (gap > allowed) continue;
     const size_t distance = editDistance(name, decl.name);
     if (distance < bestDistance) {
       bestDistance = distance;

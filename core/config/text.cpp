@@ -1,6 +1,8 @@
 // text.cpp — string helpers for the properties parser and the validator.
 #include "config/text.h"
 
+#include "swarmsim/config.h"
+
 namespace swarmsim::config_text {
 
 namespace {
@@ -33,8 +35,17 @@ bool isKeyName(std::string_view text) {
 }
 
 bool isWritableValue(std::string_view text) {
-  if (text.find_first_of("#\r\n") != std::string_view::npos) return false;
+  if (text.find('#') != std::string_view::npos) return false;
+  if (findControlByte(text) != std::string_view::npos) return false;
   return trim(text).size() == text.size();
+}
+
+size_t findControlByte(std::string_view text) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\t') || c == 0x7F) return i;
+  }
+  return std::string_view::npos;
 }
 
 std::string lowerCase(std::string_view text) {
@@ -46,3 +57,36 @@ std::string lowerCase(std::string_view text) {
 }
 
 }  // namespace swarmsim::config_text
+
+namespace swarmsim {
+
+std::string escapeText(std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7F) {
+      out += ch;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 0xF];
+    }
+  }
+  return out;
+}
+
+std::string quoteText(std::string_view text) {
+  std::string quoted(1, '\'');
+  quoted.append(escapeText(text)).push_back('\'');
+  return quoted;
+}
+
+}  // namespace swarmsim

@@ -13,8 +13,11 @@ std::string_view trim(std::string_view text);
 bool isKeyName(std::string_view text);
 
 // true when a properties line `key = TEXT` reads back exactly TEXT: no '#' (it starts a
-// comment), no line break, no surrounding whitespace
+// comment), no control byte (a line break, NUL, an escape), no surrounding whitespace
 bool isWritableValue(std::string_view text);
+
+// the position of the first control byte (below 0x20 except tab, or 0x7F), or npos
+size_t findControlByte(std::string_view text);
 
 // the text in lower case (ASCII)
 std::string lowerCase(std::string_view text);

@@ -39,7 +39,7 @@ std::string expectation(const KeyDecl& decl) {
 
 // the type and range part of checkValue: "" or what is wrong
 std::string checkTypeAndRange(const KeyDecl& decl, const std::string& text) {
-  const std::string quoted = "value '" + text + "'";
+  const std::string quoted = "value " + quoteText(text);
   // an empty path means "no file" (an optional image); other types need a value
   if (text.empty() && decl.type != ValueType::String && decl.type != ValueType::Path) {
     return "value is empty; expected " + expectation(decl);
@@ -108,7 +108,7 @@ Value toValue(const KeyDecl& decl, const std::string& text, const SourceLocation
 }
 
 std::string unknownKeyMessage(const Schema& schema, const RawEntry& entry) {
-  std::string message = entry.where.str() + ": unknown key '" + entry.key + "' ";
+  std::string message = entry.where.str() + ": unknown key " + quoteText(entry.key) + " ";
   const std::string suggestion = schema.closest(entry.key);
   if (!suggestion.empty()) return message + "(did you mean " + suggestion + "?)";
   return message + "(run swarmsim --query <plugin> or see --print-config for known keys)";
@@ -127,7 +127,7 @@ std::string checkValue(const KeyDecl& decl, const std::string& text) {
     extra = error.what();
     if (extra.empty()) extra = "rejected";
   }
-  return extra.empty() ? "" : "value '" + text + "' is not valid: " + extra;
+  return extra.empty() ? "" : "value " + quoteText(text) + " is not valid: " + escapeText(extra);
 }
 
 Config validate(const Schema& schema, const RawProperties& raw) {
@@ -138,7 +138,7 @@ Config validate(const Schema& schema, const RawProperties& raw) {
     if (!decl) throw ConfigError(unknownKeyMessage(schema, entry));
     const std::string problem = checkValue(*decl, entry.value);
     if (!problem.empty()) {
-      throw ConfigError(entry.where.str() + ": key '" + entry.key + "': " + problem + note);
+      throw ConfigError(entry.where.str() + ": key " + quoteText(entry.key) + ": " + problem + note);
     }
     return *decl;
   };
@@ -147,7 +147,8 @@ Config validate(const Schema& schema, const RawProperties& raw) {
     const KeyDecl& decl = checkedDecl(entry, "");
     const auto earlier = config.items.find(entry.key);
     if (earlier != config.items.end()) {
-      throw ConfigError(entry.where.str() + ": key '" + entry.key + "' given twice (first at " +
+      throw ConfigError(entry.where.str() + ": key " + quoteText(entry.key) +
+                        " given twice (first at " +
                         earlier->second.where.str() + "); use --set to override");
     }
     config.items.emplace(
@@ -160,7 +161,7 @@ Config validate(const Schema& schema, const RawProperties& raw) {
   for (const KeyDecl& decl : schema.keys()) {
     if (config.items.count(decl.name) != 0) continue;
     if (!decl.defaultText) {
-      const std::string file = raw.file.empty() ? std::string() : raw.file + ": ";
+      const std::string file = raw.file.empty() ? std::string() : escapeText(raw.file) + ": ";
       throw ConfigError(file + "missing required key '" + decl.name + "' (" + decl.doc + ")");
     }
     const SourceLocation byDefault;

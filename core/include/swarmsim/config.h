@@ -26,6 +26,13 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// user text made safe for a one-line message: printable ASCII as it is, a line break as \n,
+// a carriage return as \r, a tab as \t and every other byte (NUL, escapes, non-ASCII) as \xNN.
+// Every message that quotes a value, a key, a file name or an argument passes it through this.
+std::string escapeText(std::string_view text);
+// the same, in single quotes: 'text'
+std::string quoteText(std::string_view text);
+
 enum class ValueType { Int, Real, Bool, String, Choice, Path };
 const char* valueTypeName(ValueType t);
 
@@ -64,8 +71,10 @@ class Schema {
   void add(const std::vector<KeyDecl>& decls);
   const KeyDecl* find(std::string_view name) const;
   const std::vector<KeyDecl>& keys() const { return keys_; }
-  // the known key closest to a misspelled one (edit distance), or "" when none is close
+  // the known key closest to a misspelled one (edit distance), or "" when none is close or
+  // the name is longer than kMaxSuggestedLength (the work grows with its length)
   std::string closest(std::string_view name) const;
+  static constexpr size_t kMaxSuggestedLength = 200;
 
  private:
   std::vector<KeyDecl> keys_;

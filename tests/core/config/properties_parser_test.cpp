@@ -128,7 +128,8 @@ TEST(PropertiesFile, MissingImportNamesTheImportingLine) {
   const std::string message =
       configErrorOf([&] { parsePropertiesFile(dir.path() / "a.properties"); });
   EXPECT_EQ(message, dir.name("a.properties") + ":3: cannot open imported file '" +
-                         dir.name("missing.properties") + "'");
+                         dir.name("missing.properties") +
+                         "': no such file, expected a properties file");
 }
 
 TEST(PropertiesFile, ImportingAFolderIsAnError) {
