@@ -40,6 +40,8 @@ if(NOT TARGET SDL2_image::SDL2_image)
   pkg_check_modules(SDL2_IMAGE REQUIRED IMPORTED_TARGET SDL2_image)
   add_library(SDL2_image::SDL2_image ALIAS PkgConfig::SDL2_IMAGE)
 endif()
+# images are read and written with libpng directly: its messages are caught, never printed
+find_package(PNG REQUIRED)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options log log_setup)
 find_package(Threads REQUIRED)
 

@@ -27,7 +27,7 @@ target_compile_definitions(swarmsim_core PRIVATE
   SWARMSIM_PLUGIN_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/lib/swarmsim/plugins")
 target_link_libraries(swarmsim_core
   PUBLIC Threads::Threads
-  PRIVATE swarmsim_warnings SDL2::SDL2 SDL2_image::SDL2_image Boost::log Boost::log_setup ${CMAKE_DL_LIBS})
+  PRIVATE swarmsim_warnings SDL2::SDL2 SDL2_image::SDL2_image PNG::PNG Boost::log Boost::log_setup ${CMAKE_DL_LIBS})
 # boost.log is linked dynamically
 target_compile_definitions(swarmsim_core PRIVATE BOOST_LOG_DYN_LINK)
 set_target_properties(swarmsim_core PROPERTIES OUTPUT_NAME swarmsim)

@@ -1,9 +1,6 @@
 #include "render/snapshot_renderer.h"
 
 #include <SDL.h>
-#include <SDL_image.h>
-#include <fcntl.h>
-#include <unistd.h>
 
 #include <cstdlib>
 
@@ -13,7 +10,9 @@
 #include <string>
 #include <system_error>
 
+#include "render/png_file.h"
 #include "render/raster.h"
+#include "swarmsim/output.h"
 #include "swarmsim/config.h"
 
 namespace swarmsim {
@@ -83,14 +82,18 @@ SnapshotRenderer::SnapshotRenderer(const Arena& arena, const std::filesystem::pa
 
   // the background image, converted and scaled to the arena, alpha forced opaque
   if (!backgroundImage.empty()) {
-    SurfacePtr loaded(IMG_Load(backgroundImage.c_str()));
+    // (any size: it is scaled to the arena; checked against it before the run by checkImage)
+    RgbaImage decoded = readPngAnySize(backgroundImage);
+    SurfacePtr loaded(SDL_CreateRGBSurfaceWithFormatFrom(decoded.rgba.data(), decoded.width,
+                                                         decoded.height, 32, decoded.width * 4,
+                                                         SDL_PIXELFORMAT_RGBA32));
     if (!loaded)
-      throw ConfigError(backgroundImage.string() + ": cannot load background image (" +
-                        SDL_GetError() + "), expected a PNG file");
+      throw std::runtime_error("snapshot: cannot wrap the background image: " +
+                               std::string(SDL_GetError()));
     SurfacePtr converted(SDL_ConvertSurfaceFormat(loaded.get(), SDL_PIXELFORMAT_ARGB8888, 0));
     if (!converted)
-      throw ConfigError(backgroundImage.string() + ": cannot convert background image (" +
-                        SDL_GetError() + ")");
+      throw std::runtime_error("snapshot: cannot convert the background image: " +
+                               std::string(SDL_GetError()));
     SDL_SetSurfaceBlendMode(converted.get(), SDL_BLENDMODE_NONE);
     if (SDL_BlitScaled(converted.get(), nullptr, base_.get(), nullptr) != 0)
       throw std::runtime_error(std::string("snapshot: cannot draw background: ") + SDL_GetError());
@@ -176,32 +179,11 @@ void SnapshotRenderer::drawRobots(const SnapshotScene& scene) {
 }
 
 void SnapshotRenderer::savePng(const std::filesystem::path& path) const {
-  // a temporary name in the same folder, then an atomic rename
-  std::string tempName = ".";
-  tempName += path.filename().string();
-  tempName += ".tmp";
-  tempName += std::to_string(::getpid());
-  std::filesystem::path temp = path;
-  temp.replace_filename(tempName);
-  if (IMG_SavePNG(image_.get(), temp.c_str()) != 0) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw std::runtime_error(path.string() + ": cannot write PNG: " + SDL_GetError());
-  }
-  // (on disk before the rename makes it visible, as writeFileAtomic does)
-  const int fd = ::open(temp.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-  std::error_code error;
-  std::filesystem::rename(temp, path, error);
-  if (error) {
-    std::error_code ignored;
-    std::filesystem::remove(temp, ignored);
-    throw std::runtime_error(path.string() + ": cannot rename " + temp.string() + ": " +
-                             error.message());
-  }
+  // encoded in memory, then written like every run file: a temporary name, every write
+  // checked, fsync, rename last
+  const std::string png = encodePng(static_cast<const uint32_t*>(image_->pixels), width_,
+                                    height_, image_->pitch / 4);
+  writeFileAtomic(path, png);
 }
 
 uint32_t SnapshotRenderer::pixel(int x, int y) const {

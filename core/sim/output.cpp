@@ -10,6 +10,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "swarmsim/config.h"
+
 namespace swarmsim {
 
 void writeFileAtomic(const std::filesystem::path& path, std::string_view content) {
@@ -19,32 +21,33 @@ void writeFileAtomic(const std::filesystem::path& path, std::string_view content
   name.append(path.filename().string()).append(".tmp.").append(std::to_string(getpid()));
   name.append(".").append(std::to_string(counter++));
   const std::filesystem::path tmp = path.parent_path() / name;
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
-  }
-  // write everything, then flush to disk before the rename makes it visible
+  const auto fail = [&](const char* doing, int error) {
+    return OutputError("cannot write " + escapeText(path.string()) + " (" + doing + "): " +
+                       std::strerror(error));
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) throw fail("create", errno);
+  // write everything, flush it to disk and close, each checked; the temporary file goes on
+  // any failure, and the rename, last, makes the whole file visible at once
+  const auto abandon = [&](const char* doing, int error, bool open) {
+    if (open) ::close(fd);
+    ::unlink(tmp.c_str());
+    return fail(doing, error);
+  };
   const char* p = content.data();
   size_t left = content.size();
   while (left > 0) {
     const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      const int err = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(err));
+      throw abandon("write", errno, true);
     }
     p += n;
     left -= static_cast<size_t>(n);
   }
-  ::fsync(fd);
-  ::close(fd);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error("cannot rename into " + path.string() + ": " + std::strerror(err));
-  }
+  if (::fsync(fd) != 0) throw abandon("fsync", errno, true);
+  if (::close(fd) != 0) throw abandon("close", errno, false);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) throw abandon("rename", errno, false);
 }
 
 std::string formatNumber(double value) {

@@ -1,15 +1,13 @@
 // arena.cpp — loading the wall bitmap and deriving the distance field from it.
 #include "world/arena.h"
 
-#include <SDL.h>
-#include <SDL_image.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <string>
 
+#include "render/png_file.h"
 #include "swarmsim/config.h"
 
 namespace swarmsim {
@@ -24,12 +22,6 @@ constexpr float kClearanceMargin = 1e-3f;
 
 std::string sizeText(int width, int height) {
   return std::to_string(width) + "x" + std::to_string(height);
-}
-
-// one line, whatever SDL put into its error string
-std::string oneLine(std::string text) {
-  std::replace(text.begin(), text.end(), '\n', ' ');
-  return text.empty() ? std::string("unknown error") : text;
 }
 
 // the 1-D squared distance transform of Felzenszwalb & Huttenlocher (2012): out[q] =
@@ -82,61 +74,19 @@ Arena Arena::fromWalls(int width, int height, std::vector<uint8_t> walls, FieldS
   return arena;
 }
 
-namespace {
-
-using SurfacePtr = std::unique_ptr<SDL_Surface, decltype(&SDL_FreeSurface)>;
-
-// the decoded image, after checking it exists, decodes and is WIDTH x HEIGHT
-SurfacePtr loadImageOfSize(const std::filesystem::path& image, int width, int height) {
-  const std::string file = image.string();
-  const std::string expected = sizeText(width, height) + " (gScreenWidth x gScreenHeight)";
-  // the file must exist and be a regular file
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(image, ec)) {
-    throw ConfigError(file + ": no such file, expected a PNG image of " + expected + " px");
-  }
-  // decode with SDL2_image (no SDL subsystem needs initialising for that)
-  SurfacePtr loaded(IMG_Load(file.c_str()), &SDL_FreeSurface);
-  if (!loaded) {
-    throw ConfigError(file + ": cannot read image: " + oneLine(IMG_GetError()));
-  }
-  if (loaded->w != width || loaded->h != height) {
-    throw ConfigError(file + ": image is " + sizeText(loaded->w, loaded->h) + " px, expected " +
-                      expected);
-  }
-  return loaded;
-}
-
-}  // namespace
-
 void Arena::checkImage(const std::filesystem::path& image, int width, int height) {
-  loadImageOfSize(image, width, height);
+  readPng(image, width, height, " (gScreenWidth x gScreenHeight)");
 }
 
 Arena Arena::load(const std::filesystem::path& image, int width, int height) {
-  const std::string file = image.string();
-  SurfacePtr loaded = loadImageOfSize(image, width, height);
-  // read pixels in one known layout: bytes R, G, B, A
-  SurfacePtr rgba(SDL_ConvertSurfaceFormat(loaded.get(), SDL_PIXELFORMAT_RGBA32, 0),
-                  &SDL_FreeSurface);
-  if (!rgba) {
-    throw ConfigError(file + ": cannot convert image to RGBA: " + oneLine(SDL_GetError()));
-  }
-  if (SDL_MUSTLOCK(rgba.get()) && SDL_LockSurface(rgba.get()) != 0) {
-    throw ConfigError(file + ": cannot lock image pixels: " + oneLine(SDL_GetError()));
-  }
+  const RgbaImage decoded = readPng(image, width, height, " (gScreenWidth x gScreenHeight)");
   // wall unless white
   std::vector<uint8_t> walls(static_cast<size_t>(width) * height);
-  const auto* base = static_cast<const uint8_t*>(rgba->pixels);
-  for (int y = 0; y < height; ++y) {
-    const uint8_t* row = base + static_cast<size_t>(y) * rgba->pitch;
-    for (int x = 0; x < width; ++x) {
-      const uint8_t* px = row + 4 * x;
-      const bool white = px[0] >= kWhiteLevel && px[1] >= kWhiteLevel && px[2] >= kWhiteLevel;
-      walls[static_cast<size_t>(y) * width + x] = white ? 0 : 1;
-    }
+  for (size_t i = 0; i < walls.size(); ++i) {
+    const uint8_t* px = decoded.rgba.data() + 4 * i;
+    const bool white = px[0] >= kWhiteLevel && px[1] >= kWhiteLevel && px[2] >= kWhiteLevel;
+    walls[i] = white ? 0 : 1;
   }
-  if (SDL_MUSTLOCK(rgba.get())) SDL_UnlockSurface(rgba.get());
   return fromWalls(width, height, std::move(walls));
 }
 

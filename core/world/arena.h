@@ -25,8 +25,9 @@ namespace swarmsim {
 
 class Arena {
  public:
-  // loads an environment image with SDL2_image; throws ConfigError when the file is missing,
-  // unreadable, or not WIDTH x HEIGHT ("<file>: image is 800x600 px, expected 1024x1024 ...")
+  // loads an environment image (render/png_file.h); throws ConfigError when the file is
+  // missing, not a regular file, not a PNG, corrupt, or not WIDTH x HEIGHT ("<file>: image is
+  // 800x600 px, expected 1024x1024 ..."), std::bad_alloc when memory runs out
   static Arena load(const std::filesystem::path& image, int width, int height);
   // the same checks without building an arena (for images only drawn, like a background)
   static void checkImage(const std::filesystem::path& image, int width, int height);

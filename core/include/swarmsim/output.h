@@ -3,14 +3,23 @@
 
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace swarmsim {
 
+// a run file that could not be written (a full disk, a removed folder): not bad input and not
+// a bug, exit code 1 with the reason
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // writes CONTENT to PATH through a temporary file in the same folder and a rename, so a reader
-// (or a killed run) never sees a half-written file. Throws std::runtime_error on failure.
+// (or a killed run) never sees a half-written file: every write, the fsync and the close are
+// checked, and on any failure the temporary file is removed and OutputError thrown.
 void writeFileAtomic(const std::filesystem::path& path, std::string_view content);
 
 // shortest text that reads back to the same double ("" for NaN, which means "undefined")
