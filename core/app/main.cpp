@@ -6,8 +6,9 @@
 //   swarmsim -l FILE.properties --print-config
 //
 // Exit codes: 0 success, 2 bad usage or bad input (one line on stderr, nothing written),
-// 1 internal error, 130 interrupted.
+// 1 internal error or output that cannot be written (stdout included), 130 interrupted.
 #include <boost/program_options.hpp>
+#include <csignal>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -37,12 +38,20 @@ void printKeys(const std::vector<KeyDecl>& keys) {
   }
 }
 
+// the exit code of an informational command: 0 once all of stdout is written, else 1 and why
+int finishStdout(int code) {
+  const std::string problem = flushStdout();
+  if (problem.empty()) return code;
+  std::cerr << "swarmsim: " << problem << "\n";
+  return 1;
+}
+
 int queryPlugin(const PluginRegistry& registry, const std::string& name) {
   const PluginInfo info = registry.load(name, "--query");
   std::cout << info.name << ": " << info.description << "\n  file: " << info.file.string()
             << "\nkeys:\n";
   printKeys(info.descriptor->keys());
-  return 0;
+  return finishStdout(0);
 }
 
 int listPlugins(const PluginRegistry& registry) {
@@ -54,16 +63,19 @@ int listPlugins(const PluginRegistry& registry) {
   std::cout << "searched:";
   for (const auto& f : registry.folders()) std::cout << " " << f.string();
   std::cout << "\n";
-  return 0;
+  return finishStdout(0);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // a closed stdout pipe is a write error to report (exit 1), never a death by SIGPIPE
+  std::signal(SIGPIPE, SIG_IGN);
   po::options_description options("swarmsim options");
   std::string properties, out, logLevel = "info", query;
   std::vector<std::string> sets;
-  int64_t seed = -1, iterations = -1;
+  // (as text: they are read by the same rules as gRandomSeed and gMaxIt in a file)
+  std::string seed, iterations;
   options.add_options()
       ("help,h", "print this help")
       ("version", "print the version")
@@ -90,12 +102,12 @@ int main(int argc, char** argv) {
     po::store(po::command_line_parser(argc, argv).options(parsed).positional(rest).run(), vm);
     po::notify(vm);
     if (!stray.empty()) {
-      std::cerr << "swarmsim: unexpected argument '" << stray.front()
-                << "' (options start with - or --; see swarmsim --help)\n";
+      std::cerr << "swarmsim: unexpected argument " << quoteText(stray.front())
+                << " (options start with - or --; see swarmsim --help)\n";
       return 2;
     }
   } catch (const po::error& err) {
-    std::cerr << "swarmsim: " << err.what() << " (see swarmsim --help)\n";
+    std::cerr << "swarmsim: " << escapeText(err.what()) << " (see swarmsim --help)\n";
     return 2;
   }
 
@@ -103,20 +115,23 @@ int main(int argc, char** argv) {
     // informational commands
     if (vm.count("help")) {
       std::cout << "swarmsim " SWARMSIM_VERSION " — evolutionary swarm robotics simulator\n\n"
-                << options << "\nexit codes: 0 ok, 2 bad usage or input, 1 internal error\n";
-      return 0;
+                << options
+                << "\nexit codes: 0 ok, 2 bad usage or input (one line on stderr, nothing "
+                   "written),\n  1 internal error or output that cannot be written, 130 "
+                   "interrupted (SIGINT or SIGTERM)\n";
+      return finishStdout(0);
     }
     if (vm.count("version")) {
       std::cout << "swarmsim " SWARMSIM_VERSION " (" << gitCommit() << "), ray kernels "
                 << kernelsInUse() << "\n";
-      return 0;
+      return finishStdout(0);
     }
     const PluginRegistry registry(PluginRegistry::defaultSearchPath());
     if (vm.count("list-plugins")) return listPlugins(registry);
     if (vm.count("query")) return queryPlugin(registry, query);
     if (vm.count("core-keys")) {
       printKeys(coreKeys());
-      return 0;
+      return finishStdout(0);
     }
 
     // an experiment: -l is required; --seed and --iterations are overrides like --set
@@ -124,18 +139,23 @@ int main(int argc, char** argv) {
       std::cerr << "swarmsim: no experiment given: use -l FILE.properties (see --help)\n";
       return 2;
     }
-    const auto level = parseLogLevel(logLevel);
-    if (!level) {
-      std::cerr << "swarmsim: --log-level '" << logLevel
-                << "' is not one of: trace, debug, info, warning, error\n";
+    if (vm.count("out") && out.empty()) {
+      std::cerr << "swarmsim: --out '' is empty; expected a folder path (leave --out out for a "
+                   "new folder under runs/)\n";
       return 2;
     }
-    if (vm.count("seed")) sets.push_back("gRandomSeed=" + std::to_string(seed));
-    if (vm.count("iterations")) sets.push_back("gMaxIt=" + std::to_string(iterations));
+    const auto level = parseLogLevel(logLevel);
+    if (!level) {
+      std::cerr << "swarmsim: --log-level " << quoteText(logLevel)
+                << " is not one of: trace, debug, info, warning, error\n";
+      return 2;
+    }
+    if (vm.count("seed")) sets.push_back("gRandomSeed=" + seed);
+    if (vm.count("iterations")) sets.push_back("gMaxIt=" + iterations);
     if (vm.count("print-config")) {
       const Experiment e = loadExperiment(properties, sets, registry);
       std::cout << e.config.toProperties(e.schema);
-      return 0;
+      return finishStdout(0);
     }
     RunRequest request;
     request.properties = properties;
@@ -146,10 +166,10 @@ int main(int argc, char** argv) {
     request.logLevel = *level;
     return runExperiment(request, registry);
   } catch (const ConfigError& err) {
-    std::cerr << "swarmsim: " << err.what() << "\n";
+    std::cerr << "swarmsim: " << escapeText(err.what()) << "\n";
     return 2;
   } catch (const std::exception& err) {
-    std::cerr << "swarmsim: internal error: " << err.what() << "\n";
+    std::cerr << "swarmsim: internal error: " << escapeText(err.what()) << "\n";
     return 1;
   }
 }

@@ -6,7 +6,9 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <random>
 
@@ -15,6 +17,7 @@
 #include "sim/logging.h"
 #include "sim/progress.h"
 #include "sim/run_directory.h"
+#include "sim/run_folder.h"
 #include "sim/simulation.h"
 #include "sim/snapshot_observer.h"
 #include "world/arena.h"
@@ -44,64 +47,57 @@ auto withImage(const Experiment& e, const std::string& key, F&& f) {
   }
 }
 
-// --out, checked before anything is written: an existing one must be an empty directory (or
-// --force, which never wipes the folder we stand in or any file the run reads, INPUTS); a new
-// one must be creatable: its nearest existing ancestor is a writable directory
-void checkOutDir(const fs::path& dir, bool force, const std::vector<fs::path>& inputs) {
-  std::error_code ec;
-  if (fs::exists(dir, ec)) {
-    if (!fs::is_directory(dir, ec)) {
-      throw ConfigError(dir.string() + ": --out exists and is not a directory");
-    }
-    if (!fs::is_empty(dir, ec) && !force) {
-      throw ConfigError(dir.string() +
-                        ": --out directory is not empty (use --force to replace its contents)");
-    }
-  }
-  const fs::path absolute = fs::absolute(dir).lexically_normal();
-  fs::path ancestor = absolute;
-  while (!ancestor.empty() && !fs::exists(ancestor, ec)) ancestor = ancestor.parent_path();
-  if (!fs::is_directory(ancestor, ec)) {
-    throw ConfigError(dir.string() + ": --out cannot be created: " + ancestor.string() +
-                      " is not a directory");
-  }
-  if (::access(ancestor.c_str(), W_OK) != 0) {
-    throw ConfigError(dir.string() + ": --out cannot be created: " + ancestor.string() +
-                      " is not writable");
-  }
-  if (force && fs::exists(absolute, ec)) {
-    // (compared as real paths, so that a link or a '..' cannot hide a file inside)
-    const auto real = [](const fs::path& p) {
-      std::error_code error;
-      const fs::path canonical = fs::weakly_canonical(fs::absolute(p), error);
-      return error ? fs::absolute(p).lexically_normal() : canonical;
-    };
-    const fs::path folder = real(absolute);
-    const auto inside = [&](const fs::path& p) {
-      const auto rel = real(p).lexically_relative(folder);
-      return !rel.empty() && *rel.begin() != "..";
-    };
-    if (inside(fs::current_path())) {
-      throw ConfigError(dir.string() +
-                        ": --force refuses to empty a folder holding the current directory");
-    }
-    for (const fs::path& input : inputs) {
-      if (inside(input)) {
-        throw ConfigError(dir.string() + ": --force refuses to empty a folder holding " +
-                          input.string() + ", which this run reads");
-      }
-    }
-  }
+// where KEY was set, for messages about two or more keys: "gX set at f.properties:3"
+std::string setAt(const Config& config, const std::string& key) {
+  return key + " set at " + config.where(key).str();
 }
 
-// creates DIR (and snapshots/) fresh; with --force an old folder's contents go first
-void prepareOutDir(const fs::path& dir, bool snapshots) {
-  std::error_code ec;
-  if (fs::exists(dir)) {
-    for (const auto& entry : fs::directory_iterator(dir)) fs::remove_all(entry.path());
+// a placement error named at the key to change, with where the others were set
+ConfigError placementError(const Config& config, const PlacementError& err) {
+  const std::vector<std::string>& keys = err.keys();
+  std::string others;
+  for (size_t i = 1; i < keys.size(); ++i) others += (i > 1 ? ", " : "") + setAt(config, keys[i]);
+  return ConfigError(config.where(keys.front()).str() + ": key '" + keys.front() + "': " +
+                     err.what() + " (" + others + ")");
+}
+
+// SIGINT and SIGTERM set the flag from before the first long step (parsing, images,
+// placement) to the end of the run; the previous handlers come back after
+class InterruptHandlers {
+ public:
+  InterruptHandlers() {
+    interruptSignal.store(0);
+    previousInt_ = std::signal(SIGINT, onInterrupt);
+    previousTerm_ = std::signal(SIGTERM, onInterrupt);
   }
-  fs::create_directories(dir);
-  if (snapshots) fs::create_directories(dir / "snapshots");
+  ~InterruptHandlers() {
+    std::signal(SIGINT, previousInt_);
+    std::signal(SIGTERM, previousTerm_);
+  }
+  InterruptHandlers(const InterruptHandlers&) = delete;
+  InterruptHandlers& operator=(const InterruptHandlers&) = delete;
+  static int signal() { return interruptSignal.load(); }
+  // throws SetupInterrupted once a signal came
+  static void check(const char* during) {
+    if (signal() != 0) throw SetupInterrupted(during);
+  }
+
+ private:
+  void (*previousInt_)(int) = SIG_DFL;
+  void (*previousTerm_)(int) = SIG_DFL;
+};
+
+// the run folder claimed: --out, or the new folder under runs/ named before the world was
+// built (the plugin knows it), which must not exist yet
+std::unique_ptr<RunFolderClaim> claimRunFolder(const RunRequest& request, const fs::path& outDir) {
+  if (!request.outDir.empty()) return std::make_unique<RunFolderClaim>(outDir, request.force, false);
+  try {
+    return std::make_unique<RunFolderClaim>(outDir, false, true);
+  } catch (const RunFolderClaim::FolderExists&) {
+    throw ConfigError(escapeText(outDir.string()) +
+                      ": another run made this folder at the same moment; run again, or give "
+                      "--out");
+  }
 }
 
 }  // namespace
@@ -145,12 +141,19 @@ void drawSeedIfUnset(Experiment& e) {
 
 int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
   using Clock = std::chrono::steady_clock;
+  const InterruptHandlers handlers;
+  const auto interrupted = [](const SetupInterrupted& during) {
+    std::cerr << "swarmsim: interrupted by signal " << InterruptHandlers::signal() << " "
+              << during.what() << "; nothing written\n";
+    return 130;
+  };
   // everything that can be wrong with the input is found before the folder is touched
   std::unique_ptr<Experiment> e;
   std::unique_ptr<Arena> arena;
   fs::path outDir;
   try {
     e = std::make_unique<Experiment>(loadExperiment(request.properties, request.overrides, plugins));
+    InterruptHandlers::check("while reading the configuration");
     drawSeedIfUnset(*e);
     const int w = e->params.width, h = e->params.height;
     arena = withImage(*e, "gEnvironmentImageFilename", [&](const fs::path& file) {
@@ -161,51 +164,59 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
       withImage(*e, "gBackgroundImageFilename",
                 [&](const fs::path& file) { Arena::checkImage(file, w, h); });
     }
+    InterruptHandlers::check("while reading the images");
     outDir = request.outDir.empty() ? defaultRunDir(e->plugin.name, e->params.seed)
                                     : request.outDir;
     checkOutDir(outDir, request.force, e->inputs);
   } catch (const ConfigError& err) {
-    std::cerr << "swarmsim: " << err.what() << "\n";
+    std::cerr << "swarmsim: " << escapeText(err.what()) << "\n";
     return 2;
+  } catch (const SetupInterrupted& during) {
+    return interrupted(during);
   }
 
-  RunDirectory run(outDir);
-  run.record.seed = e->params.seed;
-  run.record.controller = e->plugin.name;
-  run.record.properties = request.properties.string();
-  run.record.iterations = e->params.maxIterations;
-  run.record.robots = e->params.robotCount;
-  run.record.startTime = isoTimeNow();
-  bool folderMade = false;
+  // the world and the plugin are built next: placement and plugin checks are input errors
   std::unique_ptr<Simulation> sim;
+  RunDirectory run(outDir);
+  std::unique_ptr<RunFolderClaim> claim;
+  try {
+    try {
+      sim = std::make_unique<Simulation>(e->config, e->params, *arena, *e->plugin.descriptor, run,
+                                         &interruptSignal);
+    } catch (const PlacementError& err) {
+      throw placementError(e->config, err);
+    }
+    InterruptHandlers::check("while building the world");
+    // the folder, claimed for this run alone (a second run on it is refused here)
+    claim = claimRunFolder(request, outDir);
+  } catch (const ConfigError& err) {
+    std::cerr << "swarmsim: " << escapeText(err.what()) << "\n";
+    return 2;
+  } catch (const SetupInterrupted& during) {
+    return interrupted(during);
+  }
+  RunRecord& record = run.record;
+  record.seed = e->params.seed;
+  record.controller = e->plugin.name;
+  record.properties = request.properties.string();
+  record.iterations = e->params.maxIterations;
+  record.robots = e->params.robotCount;
+  record.startTime = isoTimeNow();
   std::unique_ptr<SnapshotObserver> snapshots;
   try {
-    // the world and the plugin are built first: placement and plugin checks are input errors
-    try {
-      sim = std::make_unique<Simulation>(e->config, e->params, *arena, *e->plugin.descriptor, run);
-    } catch (const ConfigError& err) {
-      std::cerr << "swarmsim: " << err.what() << "\n";
-      return 2;
-    }
     // the run folder: config.properties, run.json (running), log.txt, snapshots/
     const bool wantSnapshots = e->config.getBool("gSnapshots");
-    try {
-      prepareOutDir(outDir, wantSnapshots);
-    } catch (const fs::filesystem_error& err) {
-      std::cerr << "swarmsim: " << outDir.string() << ": --out cannot be created: "
-                << err.code().message() << "\n";
-      return 2;
-    }
-    folderMade = true;
+    if (wantSnapshots) fs::create_directories(outDir / "snapshots");
     writeFileAtomic(outDir / "config.properties", e->config.toProperties(e->schema));
     run.writeRunJson();
     setupLogging(request.logLevel, request.quiet, outDir / "log.txt");
     logInfo(std::string("swarmsim " SWARMSIM_VERSION " (") + gitCommit() + "), ray kernels " +
             kernelsInUse() + ", controller " + e->plugin.name + " from " +
-            e->plugin.file.string());
+            escapeText(e->plugin.file.string()));
     logInfo("seed " + std::to_string(e->params.seed) + (e->seedDrawn ? " (drawn)" : "") +
             ", " + std::to_string(e->params.robotCount) + " robots, " +
-            std::to_string(e->params.maxIterations) + " iterations, output " + outDir.string());
+            std::to_string(e->params.maxIterations) + " iterations, output " +
+            escapeText(outDir.string()));
     if (wantSnapshots) {
       snapshots = std::make_unique<SnapshotObserver>(*sim, outDir / "snapshots",
                                                      e->config.getInt("gSnapshotsFrequency"),
@@ -214,9 +225,6 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     }
 
     // the loop, with a progress line on a terminal; SIGINT/SIGTERM stop it cleanly
-    interruptSignal.store(0);
-    auto previousInt = std::signal(SIGINT, onInterrupt);
-    auto previousTerm = std::signal(SIGTERM, onInterrupt);
     ProgressLine progress(e->params.maxIterations,
                           !request.quiet && ::isatty(STDERR_FILENO) != 0);
     const auto t0 = Clock::now();
@@ -229,48 +237,64 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     if (interruptSignal.load() == 0) sim->finish();
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     progress.clear();
-    std::signal(SIGINT, previousInt);
-    std::signal(SIGTERM, previousTerm);
 
     // run.json: complete, or failed with the reason
-    run.record.iterationsDone = it;
-    run.record.wallSeconds = seconds;
-    run.record.robotStepsPerSecond =
+    record.iterationsDone = it;
+    record.wallSeconds = seconds;
+    record.robotStepsPerSecond =
         seconds > 0 ? static_cast<double>(it) * e->params.robotCount / seconds : 0;
-    run.record.stateHash = sim->world().stateHash();
-    run.record.endTime = isoTimeNow();
+    record.stateHash = sim->world().stateHash();
+    record.endTime = isoTimeNow();
     const int sig = interruptSignal.load();
     if (sig != 0) {
-      run.record.status = "failed";
-      run.record.error = std::string("interrupted by signal ") + std::to_string(sig) +
-                         " at iteration " + std::to_string(it);
+      record.status = "failed";
+      record.error = std::string("interrupted by signal ") + std::to_string(sig) +
+                     " at iteration " + std::to_string(it);
       run.writeRunJson();
-      logWarning(run.record.error);
+      logWarning(record.error);
       shutdownLogging();
       return 130;
     }
-    run.record.status = "complete";
+    record.status = "complete";
     run.writeRunJson();
     logInfo("done: " + std::to_string(it) + " iterations in " + formatNumber(seconds) + " s, " +
-            formatNumber(std::round(run.record.robotStepsPerSecond)) + " robot-steps/s");
-    if (!request.quiet) std::cout << outDir.string() << "\n";
+            formatNumber(std::round(record.robotStepsPerSecond)) + " robot-steps/s");
     shutdownLogging();
+    // the folder's name on stdout, for scripts; a closed pipe or a full device is an error
+    if (!request.quiet) {
+      std::cout << outDir.string() << "\n";
+      const std::string problem = flushStdout();
+      if (!problem.empty()) {
+        std::cerr << "swarmsim: " << problem << " (the run itself is complete in "
+                  << escapeText(outDir.string()) << ")\n";
+        return 1;
+      }
+    }
     return 0;
   } catch (const std::exception& err) {
-    // an internal error: the folder keeps a run.json that says so
-    std::cerr << "swarmsim: internal error: " << err.what() << "\n";
-    if (folderMade) {
-      run.record.status = "failed";
-      run.record.error = err.what();
-      run.record.endTime = isoTimeNow();
-      try {
-        run.writeRunJson();
-      } catch (const std::exception&) {
-      }
+    // a run file that cannot be written, or an internal error: the run stops here and its
+    // run.json says so if it still can be written
+    const bool output = dynamic_cast<const OutputError*>(&err) != nullptr;
+    std::cerr << "swarmsim: " << (output ? "" : "internal error: ") << escapeText(err.what())
+              << "\n";
+    record.status = "failed";
+    record.error = err.what();
+    record.endTime = isoTimeNow();
+    try {
+      run.writeRunJson();
+    } catch (const std::exception&) {
     }
     shutdownLogging();
     return 1;
   }
+}
+
+std::string flushStdout() {
+  std::cout.flush();
+  if (std::cout) return "";
+  const int error = errno;
+  return std::string("cannot write to standard output: ") +
+         (error != 0 ? std::strerror(error) : "write failed");
 }
 
 }  // namespace swarmsim

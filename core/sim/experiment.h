@@ -43,8 +43,13 @@ struct RunRequest {
   LogLevel logLevel = LogLevel::Info;
 };
 
-// runs one experiment end to end; returns the exit code (0 ok, 2 bad input, 1 internal error,
-// 130 interrupted). Errors are one line on stderr.
+// runs one experiment end to end; returns the exit code (0 ok, 2 bad input, 1 internal error
+// or a file that cannot be written, 130 interrupted, also during set-up). Errors are one
+// line on stderr. SIGINT and SIGTERM are caught from the start.
 int runExperiment(const RunRequest& request, const PluginRegistry& plugins);
+
+// flushes stdout: "" when everything written reached it, else why not (a full device, a
+// closed pipe: SIGPIPE is ignored by main)
+std::string flushStdout();
 
 }  // namespace swarmsim

@@ -9,9 +9,10 @@
 namespace swarmsim {
 
 Simulation::Simulation(const Config& config, const WorldParams& params, const Arena& arena,
-                       const PluginDescriptor& plugin, RunOutput& output)
+                       const PluginDescriptor& plugin, RunOutput& output,
+                       const std::atomic<int>* stop)
     : params_(params),
-      world_(params, arena, params.seed),
+      world_(params, arena, params.seed, stop),
       output_(output),
       plugin_(plugin.create(PluginEnv{config, params, params.seed, output})),
       pool_(params.threads) {

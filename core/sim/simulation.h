@@ -28,9 +28,11 @@ struct PhaseTimes {
 class Simulation final : public WorldView {
  public:
   // builds the world (placement) and the plugin with one controller per robot; throws
-  // ConfigError on bad input (arena too full, a plugin's cross-key check)
+  // ConfigError on bad input (arena too full, a plugin's cross-key check); SetupInterrupted
+  // when STOP (if given) turns nonzero while the world is built
   Simulation(const Config& config, const WorldParams& params, const Arena& arena,
-             const PluginDescriptor& plugin, RunOutput& output);
+             const PluginDescriptor& plugin, RunOutput& output,
+             const std::atomic<int>* stop = nullptr);
   ~Simulation() override;
 
   // observers beyond the plugin (snapshots...), called after it, in the order added

@@ -39,12 +39,14 @@ float closePairSkin(const WorldParams& params) {
 
 }  // namespace
 
-World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
+World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
+             const std::atomic<int>* stop)
     : params_(params),
       arena_(arena),
       caster_(arena, params.sensorRange, kRayCellSize),
       placementRng_(Rng::stream(seed, StreamKind::RobotPlacement)),
       tokenRng_(Rng::stream(seed, StreamKind::TokenPlacement)),
+      stop_(stop),
       closePairs_(2 * params.robotRadius, closePairSkin(params)) {
   const int n = params.robotCount;
   const size_t rays = params.rays.size();
@@ -97,9 +99,42 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   tokens_.type.resize(total);
   tokens_.alive.assign(total, 0);
   liveByType_.assign(params.tokenTypes, 0);
+  checkTokensFit(total);
   for (int32_t t = 0; t < total; ++t) {
     tokens_.type[t] = t / params.tokenCount;
+    checkNotStopped();
     placeToken(t);
+  }
+}
+
+void World::checkNotStopped() const {
+  if (stop_ && stop_->load(std::memory_order_relaxed) != 0) {
+    throw SetupInterrupted("interrupted while placing robots and tokens");
+  }
+}
+
+size_t World::freePixels() const {
+  size_t count = 0;
+  for (uint8_t wall : arena_.walls()) count += wall ? 0 : 1;
+  return count;
+}
+
+void World::checkTokensFit(int total) const {
+  // tokens and robots together would cover more free space than random placement can fill
+  // (the robots' share is below the limit: placeRobots checked it)
+  const double rt = params_.tokenRadius, rr = params_.robotRadius;
+  const double tokenArea = static_cast<double>(total) * std::numbers::pi * rt * rt;
+  const double robotArea = static_cast<double>(params_.robotCount) * std::numbers::pi * rr * rr;
+  const size_t freeArea = freePixels();
+  if (tokenArea + robotArea > kMaxRobotAreaFraction * static_cast<double>(freeArea)) {
+    throw PlacementError(
+        escapeText(params_.environmentImage.string()) + ": cannot place " +
+            std::to_string(total) + " tokens of radius " + formatNumber(rt) +
+            " px on free space: with the robots they need " +
+            formatNumber(std::round(tokenArea + robotArea)) + " of " + std::to_string(freeArea) +
+            " free px, and random placement fills at most half; the arena is too full; lower " +
+            "gTokenCount or gTokenRadius",
+        {"gTokenCount", "gTokenRadius", "gTokenTypes", "gEnvironmentImageFilename"});
   }
 }
 
@@ -109,22 +144,24 @@ void World::placeRobots() {
   const float minDist2 = 4 * r * r;
   const int n = params_.robotCount;
   const auto tooFull = [&](int placed, const std::string& why) {
-    return ConfigError(params_.environmentImage.string() + ": cannot place " +
-                       std::to_string(n) + " robots of diameter " + formatNumber(2 * r) +
-                       " px without overlap (" + why + std::to_string(placed) +
-                       " placed): the arena is too full; lower gInitialNumberOfRobots");
+    return PlacementError(escapeText(params_.environmentImage.string()) + ": cannot place " +
+                              std::to_string(n) + " robots of diameter " + formatNumber(2 * r) +
+                              " px without overlap (" + why + std::to_string(placed) +
+                              " placed): the arena is too full; lower gInitialNumberOfRobots",
+                          {"gInitialNumberOfRobots", "gRobotDiameter",
+                           "gEnvironmentImageFilename"});
   };
   // the bodies alone would cover more free space than random placement can fill
-  size_t freePixels = 0;
-  for (uint8_t wall : arena_.walls()) freePixels += wall ? 0 : 1;
+  const size_t freeArea = freePixels();
   const double bodyArea = static_cast<double>(n) * std::numbers::pi * r * r;
-  if (bodyArea > kMaxRobotAreaFraction * static_cast<double>(freePixels)) {
+  if (bodyArea > kMaxRobotAreaFraction * static_cast<double>(freeArea)) {
     throw tooFull(0, "their bodies need " + formatNumber(std::round(bodyArea)) + " of " +
-                         std::to_string(freePixels) + " free px; ");
+                         std::to_string(freeArea) + " free px; ");
   }
   UniformGrid placed(static_cast<float>(params_.width), static_cast<float>(params_.height),
                      2 * r);
   for (int i = 0; i < n; ++i) {
+    checkNotStopped();
     for (int attempts = 0;; ++attempts) {
       if (attempts == kPlacementAttemptsPerObject) {
         throw tooFull(i, std::to_string(kPlacementAttemptsPerObject) + " tries failed after ");
@@ -222,10 +259,11 @@ void World::placeToken(int32_t index) {
     addNearToken(index, x, y);
     return;
   }
-  throw ConfigError(params_.environmentImage.string() + ": cannot place token " +
-                    std::to_string(index) + " on free space after " +
-                    std::to_string(kPlacementAttemptsPerObject) +
-                    " attempts: the arena is too full; lower gTokenCount or gTokenRadius");
+  throw PlacementError(escapeText(params_.environmentImage.string()) + ": cannot place token " +
+                           std::to_string(index) + " on free space after " +
+                           std::to_string(kPlacementAttemptsPerObject) +
+                           " attempts: the arena is too full; lower gTokenCount or gTokenRadius",
+                       {"gTokenCount", "gTokenRadius", "gTokenTypes", "gEnvironmentImageFilename"});
 }
 
 RayScene World::rayScene() const {

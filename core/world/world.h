@@ -5,7 +5,10 @@
 // result does not depend on robot order or thread count.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <deque>
 #include <functional>
 #include <vector>
@@ -43,11 +46,32 @@ struct PendingRespawn {
   int32_t token;
 };
 
+// the arena cannot hold what must be placed: bad input. KEYS are the keys that decide it, the
+// one to change first (the caller says where each was set)
+class PlacementError : public ConfigError {
+ public:
+  PlacementError(const std::string& message, std::vector<std::string> keys)
+      : ConfigError(message), keys_(std::move(keys)) {}
+  const std::vector<std::string>& keys() const { return keys_; }
+
+ private:
+  std::vector<std::string> keys_;
+};
+
+// a signal arrived (STOP became nonzero) while the world was being built
+class SetupInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class World {
  public:
   // places robots and tokens uniformly at random on free space, without overlap; throws
-  // ConfigError when the arena is too full to place them
-  World(const WorldParams& params, const Arena& arena, uint64_t seed);
+  // PlacementError when the arena is too full to place them (at once when their bodies alone
+  // would cover too much of the free space), SetupInterrupted when STOP (if given) turns
+  // nonzero during placement
+  World(const WorldParams& params, const Arena& arena, uint64_t seed,
+        const std::atomic<int>* stop = nullptr);
 
   const WorldParams& params() const { return params_; }
   const Arena& arena() const { return arena_; }
@@ -79,6 +103,11 @@ class World {
  private:
   void placeRobots();
   void placeToken(int32_t index);
+  // set-up checks: SetupInterrupted once STOP is set; PlacementError when TOTAL tokens cannot
+  // fit beside the robots
+  void checkNotStopped() const;
+  void checkTokensFit(int total) const;
+  size_t freePixels() const;
   bool tokenSpotFree(float x, float y) const;
 
   const WorldParams& params_;
@@ -87,6 +116,7 @@ class World {
   int64_t iteration_ = 0;
   Rng placementRng_;
   Rng tokenRng_;
+  const std::atomic<int>* stop_;  // nonzero: stop placing (a signal); nullptr: never
   RobotArrays robots_;
   TokenArrays tokens_;
   std::vector<int> liveByType_;
