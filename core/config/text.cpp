@@ -84,8 +84,11 @@ std::string escapeText(std::string_view text) {
 }
 
 std::string quoteText(std::string_view text) {
+  // a long text is cut: its start and its length say which it is
+  constexpr size_t kShown = 200;
   std::string quoted(1, '\'');
-  quoted.append(escapeText(text)).push_back('\'');
+  quoted.append(escapeText(text.substr(0, kShown))).push_back('\'');
+  if (text.size() > kShown) quoted.append("... (" + std::to_string(text.size()) + " bytes)");
   return quoted;
 }
 

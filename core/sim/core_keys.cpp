@@ -93,7 +93,9 @@ WorldParams worldParamsFrom(const Config& c) {
   if (2 * p.robotRadius >= static_cast<float>(std::min(p.width, p.height))) {
     throw ConfigError(c.where("gRobotDiameter").str() + ": key 'gRobotDiameter': value '" +
                       c.text("gRobotDiameter") + "' does not fit in a " + std::to_string(p.width) +
-                      "x" + std::to_string(p.height) + " arena");
+                      "x" + std::to_string(p.height) + " arena (gScreenWidth set at " +
+                      c.where("gScreenWidth").str() + ", gScreenHeight at " +
+                      c.where("gScreenHeight").str() + ")");
   }
   return p;
 }

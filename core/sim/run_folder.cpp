@@ -109,7 +109,8 @@ RunFolderClaim::RunFolderClaim(const fs::path& dir, bool force, bool mustBeNew)
       }
       throw cannot(std::string("cannot lock it: ") + std::strerror(error));
     }
-    struct stat held {}, named {};
+    struct stat held {
+    }, named{};
     if (::fstat(fd, &held) == 0 && ::stat(lock_.c_str(), &named) == 0 &&
         held.st_ino == named.st_ino && held.st_dev == named.st_dev) {
       fd_ = fd;

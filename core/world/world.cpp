@@ -109,7 +109,7 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
 
 void World::checkNotStopped() const {
   if (stop_ && stop_->load(std::memory_order_relaxed) != 0) {
-    throw SetupInterrupted("interrupted while placing robots and tokens");
+    throw SetupInterrupted("while placing robots and tokens");
   }
 }
 

@@ -60,6 +60,16 @@ std::string text(double value) {
   return formatNumber(value);
 }
 
+// "file:line: " where KEY was set, when the configuration is known
+std::string at(const Config* config, const char* key) {
+  return config ? config->where(key).str() + ": " : std::string();
+}
+
+// " (set at file:line)" for the other key of a two-key check
+std::string setAt(const Config* config, const char* key) {
+  return config ? std::string(" (") + key + " set at " + config->where(key).str() + ")" : "";
+}
+
 }  // namespace
 
 MedeaParams MedeaParams::from(const Config& config, const WorldParams& world) {
@@ -99,50 +109,57 @@ MedeaParams MedeaParams::from(const Config& config, const WorldParams& world) {
   p.maxIterations = world.maxIterations;
   p.logEpoch = world.logEpoch;
   p.seasonLength = world.seasonLength;
-  p.check();
+  p.check(&config);
   return p;
 }
 
-void MedeaParams::check() const {
+void MedeaParams::check(const Config* config) const {
   // SPEC 4: 16 network inputs, two per ray (proximity, token input)
   if (rays != 8) {
-    throw ConfigError("key 'gSensorLayout': " + std::to_string(rays) + " rays give " +
-                      std::to_string(2 * rays) +
+    throw ConfigError(at(config, "gSensorLayout") + "key 'gSensorLayout': " + std::to_string(rays) +
+                      " rays give " + std::to_string(2 * rays) +
                       " network inputs; medea_rf expects 8 rays (16 inputs, 2 per ray)");
   }
   if (weightRange.min >= weightRange.max) {
-    throw ConfigError("key 'gGeneMin': " + text(weightRange.min) + " is not below gGeneMax = " +
-                      text(weightRange.max) + "; expected a non-empty gene range");
+    throw ConfigError(at(config, "gGeneMin") + "key 'gGeneMin': " + text(weightRange.min) +
+                      " is not below gGeneMax = " + text(weightRange.max) +
+                      setAt(config, "gGeneMax") + "; expected a non-empty gene range");
   }
   if (learningRateRange.min >= learningRateRange.max) {
-    throw ConfigError("key 'gLearningRateMin': " + text(learningRateRange.min) +
-                      " is not below gLearningRateMax = " + text(learningRateRange.max) +
-                      "; expected a non-empty learning rate range");
+    throw ConfigError(
+        at(config, "gLearningRateMin") + "key 'gLearningRateMin': " + text(learningRateRange.min) +
+        " is not below gLearningRateMax = " + text(learningRateRange.max) +
+        setAt(config, "gLearningRateMax") + "; expected a non-empty learning rate range");
   }
   if (mode == LearningMode::EvoIl && !randomInitialLearningRate &&
       (initialLearningRate < learningRateRange.min ||
        initialLearningRate > learningRateRange.max)) {
-    throw ConfigError("key 'gInitialLearningRate': " + text(initialLearningRate) +
+    throw ConfigError(at(config, "gInitialLearningRate") +
+                      "key 'gInitialLearningRate': " + text(initialLearningRate) +
                       " lies outside [gLearningRateMin, gLearningRateMax] = [" +
-                      text(learningRateRange.min) + ", " + text(learningRateRange.max) +
-                      "]; expected a starting LR gene inside its range");
+                      text(learningRateRange.min) + ", " + text(learningRateRange.max) + "]" +
+                      setAt(config, "gLearningRateMin") + setAt(config, "gLearningRateMax") +
+                      "; expected a starting LR gene inside its range");
   }
   if (energy.cap > 0 && energy.cap < startEnergy) {
-    throw ConfigError("key 'gEnergyMax': " + text(energy.cap) +
+    throw ConfigError(at(config, "gEnergyMax") + "key 'gEnergyMax': " + text(energy.cap) +
                       " is below gStartEnergy = " + text(startEnergy) +
+                      setAt(config, "gStartEnergy") +
                       "; expected 0 (no cap) or a cap of at least the "
                       "start energy");
   }
   if (valueMinStart > valueMaxStart) {
-    throw ConfigError("key 'gLearningValueMinStart': " + text(valueMinStart) +
+    throw ConfigError(at(config, "gLearningValueMinStart") +
+                      "key 'gLearningValueMinStart': " + text(valueMinStart) +
                       " is above gLearningValueMaxStart = " + text(valueMaxStart) +
+                      setAt(config, "gLearningValueMaxStart") +
                       "; expected V_min to start no higher than V_max");
   }
   if (maxTranslation <= 0 || maxRotationDeg <= 0) {
-    throw ConfigError(
-        "key 'gMaxTranslationalSpeed': medea_rf needs positive maximum speeds "
-        "(E_step divides by them), got " +
-        text(maxTranslation) + " and " + text(maxRotationDeg));
+    throw ConfigError(at(config, "gMaxTranslationalSpeed") +
+                      "key 'gMaxTranslationalSpeed': medea_rf needs positive maximum speeds "
+                      "(E_step divides by them), got " +
+                      text(maxTranslation) + " and " + text(maxRotationDeg));
   }
 }
 

@@ -51,8 +51,9 @@ struct MedeaParams {
   // reads CONFIG (validated against medeaKeys) and WORLD; throws ConfigError naming the key,
   // the value and what is expected when keys do not fit together
   static MedeaParams from(const Config& config, const WorldParams& world);
-  // the cross-key checks alone (also used by tests that fill the struct by hand)
-  void check() const;
+  // the cross-key checks alone (also used by tests that fill the struct by hand); with CONFIG
+  // the message starts at the first key's file:line and says where the other was set
+  void check(const Config* config = nullptr) const;
 };
 
 }  // namespace swarmsim::medea

@@ -30,7 +30,7 @@ class ConfigError : public std::runtime_error {
 // a carriage return as \r, a tab as \t and every other byte (NUL, escapes, non-ASCII) as \xNN.
 // Every message that quotes a value, a key, a file name or an argument passes it through this.
 std::string escapeText(std::string_view text);
-// the same, in single quotes: 'text'
+// the same, in single quotes: 'text'; past 200 bytes cut, with the length: 'tex'... (5000 bytes)
 std::string quoteText(std::string_view text);
 
 enum class ValueType { Int, Real, Bool, String, Choice, Path };
