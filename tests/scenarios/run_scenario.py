@@ -15,6 +15,13 @@ scenario.json (every field optional unless said):
   "setup":   actions run once before the first step, in order:
              {"write": PATH, "text": STR}              a text file (parents made)
              {"write": PATH, "lines": [STR, ...]}      the same, one line per item, '\n' ends
+                   with "repeat": N                    the text N times (very long lines)
+                   with "for": [A, B]                  one file for each i in A..B-1: {i} and
+                                                       {next} (i + 1) in PATH and text
+             {"bytes": PATH, "hex": HEX}               a file of raw bytes (NUL, a BMP header)
+             {"cut": [FROM, TO], "size": N}            the first N bytes of FROM (a truncated
+                                                       PNG); "flip": OFFSET also inverts a byte
+             {"fifo": PATH}                            a named pipe
              {"png": PATH, "width": W, "height": H, "mode": M}
                                                        a white PNG with a 1 px black border;
                                                        M is rgb (default), gray or rgba
@@ -26,6 +33,8 @@ scenario.json (every field optional unless said):
              {"same_json": [FIELD, P1, P2]}            the same value of a run.json field
              {"differ_json": [FIELD, P1, P2]}          different values of that field
              {"same_tree": [D1, D2]}                   same file names and bytes below two dirs
+             {"one_run": DIR}                          config.properties and run.json of DIR
+                                                       name the same seed (one run wrote both)
 
 A step:
   "args":      the command-line arguments (after the binary); required
@@ -44,8 +53,13 @@ A step:
                        "lines": N, "json": {FIELD: VALUE}, "json_keys": [FIELD, ...],
                        "png_size": [W, H]}}
   "signal":    {"name": "SIGINT", "when_file": PATH, "when_contains": STR, "delay": S}: once
-               the file holds the text (the run has started), wait S s (default 1), send it
+               the file holds the text (the run has started), wait S s (default 1), send it;
+               without "when_file", S s after the start
   "timeout":   seconds before the binary is killed and the step fails (default 60)
+  "stdout_to": "full" (stdout is /dev/full) or "closed_pipe" (a pipe whose reader is gone)
+  "together":  [ARGS, ...]: more runs started at the same moment as this one; every run's exit
+               code must be in "exit_codes" (sorted, e.g. [0, 2]); a run with exit code 2 has
+               one stderr line; other checks see only the first run's output
   "capture":   {NAME: {"json": PATH, "field": FIELD}}, {NAME: {"file": PATH, "regex": RE}} or
                {NAME: {"stdout": RE}} (group 1, or the whole match): later strings may use {NAME}
 
@@ -121,12 +135,42 @@ def png_size(path):
     return list(struct.unpack(">II", head[16:24]))
 
 
+def expand_for(action):
+    """a write action with "for": [A, B] as one action per i"""
+    if "for" not in action:
+        return [action]
+    first, last = action["for"]
+    out = []
+    for i in range(first, last):
+        one = {k: v for k, v in action.items() if k != "for"}
+        for k in ("write", "text"):
+            if k in one:
+                one[k] = one[k].replace("{i}", str(i)).replace("{next}", str(i + 1))
+        out.append(one)
+    return out
+
+
 def run_setup(actions, names):
-    for action in actions:
+    for action in [a for raw in actions for a in expand_for(raw)]:
         action = substitute(action, names)
-        if "write" in action:
+        if "bytes" in action:
+            os.makedirs(os.path.dirname(action["bytes"]), exist_ok=True)
+            with open(action["bytes"], "wb") as f:
+                f.write(bytes.fromhex(action["hex"]))
+        elif "cut" in action:
+            source, target = action["cut"]
+            with open(source, "rb") as f:
+                data = bytearray(f.read()[:int(action["size"])])
+            if "flip" in action:
+                data[int(action["flip"])] ^= 0xFF
+            with open(target, "wb") as f:
+                f.write(bytes(data))
+        elif "fifo" in action:
+            os.mkfifo(action["fifo"])
+        elif "write" in action:
             path = action["write"]
             text = action["text"] if "text" in action else "".join(l + "\n" for l in action["lines"])
+            text *= int(action.get("repeat", 1))
             os.makedirs(os.path.dirname(path), exist_ok=True)
             with open(path, "w", encoding="utf-8", newline="") as f:
                 f.write(text)
@@ -162,6 +206,9 @@ def tree_state(root):
         for name in sorted(files):
             p = os.path.join(folder, name)
             st = os.lstat(p)
+            if not os.path.isfile(p) or os.path.islink(p):
+                state[os.path.relpath(p, root)] = ("other", st.st_mode, st.st_mtime_ns)
+                continue
             with open(p, "rb") as f:
                 digest = hashlib.sha256(f.read()).hexdigest()
             state[os.path.relpath(p, root)] = ("file", st.st_size, st.st_mtime_ns, digest)
@@ -249,7 +296,7 @@ def send_signal(proc, spec, timeout):
     """waits until spec["when_file"] holds spec["when_contains"], then spec["delay"] s, then
     sends spec["name"]; a process that ended before is left to the exit-code check"""
     deadline = time.monotonic() + timeout
-    while proc.poll() is None:
+    while proc.poll() is None and "when_file" in spec:
         try:
             with open(spec["when_file"], encoding="utf-8", errors="replace") as f:
                 if spec.get("when_contains", "") in f.read():
@@ -278,30 +325,64 @@ def run_step(index, raw_step, binary, names, tmp, scenario_dir, problems):
     env.setdefault("SDL_VIDEODRIVER", "dummy")
     env.update(step.get("env", {}))
     timeout = step.get("timeout", 60)
+    stdout_to = step.get("stdout_to")
     with tempfile.TemporaryFile() as out_file, tempfile.TemporaryFile() as err_file:
+        sink = out_file
+        if stdout_to == "full":
+            sink = open("/dev/full", "wb")
+        elif stdout_to == "closed_pipe":
+            reader, writer = os.pipe()
+            os.close(reader)
+            sink = writer
+        others = []
+        for args in step.get("together", []):
+            other_err = tempfile.TemporaryFile()
+            others.append((subprocess.Popen([binary] + args, cwd=tmp, env=env,
+                                            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
+                                            stderr=other_err), other_err))
         proc = subprocess.Popen(command, cwd=tmp, env=env, stdin=subprocess.DEVNULL,
-                                stdout=out_file, stderr=err_file)
+                                stdout=sink, stderr=err_file)
+        if stdout_to == "full":
+            sink.close()
+        elif stdout_to == "closed_pipe":
+            os.close(sink)
         try:
             if "signal" in step:
                 send_signal(proc, step["signal"], timeout)
             proc.wait(timeout=timeout)
+            for other, _ in others:
+                other.wait(timeout=timeout)
         except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+            for p in [proc] + [o for o, _ in others]:
+                p.kill()
+                p.wait()
             problems.append("%s: %s did not end within %s s" % (label, " ".join(command), timeout))
             return
         out_file.seek(0)
         err_file.seek(0)
         out = out_file.read().decode("utf-8", errors="replace")
         err = err_file.read().decode("utf-8", errors="replace")
+        other_results = []
+        for other, other_err in others:
+            other_err.seek(0)
+            other_results.append((other.returncode, other_err.read().decode("utf-8", "replace")))
+            other_err.close()
     mine = []
-    if proc.returncode != code:
+    if others:
+        codes = sorted([proc.returncode] + [c for c, _ in other_results])
+        if codes != sorted(step.get("exit_codes", [code] * len(codes))):
+            mine.append("exit codes %s, expected %s" % (codes, sorted(step["exit_codes"])))
+        for c, text in [(proc.returncode, err)] + other_results:
+            if c == 2 and (len(text.splitlines()) != 1 or not text.endswith("\n")):
+                mine.append("a run with exit code 2 wrote %d stderr lines: %r"
+                            % (len(text.splitlines()), text))
+    elif proc.returncode != code:
         mine.append("exit code %d, expected %d" % (proc.returncode, code))
     check_text("stdout", out, step, "stdout", mine)
     check_text("stderr", err, step, "stderr", mine)
     if step.get("stdout_empty", bad_input) and out:
         mine.append("stdout is not empty")
-    lines = step.get("stderr_lines", 1 if bad_input else None)
+    lines = step.get("stderr_lines", 1 if bad_input else None) if not others else None
     if lines is not None and (len(err.splitlines()) != lines or (lines and not err.endswith("\n"))):
         mine.append("stderr has %d line(s), expected %d ending in a newline"
                     % (len(err.splitlines()), lines))
@@ -369,6 +450,14 @@ def run_compare(checks, names, problems):
                 va, vb = json_field(a, field), json_field(b, field)
                 if va == vb:
                     problems.append("compare: %s is %r in both %s and %s" % (field, va, a, b))
+            elif "one_run" in check:
+                folder = check["one_run"]
+                seed = json_field(os.path.join(folder, "run.json"), "seed")
+                with open(os.path.join(folder, "config.properties"), encoding="utf-8") as f:
+                    m = re.search(r"^gRandomSeed = (\S+)$", f.read(), re.MULTILINE)
+                if not m or m.group(1) != str(seed):
+                    problems.append("compare: %s holds config.properties of seed %s beside run.json"
+                                    " of seed %s" % (folder, m and m.group(1), seed))
             elif "same_tree" in check:
                 a, b = check["same_tree"]
                 ta = {p: v[-1] for p, v in tree_state(a).items()}
