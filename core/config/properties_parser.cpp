@@ -106,9 +106,16 @@ class PropertiesReader {
     const fs::path id = identity(file);
     for (size_t i = 0; i < chainIds_.size(); ++i) {
       if (chainIds_[i] != id) continue;
-      // the chain from the file that is imported again, back to itself
+      // the chain from the file that is imported again, back to itself (a long one: its two
+      // first and its last files)
       std::string chain;
-      for (size_t j = i; j < chainNames_.size(); ++j) chain += escapeText(chainNames_[j]) + " -> ";
+      for (size_t j = i; j < chainNames_.size(); ++j) {
+        if (j == i + 2 && chainNames_.size() - j > 1) {
+          chain += "... (" + std::to_string(chainNames_.size() - j - 1) + " more) -> ";
+          j = chainNames_.size() - 1;
+        }
+        chain += escapeText(chainNames_[j]) + " -> ";
+      }
       chain += escapeText(name);
       throw ConfigError((from ? from->str() + ": " : std::string()) + "import cycle: " + chain);
     }
