@@ -280,6 +280,7 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     record.status = "failed";
     record.error = err.what();
     record.endTime = isoTimeNow();
+    if (output) claim->releaseReserve();
     try {
       run.writeRunJson();
     } catch (const std::exception&) {

@@ -119,6 +119,8 @@ RunFolderClaim::RunFolderClaim(const fs::path& dir, bool force, bool mustBeNew)
       if (attempt >= 10) throw cannot("its lock file keeps changing");
     }
   }
+  // space kept for the last run.json (a file system without fallocate keeps none)
+  ::posix_fallocate(fd_, 0, kReserveBytes);
   // under the lock: empty but for the lock, or emptied with --force
   bool empty = true;
   for (const auto& entry : fs::directory_iterator(dir)) {
@@ -136,6 +138,10 @@ RunFolderClaim::RunFolderClaim(const fs::path& dir, bool force, bool mustBeNew)
     throw ConfigError(shown(dir) +
                       ": --out directory is not empty (use --force to replace its contents)");
   }
+}
+
+void RunFolderClaim::releaseReserve() const {
+  if (fd_ >= 0 && ::ftruncate(fd_, 0) != 0) return;  // (nothing more to free)
 }
 
 RunFolderClaim::~RunFolderClaim() {

@@ -17,7 +17,9 @@ void checkOutDir(const std::filesystem::path& dir, bool force,
 // the run folder, held by this run alone for the claim's life: created if new (its parents
 // too), locked with flock on DIR/.swarmsim.lock so that a second run on it is refused at once
 // (the kernel drops the lock of a killed run), and checked empty or, with --force, emptied
-// under the lock. The lock file goes when the claim does.
+// under the lock. The lock file goes when the claim does. It holds kReserveBytes of disk for
+// the run's life, given back by releaseReserve() so that, on a full disk, run.json can still
+// say the run failed.
 class RunFolderClaim {
  public:
   // MUST_BE_NEW: the folder must not exist yet (a default runs/ name), else FolderExists.
@@ -30,6 +32,10 @@ class RunFolderClaim {
 
   // the folder existed already with MUST_BE_NEW
   struct FolderExists {};
+
+  // frees the reserved disk space (after a failed write, before run.json records it)
+  void releaseReserve() const;
+  static constexpr long kReserveBytes = 64 * 1024;
 
  private:
   std::filesystem::path lock_;

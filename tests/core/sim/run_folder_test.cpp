@@ -1,0 +1,83 @@
+// run_folder_test.cpp — the run folder claimed by one run at a time.
+#include "sim/run_folder.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "swarmsim/config.h"
+
+namespace swarmsim {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FolderDir {
+  fs::path path = fs::temp_directory_path() / ("swarmsim_run_folder_" + std::to_string(getpid()));
+  FolderDir() { fs::remove_all(path); }
+  ~FolderDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+template <class F>
+std::string configErrorOf(F&& f) {
+  try {
+    f();
+  } catch (const ConfigError& error) {
+    return error.what();
+  }
+  return "<no error>";
+}
+
+TEST(RunFolderClaim, ASecondClaimIsRefusedWhileTheFirstHolds) {
+  FolderDir dir;
+  const fs::path out = dir.path / "a" / "out";
+  {
+    const RunFolderClaim first(out, false, false);
+    EXPECT_TRUE(fs::exists(out / ".swarmsim.lock"));
+    // (a second open of the lock file, as another process would: flock refuses it)
+    EXPECT_NE(configErrorOf([&] { RunFolderClaim(out, true, false); })
+                  .find("--out folder is in use by another swarmsim run"),
+              std::string::npos);
+  }
+  // released: the lock file is gone and the empty folder can be claimed again
+  EXPECT_FALSE(fs::exists(out / ".swarmsim.lock"));
+  EXPECT_NO_THROW(RunFolderClaim(out, false, false));
+}
+
+TEST(RunFolderClaim, NotEmptyIsRefusedAndLeftAsItWas) {
+  FolderDir dir;
+  fs::create_directories(dir.path);
+  std::ofstream(dir.path / "run.json") << "{}";
+  EXPECT_NE(configErrorOf([&] { RunFolderClaim(dir.path, false, false); })
+                .find("--out directory is not empty"),
+            std::string::npos);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1);
+  // with --force it is emptied under the lock
+  { const RunFolderClaim forced(dir.path, true, false); }
+  EXPECT_TRUE(fs::is_empty(dir.path));
+}
+
+TEST(RunFolderClaim, ALockFileLeftByAKilledRunIsFree) {
+  FolderDir dir;
+  fs::create_directories(dir.path);
+  std::ofstream(dir.path / ".swarmsim.lock") << "";
+  std::ofstream(dir.path / "log.txt") << "half a run";
+  { const RunFolderClaim forced(dir.path, true, false); }
+  EXPECT_TRUE(fs::is_empty(dir.path));
+}
+
+TEST(RunFolderClaim, ANewFolderMustNotExistYet) {
+  FolderDir dir;
+  fs::create_directories(dir.path);
+  EXPECT_THROW(RunFolderClaim(dir.path, false, true), RunFolderClaim::FolderExists);
+  EXPECT_NO_THROW(RunFolderClaim(dir.path / "fresh", false, true));
+}
+
+}  // namespace
+}  // namespace swarmsim
