@@ -60,14 +60,15 @@ std::string text(double value) {
   return formatNumber(value);
 }
 
-// "file:line: " where KEY was set, when the configuration is known
+// "file:line: " where KEY was set, when the configuration is known and holds it
 std::string at(const Config* config, const char* key) {
-  return config ? config->where(key).str() + ": " : std::string();
+  return config && config->has(key) ? config->where(key).str() + ": " : std::string();
 }
 
 // " (set at file:line)" for the other key of a two-key check
 std::string setAt(const Config* config, const char* key) {
-  return config ? std::string(" (") + key + " set at " + config->where(key).str() + ")" : "";
+  if (!config || !config->has(key)) return "";
+  return std::string(" (") + key + " set at " + config->where(key).str() + ")";
 }
 
 }  // namespace
