@@ -1,4 +1,4 @@
-// png_file.cpp — PNG decoding and encoding with libpng, its messages caught.
+// png_file.cpp — PNG decoding with libpng, its messages caught.
 #include "render/png_file.h"
 
 #include <png.h>
@@ -30,8 +30,6 @@ struct PngContext {
   const unsigned char* data = nullptr;
   size_t size = 0;
   size_t at = 0;
-  // writing: the bytes so far
-  std::string* out = nullptr;
 };
 
 PngContext& contextOf(png_structp png) {
@@ -54,20 +52,6 @@ extern "C" void readFromMemory(png_structp png, png_bytep into, png_size_t lengt
   std::memcpy(into, context.data + context.at, length);
   context.at += length;
 }
-
-extern "C" void writeToMemory(png_structp png, png_bytep data, png_size_t length) {
-  auto& context = *static_cast<PngContext*>(png_get_io_ptr(png));
-  // (no exception may cross libpng's frames)
-  bool appended = true;
-  try {
-    context.out->append(reinterpret_cast<const char*>(data), length);
-  } catch (const std::bad_alloc&) {
-    appended = false;
-  }
-  if (!appended) png_error(png, "out of memory");
-}
-
-extern "C" void flushNothing(png_structp) {}
 
 // what a file that is not a PNG looks like, from its first bytes
 std::string notPngReason(const std::string& bytes) {
@@ -187,55 +171,8 @@ RgbaImage readPng(const std::filesystem::path& file, int width, int height,
   return image;
 }
 
-namespace {
-
-// the encoding, apart from everything with a destructor; false on a libpng error
-bool encode(PngContext& context, const uint32_t* argb, int width, int height, int pitch,
-            unsigned char* row) {
-  png_structp png =
-      png_create_write_struct(PNG_LIBPNG_VER_STRING, &context, onPngError, onPngWarning);
-  if (!png) return false;
-  png_infop info = png_create_info_struct(png);
-  if (setjmp(context.jump)) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  if (!info) png_error(png, "out of memory");
-  png_set_write_fn(png, &context, writeToMemory, flushNothing);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  for (int y = 0; y < height; ++y) {
-    const uint32_t* source = argb + static_cast<size_t>(y) * static_cast<size_t>(pitch);
-    for (int x = 0; x < width; ++x) {
-      row[3 * x] = static_cast<unsigned char>(source[x] >> 16);
-      row[3 * x + 1] = static_cast<unsigned char>(source[x] >> 8);
-      row[3 * x + 2] = static_cast<unsigned char>(source[x]);
-    }
-    png_write_row(png, row);
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return true;
-}
-
-}  // namespace
-
 RgbaImage readPngAnySize(const std::filesystem::path& file) {
   return readPng(file, 0, 0, "");
-}
-
-std::string encodePng(const uint32_t* argb, int width, int height, int pitch) {
-  std::string out;
-  std::vector<unsigned char> row(static_cast<size_t>(width) * 3);
-  PngContext context;
-  context.out = &out;
-  if (!encode(context, argb, width, height, pitch, row.data())) {
-    throw std::runtime_error(std::string("cannot encode PNG: ") +
-                             (context.error[0] ? context.error : "out of memory"));
-  }
-  return out;
 }
 
 }  // namespace swarmsim

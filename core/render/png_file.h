@@ -1,4 +1,5 @@
-// png_file.h — reading and writing PNG images with libpng, in memory (internal).
+// png_file.h — reading PNG images with libpng and writing them with SDL2_image, in memory
+// (internal).
 //
 // libpng's own error and warning output is never printed: the reason is caught and becomes
 // part of one message. Files are read whole by input_file (regular files only, with a size
@@ -30,8 +31,8 @@ RgbaImage readPng(const std::filesystem::path& file, int width, int height,
 // the same for a PNG of any size up to 16384 px a side (a background, scaled when drawn)
 RgbaImage readPngAnySize(const std::filesystem::path& file);
 
-// a PNG file's bytes (8-bit RGB) for ARGB8888 pixels, PITCH pixels per row; throws
-// std::runtime_error if libpng fails
+// a PNG file's bytes for ARGB8888 pixels, PITCH pixels per row, encoded in memory by SDL2_image
+// (png_encode.cpp); throws std::runtime_error if it fails (out of memory)
 std::string encodePng(const uint32_t* argb, int width, int height, int pitch);
 
 }  // namespace swarmsim

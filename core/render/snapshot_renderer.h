@@ -1,7 +1,8 @@
 // snapshot_renderer.h — headless PNG snapshots of the world, drawn on an SDL2 software surface.
 //
 // No window and no video subsystem: the renderer draws into a memory surface with a small
-// software rasteriser and writes it with SDL2_image's IMG_SavePNG.
+// software rasteriser, encodes it with SDL2_image (IMG_SavePNG_RW, in memory) and writes the
+// file atomically.
 //
 // What a snapshot shows, in drawing order:
 //   base     the background image if one is given (scaled to the arena), else white; every
