@@ -1,7 +1,7 @@
 """The exit contract shared by tools/campaign, tools/analyze and tools/calibrate.
 
 Exit codes: 0 done, 2 bad input (one line on stderr naming what and where), 1 an internal
-error (one line), 128 + signal number when interrupted (130 for Ctrl-C, 143 for SIGTERM).
+error (one line), 130 when interrupted by SIGINT or SIGTERM, as swarmsim itself.
 tools/campaign adds its own: 1 some run failed, 3 the campaign is busy.
 """
 
@@ -10,6 +10,8 @@ import signal
 import sys
 
 EXIT_OK, EXIT_INTERNAL, EXIT_BAD_INPUT = 0, 1, 2
+# SIGINT or SIGTERM, either one: the README's one promise for every command
+EXIT_INTERRUPTED = 130
 
 
 class Interrupted(BaseException):
@@ -44,7 +46,7 @@ def _raise_interrupted(signal_number, _frame):
 
 def run_tool(name: str, main, bad_input: tuple, argv=None, error_prefix="error: ") -> int:
     """Calls main(argv) under the contract: BAD_INPUT exceptions are exit 2, anything else
-    unexpected is exit 1, SIGINT/SIGTERM are 128 + signal; each with one stderr line."""
+    unexpected is exit 1, SIGINT/SIGTERM are 130; each with one stderr line."""
     previous = {s: signal.signal(s, _raise_interrupted) for s in (signal.SIGINT, signal.SIGTERM)}
     try:
         return main(argv)
@@ -53,7 +55,7 @@ def run_tool(name: str, main, bad_input: tuple, argv=None, error_prefix="error: 
         return EXIT_BAD_INPUT
     except Interrupted as interruption:
         print(f"{name}: interrupted by {interruption}", file=sys.stderr)
-        return 128 + interruption.signal_number
+        return EXIT_INTERRUPTED
     except BrokenPipeError:
         # the reader of our output went away (e.g. `| head`): stop quietly
         os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())

@@ -86,11 +86,11 @@ class ResumeTest(CampaignTestCase):
         self.assertEqual(returncode, -signal.SIGKILL)
         self.assert_resumes_exactly_once(campaign_dir, self.reference_dir)
 
-    # SIGTERM (and SIGINT alike): the runner stops its children and exits 128 + 15
+    # SIGTERM (and SIGINT alike): the runner stops its children and exits 130
     def test_sigterm_then_resume(self):
         campaign_dir = self.folder / "terminated"
         returncode, stderr = self.interrupt_mid_campaign(campaign_dir, signal.SIGTERM)
-        self.assertEqual(returncode, 128 + signal.SIGTERM, stderr)
+        self.assertEqual(returncode, 130, stderr)
         self.assertIn("stopped by SIGTERM", stderr)
         self.assert_resumes_exactly_once(campaign_dir, self.reference_dir)
 
@@ -113,7 +113,7 @@ class ResumeTest(CampaignTestCase):
         finally:
             runner.send_signal(signal.SIGINT)
             _, stderr = runner.communicate(timeout=30)
-        self.assertEqual(runner.returncode, 128 + signal.SIGINT, stderr)
+        self.assertEqual(runner.returncode, 130, stderr)
         self.assertIn("stopped by SIGINT", stderr)
         self.assertFalse(swarmsim_processes_writing_to(campaign_dir))
         status = json.loads(campaign("status", long_spec, "--json").stdout)

@@ -1,6 +1,6 @@
 """The promises of tools/campaign, tools/analyze and tools/calibrate (README, one place):
 bad input is exit 2 with exactly one stderr line and nothing written; an internal error is
-exit 1 with one line; SIGINT/SIGTERM is 128 + signal."""
+exit 1 with one line; SIGINT/SIGTERM is 130 (as swarmsim)."""
 
 import os
 from pathlib import Path
@@ -80,15 +80,14 @@ class ContractTest(unittest.TestCase):
         code = run_tool("tool", broken, (ValueError,))
         self.assertEqual(code, 1)
 
-    def test_sigterm_and_sigint_exit_128_plus_signal(self):
+    def test_sigterm_and_sigint_exit_130(self):
         for signal_number in (signal.SIGTERM, signal.SIGINT):
             with self.subTest(signal=signal_number.name):
                 def interrupted(_argv):
                     os.kill(os.getpid(), signal_number)
                     time.sleep(5)
                     return 0
-                self.assertEqual(run_tool("tool", interrupted, (ValueError,)),
-                                 128 + signal_number)
+                self.assertEqual(run_tool("tool", interrupted, (ValueError,)), 130)
 
     def test_sigterm_to_a_running_calibrate(self):
         with tempfile.TemporaryDirectory() as folder:
@@ -105,7 +104,7 @@ class ContractTest(unittest.TestCase):
             time.sleep(1.5)
             process.send_signal(signal.SIGTERM)
             _, stderr = process.communicate(timeout=60)
-            self.assertEqual(process.returncode, 143, stderr)
+            self.assertEqual(process.returncode, 130, stderr)
             self.assertEqual(stderr.strip().splitlines()[-1],
                              "calibrate: interrupted by SIGTERM")
 

@@ -1,7 +1,7 @@
 """Command line: `campaign run SPEC ...` and `campaign status SPEC ...`.
 
 Exit codes: 0 every run complete (or submitted), 1 some run failed (or an internal error),
-2 bad spec or usage, 3 the campaign is busy (another runner or live Slurm jobs), 128 + signal
+2 bad spec or usage, 3 the campaign is busy (another runner or live Slurm jobs), 130
 number when interrupted; every error is one line on stderr (tool_exit.py).
 """
 
@@ -13,7 +13,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from tool_exit import UsageError, one_line, one_line_parser, run_tool
+from tool_exit import EXIT_INTERRUPTED, UsageError, one_line, one_line_parser, run_tool
 
 from .local import Interrupted, print_dry_run, run_locally
 from .manifest import (SLURM_JOBS_FILE, CampaignBusy, CampaignLock, check_and_write_manifest,
@@ -156,7 +156,7 @@ def run_here(spec: CampaignSpec, pending, total: int, jobs: int) -> int:
     except Interrupted as interruption:
         print(f"campaign: stopped by {interruption}; rerun the same command to resume",
               file=sys.stderr)
-        return 128 + interruption.signal_number
+        return EXIT_INTERRUPTED
     failed = [outcome for outcome in outcomes if not outcome.ok]
     print(f"campaign {spec.name}: {len(outcomes) - len(failed)} run(s) complete, "
           f"{len(failed)} failed", file=sys.stderr)
