@@ -40,12 +40,14 @@ ALTERNATIVES = {
     "gLearningSign-gene": ({"gLearningSign": "gene"}, False),
     "gInboxKey-sender": ({"gInboxKey": "sender"}, False),
     "gEnergyAtLoad-start": ({"gEnergyAtLoad": "start"}, True),
-    # (no neutral line: with a cap at the start energy and δE as the capped net change, a life
-    # that starts at 500 never ends above it, and the search finds mean δE < 0 at every value
-    # from 300 to 1150 at every count; so the cap runs in the calibrated environments, the
-    # same supply of energy, and its flows twin below gets a line of its own)
-    "gEnergyMax-500": ({"gEnergyMax": "500"}, False),
-    "gEnergyMax-500-gDeltaEnergy-flows": ({"gEnergyMax": "500", "gDeltaEnergy": "flows"}, True),
+    # a cap of 2500: the energy of a whole life at full speed (2500 steps of E_step <= 1), so a
+    # full robot can live out its life without a token; a cap at the start energy (500, as
+    # Roborobo3's templates set gEnergyMax = gEnergyInit) starves every life whatever the
+    # token value (tools/calibrate --set gEnergyMax=500: mean δE -572 to -615 and 99.99% of
+    # lives ending by energy loss at every point of 300..1150 x 300..1150; no neutral line,
+    # prj/gecco2017/calibration/gEnergyMax-500/)
+    "gEnergyMax-2500": ({"gEnergyMax": "2500"}, True),
+    "gEnergyMax-2500-gDeltaEnergy-flows": ({"gEnergyMax": "2500", "gDeltaEnergy": "flows"}, True),
     "gCommunicationCost-every-neighbour": ({"gCommunicationCost": "every-neighbour"}, True),
     "gRobotDiameter-5": ({"gRobotDiameter": "5"}, True),
     "gEnergyStepSpeeds-signed": ({"gEnergyStepSpeeds": "signed"}, True),
