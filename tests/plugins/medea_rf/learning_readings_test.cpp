@@ -6,22 +6,13 @@
 
 #include <vector>
 
+#include "evo_il_genome.h"
 #include "learning.h"
 
 namespace swarmsim::medea {
 namespace {
 
-// an evo_il genome: weights (unused here), then m_0, m_1, LR, LS
-struct EvoIlGenome {
-  GenomeLayout layout = GenomeLayout::make(LearningMode::EvoIl, 4, 2, {-1, 1}, {1, 1.5});
-  std::vector<double> genes;
-  EvoIlGenome(double m0, double m1, double rate, double sign) : genes(layout.size, 0.0) {
-    genes[layout.multiplierIndex] = m0;
-    genes[layout.multiplierIndex + 1] = m1;
-    genes[layout.learningRateIndex] = rate;
-    genes[layout.learningSignIndex] = sign;
-  }
-};
+using testing::EvoIlGenome;
 
 LearningRule evoIl(LearningOptions options) {
   return LearningRule::of(LearningMode::EvoIl, 1.02, options);

@@ -1,4 +1,5 @@
 // learning_test.cpp — first sight, the multiplier update and clamping, per variant.
+#include "evo_il_genome.h"
 #include "learning.h"
 
 #include <gtest/gtest.h>
@@ -8,17 +9,7 @@
 namespace swarmsim::medea {
 namespace {
 
-// an evo_il genome: weights (unused here), then m_0, m_1, LR, LS
-struct EvoIlGenome {
-  GenomeLayout layout = GenomeLayout::make(LearningMode::EvoIl, 4, 2, {-1, 1}, {1, 1.5});
-  std::vector<double> genes;
-  EvoIlGenome(double m0, double m1, double rate, double sign) : genes(layout.size, 0.0) {
-    genes[layout.multiplierIndex] = m0;
-    genes[layout.multiplierIndex + 1] = m1;
-    genes[layout.learningRateIndex] = rate;
-    genes[layout.learningSignIndex] = sign;
-  }
-};
+using testing::EvoIlGenome;
 
 TEST(Learning, BalancedEnvironmentSteps) {
   // balanced: +625 and -400. LR 1.02, LS +1 (gene 0.3). Genes m_0 = 0.1, m_1 = -0.2.
