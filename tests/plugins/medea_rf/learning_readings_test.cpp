@@ -1,7 +1,6 @@
 // learning_readings_test.cpp — the readings of the update the paper leaves open
 // (LearningOptions: gLearningUpdateValue, gMultiplierClamp, gInitialMultiplierDraw,
-// gLearningSign), with the
-// numbers worked by hand.
+// gLearningSign), with the numbers worked by hand.
 #include <gtest/gtest.h>
 
 #include <vector>
