@@ -195,6 +195,10 @@ def load_campaign(path: Path, skip=()) -> Campaign:
         for seed_dir in seed_dirs:
             run = load_run(name, factors, seed_dir, notes)
             run.levels = dict(levels) if complete else {}
+            # a run of a seed the campaign does not (or no longer) declare: listed, not used
+            if planned_seeds is not None and run.seed not in planned_seeds and run.included:
+                run.exclusion = (f"seed {run.seed} is not among the seeds campaign.json "
+                                 "declares")
             runs.append(run)
     if design.source == SOURCE_NAMES:
         notes.extend(_configuration_notes(runs))
