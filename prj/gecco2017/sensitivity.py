@@ -46,7 +46,10 @@ ALTERNATIVES = {
     # token value (tools/calibrate --set gEnergyMax=500: mean δE -572 to -615 and 99.99% of
     # lives ending by energy loss at every point of 300..1150 x 300..1150; no neutral line,
     # prj/gecco2017/calibration/gEnergyMax-500/)
-    "gEnergyMax-2500": ({"gEnergyMax": "2500"}, True),
+    # (under net δE the cap has no neutral line either: a robot at the cap starts its next life
+    # there and cannot end above it, and mean δE rose only to -324..-364 at v = 1150, so the
+    # net twin runs in the calibrated environments, the same supply; the flows twin has one)
+    "gEnergyMax-2500": ({"gEnergyMax": "2500"}, False),
     "gEnergyMax-2500-gDeltaEnergy-flows": ({"gEnergyMax": "2500", "gDeltaEnergy": "flows"}, True),
     "gCommunicationCost-every-neighbour": ({"gCommunicationCost": "every-neighbour"}, True),
     "gRobotDiameter-5": ({"gRobotDiameter": "5"}, True),
