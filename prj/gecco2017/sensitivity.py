@@ -28,6 +28,8 @@ ITERATIONS = 200000
 ROOT_SEARCH = ["--roots", "--counts", "300,625,1150", "--values", "300,425,550,700,900,1150",
                "--seeds", "8", "--tolerance", "0.02", "--step", "0.03", "--max-seeds", "64",
                "--jobs", "2"]
+# the coarse scan of an alternative whose line lies outside 300..1150
+COARSE_VALUES = {"gCommunicationCost-every-neighbour": "300,1150,2000,4000,8000,16000"}
 # where each alternative's search is kept (its config set names it as the source)
 CALIBRATION = ROOT / "prj" / "gecco2017" / "calibration"
 
@@ -51,6 +53,8 @@ ALTERNATIVES = {
     # net twin runs in the calibrated environments, the same supply; the flows twin has one)
     "gEnergyMax-2500": ({"gEnergyMax": "2500"}, False),
     "gEnergyMax-2500-gDeltaEnergy-flows": ({"gEnergyMax": "2500", "gDeltaEnergy": "flows"}, True),
+    # (every copy paid costs about 25 a step at the study's density: the line lies far above
+    # the paper's values, so its search scans up to 16,000; see COARSE_VALUES)
     "gCommunicationCost-every-neighbour": ({"gCommunicationCost": "every-neighbour"}, True),
     "gRobotDiameter-5": ({"gRobotDiameter": "5"}, True),
     "gEnergyStepSpeeds-signed": ({"gEnergyStepSpeeds": "signed"}, True),
@@ -110,7 +114,10 @@ def calibrate(name: str, binary: str | None = None) -> int:
               file=sys.stderr)
         return 2
     out = ROOT / "runs" / f"calibration-{name}"
-    command = [str(ROOT / "tools" / "calibrate"), *ROOT_SEARCH, "--out", str(out)]
+    search = list(ROOT_SEARCH)
+    if name in COARSE_VALUES:
+        search[search.index("--values") + 1] = COARSE_VALUES[name]
+    command = [str(ROOT / "tools" / "calibrate"), *search, "--out", str(out)]
     if binary is not None:
         command += ["--binary", binary]
     for key, value in settings.items():
