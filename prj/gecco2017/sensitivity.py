@@ -13,6 +13,7 @@ first: the paper's token counts with the values on the neutral line found again 
 
 Run from the repository root. docs/MODEL.md §13 gives the paper's sentence behind each reading.
 """
+import os
 import shutil
 import subprocess
 import sys
@@ -156,4 +157,9 @@ def main(argv) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1:]))
+    try:
+        sys.exit(main(sys.argv[1:]))
+    except BrokenPipeError:
+        # (the reader went away, e.g. `| head`: stop quietly)
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(0)
