@@ -14,6 +14,13 @@ option(SWARMSIM_WERROR "treat warnings as errors" ON)
 option(SWARMSIM_BUILD_TESTS "build the test suite" ON)
 option(SWARMSIM_BUILD_BENCHMARKS "build the benchmarks" ON)
 option(SWARMSIM_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# the vector code (core/simd/simd.h): native (SSE2, and AVX-512 kernels picked at run time) or
+# scalar (plain loops everywhere, the build CI tests so that every fallback compiles and agrees)
+set(SWARMSIM_SIMD native CACHE STRING "vector code: native or scalar")
+set_property(CACHE SWARMSIM_SIMD PROPERTY STRINGS native scalar)
+if(NOT SWARMSIM_SIMD MATCHES "^(native|scalar)$")
+  message(FATAL_ERROR "SWARMSIM_SIMD must be native or scalar, not '${SWARMSIM_SIMD}'")
+endif()
 
 # everything lands in the build folder root: build/swarmsim, build/plugins/*.so
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
@@ -27,6 +34,9 @@ target_compile_options(swarmsim_warnings INTERFACE -Wall -Wextra -Wpedantic -Wsh
 # floating point is IEEE operation by operation: no fusing into multiply-adds, so a run gives
 # the same bits whatever instruction set the compiler targets
 add_compile_options(-ffp-contract=off)
+if(SWARMSIM_SIMD STREQUAL "scalar")
+  add_compile_definitions(SWARMSIM_SIMD_SCALAR)
+endif()
 
 if(SWARMSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

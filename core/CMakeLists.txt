@@ -1,6 +1,7 @@
 # the engine library every plugin and the binary link against
 file(GLOB SWARMSIM_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/config/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/simd/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/world/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sense/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp
@@ -36,6 +37,11 @@ set_target_properties(swarmsim_core PROPERTIES OUTPUT_NAME swarmsim)
 add_library(swarmsim_core_internal INTERFACE)
 target_include_directories(swarmsim_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarmsim_core_internal INTERFACE swarmsim_core)
+
+# the SIMD layer alone (core/simd/, header-only but for avx512Supported()), for the in-tree
+# plugins' vector code: they include "simd/float4.h" or "simd/vector.h" and nothing else of core/
+add_library(swarmsim_simd INTERFACE)
+target_include_directories(swarmsim_simd INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(swarmsim ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
 target_link_libraries(swarmsim PRIVATE swarmsim_core swarmsim_core_internal swarmsim_warnings

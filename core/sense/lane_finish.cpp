@@ -10,7 +10,7 @@
 #include <limits>
 
 #include "sense/lane_walk.h"
-#include "world/avx512_target.h"
+#include "simd/avx512_target.h"
 
 namespace swarmsim {
 

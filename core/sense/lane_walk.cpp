@@ -1,7 +1,7 @@
 // lane_walk.cpp — sixteen ray walks in one set of 16-lane vectors (AVX-512), two sets in flight.
 #include "sense/lane_walk.h"
 
-#include "world/avx512_target.h"
+#include "simd/avx512_target.h"
 
 namespace swarmsim {
 

@@ -9,9 +9,7 @@
 #include <cmath>
 #include <limits>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "simd/simd.h"
 
 namespace swarmsim {
 namespace {
@@ -50,7 +48,7 @@ struct DiscTest {
 
 // the ray's origin, direction and ignored robot, once per lane
 struct RayLanes {
-#if defined(__SSE2__)
+#if SWARMSIM_SIMD_SSE2
   __m128 ox, oy, dx, dy;
   __m128i ignore;
 #endif
@@ -58,7 +56,7 @@ struct RayLanes {
   int32_t ignoreKey;
 };
 
-#if !defined(__SSE2__)
+#if !SWARMSIM_SIMD_SSE2
 // offers the disc KEY at (x, y) of radius R to BEST, as DiscTest does
 inline void offerDisc(const RayLanes& ray, float x, float y, float r, int32_t key, Nearest& best) {
   if (key == ray.ignoreKey || key == RayGrid::kNoKey) return;
@@ -70,7 +68,7 @@ inline void offerDisc(const RayLanes& ray, float x, float y, float r, int32_t ke
 }
 #endif
 
-#if defined(__SSE2__)
+#if SWARMSIM_SIMD_SSE2
 // the disc test of DiscTest on four lanes, in two halves: which lanes may hit (a cheap mask,
 // all clear for most groups), then the distances of those lanes. The same single-precision
 // operations in the same order, so every lane's distance is the one DiscTest computes.
@@ -111,7 +109,7 @@ inline __m128 laneDistances(const LaneTest& lanes) {
 }
 #endif
 
-#if defined(__SSE2__)
+#if SWARMSIM_SIMD_SSE2
 // offers the nearest discs of group G of CELL to BEST
 inline void offerGroup(const RayGrid::CellView& cell, int first, const RayLanes& ray,
                        Nearest& best) {
@@ -137,7 +135,7 @@ inline void offerGroup(const RayGrid::CellView& cell, int first, const RayLanes&
 // offers the nearest discs of cell C to BEST, four lanes at a time
 inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& best) {
   const RayGrid::CellView cell = grid.cell(c);
-#if defined(__SSE2__)
+#if SWARMSIM_SIMD_SSE2
   // the first group whether or not the cell holds anything (its empty lanes are NaN, which
   // no test accepts): a branch on "empty" would be a coin flip; further groups are rare
   offerGroup(cell, 0, ray, best);
@@ -160,7 +158,7 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
 // is near a wall (per the wall cells, all of them when there are none) or the ray left the grid.
 struct Walk {
   int cx, cy, sx, sy;
-#if defined(__SSE2__)
+#if SWARMSIM_SIMD_SSE2
   // the ray parameters of the next x and y cell borders, and the steps between borders, as
   // [x, y, 0, 0]: the chain from one cell to the next stays in vector registers
   __m128 next, span;
@@ -178,7 +176,7 @@ struct Walk {
     w.cy = at.cy;
     w.sx = at.sx;
     w.sy = at.sy;
-#if defined(__SSE2__)
+#if SWARMSIM_SIMD_SSE2
     w.next = _mm_setr_ps(at.nextX, at.nextY, 0, 0);
     w.span = _mm_setr_ps(at.stepX, at.stepY, 0, 0);
 #else
@@ -197,7 +195,7 @@ struct Walk {
     const int c = cy * nx + cx;
     offerCell(grid, c, ray, best);
     if (wallCells != nullptr) nearWall |= wallCells[c];
-#if defined(__SSE2__)
+#if SWARMSIM_SIMD_SSE2
     // a hit no further than this cell's exit cannot be beaten by a later cell
     const __m128 swapped = _mm_shuffle_ps(next, next, _MM_SHUFFLE(3, 2, 0, 1));
     const float exit = _mm_cvtss_f32(_mm_min_ss(next, swapped));
@@ -242,7 +240,7 @@ inline RayLanes rayLanes(float ox, float oy, float dx, float dy, float tokenRadi
   RayLanes ray;
   ray.test = DiscTest{ox, oy, dx, dy, tokenRadius, tokenRadius * tokenRadius, kTokenRank};
   ray.ignoreKey = ignoreKey;
-#if defined(__SSE2__)
+#if SWARMSIM_SIMD_SSE2
   ray.ox = _mm_set1_ps(ox);
   ray.oy = _mm_set1_ps(oy);
   ray.dx = _mm_set1_ps(dx);

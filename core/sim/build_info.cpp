@@ -2,11 +2,12 @@
 #include "sim/build_info.h"
 
 #include "sense/lane_walk.h"
+#include "simd/simd.h"
 
 namespace swarmsim {
 
 const char* kernelsInUse() {
-  return laneWalkSupported() ? "AVX-512" : "SSE2";
+  return laneWalkSupported() ? "AVX-512" : simd::kBaseline;
 }
 
 }  // namespace swarmsim

@@ -3,9 +3,7 @@
 
 #include <chrono>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "simd/simd.h"
 
 namespace swarmsim {
 
@@ -23,9 +21,7 @@ bool spinUntil(std::chrono::microseconds spin, Done&& done) {
   const auto until = std::chrono::steady_clock::now() + spin;
   for (int round = 0;; ++round) {
     if (done()) return true;
-#if defined(__SSE2__)
-    _mm_pause();
-#endif
+    simd::cpuRelax();
     if (round % 64 == 63 && std::chrono::steady_clock::now() > until) return done();
   }
 }

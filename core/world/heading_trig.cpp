@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <numbers>
 
-#include "world/avx512_target.h"
+#include "simd/avx512_target.h"
 
 // (the 64-byte vectors never cross a function boundary outside this file, so the ABI GCC
 // warns about is never used)

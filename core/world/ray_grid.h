@@ -21,9 +21,7 @@
 
 #include "world/cell_layout.h"
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "simd/simd.h"
 
 namespace swarmsim {
 
@@ -132,7 +130,7 @@ class RayGrid {
       const CellView cell = this->cell(c);
       for (int first = 0; first < cell.count; first += kLanes) {
         const Group& g = cell.groups[first / kLanes];
-#if defined(__SSE2__)
+#if SWARMSIM_SIMD_SSE2
         // four at a time; the lanes that overlap, then each of those
         const __m128 dx = _mm_sub_ps(_mm_load_ps(g.x), _mm_set1_ps(x));
         const __m128 dy = _mm_sub_ps(_mm_load_ps(g.y), _mm_set1_ps(y));
@@ -378,7 +376,7 @@ class RayGrid {
   }
   // the lane of cell C holding key K (which it holds), four keys at a time
   int laneOf(int c, int32_t k) {
-#if defined(__SSE2__)
+#if SWARMSIM_SIMD_SSE2
     const Group* g = groups_.data() + groupBase(c);
     const __m128i key = _mm_set1_epi32(k);
     for (int first = 0;; first += kLanes, ++g) {

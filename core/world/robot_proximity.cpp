@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "world/avx512_target.h"
+#include "simd/avx512_target.h"
 
 namespace swarmsim {
 

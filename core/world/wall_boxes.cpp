@@ -7,9 +7,7 @@
 #include <map>
 #include <utility>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
+#include "simd/simd.h"
 
 namespace swarmsim {
 namespace {
@@ -101,7 +99,7 @@ float WallBoxes::cast(float ox, float oy, float dx, float dy, float limit) const
 float WallBoxes::nearestEntry(const Group* groups, size_t count, float ox, float oy, float dx,
                               float dy) {
   float nearest = kInf;
-#if defined(__SSE2__)
+#if SWARMSIM_SIMD_SSE2
   // per axis: the edge crossed going in and the one going out (which depends on the sign of the
   // direction), each crossing (edge - origin) * (1 / direction) (crossing(), in wall_boxes.h);
   // along an axis the ray does not move on, the slab holds every t or none
@@ -187,7 +185,7 @@ float WallBoxes::field(int a, int b) const {
   // the squared distance to each box in lattice units (whole numbers, exact in float: the
   // image's are below 2^24, and an outside box's far edges never count), the least of them
   float least = kInf;
-#if defined(__SSE2__)
+#if SWARMSIM_SIMD_SSE2
   const __m128 va = _mm_set1_ps(static_cast<float>(a)), vb = _mm_set1_ps(static_cast<float>(b));
   const __m128 two = _mm_set1_ps(2.0f), zero = _mm_setzero_ps();
   __m128 leastLanes = _mm_set1_ps(kInf);

@@ -1,10 +1,6 @@
 // world.cpp — building the initial state: robot and token placement, and the state hash.
 #include "world/world.h"
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -12,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "simd/float4.h"
 #include "world/heading_trig.h"
 
 namespace swarmsim {
@@ -149,7 +146,7 @@ void World::placeRobots() {
 
 void World::addNearToken(int32_t token, float x, float y) {
   // onto the list of every robot that has one and whose anchor it is near (the grid query's
-  // own test), once; the robots four at a time where SSE2 runs, then each of those found
+  // own test), once
   const float reach = params_.tokenRadius + (params_.robotRadius + kNearMargin);
   const float reach2 = reach * reach;
   const int n = params_.robotCount;
@@ -158,24 +155,17 @@ void World::addNearToken(int32_t token, float x, float y) {
   const auto add = [&](int i) {
     nearCount_[i] = addToNearList(nearLists_[i], nearCount_[i], token, x, y);
   };
+  // four robots at a time, then the rest one by one
+  const simd::Float4 px = simd::splat(x), py = simd::splat(y), limit = simd::splat(reach2);
   int first = 0;
-#if defined(__SSE2__)
-  const __m128 px = _mm_set1_ps(x), py = _mm_set1_ps(y), limit = _mm_set1_ps(reach2);
   for (; first + 4 <= n; first += 4) {
-    const __m128 dx = _mm_sub_ps(px, _mm_loadu_ps(ax + first));
-    const __m128 dy = _mm_sub_ps(py, _mm_loadu_ps(ay + first));
-    const __m128 near = _mm_cmplt_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), limit);
-    const __m128i listed = _mm_cmpgt_epi32(
-        _mm_loadu_si128(reinterpret_cast<const __m128i*>(nearCount_.data() + first)),
-        _mm_set1_epi32(-1));
-    unsigned robots =
-        static_cast<unsigned>(_mm_movemask_ps(_mm_and_ps(near, _mm_castsi128_ps(listed))));
-    while (robots != 0) {
+    const simd::Float4 dx = px - simd::load(ax + first), dy = py - simd::load(ay + first);
+    const simd::Mask4 near = dx * dx + dy * dy < limit;
+    const simd::Mask4 listed = simd::loadInt(nearCount_.data() + first) > simd::splatInt(-1);
+    for (unsigned robots = simd::bits(near & listed); robots != 0; robots &= robots - 1) {
       add(first + __builtin_ctz(robots));
-      robots &= robots - 1;
     }
   }
-#endif
   for (int i = first; i < n; ++i) {
     const float dx = x - ax[i], dy = y - ay[i];
     if (nearCount_[i] >= 0 && dx * dx + dy * dy < reach2) add(i);

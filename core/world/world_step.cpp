@@ -4,10 +4,7 @@
 #include <cstring>
 #include <limits>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
+#include "simd/float4.h"
 #include "world/heading_trig.h"
 #include "world/robot_proximity.h"
 #include "world/world.h"
@@ -20,26 +17,17 @@ namespace {
 constexpr float kNoCentre = std::numeric_limits<float>::quiet_NaN();
 
 // the entries k of a near list (centres LX[k], LY[k], NaN for none) within reach of (X, Y), as
-// bit k: dx * dx + dy * dy < REACH2, four at a time where SSE2 runs
+// bit k: dx * dx + dy * dy < REACH2, four at a time
 template <int N>
 inline uint32_t nearListWithin(const float (&lx)[N], const float (&ly)[N], float x, float y,
                                float reach2) {
   static_assert(N % 4 == 0 && N <= 32, "whole vectors of four, as bits of one word");
   uint32_t bits = 0;
-#if defined(__SSE2__)
-  const __m128 px = _mm_set1_ps(x), py = _mm_set1_ps(y), limit = _mm_set1_ps(reach2);
+  const simd::Float4 px = simd::splat(x), py = simd::splat(y), limit = simd::splat(reach2);
   for (int k = 0; k < N; k += 4) {
-    const __m128 dx = _mm_sub_ps(_mm_load_ps(lx + k), px);
-    const __m128 dy = _mm_sub_ps(_mm_load_ps(ly + k), py);
-    const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
-    bits |= static_cast<uint32_t>(_mm_movemask_ps(_mm_cmplt_ps(d2, limit))) << k;
+    const simd::Float4 dx = simd::loadAligned(lx + k) - px, dy = simd::loadAligned(ly + k) - py;
+    bits |= static_cast<uint32_t>(simd::bits(dx * dx + dy * dy < limit)) << k;
   }
-#else
-  for (int k = 0; k < N; ++k) {
-    const float dx = lx[k] - x, dy = ly[k] - y;
-    bits |= static_cast<uint32_t>(dx * dx + dy * dy < reach2) << k;
-  }
-#endif
   return bits;
 }
 

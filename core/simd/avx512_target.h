@@ -1,5 +1,5 @@
 // avx512_target.h — what the AVX-512 kernels start with (the lane walk and finish, robot
-// proximity, heading trigonometry).
+// proximity, heading trigonometry). Not built in the scalar build (simd.h).
 //
 // Every kernel function is compiled for AVX-512F alone (SWARMSIM_AVX512) and called only after
 // avx512Supported() said the processor has it; no kernel is inline code shared with the rest of
@@ -13,7 +13,7 @@ bool avx512Supported();
 
 }  // namespace swarmsim
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(SWARMSIM_SIMD_SCALAR)
 #define SWARMSIM_AVX512_KERNELS 1
 #include <immintrin.h>
 // (GCC 12's AVX-512 intrinsics start from _mm512_undefined_*(), which its uninitialised-use

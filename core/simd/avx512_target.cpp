@@ -1,5 +1,5 @@
 // avx512_target.cpp — whether this processor runs the AVX-512 kernels (asked once).
-#include "world/avx512_target.h"
+#include "simd/avx512_target.h"
 
 namespace swarmsim {
 
