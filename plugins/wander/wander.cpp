@@ -1,15 +1,17 @@
-// wander — a Braitenberg-style obstacle avoider with no evolution.
+// wander — a Braitenberg-style obstacle avoider with no evolution: the example plugin.
 //
 // Each step a robot reads its rays. Every ray that hit a wall or a robot pushes the robot to
 // turn away from the hit, the harder the closer it is (closeness = (1 - distance / range)^2, so
 // far obstacles barely matter) and the more the ray looks ahead. Tokens are not obstacles: the
-// robot drives over them. The robot slows down as the nearest obstacle ahead gets close, and adds a
-// small random turn from its own stream so it does not lock into loops (a normal by the
-// ziggurat: Marsaglia's polar method, a logarithm and a square root every other step, took
-// 3-10% of a wander run). The ray layout is data:
-// each ray's direction and side come from env.world.rays, never assumed.
+// robot drives over them. The robot slows down as the nearest obstacle ahead gets close, and
+// adds a small random turn from its own stream so it does not lock into loops. The ray layout
+// is data: each ray's direction and side come from env.world.rays, never assumed.
 //
 // The plugin also counts consumed tokens and writes wander.csv (one row per logging epoch).
+//
+// What a plugin is: keys (wanderKeys), a Plugin made once per run (WanderPlugin), and one
+// Controller per robot (WanderController) whose control() turns readings into actuators; the
+// SWARMSIM_PLUGIN line at the end exports them. prj/template is the copy to start from.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -21,17 +23,11 @@
 #include <vector>
 
 #include "swarmsim/plugin.h"
+#include "wander.h"
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#elif defined(__SSE__)
-#include <xmmintrin.h>
-#endif
+namespace swarmsim::wander {
 
-namespace {
-
-using namespace swarmsim;
-
+// the keys the plugin reads (the engine validates them, --print-config lists them)
 std::vector<KeyDecl> wanderKeys() {
   return {
       realKey("gWanderSpeed", 1.0, 0, 1,
@@ -45,170 +41,44 @@ std::vector<KeyDecl> wanderKeys() {
   };
 }
 
-constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0f;
-
-// std::clamp(V, LO, HI) by maxss and minss: GCC otherwise branches on the comparisons, and
-// what a ray sees, or which side is freer, is a coin flip for the branch predictor. The same
-// result for V not NaN, except -0 against LO = +0 (maxss gives LO; 1 - distance / range is
-// never -0)
-inline float clampBySelects(float v, float lo, float hi) {
-#if defined(__SSE__)
-  return _mm_cvtss_f32(_mm_min_ss(_mm_max_ss(_mm_set_ss(v), _mm_set_ss(lo)), _mm_set_ss(hi)));
-#else
-  return std::clamp(v, lo, hi);
-#endif
-}
-
-// SIDE > 0 ? 1 : SIDE < 0 ? -1 : OTHERWISE, by bit selects
-inline float escapeTurn(float side, float otherwise) {
-#if defined(__SSE__)
-  const __m128 v = _mm_set_ss(side), zero = _mm_setzero_ps();
-  const __m128 right = _mm_cmpgt_ss(v, zero), left = _mm_cmplt_ss(v, zero);
-  const __m128 neither = _mm_andnot_ps(_mm_or_ps(right, left), _mm_set_ss(otherwise));
-  return _mm_cvtss_f32(
-      _mm_or_ps(_mm_or_ps(_mm_and_ps(right, _mm_set_ss(1.0f)), _mm_and_ps(left, _mm_set_ss(-1.0f))),
-                neither));
-#else
-  return side > 0 ? 1.0f : side < 0 ? -1.0f : otherwise;
-#endif
-}
-
-// a ray of the layout, with its direction precomputed
-struct RayGeometry {
-  float forward, lateral;  // origin in the robot frame
-  float cosAngle, sinAngle;
-  float frontness;  // how far ahead the ray looks: 0.5 (1 + cos), 1 straight ahead, 0 backwards
-};
-
-#if defined(__SSE2__)
-// a ray's constants as vectors of four, for fourWanderSteps: lateral origin, sine, frontness,
-// and whether it looks ahead (cos > 0.5: all bits set)
-struct RayVectors {
-  __m128 lateral, sinAngle, frontness, looksAhead;
-};
-#endif
-
-struct WanderSettings {
-  float maxTranslation = 0;
-  float maxRotationDeg = 0;
-  float speedFraction = 0;
-  float turnGain = 0;
-  float noiseDeg = 0;
-  std::vector<RayGeometry> rays;
-#if defined(__SSE2__)
-  std::vector<RayVectors> rayVectors;  // the same rays
-#endif
-};
-
-// the plain rule for one robot with habit PREFERREDTURN (its side when both push alike)
 void wanderStep(const WanderSettings& s, float preferredTurn, const RobotSensors& sensors,
                 Actuators& out, RobotContext& ctx) {
-  // each obstacle pushes left or right by its closeness, weighted by how far ahead it is
-  // (as arithmetic, not branches: what a ray hits is a coin flip for the branch predictor,
-  // and GCC turned the selects this loop had into branches, 10-14% of a wander run. A ray
-  // that hit no obstacle adds +0, which changes no sum, since none is ever -0)
+  // each obstacle pushes left or right by its closeness, weighted by how far ahead it looks
   float pushRight = 0, pushLeft = 0, ahead = 0;
   const int rays = std::min(sensors.count, static_cast<int>(s.rays.size()));
   for (int k = 0; k < rays; ++k) {
     const RayHit& hit = sensors[k];
-    // 1 for a wall or a robot (kinds 1 and 2), else 0 (the integer hidden from the
-    // optimiser, which would otherwise branch on it)
-    uint32_t isObstacle = static_cast<uint32_t>(hit.kind) - 1u <= 1u;
-#if defined(__GNUC__)
-    asm("" : "+r"(isObstacle));
-#endif
-    const float obstacle = static_cast<float>(isObstacle);
-    const float nearness = clampBySelects(1.0f - hit.distance / sensors.range, 0.0f, 1.0f);
-    // (nearness^2 >= 0, so times 0 is +0, as the select gave)
-    const float closeness = obstacle * (nearness * nearness);
-    const RayGeometry& ray = s.rays[k];
+    if (hit.kind != HitKind::Wall && hit.kind != HitKind::Robot) continue;
+    const float nearness = std::clamp(1.0f - hit.distance / sensors.range, 0.0f, 1.0f);
+    const float closeness = nearness * nearness;
+    const RayGeometry& ray = s.rays[static_cast<size_t>(k)];
     const float push = closeness * ray.frontness;
     // which side the hit lies on (positive lateral = right of the heading): turn the other way
     const float hitLateral = ray.lateral + hit.distance * ray.sinAngle;
-    pushLeft += hitLateral > 0 ? push : 0.0f;
-    pushRight += hitLateral < 0 ? push : 0.0f;
-    // (rays not looking ahead offer +0, which changes no maximum of values >= 0)
-    ahead = std::max(ahead, ray.cosAngle > 0.5f ? closeness : 0.0f);
+    if (hitLateral > 0) pushLeft += push;
+    if (hitLateral < 0) pushRight += push;
+    // the nearest obstacle in the front cone sets the speed
+    if (ray.cosAngle > 0.5f) ahead = std::max(ahead, closeness);
   }
 
-  // a blocked front turns towards the freer side (or this robot's habit when both are equal;
-  // the choice and the clamps by selects, as which side is freer is a coin flip too)
+  // a blocked front turns towards the freer side (or this robot's habit when both are equal)
   const float side = pushRight - pushLeft;
-  const float escape = escapeTurn(side, preferredTurn);
-  const float turn = clampBySelects(side + ahead * escape, -1.0f, 1.0f);
+  const float escape = side > 0 ? 1.0f : side < 0 ? -1.0f : preferredTurn;
+  const float turn = std::clamp(side + ahead * escape, -1.0f, 1.0f);
 
-  // slow down near obstacles ahead, turn away, and jitter a little
+  // slow down near obstacles ahead, turn away, and jitter a little (the robot's own stream)
   out.translation = s.maxTranslation * s.speedFraction * (1.0f - ahead);
   const float noise =
       s.noiseDeg > 0 ? static_cast<float>(s.noiseDeg * ctx.rng->zigguratNormal()) : 0;
-  out.rotation = clampBySelects(s.maxRotationDeg * s.turnGain * turn + noise, -s.maxRotationDeg,
-                                s.maxRotationDeg);
+  out.rotation = std::clamp(s.maxRotationDeg * s.turnGain * turn + noise, -s.maxRotationDeg,
+                            s.maxRotationDeg);
 }
 
-#if defined(__SSE2__)
-// the plain rule for four robots at once, robot j in lane j: per ray the same operations in
-// the same order as wanderStep's, so each lane ends with the bits robot j's own step gives.
-// Their readings must have the same count and range (the engine's always do)
-void fourWanderSteps(const WanderSettings& s, const float* preferredTurn,
-                     const RobotSensors* sensors, Actuators* out, RobotContext* ctx) {
-  const __m128 zero = _mm_setzero_ps(), one = _mm_set1_ps(1.0f);
-  const __m128 range = _mm_set1_ps(sensors[0].range);
-  const __m128i wall = _mm_set1_epi32(static_cast<int>(HitKind::Wall));
-  const __m128i robot = _mm_set1_epi32(static_cast<int>(HitKind::Robot));
-  const __m128i kindByte = _mm_set1_epi32(0xFF);
-  __m128 pushRight = zero, pushLeft = zero, ahead = zero;
-  const int rays = std::min(sensors[0].count, static_cast<int>(s.rays.size()));
-  for (int k = 0; k < rays; ++k) {
-    // ray k of the four robots: the distances, and the words holding the kinds (their
-    // padding bytes masked off)
-    const __m128 h0 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[0][k]));
-    const __m128 h1 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[1][k]));
-    const __m128 h2 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[2][k]));
-    const __m128 h3 = _mm_loadu_ps(reinterpret_cast<const float*>(&sensors[3][k]));
-    const __m128 low01 = _mm_unpacklo_ps(h0, h1), low23 = _mm_unpacklo_ps(h2, h3);
-    const __m128 distance = _mm_movelh_ps(low01, low23);
-    const __m128i kind = _mm_and_si128(_mm_castps_si128(_mm_movehl_ps(low23, low01)), kindByte);
-    const __m128 obstacle =
-        _mm_castsi128_ps(_mm_or_si128(_mm_cmpeq_epi32(kind, wall), _mm_cmpeq_epi32(kind, robot)));
-    // closeness: clamp(1 - distance / range, 0, 1)^2 for an obstacle, else +0
-    const __m128 nearness =
-        _mm_min_ps(_mm_max_ps(_mm_sub_ps(one, _mm_div_ps(distance, range)), zero), one);
-    const __m128 closeness = _mm_and_ps(obstacle, _mm_mul_ps(nearness, nearness));
-    const RayVectors& ray = s.rayVectors[static_cast<size_t>(k)];
-    const __m128 push = _mm_mul_ps(closeness, ray.frontness);
-    const __m128 hitLateral = _mm_add_ps(ray.lateral, _mm_mul_ps(distance, ray.sinAngle));
-    pushLeft = _mm_add_ps(pushLeft, _mm_and_ps(_mm_cmpgt_ps(hitLateral, zero), push));
-    pushRight = _mm_add_ps(pushRight, _mm_and_ps(_mm_cmplt_ps(hitLateral, zero), push));
-    // (a ray not looking ahead offers +0, which leaves the maximum as it is)
-    ahead = _mm_max_ps(ahead, _mm_and_ps(ray.looksAhead, closeness));
-  }
+namespace {
 
-  // the escape, the turn and the speeds, as wanderStep's selects
-  const __m128 side = _mm_sub_ps(pushRight, pushLeft);
-  const __m128 right = _mm_cmpgt_ps(side, zero), left = _mm_cmplt_ps(side, zero);
-  const __m128 escape =
-      _mm_or_ps(_mm_or_ps(_mm_and_ps(right, one), _mm_and_ps(left, _mm_set1_ps(-1.0f))),
-                _mm_andnot_ps(_mm_or_ps(right, left), _mm_loadu_ps(preferredTurn)));
-  const __m128 turn = _mm_min_ps(
-      _mm_max_ps(_mm_add_ps(side, _mm_mul_ps(ahead, escape)), _mm_set1_ps(-1.0f)), one);
-  alignas(16) float translation[4], rotation[4], noise[4] = {0, 0, 0, 0};
-  _mm_store_ps(translation,
-               _mm_mul_ps(_mm_set1_ps(s.maxTranslation * s.speedFraction), _mm_sub_ps(one, ahead)));
-  if (s.noiseDeg > 0) {
-    for (int j = 0; j < 4; ++j)
-      noise[j] = static_cast<float>(s.noiseDeg * ctx[j].rng->zigguratNormal());
-  }
-  const __m128 limit = _mm_set1_ps(s.maxRotationDeg);
-  _mm_store_ps(rotation,
-               _mm_min_ps(_mm_max_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(s.maxRotationDeg * s.turnGain),
-                                                           turn),
-                                                _mm_load_ps(noise)),
-                                     _mm_sub_ps(zero, limit)),
-                          limit));
-  for (int j = 0; j < 4; ++j) out[j] = Actuators{translation[j], rotation[j]};
-}
-#endif
+constexpr float kDegToRad = std::numbers::pi_v<float> / 180.0f;
 
+// one robot's controller: the shared settings and its own habit
 class WanderController : public Controller {
  public:
   WanderController(std::shared_ptr<const WanderSettings> settings, float preferredTurn)
@@ -239,12 +109,6 @@ class WanderPlugin : public Plugin {
       const float cosAngle = std::cos(angle);
       settings->rays.push_back(
           {spec.forward, spec.lateral, cosAngle, std::sin(angle), 0.5f * (1.0f + cosAngle)});
-#if defined(__SSE2__)
-      const RayGeometry& ray = settings->rays.back();
-      settings->rayVectors.push_back(
-          {_mm_set1_ps(ray.lateral), _mm_set1_ps(ray.sinAngle), _mm_set1_ps(ray.frontness),
-           _mm_castsi128_ps(_mm_set1_epi32(ray.cosAngle > 0.5f ? -1 : 0))});
-#endif
     }
     settings_ = std::move(settings);
 
@@ -267,27 +131,18 @@ class WanderPlugin : public Plugin {
     return std::make_unique<WanderController>(settings_, preferredTurn);
   }
 
-  // the control phase four robots at a time (their readings side by side in vectors): a
-  // wander run's controllers took 30 ns a robot-step one by one
+  // (optional, for speed: the engine hands a plugin that asks for it a range of robots at
+  // once; wander_fast.cpp steps four robots per vector, to the bit what control() gives)
   bool controlsRanges() const override { return true; }
   void controlRange(int begin, int end, const RobotSensors* sensors, Actuators* out,
                     RobotContext* ctx) override {
-    const WanderSettings& s = *settings_;
+    const float* habits = preferredTurn_.data() + begin;
     const int n = end - begin;
     int j = 0;
-#if defined(__SSE2__)
-    for (; j + 4 <= n; j += 4) {
-      const RobotSensors* four = sensors + j;
-      const bool alike = four[1].count == four[0].count && four[2].count == four[0].count &&
-                         four[3].count == four[0].count && four[1].range == four[0].range &&
-                         four[2].range == four[0].range && four[3].range == four[0].range;
-      if (!alike) break;
-      fourWanderSteps(s, &preferredTurn_[static_cast<size_t>(begin + j)], four, out + j, ctx + j);
+    for (; j + 4 <= n && sameShape(sensors + j); j += 4) {
+      fourWanderSteps(*settings_, habits + j, sensors + j, out + j, ctx + j);
     }
-#endif
-    for (; j < n; ++j) {
-      wanderStep(s, preferredTurn_[static_cast<size_t>(begin + j)], sensors[j], out[j], ctx[j]);
-    }
+    for (; j < n; ++j) wanderStep(*settings_, habits[j], sensors[j], out[j], ctx[j]);
   }
 
   void onConsume(const Consumption& event) override {
@@ -326,6 +181,14 @@ class WanderPlugin : public Plugin {
   }
 
  private:
+  // whether four robots' readings have the same count and range (the engine's always do)
+  static bool sameShape(const RobotSensors* four) {
+    for (int j = 1; j < 4; ++j) {
+      if (four[j].count != four[0].count || four[j].range != four[0].range) return false;
+    }
+    return true;
+  }
+
   uint64_t seed_;
   std::shared_ptr<const WanderSettings> settings_;
   std::vector<float> preferredTurn_;  // per robot, its controller's habit
@@ -336,6 +199,7 @@ class WanderPlugin : public Plugin {
 };
 
 }  // namespace
+}  // namespace swarmsim::wander
 
 SWARMSIM_PLUGIN(wander, "Braitenberg obstacle avoider: turns away from walls and robots",
-                wanderKeys, WanderPlugin)
+                swarmsim::wander::wanderKeys, swarmsim::wander::WanderPlugin)
