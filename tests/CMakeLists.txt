@@ -60,20 +60,22 @@ add_test(NAME determinism.instruction_sets
 set_tests_properties(determinism.instruction_sets PROPERTIES LABELS "release-only" TIMEOUT 900
   ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")
 
-# the scalar fallbacks of the 4-wide disc tests (for targets without SSE2) keep compiling
-add_test(NAME build.scalar_fallback
-  COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -U__SSE2__ -Wall -Wextra -Wconversion
-    -Wno-sign-conversion -Wshadow -Werror -I${PROJECT_SOURCE_DIR}/core
-    -I${PROJECT_SOURCE_DIR}/core/include ${PROJECT_SOURCE_DIR}/core/sense/ray_caster.cpp
-    ${PROJECT_SOURCE_DIR}/core/world/wall_boxes.cpp ${PROJECT_SOURCE_DIR}/core/sense/lane_walk.cpp
-    ${PROJECT_SOURCE_DIR}/core/sense/lane_finish.cpp ${PROJECT_SOURCE_DIR}/core/sense/cast_fans.cpp
-    ${PROJECT_SOURCE_DIR}/core/world/world.cpp ${PROJECT_SOURCE_DIR}/core/world/world_step.cpp)
-set_tests_properties(build.scalar_fallback PROPERTIES LABELS "release-only" TIMEOUT 120)
+# the layout rules: no include cycle between core/'s folders, no raw vector code outside
+# core/simd, core/sense and core/spatial (tools/check_layout.py)
+add_test(NAME layout.check COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/check_layout.py
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(layout.check PROPERTIES LABELS "layout" TIMEOUT 60)
 
 # the state hashes of fixed runs (wander, the four mEDEA_rf variants, every reading key), pinned
 add_test(NAME determinism.pinned_hashes
   COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/determinism
     -p pinned_hashes_test.py -v
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(determinism.pinned_hashes PROPERTIES LABELS "release-only" TIMEOUT 300
+# (in the scalar build too, whose every vector path is a plain loop: the same hashes)
+if(SWARMSIM_SIMD STREQUAL "scalar")
+  set(SWARMSIM_PINNED_LABELS "scalar")
+else()
+  set(SWARMSIM_PINNED_LABELS "release-only")
+endif()
+set_tests_properties(determinism.pinned_hashes PROPERTIES LABELS "${SWARMSIM_PINNED_LABELS}" TIMEOUT 600
   ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")

@@ -28,7 +28,7 @@
 
 #include "swarmsim/plugin.h"
 #include "swarmsim/sensors.h"
-#include "world/arena.h"
+#include "arena/arena.h"
 
 struct SDL_Surface;
 

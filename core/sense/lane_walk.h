@@ -13,8 +13,8 @@
 #include <cstdint>
 
 #include "swarmsim/sensors.h"
-#include "world/ray_grid.h"
-#include "world/wall_boxes.h"
+#include "spatial/ray_grid.h"
+#include "spatial/wall_boxes.h"
 
 namespace swarmsim {
 

@@ -17,9 +17,9 @@
 
 #include "sense/nearest_hit.h"
 #include "swarmsim/sensors.h"
-#include "world/arena.h"
-#include "world/cell_layout.h"
-#include "world/ray_grid.h"
+#include "arena/arena.h"
+#include "spatial/cell_layout.h"
+#include "spatial/ray_grid.h"
 
 namespace swarmsim {
 

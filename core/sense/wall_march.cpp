@@ -4,7 +4,7 @@
 
 #include <limits>
 
-#include "world/wall_boxes.h"
+#include "spatial/wall_boxes.h"
 
 namespace swarmsim {
 namespace {

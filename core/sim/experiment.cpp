@@ -17,7 +17,7 @@
 #include "sim/run_directory.h"
 #include "sim/simulation.h"
 #include "sim/snapshot_observer.h"
-#include "world/arena.h"
+#include "arena/arena.h"
 
 namespace swarmsim {
 

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "world/robot_proximity.h"
+#include "spatial/robot_proximity.h"
 
 namespace swarmsim {
 

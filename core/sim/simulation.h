@@ -10,7 +10,7 @@
 
 #include "sim/parallel.h"
 #include "swarmsim/plugin.h"
-#include "world/cell_layout.h"
+#include "spatial/cell_layout.h"
 #include "world/world.h"
 
 namespace swarmsim {

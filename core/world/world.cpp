@@ -9,7 +9,7 @@
 #include <string>
 
 #include "simd/float4.h"
-#include "world/heading_trig.h"
+#include "simd/heading_trig.h"
 
 namespace swarmsim {
 

@@ -12,11 +12,11 @@
 
 #include "sense/ray_caster.h"
 #include "swarmsim/plugin.h"
-#include "world/arena.h"
-#include "world/close_pairs.h"
-#include "world/grid.h"
-#include "world/ray_grid.h"
-#include "world/robot_proximity.h"
+#include "arena/arena.h"
+#include "spatial/close_pairs.h"
+#include "spatial/grid.h"
+#include "spatial/ray_grid.h"
+#include "spatial/robot_proximity.h"
 
 namespace swarmsim {
 

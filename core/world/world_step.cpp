@@ -5,8 +5,8 @@
 #include <limits>
 
 #include "simd/float4.h"
-#include "world/heading_trig.h"
-#include "world/robot_proximity.h"
+#include "simd/heading_trig.h"
+#include "spatial/robot_proximity.h"
 #include "world/world.h"
 
 namespace swarmsim {

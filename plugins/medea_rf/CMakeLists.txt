@@ -5,7 +5,7 @@ list(REMOVE_ITEM MEDEA_RF_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/plugin.cpp)
 add_library(medea_rf_core STATIC ${MEDEA_RF_SOURCES})
 set_target_properties(medea_rf_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(medea_rf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(medea_rf_core PUBLIC swarmsim::core PRIVATE swarmsim_warnings)
+target_link_libraries(medea_rf_core PUBLIC swarmsim::core PRIVATE swarmsim_simd swarmsim_warnings)
 # no fused multiply-add: the AVX2 and baseline network kernels must give the same bits
 target_compile_options(medea_rf_core PRIVATE -ffp-contract=off -Wno-psabi)
 

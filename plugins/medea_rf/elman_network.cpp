@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "simd/vector.h"
+
 namespace swarmsim::medea {
 
 ElmanNetwork::ElmanNetwork(NetworkShape shape)
@@ -48,34 +50,15 @@ void ElmanNetwork::resetContext() {
 
 namespace {
 
-// sixteen, eight and four floats as one vector (GCC/Clang vector extension): one AVX-512
-// register, two AVX registers or four SSE registers, whichever target the clone is built for.
-// Plain IEEE arithmetic per lane and no fused multiply-add (the build passes
-// -ffp-contract=off), so every target gives the same bits.
-using Sixteen = float __attribute__((vector_size(64)));
-using Eight = float __attribute__((vector_size(32)));
-using Four = float __attribute__((vector_size(16)));
-using FourBits = int32_t __attribute__((vector_size(16)));
-using SixteenBits = int32_t __attribute__((vector_size(64)));
-// a vector from and to any float's address (the context starts at column 17); memcpy, because
-// clang emits aligned moves through a pointer to an under-aligned vector type
-template <class V>
-[[gnu::always_inline]] inline void loadVector(const float* from, V& to) {
-  __builtin_memcpy(&to, from, sizeof to);
-}
-template <class V>
-[[gnu::always_inline]] inline void storeVector(const V& from, float* to) {
-  __builtin_memcpy(to, &from, sizeof from);
-}
-
-// the sixteen products of an output folded in halves (the order of elman_network.h)
-[[gnu::always_inline]] inline float foldSixteen(const Sixteen& p) {
-  const Eight p8 = __builtin_shufflevector(p, p, 0, 1, 2, 3, 4, 5, 6, 7) +
-                   __builtin_shufflevector(p, p, 8, 9, 10, 11, 12, 13, 14, 15);
-  const Four p4 =
-      __builtin_shufflevector(p8, p8, 0, 1, 2, 3) + __builtin_shufflevector(p8, p8, 4, 5, 6, 7);
-  return (p4[0] + p4[2]) + (p4[1] + p4[3]);
-}
+// sixteen, eight and four floats as one vector (core/simd/vector.h): one AVX-512 register, two
+// AVX registers or four SSE registers, whichever target the function is built for
+using Sixteen = simd::Float16;
+using Four = simd::Float4v;
+using FourBits = simd::Int4v;
+using SixteenBits = simd::Int16;
+using simd::foldSixteen;
+using simd::loadVector;
+using simd::storeVector;
 
 // the OUTPUTS outputs of 16 hidden units HIDDEN into RESULT: each output's sixteen products
 // folded in halves, plus its bias, then the activations of up to four at once
@@ -137,7 +120,7 @@ template <int N>
 // the 16-unit network step: the hidden layer (hiddenStep), then each output as sixteen
 // products folded in halves; the activations of up to four outputs at once. Built for
 // AVX-512, AVX2 and the x86-64 baseline, picked when the plugin loads.
-__attribute__((target_clones("avx512f", "avx2", "default"))) void step16(
+SWARMSIM_CLONES_AVX512_AVX2 void step16(
     const float* __restrict hiddenColumns, const float* __restrict outputWeights,
     float* __restrict column, int inputs, int outputs, float* __restrict result) {
   Sixteen hidden[1];
@@ -147,7 +130,7 @@ __attribute__((target_clones("avx512f", "avx2", "default"))) void step16(
 
 // step16 for two networks side by side: the same operations on each, so the same bits as two
 // step16 calls
-__attribute__((target_clones("avx512f", "avx2", "default"))) void step16Pair(
+SWARMSIM_CLONES_AVX512_AVX2 void step16Pair(
     const float* __restrict hiddenA, const float* __restrict outputA, float* __restrict columnA,
     float* __restrict resultA, const float* __restrict hiddenB, const float* __restrict outputB,
     float* __restrict columnB, float* __restrict resultB, int inputs, int outputs) {

@@ -4,6 +4,8 @@
 #include <bit>
 #include <cstdint>
 
+#include "simd/vector.h"
+
 namespace swarmsim::medea {
 
 namespace {
@@ -15,8 +17,8 @@ inline float select(bool c, float a, float b) {
                               (std::bit_cast<uint32_t>(b) & ~mask));
 }
 
-using Sixteen = float __attribute__((vector_size(64)));
-using SixteenBits = int32_t __attribute__((vector_size(64)));
+using Sixteen = simd::Float16;
+using SixteenBits = simd::Int16;
 
 }  // namespace
 
@@ -37,21 +39,19 @@ void rayInputs(const RayHit* hits, int rays, const double* multiplier, float per
 
 // (the readings read as two vectors of four, each word spread to its ray's two lanes; built
 // for AVX-512 and the baseline, picked when the plugin loads)
-__attribute__((target_clones("avx512f", "default"))) void eightRayInputs(
+SWARMSIM_CLONES_AVX512 void eightRayInputs(
     const RayHit* __restrict hits, const double* __restrict multiplier, int types, float perRange,
     float* __restrict inputs) {
   SixteenBits first, second;
   __builtin_memcpy(&first, hits, sizeof first);
   __builtin_memcpy(&second, hits + 4, sizeof second);
   // each reading's words in both of its lanes: the distance, the kind, the type
-  const Sixteen distance =
-      __builtin_bit_cast(Sixteen, __builtin_shufflevector(first, second, 0, 0, 4, 4, 8, 8, 12, 12,
-                                                          16, 16, 20, 20, 24, 24, 28, 28));
-  const SixteenBits kind = __builtin_shufflevector(first, second, 1, 1, 5, 5, 9, 9, 13, 13, 17, 17,
-                                                   21, 21, 25, 25, 29, 29) &
-                           0xFF;
-  const SixteenBits type = __builtin_shufflevector(first, second, 2, 2, 6, 6, 10, 10, 14, 14, 18,
-                                                   18, 22, 22, 26, 26, 30, 30);
+  SixteenBits distanceBits, kindWord, type;
+  simd::spreadWord<0>(first, second, distanceBits);
+  simd::spreadWord<1>(first, second, kindWord);
+  simd::spreadWord<2>(first, second, type);
+  const Sixteen distance = __builtin_bit_cast(Sixteen, distanceBits);
+  const SixteenBits kind = kindWord & 0xFF;
   // the multiplier of each ray's type, as float bits, chosen by comparisons (GCC's variable
   // shuffle has no clang equivalent); a ray off a token gets 0
   const SixteenBits isToken = kind == static_cast<int32_t>(HitKind::Token);

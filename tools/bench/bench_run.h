@@ -15,7 +15,7 @@
 #include "sim/experiment.h"
 #include "sim/run_directory.h"
 #include "sim/simulation.h"
-#include "world/arena.h"
+#include "arena/arena.h"
 
 namespace swarmsim {
 

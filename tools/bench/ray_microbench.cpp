@@ -20,7 +20,7 @@
 #include "sense/ray_caster.h"
 #include "swarmsim/rng.h"
 #include "swarmsim/sensors.h"
-#include "world/arena.h"
+#include "arena/arena.h"
 
 namespace swarmsim {
 namespace {

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "bench_run.h"
-#include "world/robot_proximity.h"
+#include "spatial/robot_proximity.h"
 
 namespace swarmsim {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "sense/ray_caster.h"
 #include "swarmsim/rng.h"
-#include "world/arena.h"
-#include "world/ray_grid.h"
+#include "arena/arena.h"
+#include "spatial/ray_grid.h"
 
 namespace swarmsim::testing {
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "swarmsim/world_params.h"
-#include "world/arena.h"
+#include "arena/arena.h"
 
 namespace swarmsim::test {
 

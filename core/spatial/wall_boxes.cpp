@@ -1,5 +1,5 @@
 // wall_boxes.cpp — the walls cut into boxes, and the slab test of a ray against them.
-#include "world/wall_boxes.h"
+#include "spatial/wall_boxes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "world/cell_layout.h"
+#include "spatial/cell_layout.h"
 
 namespace swarmsim {
 

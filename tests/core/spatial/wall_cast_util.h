@@ -8,7 +8,7 @@
 
 #include "sense/ray_caster.h"
 #include "swarmsim/rng.h"
-#include "world/arena.h"
+#include "arena/arena.h"
 
 namespace swarmsim {
 

@@ -1,4 +1,4 @@
-#include "world/wall_boxes.h"
+#include "spatial/wall_boxes.h"
 
 #include <gtest/gtest.h>
 

@@ -19,7 +19,7 @@
 #include <limits>
 #include <vector>
 
-#include "world/cell_layout.h"
+#include "spatial/cell_layout.h"
 
 #include "simd/simd.h"
 

@@ -1,6 +1,6 @@
 // robot_proximity.cpp — one robot against all others (robotsWithin) or every robot against
 // every other (robotsWithinAll), sixteen at a time or one by one.
-#include "world/robot_proximity.h"
+#include "spatial/robot_proximity.h"
 
 #include <algorithm>
 #include <limits>

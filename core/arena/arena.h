@@ -18,8 +18,8 @@
 #include <mutex>
 #include <vector>
 
-#include "world/wall_boxes.h"
-#include "world/wall_index.h"
+#include "spatial/wall_boxes.h"
+#include "spatial/wall_index.h"
 
 namespace swarmsim {
 

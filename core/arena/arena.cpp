@@ -1,5 +1,5 @@
 // arena.cpp — loading the wall bitmap and deriving the distance field from it.
-#include "world/arena.h"
+#include "arena/arena.h"
 
 #include <SDL.h>
 #include <SDL_image.h>

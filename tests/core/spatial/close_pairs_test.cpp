@@ -1,6 +1,6 @@
 // close_pairs_test.cpp — the close-pair list holds every pair that can touch while the robots
 // stay within the skin of where it was made, and is made again as soon as one strays.
-#include "world/close_pairs.h"
+#include "spatial/close_pairs.h"
 
 #include <gtest/gtest.h>
 

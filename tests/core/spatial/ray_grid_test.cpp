@@ -1,4 +1,4 @@
-#include "world/ray_grid.h"
+#include "spatial/ray_grid.h"
 
 #include <gtest/gtest.h>
 

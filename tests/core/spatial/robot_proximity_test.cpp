@@ -1,6 +1,6 @@
 // robot_proximity_test.cpp — the neighbours within a radius (its edge included) come in
 // ascending order, one robot's or every robot's at once.
-#include "world/robot_proximity.h"
+#include "spatial/robot_proximity.h"
 
 #include <gtest/gtest.h>
 

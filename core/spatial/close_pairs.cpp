@@ -1,7 +1,7 @@
 // close_pairs.cpp — the Verlet list of a small swarm's move phase.
-#include "world/close_pairs.h"
+#include "spatial/close_pairs.h"
 
-#include "world/robot_proximity.h"
+#include "spatial/robot_proximity.h"
 
 namespace swarmsim {
 

@@ -1,4 +1,4 @@
-#include "world/grid.h"
+#include "spatial/grid.h"
 
 
 #include <gtest/gtest.h>

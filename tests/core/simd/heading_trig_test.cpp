@@ -1,6 +1,6 @@
 // heading_trig_test.cpp — cos and sin of headings in degrees: exact quarter turns, correctly
 // rounded floats, and the vector kernel equal to the scalar one to the bit.
-#include "world/heading_trig.h"
+#include "simd/heading_trig.h"
 
 #include <gtest/gtest.h>
 

@@ -16,8 +16,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "world/cell_layout.h"
-#include "world/wall_boxes.h"
+#include "spatial/cell_layout.h"
+#include "spatial/wall_boxes.h"
 
 namespace swarmsim {
 

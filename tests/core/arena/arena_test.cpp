@@ -1,4 +1,4 @@
-#include "world/arena.h"
+#include "arena/arena.h"
 
 #include <SDL.h>
 #include <SDL_image.h>

@@ -1,4 +1,4 @@
-#include "world/wall_index.h"
+#include "spatial/wall_index.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "sense/ray_caster.h"
 #include "swarmsim/rng.h"
 #include "wall_cast_util.h"
-#include "world/arena.h"
+#include "arena/arena.h"
 
 namespace swarmsim {
 namespace {

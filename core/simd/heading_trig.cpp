@@ -1,5 +1,5 @@
 // heading_trig.cpp — cos and sin of headings in degrees: one template, scalar and vector.
-#include "world/heading_trig.h"
+#include "simd/heading_trig.h"
 
 #include <bit>
 #include <cstdint>

@@ -1,5 +1,5 @@
 // wall_index.cpp — the wall boxes by cell, and a ray's walk through the cells.
-#include "world/wall_index.h"
+#include "spatial/wall_index.h"
 
 #include <algorithm>
 #include <cmath>
