@@ -285,8 +285,8 @@ RayHit RayCaster::cast(const RayScene& scene, float ox, float oy, float dx, floa
 // (with GCC also compiled for x86-64-v4, chosen at load time where the processor has it: 2-4%
 // faster with its three-operand forms and 32 vector registers; the same IEEE operations, so the
 // same bits, since nothing is fused into multiply-adds. Clang 14 does not export a member
-// function's clones under its own name, so there it is one version.)
-#if defined(__GNUC__) && !defined(__clang__)
+// function's clones under its own name, so there it is one version, as in the scalar build.)
+#if defined(__GNUC__) && !defined(__clang__) && !defined(SWARMSIM_SIMD_SCALAR)
 #define SWARMSIM_FAN_CLONES __attribute__((target_clones("arch=x86-64-v4", "default")))
 #else
 #define SWARMSIM_FAN_CLONES
