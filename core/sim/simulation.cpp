@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "spatial/robot_proximity.h"
-
 namespace swarmsim {
 
 Simulation::Simulation(const Config& config, const WorldParams& params, const Arena& arena,
@@ -14,7 +12,9 @@ Simulation::Simulation(const Config& config, const WorldParams& params, const Ar
       world_(params, arena, params.seed),
       output_(output),
       plugin_(plugin.create(PluginEnv{config, params, params.seed, output})),
-      pool_(params.threads) {
+      pool_(params.threads),
+      neighbours_(static_cast<float>(params.width), static_cast<float>(params.height),
+                  params.robotRadius) {
   controllers_.reserve(params.robotCount);
   for (int i = 0; i < params.robotCount; ++i) controllers_.push_back(plugin_->makeController(i));
   pluginControlsRanges_ = plugin_->controlsRanges();
@@ -87,10 +87,10 @@ void Simulation::step() {
     });
     mark(PhaseTimes::Sense, since);
   }
-  // move: collisions resolved in rounds, order-independent (the neighbour cells of this
-  // iteration, if a controller asked already, now hold old positions)
+  // move: collisions resolved in rounds, order-independent (the neighbour query of this
+  // iteration, if a controller asked already, now holds old positions)
   world_.move();
-  neighbourCellsIteration_ = -1;
+  neighbours_.positionsMoved();
   mark(PhaseTimes::Move, since);
   // consume: credit, then tell the controller and the observers
   world_.consume([this](const Consumption& c) {
@@ -122,88 +122,10 @@ void Simulation::finish() {
   for (Observer* o : observers_) o->onEnd(*this);
 }
 
-void Simulation::rebuildNeighbourCells(float radius) const {
-  const auto& r = world_.robots();
-  const int robots = params_.robotCount;
-  NeighbourCells& cells = neighbourCells_;
-  // the cell layout follows the radius (cells at least a body wide)
-  if (neighbourCellsRadius_ != radius || cells.start.empty()) {
-    const float cell = std::max(radius, params_.robotRadius);
-    cells.layout =
-        CellLayout(static_cast<float>(params_.width), static_cast<float>(params_.height), cell);
-    cells.start.resize(static_cast<size_t>(cells.layout.cells()) + 1);
-    cells.binned.resize(static_cast<size_t>(robots));
-    cells.cellOf.resize(static_cast<size_t>(robots));
-    cells.found.assign(static_cast<size_t>(robots + 63) / 64, 0);
-    cells.ids.resize(static_cast<size_t>(robots));
-    neighbourCellsRadius_ = radius;
-  }
-  // count the robots per cell, shifted by one so the prefix sums become the cell starts
-  std::fill(cells.start.begin(), cells.start.end(), 0);
-  for (int i = 0; i < robots; ++i) {
-    const int c = cells.layout.cellY(r.y[i]) * cells.layout.nx + cells.layout.cellX(r.x[i]);
-    cells.cellOf[i] = c;
-    ++cells.start[c + 1];
-  }
-  for (size_t c = 1; c < cells.start.size(); ++c) cells.start[c] += cells.start[c - 1];
-  // scatter in ascending robot order (each cell's run ascends); start[c] ends at the next
-  // cell's start, so shift it back afterwards
-  for (int i = 0; i < robots; ++i) {
-    cells.binned[cells.start[cells.cellOf[i]]++] = BinnedRobot{r.x[i], r.y[i], i};
-  }
-  for (size_t c = cells.start.size() - 1; c > 0; --c) cells.start[c] = cells.start[c - 1];
-  cells.start[0] = 0;
-}
-
 void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const {
-  out.clear();
-  // a small swarm: every pair tested once per iteration and radius, on the first query after
-  // the move (the same distances as robot against robot, so the same sets), each robot's
-  // neighbours a row of bits read out in ascending order
-  if (params_.robotCount <= kPairwiseRobots) {
-    const int words = (params_.robotCount + 63) / 64;
-    if (neighbourCellsIteration_ != world_.iteration() || neighbourCellsRadius_ != radius) {
-      const auto& robots = world_.robots();
-      withinRows_.resize(static_cast<size_t>(params_.robotCount) * static_cast<size_t>(words));
-      robotsWithinAll(robots.x.data(), robots.y.data(), params_.robotCount, radius * radius, words,
-                      withinRows_.data());
-      neighbourCellsIteration_ = world_.iteration();
-      neighbourCellsRadius_ = radius;
-    }
-    forEachRobotIn(withinRows_.data() + static_cast<size_t>(robot) * words, words,
-                   [&](int32_t j) { out.push_back(j); });
-    return;
-  }
-  // the cells of this iteration's positions, in cells of the query radius
-  if (neighbourCellsIteration_ != world_.iteration() || neighbourCellsRadius_ != radius) {
-    rebuildNeighbourCells(radius);
-    neighbourCellsIteration_ = world_.iteration();
-  }
-  // every robot in the rows of cells the square [x-r, x+r] x [y-r, y+r] touches, tested by
-  // distance
-  NeighbourCells& cells = neighbourCells_;
-  const auto& r = world_.robots();
-  const float x = r.x[robot], y = r.y[robot], r2 = radius * radius;
-  const int x0 = cells.layout.cellX(x - radius), x1 = cells.layout.cellX(x + radius);
-  const int y0 = cells.layout.cellY(y - radius), y1 = cells.layout.cellY(y + radius);
-  // (each candidate within range sets its bit, without a branch on the distance, which is a
-  // coin flip for the predictor; the bits then read out in ascending order, no sort needed)
-  uint64_t* found = cells.found.data();
-  for (int cy = y0; cy <= y1; ++cy) {
-    const BinnedRobot* first = cells.binned.data() + cells.start[cy * cells.layout.nx + x0];
-    const BinnedRobot* last = cells.binned.data() + cells.start[cy * cells.layout.nx + x1 + 1];
-    for (const BinnedRobot* b = first; b != last; ++b) {
-      const float dx = b->x - x, dy = b->y - y;
-      const uint64_t kept = (dx * dx + dy * dy <= r2) & (b->robot != robot);
-      found[b->robot >> 6] |= kept << (b->robot & 63);
-    }
-  }
-  // every word (one per 64 robots, so a few), cleared for the next query
-  const int words = static_cast<int>(cells.found.size());
-  int32_t* next = cells.ids.data();
-  forEachRobotIn(found, words, [&](int32_t j) { *next++ = j; });
-  std::fill(found, found + words, uint64_t{0});
-  out.assign(cells.ids.data(), next);
+  const RobotArrays& r = world_.robots();
+  neighbours_.query(r.x.data(), r.y.data(), params_.robotCount, world_.iteration(), robot, radius,
+                    out);
 }
 
 }  // namespace swarmsim

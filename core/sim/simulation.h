@@ -10,7 +10,7 @@
 
 #include "sim/parallel.h"
 #include "swarmsim/plugin.h"
-#include "spatial/cell_layout.h"
+#include "spatial/robot_neighbours.h"
 #include "world/world.h"
 
 namespace swarmsim {
@@ -98,30 +98,8 @@ class Simulation final : public WorldView {
   std::vector<RobotContext> rangeContexts_;
   std::vector<Observer*> observers_;
   ThreadPool pool_;
-  // robot centres binned in cells as large as the last neighbour query's radius (a
-  // communication range spans 3x3 cells instead of 9x9 body-sized ones): one flat array in
-  // cell order, robots ascending within a cell, so a row of cells is one contiguous run.
-  // Rebuilt once per iteration by a counting sort (no per-cell containers to clear).
-  struct BinnedRobot {
-    float x, y;
-    int32_t robot;
-  };
-  struct NeighbourCells {
-    CellLayout layout;
-    std::vector<int32_t> start;  // cell c (row-major) holds binned[start[c], start[c + 1])
-    std::vector<BinnedRobot> binned;
-    std::vector<int32_t> cellOf;  // each robot's cell, kept between the count and the scatter
-    std::vector<uint64_t> found;  // a query's neighbours as bits, robot i bit i % 64 of word i / 64
-    std::vector<int32_t> ids;     // the same in ascending order
-  };
-  void rebuildNeighbourCells(float radius) const;
-  mutable NeighbourCells neighbourCells_;
-  // a small swarm's neighbours, robot i's the bits of row i (robotsWithinAll), for the
-  // iteration and radius below
-  mutable std::vector<uint64_t> withinRows_;
-  // the iteration and radius the cells or the rows hold (-1: none, or a move since)
-  mutable int64_t neighbourCellsIteration_ = -1;
-  mutable float neighbourCellsRadius_ = 0;
+  // the plugins' neighbour queries (a const query fills its caches)
+  mutable RobotNeighbours neighbours_;
   PhaseTimes* phaseTimes_ = nullptr;
 };
 

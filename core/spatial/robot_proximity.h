@@ -22,9 +22,9 @@ int robotsWithin(const float* x, const float* y, int n, int i, float radius2, in
 void robotsWithinAll(const float* x, const float* y, int n, float radius2, int words,
                      uint64_t* rows);
 // F(j) for every robot j whose bit is set in the WORDS words of ROW (robotsWithinAll's), in
-// ascending order
+// ascending order (always inlined, F with it: it runs for every neighbour query)
 template <class F>
-void forEachRobotIn(const uint64_t* row, int words, F&& f) {
+[[gnu::always_inline]] inline void forEachRobotIn(const uint64_t* row, int words, F&& f) {
   for (int w = 0; w < words; ++w) {
     for (uint64_t bits = row[w]; bits != 0; bits &= bits - 1) {
       f(static_cast<int32_t>(w * 64 + std::countr_zero(bits)));

@@ -1,0 +1,107 @@
+// robot_neighbours.h — which robots are within a radius of a robot (the plugins' neighbour
+// query, WorldView::neighbors), asked many times per iteration with one radius.
+//
+// A swarm of up to kPairwiseRobots robots tests every pair once per positions and radius, on
+// the first query after they change (robotsWithinAll: each robot's neighbours a row of bits,
+// the same distances as robot against robot, so the same sets), and a query reads its row. A
+// larger one bins the robot centres in cells as large as the radius (a communication range
+// spans 3x3 cells instead of 9x9 body-sized ones): one flat array in cell order, robots
+// ascending within a cell, so a row of cells is one contiguous run, rebuilt by a counting
+// sort on the first query after the positions change. Both give the same set in the same
+// (ascending) order.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "spatial/cell_layout.h"
+#include "spatial/robot_proximity.h"
+
+namespace swarmsim {
+
+class RobotNeighbours {
+ public:
+  // an arena of WIDTH x HEIGHT px, robots of radius ROBOTRADIUS (the smallest cell)
+  RobotNeighbours(float width, float height, float robotRadius)
+      : width_(width), height_(height), robotRadius_(robotRadius) {}
+
+  // into OUT, ascending: the robots other than ROBOT whose centre is within RADIUS of its own
+  // (dx * dx + dy * dy <= radius * radius in float), of COUNT robots at X[i], Y[i]. STAMP names
+  // the positions (the iteration): the structure is rebuilt when it or the radius changes
+  // (always inlined: the plugins ask it for every robot, often, through WorldView::neighbors,
+  // and a call into it, with its row reader, cost 7% of mEDEA_rf's observe phase)
+  [[gnu::always_inline]] void query(const float* x, const float* y, int count, int64_t stamp,
+                                    int robot, float radius, std::vector<int>& out);
+  // the positions moved under the same stamp: the next query rebuilds
+  void positionsMoved() { stamp_ = -1; }
+
+ private:
+  struct BinnedRobot {
+    float x, y;
+    int32_t robot;
+  };
+  void rebin(const float* x, const float* y, int count, float radius);
+
+  float width_, height_, robotRadius_;
+  CellLayout layout_;
+  std::vector<int32_t> start_;  // cell c (row-major) holds binned_[start_[c], start_[c + 1])
+  std::vector<BinnedRobot> binned_;
+  std::vector<int32_t> cellOf_;  // each robot's cell, kept between the count and the scatter
+  std::vector<uint64_t> found_;  // a query's neighbours as bits, robot i bit i % 64 of word i / 64
+  std::vector<int32_t> ids_;     // the same in ascending order
+  // a small swarm's neighbours, robot i's the bits of row i (robotsWithinAll)
+  std::vector<uint64_t> withinRows_;
+  // the positions and radius the cells or the rows hold (-1: none yet)
+  int64_t stamp_ = -1;
+  float radius_ = 0;
+};
+
+inline void RobotNeighbours::query(const float* x, const float* y, int count, int64_t stamp,
+                                   int robot, float radius, std::vector<int>& out) {
+  out.clear();
+  // a small swarm: every pair tested once per positions and radius, each robot's neighbours a
+  // row of bits read out in ascending order
+  if (count <= kPairwiseRobots) {
+    const int words = (count + 63) / 64;
+    if (stamp_ != stamp || radius_ != radius) {
+      withinRows_.resize(static_cast<size_t>(count) * static_cast<size_t>(words));
+      robotsWithinAll(x, y, count, radius * radius, words, withinRows_.data());
+      stamp_ = stamp;
+      radius_ = radius;
+    }
+    forEachRobotIn(withinRows_.data() + static_cast<size_t>(robot) * words, words,
+                   [&](int32_t j) { out.push_back(j); });
+    return;
+  }
+  // the cells of these positions, in cells of the query radius
+  if (stamp_ != stamp || radius_ != radius) {
+    rebin(x, y, count, radius);
+    stamp_ = stamp;
+  }
+  // every robot in the rows of cells the square [x-r, x+r] x [y-r, y+r] touches, tested by
+  // distance
+  const float px = x[robot], py = y[robot], r2 = radius * radius;
+  const int x0 = layout_.cellX(px - radius), x1 = layout_.cellX(px + radius);
+  const int y0 = layout_.cellY(py - radius), y1 = layout_.cellY(py + radius);
+  // (each candidate within range sets its bit, without a branch on the distance, which is a
+  // coin flip for the predictor; the bits then read out in ascending order, no sort needed)
+  uint64_t* found = found_.data();
+  for (int cy = y0; cy <= y1; ++cy) {
+    const BinnedRobot* first = binned_.data() + start_[cy * layout_.nx + x0];
+    const BinnedRobot* last = binned_.data() + start_[cy * layout_.nx + x1 + 1];
+    for (const BinnedRobot* b = first; b != last; ++b) {
+      const float dx = b->x - px, dy = b->y - py;
+      const uint64_t kept = (dx * dx + dy * dy <= r2) & (b->robot != robot);
+      found[b->robot >> 6] |= kept << (b->robot & 63);
+    }
+  }
+  // every word (one per 64 robots, so a few), cleared for the next query
+  const int words = static_cast<int>(found_.size());
+  int32_t* next = ids_.data();
+  forEachRobotIn(found, words, [&](int32_t j) { *next++ = j; });
+  std::fill(found, found + words, uint64_t{0});
+  out.assign(ids_.data(), next);
+}
+
+}  // namespace swarmsim

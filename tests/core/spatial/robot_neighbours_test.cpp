@@ -1,0 +1,48 @@
+// robot_neighbours_test.cpp — the neighbour query gives brute force's set, ascending, for a
+// small swarm (pairwise rows) and a large one (cells), as positions and radii change.
+#include "spatial/robot_neighbours.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "swarmsim/rng.h"
+
+namespace swarmsim {
+namespace {
+
+std::vector<int> bruteForce(const std::vector<float>& x, const std::vector<float>& y, int robot,
+                            float radius) {
+  std::vector<int> out;
+  for (int j = 0; j < static_cast<int>(x.size()); ++j) {
+    const float dx = x[j] - x[robot], dy = y[j] - y[robot];
+    if (j != robot && dx * dx + dy * dy <= radius * radius) out.push_back(j);
+  }
+  return out;
+}
+
+TEST(RobotNeighbours, TheSetsOfBruteForceSmallAndLargeSwarms) {
+  for (int count : {100, 300}) {
+    Rng draw(static_cast<uint64_t>(count));
+    RobotNeighbours neighbours(1024, 1024, 16);
+    std::vector<float> x(static_cast<size_t>(count)), y(static_cast<size_t>(count));
+    std::vector<int> got;
+    for (int64_t stamp = 0; stamp < 6; ++stamp) {
+      // new positions each stamp (some on one spot, so distances of 0 come up)
+      for (int i = 0; i < count; ++i) {
+        x[static_cast<size_t>(i)] = static_cast<float>(draw.uniform() * 1024);
+        y[static_cast<size_t>(i)] = i % 17 == 0 ? 512.0f : static_cast<float>(draw.uniform() * 1024);
+      }
+      for (float radius : {48.0f, 150.0f}) {
+        for (int robot = 0; robot < count; robot += 7) {
+          neighbours.query(x.data(), y.data(), count, stamp, robot, radius, got);
+          ASSERT_EQ(got, bruteForce(x, y, robot, radius))
+              << count << " robots, stamp " << stamp << ", radius " << radius << ", robot " << robot;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace swarmsim
