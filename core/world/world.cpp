@@ -68,7 +68,6 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed)
   }
   cosHeading_.assign(n, 0.0f);
   sinHeading_.assign(n, 0.0f);
-  trigHeading_.assign(n, std::numeric_limits<float>::quiet_NaN());
   oldX_.resize(n);
   oldY_.resize(n);
   moved_.resize(n);

@@ -68,6 +68,9 @@ class World {
   void respawn();
   // the iteration counter moves on (after the observers saw this iteration)
   void advance() { ++iteration_; }
+  // robots().headingDeg was written outside the phases (tests, tools): the next sense works
+  // the headings' cos and sin out again
+  void headingsEdited() { trigCurrent_ = false; }
 
   RayScene rayScene() const;
   // FNV-1a over the whole mutable state, for determinism tests
@@ -96,11 +99,10 @@ class World {
   int pairwiseOverlapRobots_ = kPairwiseRobots;
   // robot and live token discs in every cell they overlap: rays, consumption, placement
   RayGrid rayGrid_;
-  // per robot: its heading's cos and sin (headingCosSin), written by sense and by move
+  // per robot: its heading's cos and sin (headingCosSin). move() computes them after the turn;
+  // until the first move, or after headingsEdited(), sense() computes its own robots'
   std::vector<float> cosHeading_, sinHeading_;
-  // the headings cosHeading_ and sinHeading_ hold (NaN: none yet), so that sense need not
-  // compute again what move just did
-  std::vector<float> trigHeading_;
+  bool trigCurrent_ = false;  // cosHeading_ and sinHeading_ are those of robots_.headingDeg
   bool clearOrigins_ = false;  // the layout's rays start well inside the body (rayScene())
   // per ray of the layout: cos and sin of its angle to the heading
   std::vector<float> rayCos_, raySin_;

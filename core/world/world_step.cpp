@@ -1,7 +1,6 @@
 // world_step.cpp — the engine's phases of one iteration: sense, move, consume, world.
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include "simd/float4.h"
@@ -34,14 +33,13 @@ inline uint32_t nearListWithin(const float (&lx)[N], const float (&ly)[N], float
 }  // namespace
 
 void World::sense(int begin, int end) {
-  // the robot frames: heading direction (c, s), lateral direction (-s, c); usually move has
-  // just computed them (the same function of headings with the same bits: the same bits)
-  const float* heading = robots_.headingDeg.data();
-  const size_t bytes = static_cast<size_t>(end - begin) * sizeof(float);
-  if (end > begin && std::memcmp(heading + begin, trigHeading_.data() + begin, bytes) != 0) {
+  // the robot frames: heading direction (c, s), lateral direction (-s, c), which move has
+  // computed after the turn (this range's own before the first move; ranges run in parallel,
+  // so the flag is move's alone to set)
+  if (!trigCurrent_ && end > begin) {
+    const float* heading = robots_.headingDeg.data();
     headingCosSin(heading + begin, end - begin, cosHeading_.data() + begin,
                   sinHeading_.data() + begin);
-    std::copy(heading + begin, heading + end, trigHeading_.data() + begin);
   }
   const size_t rays = params_.rays.size();
   caster_.castFans(rayScene(), begin, end, robots_.x.data(), robots_.y.data(), cosHeading_.data(),
@@ -64,7 +62,7 @@ void World::move() {
     robots_.headingDeg[i] = heading;
   }
   headingCosSin(robots_.headingDeg.data(), n, cosHeading_.data(), sinHeading_.data());
-  std::copy(robots_.headingDeg.begin(), robots_.headingDeg.begin() + n, trigHeading_.begin());
+  trigCurrent_ = true;
   // then propose the translated position; a move into a wall is refused outright
   for (int i = 0; i < n; ++i) {
     oldX_[i] = robots_.x[i];

@@ -68,6 +68,7 @@ TEST(World, SensedRaysFollowTheLayoutGeometryAndMatchTheExactReference) {
   World w(p, arena, 3);
   Rng headings(17);
   for (float& h : w.robots().headingDeg) h = static_cast<float>(headings.uniform(0.0, 360.0));
+  w.headingsEdited();
   w.sense(0, p.robotCount);
   const RayScene scene = w.rayScene();
   const size_t rays = p.rays.size();
