@@ -22,7 +22,7 @@ class BuildCommitTest(unittest.TestCase):
             self.skipTest("not a git checkout")
         done = subprocess.run([str(BINARY), "--version"], capture_output=True, text=True)
         self.assertEqual(done.returncode, 0, done.stderr)
-        m = re.match(r"^swarmsim \S+ \(([0-9a-f]{12})(-dirty)?\), ray kernels (AVX-512|SSE2)$",
+        m = re.match(r"^swarmsim \S+ \(([0-9a-f]{12})(-dirty)?\), ray kernels (AVX-512|SSE2|scalar)$",
                      done.stdout.strip())
         self.assertIsNotNone(m, done.stdout)
         # (the build runs before the tests, so the commit is the checkout's HEAD, and dirty
