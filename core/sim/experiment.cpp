@@ -20,7 +20,7 @@
 #include "sim/run_folder.h"
 #include "sim/simulation.h"
 #include "sim/snapshot_observer.h"
-#include "world/arena.h"
+#include "arena/arena.h"
 
 namespace swarmsim {
 

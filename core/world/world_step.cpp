@@ -1,15 +1,11 @@
 // world_step.cpp — the engine's phases of one iteration: sense, move, consume, world.
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
-
-#include "world/heading_trig.h"
-#include "world/robot_proximity.h"
+#include "simd/float4.h"
+#include "simd/heading_trig.h"
+#include "spatial/robot_proximity.h"
 #include "world/world.h"
 
 namespace swarmsim {
@@ -20,40 +16,30 @@ namespace {
 constexpr float kNoCentre = std::numeric_limits<float>::quiet_NaN();
 
 // the entries k of a near list (centres LX[k], LY[k], NaN for none) within reach of (X, Y), as
-// bit k: dx * dx + dy * dy < REACH2, four at a time where SSE2 runs
+// bit k: dx * dx + dy * dy < REACH2, four at a time
 template <int N>
 inline uint32_t nearListWithin(const float (&lx)[N], const float (&ly)[N], float x, float y,
                                float reach2) {
   static_assert(N % 4 == 0 && N <= 32, "whole vectors of four, as bits of one word");
   uint32_t bits = 0;
-#if defined(__SSE2__)
-  const __m128 px = _mm_set1_ps(x), py = _mm_set1_ps(y), limit = _mm_set1_ps(reach2);
+  const simd::Float4 px = simd::splat(x), py = simd::splat(y), limit = simd::splat(reach2);
   for (int k = 0; k < N; k += 4) {
-    const __m128 dx = _mm_sub_ps(_mm_load_ps(lx + k), px);
-    const __m128 dy = _mm_sub_ps(_mm_load_ps(ly + k), py);
-    const __m128 d2 = _mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy));
-    bits |= static_cast<uint32_t>(_mm_movemask_ps(_mm_cmplt_ps(d2, limit))) << k;
+    const simd::Float4 dx = simd::loadAligned(lx + k) - px, dy = simd::loadAligned(ly + k) - py;
+    bits |= static_cast<uint32_t>(simd::bits(dx * dx + dy * dy < limit)) << k;
   }
-#else
-  for (int k = 0; k < N; ++k) {
-    const float dx = lx[k] - x, dy = ly[k] - y;
-    bits |= static_cast<uint32_t>(dx * dx + dy * dy < reach2) << k;
-  }
-#endif
   return bits;
 }
 
 }  // namespace
 
 void World::sense(int begin, int end) {
-  // the robot frames: heading direction (c, s), lateral direction (-s, c); usually move has
-  // just computed them (the same function of headings with the same bits: the same bits)
-  const float* heading = robots_.headingDeg.data();
-  const size_t bytes = static_cast<size_t>(end - begin) * sizeof(float);
-  if (end > begin && std::memcmp(heading + begin, trigHeading_.data() + begin, bytes) != 0) {
+  // the robot frames: heading direction (c, s), lateral direction (-s, c), which move has
+  // computed after the turn (this range's own before the first move; ranges run in parallel,
+  // so the flag is move's alone to set)
+  if (!trigCurrent_ && end > begin) {
+    const float* heading = robots_.headingDeg.data();
     headingCosSin(heading + begin, end - begin, cosHeading_.data() + begin,
                   sinHeading_.data() + begin);
-    std::copy(heading + begin, heading + end, trigHeading_.data() + begin);
   }
   const size_t rays = params_.rays.size();
   caster_.castFans(rayScene(), begin, end, robots_.x.data(), robots_.y.data(), cosHeading_.data(),
@@ -76,7 +62,7 @@ void World::move() {
     robots_.headingDeg[i] = heading;
   }
   headingCosSin(robots_.headingDeg.data(), n, cosHeading_.data(), sinHeading_.data());
-  std::copy(robots_.headingDeg.begin(), robots_.headingDeg.begin() + n, trigHeading_.begin());
+  trigCurrent_ = true;
   // then propose the translated position; a move into a wall is refused outright
   for (int i = 0; i < n; ++i) {
     oldX_[i] = robots_.x[i];

@@ -1,11 +1,11 @@
 // heading_trig.cpp — cos and sin of headings in degrees: one template, scalar and vector.
-#include "world/heading_trig.h"
+#include "simd/heading_trig.h"
 
 #include <bit>
 #include <cstdint>
 #include <numbers>
 
-#include "world/avx512_target.h"
+#include "simd/avx512_target.h"
 
 // (the 64-byte vectors never cross a function boundary outside this file, so the ABI GCC
 // warns about is never used)
