@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "render/png_file.h"
+#include "image/png_file.h"
 #include "swarmsim/config.h"
 
 namespace swarmsim {

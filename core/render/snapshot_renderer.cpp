@@ -10,7 +10,7 @@
 #include <string>
 #include <system_error>
 
-#include "render/png_file.h"
+#include "image/png_file.h"
 #include "render/raster.h"
 #include "swarmsim/output.h"
 #include "swarmsim/config.h"

@@ -11,7 +11,7 @@
 #include <iterator>
 #include <string>
 
-#include "render/png_file.h"
+#include "image/png_file.h"
 #include "sim/experiment.h"
 #include "swarmsim/output.h"
 

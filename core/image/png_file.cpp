@@ -1,5 +1,5 @@
 // png_file.cpp — PNG decoding with libpng, its messages caught.
-#include "render/png_file.h"
+#include "image/png_file.h"
 
 #include <png.h>
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/png_file.h"
+#include "image/png_file.h"
 
 namespace swarmsim {
 

@@ -1,5 +1,5 @@
 // png_file_test.cpp — PNGs read as SDL2_image reads them, libpng silent, round trips exact.
-#include "render/png_file.h"
+#include "image/png_file.h"
 
 #include <SDL.h>
 #include <SDL_image.h>
