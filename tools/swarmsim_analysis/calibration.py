@@ -9,8 +9,9 @@ The measure of a run is its mean δE over robot lives, as the paper words it ("t
 between start and end energy"; docs/MODEL.md §12): δE of a life is its energy when it ends
 (by energy or by age) minus its energy when its genome was loaded; the epochs' mean_delta_e
 are averaged with the lives ended in each epoch (lives_ended_energy + lives_ended_age) as
-weights. Lives still running when the run stops are excluded: their δE is that of a part of a life, and lives end
-by age at the latest (gMaxLifetime), so each robot leaves out at most its one last life.
+weights. Lives still running when the run stops are excluded: their δE is that of a part of
+a life, and lives end by age at the latest (gMaxLifetime), so each robot leaves out at most
+its one last life.
 A grid point pools the lives of all its complete runs. Runs whose run.json already says
 "complete" are never run again, so an interrupted sweep resumes where it stopped; an OUT
 folder records the base file and --set pairs its runs were made with (settings.json) and
