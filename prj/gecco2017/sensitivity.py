@@ -95,16 +95,23 @@ def config_set(name: str) -> str:
     return f"config/gecco2017-sensitivity/{name}" if energy else "config/gecco2017-calibrated"
 
 
-def write_specs():
-    CAMPAIGNS.mkdir(parents=True, exist_ok=True)
+def spec_texts() -> dict[str, str]:
+    """{file name: TOML text} of every alternative's campaign spec"""
+    texts = {}
     for name, (settings, energy) in ALTERNATIVES.items():
-        text = SPEC.format(
+        texts[f"sensitivity-{name}.toml"] = SPEC.format(
             name=name, seeds=SEEDS, iterations=ITERATIONS, config=config_set(name),
             settings_text=", ".join(f"{k} = {v}" for k, v in settings.items()),
             environments=("environments on the neutral line found again under it"
                           if energy else "the calibrated environments"),
             key_factors="".join(f'{k} = ["{v}"]\n' for k, v in settings.items()))
-        (CAMPAIGNS / f"sensitivity-{name}.toml").write_text(text)
+    return texts
+
+
+def write_specs():
+    CAMPAIGNS.mkdir(parents=True, exist_ok=True)
+    for file_name, text in spec_texts().items():
+        (CAMPAIGNS / file_name).write_text(text)
     print(f"wrote {len(ALTERNATIVES)} specs into {CAMPAIGNS}")
 
 
