@@ -2,12 +2,12 @@
 #include "sim/run_folder.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "../config/config_test_util.h"
 #include "swarmsim/config.h"
 
 namespace swarmsim {
@@ -15,28 +15,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct FolderDir {
-  fs::path path = fs::temp_directory_path() / ("swarmsim_run_folder_" + std::to_string(getpid()));
-  FolderDir() { fs::remove_all(path); }
-  ~FolderDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
-template <class F>
-std::string configErrorOf(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError& error) {
-    return error.what();
-  }
-  return "<no error>";
-}
+using testing_config::configErrorOf;
+// (a fresh folder, made at start and removed at the end)
+using Dir = testing_config::TempDir;
 
 TEST(RunFolderClaim, ASecondClaimIsRefusedWhileTheFirstHolds) {
-  FolderDir dir;
-  const fs::path out = dir.path / "a" / "out";
+  const Dir dir;
+  const fs::path out = dir.path() / "a" / "out";
   {
     const RunFolderClaim first(out, false, false);
     EXPECT_TRUE(fs::exists(out / ".swarmsim.lock"));
@@ -51,32 +36,32 @@ TEST(RunFolderClaim, ASecondClaimIsRefusedWhileTheFirstHolds) {
 }
 
 TEST(RunFolderClaim, NotEmptyIsRefusedAndLeftAsItWas) {
-  FolderDir dir;
-  fs::create_directories(dir.path);
-  std::ofstream(dir.path / "run.json") << "{}";
-  EXPECT_NE(configErrorOf([&] { RunFolderClaim(dir.path, false, false); })
+  const Dir dir;
+  fs::create_directories(dir.path());
+  std::ofstream(dir.path() / "run.json") << "{}";
+  EXPECT_NE(configErrorOf([&] { RunFolderClaim(dir.path(), false, false); })
                 .find("--out directory is not empty"),
             std::string::npos);
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path), fs::directory_iterator()), 1);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1);
   // with --force it is emptied under the lock
-  { const RunFolderClaim forced(dir.path, true, false); }
-  EXPECT_TRUE(fs::is_empty(dir.path));
+  { const RunFolderClaim forced(dir.path(), true, false); }
+  EXPECT_TRUE(fs::is_empty(dir.path()));
 }
 
 TEST(RunFolderClaim, ALockFileLeftByAKilledRunIsFree) {
-  FolderDir dir;
-  fs::create_directories(dir.path);
-  std::ofstream(dir.path / ".swarmsim.lock") << "";
-  std::ofstream(dir.path / "log.txt") << "half a run";
-  { const RunFolderClaim forced(dir.path, true, false); }
-  EXPECT_TRUE(fs::is_empty(dir.path));
+  const Dir dir;
+  fs::create_directories(dir.path());
+  std::ofstream(dir.path() / ".swarmsim.lock") << "";
+  std::ofstream(dir.path() / "log.txt") << "half a run";
+  { const RunFolderClaim forced(dir.path(), true, false); }
+  EXPECT_TRUE(fs::is_empty(dir.path()));
 }
 
 TEST(RunFolderClaim, ANewFolderMustNotExistYet) {
-  FolderDir dir;
-  fs::create_directories(dir.path);
-  EXPECT_THROW(RunFolderClaim(dir.path, false, true), RunFolderClaim::FolderExists);
-  EXPECT_NO_THROW(RunFolderClaim(dir.path / "fresh", false, true));
+  const Dir dir;
+  fs::create_directories(dir.path());
+  EXPECT_THROW(RunFolderClaim(dir.path(), false, true), RunFolderClaim::FolderExists);
+  EXPECT_NO_THROW(RunFolderClaim(dir.path() / "fresh", false, true));
 }
 
 }  // namespace
