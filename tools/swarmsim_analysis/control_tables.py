@@ -14,7 +14,7 @@ import numpy as np
 from . import stats
 from .campaign import Campaign
 from .design import Design
-from .tables import Cell, Table, level_label
+from .tables import Cell, Table, comparison_fields, level_label
 
 
 # every combination of the extra factors' levels ([{}] when there is none)
@@ -89,9 +89,5 @@ def _compare_into(cell: Cell, table: Table, group: str, a, b, a_name: str, b_nam
         return
     comparison = stats.compare(a, b)
     cell.comparison = comparison
-    record.update(n_a=comparison.size_a, n_b=comparison.size_b, median_a=comparison.median_a,
-                  median_b=comparison.median_b, test=comparison.test,
-                  statistic=comparison.statistic, p_value=comparison.p_value,
-                  direction=comparison.direction, vargha_delaney_a=comparison.a_measure,
-                  magnitude=comparison.magnitude, arrow=comparison.arrow)
+    record.update(comparison_fields(comparison))
     table.comparisons.append(record)

@@ -74,13 +74,18 @@ def _comparison_cell(campaign, table: Table, group: str, a: Factors, b: Factors)
         record["note"] = reason
         table.comparisons.append(record)
         return Cell(unavailable=reason)
-    record.update(n_a=comparison.size_a, n_b=comparison.size_b, median_a=comparison.median_a,
-                  median_b=comparison.median_b, test=comparison.test,
-                  statistic=comparison.statistic, p_value=comparison.p_value,
-                  direction=comparison.direction, vargha_delaney_a=comparison.a_measure,
-                  magnitude=comparison.magnitude, arrow=comparison.arrow)
+    record.update(comparison_fields(comparison))
     table.comparisons.append(record)
     return Cell(comparison=comparison)
+
+
+def comparison_fields(comparison: stats.Comparison) -> dict:
+    """a comparison as the columns of comparisons.csv"""
+    return dict(n_a=comparison.size_a, n_b=comparison.size_b, median_a=comparison.median_a,
+                median_b=comparison.median_b, test=comparison.test,
+                statistic=comparison.statistic, p_value=comparison.p_value,
+                direction=comparison.direction, vargha_delaney_a=comparison.a_measure,
+                magnitude=comparison.magnitude, arrow=comparison.arrow)
 
 
 # table 1: medians of the three learning variants with their arrow against Baseline
