@@ -3,7 +3,8 @@
 
 Every alternative is one campaign of all 36 experiments, 10 seeds, 200,000 iterations, named
 sensitivity-<name>. One whose alternative changes the energy balance gets its own environments
-first: the paper's token counts with the values on the neutral line found again under it.
+first, the paper's token counts with the values on the neutral line found again under it,
+where such a line exists (else it runs in the calibrated environments: see ALTERNATIVES).
 
   prj/gecco2017/sensitivity.py specs            write prj/gecco2017/campaigns/sensitivity-*.toml
   prj/gecco2017/sensitivity.py calibrate NAME [BINARY]
@@ -34,7 +35,8 @@ COARSE_VALUES = {"gCommunicationCost-every-neighbour": "300,1150,2000,4000,8000,
 # where each alternative's search is kept (its config set names it as the source)
 CALIBRATION = ROOT / "prj" / "gecco2017" / "calibration"
 
-# name: (the --set pairs, whether the energy balance moves: then its own neutral line)
+# name: (the --set pairs, whether it runs on a neutral line of its own: it moves the energy
+# balance and such a line exists)
 ALTERNATIVES = {
     "gLearningValue-step": ({"gLearningValue": "step"}, False),
     "gLearningUpdateValue-consumed": ({"gLearningUpdateValue": "consumed"}, False),
@@ -91,19 +93,19 @@ variant = "baseline"
 
 
 def config_set(name: str) -> str:
-    settings, energy = ALTERNATIVES[name]
-    return f"config/gecco2017-sensitivity/{name}" if energy else "config/gecco2017-calibrated"
+    settings, own_line = ALTERNATIVES[name]
+    return f"config/gecco2017-sensitivity/{name}" if own_line else "config/gecco2017-calibrated"
 
 
 def spec_texts() -> dict[str, str]:
     """{file name: TOML text} of every alternative's campaign spec"""
     texts = {}
-    for name, (settings, energy) in ALTERNATIVES.items():
+    for name, (settings, own_line) in ALTERNATIVES.items():
         texts[f"sensitivity-{name}.toml"] = SPEC.format(
             name=name, seeds=SEEDS, iterations=ITERATIONS, config=config_set(name),
             settings_text=", ".join(f"{k} = {v}" for k, v in settings.items()),
             environments=("environments on the neutral line found again under it"
-                          if energy else "the calibrated environments"),
+                          if own_line else "the calibrated environments"),
             key_factors="".join(f'{k} = ["{v}"]\n' for k, v in settings.items()))
     return texts
 
@@ -116,8 +118,8 @@ def write_specs():
 
 
 def calibrate(name: str, binary: str | None = None) -> int:
-    settings, energy = ALTERNATIVES[name]
-    if not energy:
+    settings, own_line = ALTERNATIVES[name]
+    if not own_line:
         print(f"sensitivity: {name} runs in config/gecco2017-calibrated/ (see ALTERNATIVES)",
               file=sys.stderr)
         return 2
@@ -148,9 +150,9 @@ def main(argv) -> int:
         write_specs()
         return 0
     if argv == ["list"]:
-        for name, (settings, energy) in ALTERNATIVES.items():
+        for name, (settings, own_line) in ALTERNATIVES.items():
             print(f"{name}\t{' '.join(f'{k}={v}' for k, v in settings.items())}\t"
-                  f"{'own neutral line' if energy else 'calibrated environments'}")
+                  f"{'own neutral line' if own_line else 'calibrated environments'}")
         return 0
     if len(argv) in (2, 3) and argv[0] == "calibrate":
         if argv[1] not in ALTERNATIVES:
