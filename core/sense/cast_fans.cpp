@@ -16,9 +16,10 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 }  // namespace
 
-void RayCaster::castFans(const RayScene& scene, int begin, int end, const float* x, const float* y,
-                         const float* c, const float* s, const RaySpec* rays, const float* rayCos,
-                         const float* raySin, int count, float range, RayHit* out) const {
+void RayCaster::castFans(const RayScene& scene, const SceneGuarantees& promises, int begin,
+                         int end, const float* x, const float* y, const float* c, const float* s,
+                         const RaySpec* rays, const float* rayCos, const float* raySin, int count,
+                         float range, RayHit* out) const {
   // the rays in streams of whole fans, up to kStream rays, each ray's geometry and walk start
   // as castFan's; robot by robot without a grid, without AVX-512, or for a fan over kStream
   // (1024: a hundred robots' eight rays are one stream, whose flights run dry once per step
@@ -40,24 +41,22 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
   alignas(64) int32_t hitKey[kStream];
   alignas(64) uint8_t nearWall[kStream];
   const RayGrid& grid = *scene.grid;
-  // the groups as laneWalk reads them: a further group in the cell, near a wall, in one word;
-  // the grid's own, kept as discs come and go, when its wall flags are this caster's (the
-  // world's grid), else built here
+  // the groups as laneWalk reads them: a further group in the cell, near a wall, in one word
+  // (LaneIndex); the index follow() keeps when it is this grid's as it is now (the world's),
+  // else built here
   const int cellCount = grid.nx() * grid.ny(), per = grid.groupsPerCell();
   const uint8_t* wallCells = wallCellsFor(grid);
-  const int32_t* laneLines = grid.laneLines();
-  if (grid.nearWallSource() != wallCells) {
-    thread_local std::vector<int32_t> lines;
-    lines.resize(static_cast<size_t>(cellCount) * static_cast<size_t>(per));
-    grid.laneLinesFor(wallCells, lines.data());
-    laneLines = lines.data();
+  const int32_t* words = lanes_.words();
+  if (!lanes_.current(grid, wallCells)) {
+    thread_local std::vector<int32_t> built;
+    built.resize(static_cast<size_t>(cellCount) * static_cast<size_t>(per));
+    LaneIndex::build(grid, wallCells, built.data());
+    words = built.data();
   }
-  LaneGrid lanes{grid.groups(), per, laneLines, grid.nx(), grid.ny()};
-  float robotR = 0, tokenR = 0;
-  lanes.sharedRadii =
-      grid.sharedRadius(kRobotRank, robotR) && grid.sharedRadius(kTokenRank, tokenR);
-  lanes.robotR2 = robotR * robotR;
-  lanes.tokenR2 = tokenR * tokenR;
+  LaneGrid lanes{grid.groups(), per, words, grid.nx(), grid.ny()};
+  lanes.sharedRadii = promises.sharedRadii;
+  lanes.robotR2 = scene.robotRadius * scene.robotRadius;
+  lanes.tokenR2 = scene.tokenRadius * scene.tokenRadius;
   const LaneRays stream{ox, oy, dx, dy, ignore, cx, cy, nextX, nextY, stepX, stepY};
   const LaneHits hits{hitT, hitKey, nearWall};
   const LaneStarts starts{cx, cy, nextX, nextY, stepX, stepY};
@@ -79,7 +78,7 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
                         boxes.usable() ? boxes.boxes().data() : nullptr,
                         static_cast<int>(boxes.boxes().size())};
   alignas(64) int32_t march[kStream];
-  const LaneTokenTypes tokenTypes{scene.tokenType, scene.tokensPerType, scene.tokenTypes};
+  const LaneTokenTypes tokenTypes{scene.tokenType, promises.tokensPerType, promises.tokenTypes};
   const int robotsPerStream = kStream / count;
   for (int from = begin; from < end; from += robotsPerStream) {
     const int to = std::min(end, from + robotsPerStream);
@@ -98,7 +97,7 @@ void RayCaster::castFans(const RayScene& scene, int begin, int end, const float*
       cx[q] = cy[q] = 0;
       nextX[q] = nextY[q] = stepX[q] = stepY[q] = kInf;
     }
-    laneWalk(lanes, stream, n, range, hits, scene.clearOrigins);
+    laneWalk(lanes, stream, n, range, hits, promises.clearOrigins);
     // the walls up to each ray's nearest disc, and the readings (the rays the gate does not
     // clear in an arena without wall boxes go through castWalls here: its wall index, or the
     // march)

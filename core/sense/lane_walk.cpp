@@ -242,7 +242,7 @@ struct Flight {
   }
 
   // each ray's current group tested, then its walk one group on (CLEAR: laneWalk's
-  // clearOrigins; SHARED: the grid's sharedRadii)
+  // clearOrigins; SHARED: the grid's sharedRadii, SceneGuarantees')
   template <bool Clear, bool Shared>
   SWARMSIM_AVX512_INLINE void step(const LaneGrid& grid) {
     const __m512 zero = _mm512_setzero_ps();
@@ -255,7 +255,7 @@ struct Flight {
 
     const __mmask16 live = _mm512_cmpgt_epi32_mask(ray, none);
 
-    // each ray's current group (one cache line) and what RayGrid::laneLine() says of it
+    // each ray's current group (one cache line) and what LaneIndex::word() says of it
     alignas(64) int32_t lineAt[16];
     _mm512_store_si512(lineAt, line);
     const __m512i info = _mm512_i32gather_epi32(line, grid.lines, 4);

@@ -35,14 +35,13 @@ struct LaneRays {
   const float *nextX, *nextY, *stepX, *stepY;
 };
 
-// the grid the rays walk: RayGrid's groups, and per group what RayGrid::laneLine() packs (the
-// grid's own RayGrid::laneLines() where its wall flags are the caster's)
+// the grid the rays walk: RayGrid's groups, and per group what LaneIndex::word() packs
 struct LaneGrid {
   const RayGrid::Group* groups;  // cell c's groups from groups + c * groupsPerCell
   int groupsPerCell;
-  const int32_t* lines;  // per group (the same index), RayGrid::laneLine(...)
+  const int32_t* lines;  // per group (the same index), LaneIndex::word(...)
   int nx, ny;
-  // where every robot has one radius and every token one (RayGrid::sharedRadius): their
+  // where every robot has one radius and every token one (SceneGuarantees::sharedRadii): their
   // squares, r * r, taken by a disc's rank instead of its loaded radius (the same bits)
   bool sharedRadii = false;
   float robotR2 = 0, tokenR2 = 0;

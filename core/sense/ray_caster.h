@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sense/lane_index.h"
 #include "sense/nearest_hit.h"
 #include "swarmsim/sensors.h"
 #include "arena/arena.h"
@@ -37,10 +38,19 @@ struct RayScene {
   const uint8_t* tokenAlive = nullptr;  // null = every token is live
   // robots and live tokens by cell; null: every robot and live token is tested
   const RayGrid* grid = nullptr;
+};
+
+// what the caller (the world) guarantees of a scene and its rays, beyond what RayScene says:
+// promises that let castFans' lane walks skip work, with the same answers. None by default;
+// a promise that does not hold gives wrong readings
+struct SceneGuarantees {
   // every cast ray starts inside its own robot's body, at least 1 px from its edge, and in no
   // other disc (see laneWalk): the world's sensing with a layout of such origins, since robots
   // never overlap and no token lies under a robot when the rays are cast
   bool clearOrigins = false;
+  // every robot disc of the grid has the radius robotRadius and every token disc tokenRadius
+  // (the world inserts them so), which lets the lane walks take a disc's radius from its kind
+  bool sharedRadii = false;
   // tokens in type-major order, TOKENSPERTYPE of each of TOKENTYPES types (token t of type
   // t / tokensPerType, as tokenType says too), which lets the lane walks' readings work a
   // token's type out instead of gathering it; 0: only tokenType tells
@@ -49,7 +59,7 @@ struct RayScene {
 
 // whether every ray of the layout RAYS starts within a robot body of radius ROBOTRADIUS, at
 // least 1 px from its edge: where robots never overlap and no token lies under a robot, the
-// condition of RayScene::clearOrigins
+// condition of SceneGuarantees::clearOrigins
 inline bool originsWellInside(const std::vector<RaySpec>& rays, float robotRadius) {
   const float inner = robotRadius - 1.0f;
   if (!(inner > 0)) return false;
@@ -77,11 +87,18 @@ class RayCaster {
                RayHit* out) const;
   // the fans of robots [BEGIN, END) of the scene, robot i at (X[i], Y[i]) with heading cos and
   // sin (C[i], S[i]), skipping itself: its COUNT rays into OUT[(i - BEGIN) * COUNT ...], each
-  // exactly as castFan() gives it. With a grid, on a processor with AVX-512, the rays' grid
-  // walks run in lanes, two flights of sixteen rays (laneWalk); else robot by robot.
-  void castFans(const RayScene& scene, int begin, int end, const float* x, const float* y,
-                const float* c, const float* s, const RaySpec* rays, const float* rayCos,
-                const float* raySin, int count, float range, RayHit* out) const;
+  // exactly as castFan() gives it, faster where the caller makes PROMISES. With a grid, on a
+  // processor with AVX-512, the rays' grid walks run in lanes, two flights of sixteen rays
+  // (laneWalk), with the lane index of follow() when it is the grid's as it is; else robot by
+  // robot.
+  void castFans(const RayScene& scene, const SceneGuarantees& promises, int begin, int end,
+                const float* x, const float* y, const float* c, const float* s,
+                const RaySpec* rays, const float* rayCos, const float* raySin, int count,
+                float range, RayHit* out) const;
+  // keeps the lane walk's index of GRID (which must outlive the caster's casts on it) up to
+  // date: call after GRID changed and before casting on it, never during a cast (the world
+  // calls it between steps). Without it castFans builds the index each call, the same words
+  void follow(const RayGrid& grid) { lanes_.follow(grid, wallCellsFor(grid)); }
   // the distance along the ray to the first wall pixel square within LIMIT, or a negative
   // number when there is none (exact to float rounding): from the wall boxes when the arena is
   // few enough of them, else from them by cell (the march where there is no index)
@@ -95,7 +112,7 @@ class RayCaster {
   float marchWalls(float ox, float oy, float dx, float dy, float limit) const;
   float maxRange() const { return maxRange_; }
   // the cells near a wall, one byte per cell, when they share GRID's geometry, else null
-  // (every ray marches the walls); what a grid's RayGrid::setNearWall() takes
+  // (every ray marches the walls); the wall bit of the lane index
   const uint8_t* wallCellsFor(const RayGrid& grid) const;
 
  private:
@@ -114,6 +131,8 @@ class RayCaster {
   // edge lies within kWallCellMargin px of the cell's square
   CellLayout wallLayout_;
   std::vector<uint8_t> wallCells_;
+  // the lane walk's words of the grid follow() was last given
+  LaneIndex lanes_;
 };
 
 // the exact reference: pixel-exact marching over the wall bitmap (the entry point of the first

@@ -68,13 +68,10 @@ class RayGrid {
   void reset(float width, float height, float cellSize) {
     cells_ = CellLayout(width, height, cellSize);
     count_.assign(static_cast<size_t>(cells_.cells()), 0);
-    nearWall_.assign(static_cast<size_t>(cells_.cells()), 1);
-    nearWallSource_ = nullptr;
     relayout(kInitialCapacity);
     where_[0].clear();
     where_[1].clear();
     robotSlots_.clear();
-    radii_[0] = radii_[1] = Radius{};
   }
 
   int nx() const { return cells_.nx; }
@@ -92,33 +89,13 @@ class RayGrid {
   int groupsPerCell() const { return capacity_ / kLanes; }
   const int* counts() const { return count_.data(); }
 
-  // the lane walks' word for group GROUP of a cell of COUNT discs: 1 when the cell has a
-  // further group with discs in it, and, above, 1 << 16 when the cell is near a wall
-  static int32_t laneLine(int group, int count, bool nearWall) {
-    return ((group + 1) * kLanes < count ? 1 : 0) | (nearWall ? 1 << 16 : 0);
-  }
-  // that word per group (the index of groups()), with the wall flags of setNearWall(); kept as
-  // discs come and go, so that a cast need not rebuild it
-  const int32_t* laneLines() const { return laneLines_.data(); }
-  // the same words with other wall flags, FLAGS (one byte per cell, nullptr: every cell near),
-  // into OUT (room for every group)
-  void laneLinesFor(const uint8_t* flags, int32_t* out) const {
-    const int per = groupsPerCell();
-    for (size_t c = 0; c < count_.size(); ++c) {
-      const bool near = flags == nullptr || flags[c] != 0;
-      for (int g = 0; g < per; ++g) {
-        out[groupBase(static_cast<int>(c)) + static_cast<size_t>(g)] = laneLine(g, count_[c], near);
-      }
-    }
-  }
-  // which cells are near a wall: FLAGS, one byte per cell (nullptr: all of them, as after
-  // reset()); FLAGS is remembered as nearWallSource(), so a caster can tell its own flags
-  void setNearWall(const uint8_t* flags) {
-    for (size_t c = 0; c < nearWall_.size(); ++c) nearWall_[c] = flags == nullptr ? 1 : flags[c];
-    nearWallSource_ = flags;
-    rebuildLaneLines();
-  }
-  const uint8_t* nearWallSource() const { return nearWallSource_; }
+  // what changed, for an index kept beside the grid (the lane walk's, core/sense/lane_index.h):
+  // the cells whose count crossed a multiple of kLanes (a group came into use or went out of
+  // it), in order, since the epoch began. A new epoch begins at reset(), when every cell's
+  // capacity grows, and when the list would outgrow one entry per cell: then any cell may
+  // have changed. (A disc that only moves within its cells changes no count)
+  uint64_t epoch() const { return epoch_; }
+  const std::vector<int32_t>& groupChanges() const { return groupChanges_; }
 
   // calls f(key, d2) for each disc of rank RANK (1 robots, 2 tokens) whose centre is closer
   // than its radius + EXTRA to (x, y), d2 the squared distance, as dx * dx + dy * dy in
@@ -163,15 +140,6 @@ class RayGrid {
     });
   }
 
-  // the radius R every disc of rank RANK (robots, tokens) was inserted with since reset(),
-  // when they all had the same, or when there was none (R is then 0); false when radii
-  // differed. (The lane walks then take a disc's radius from its key instead of loading it)
-  bool sharedRadius(int rank, float& r) const {
-    const Radius& of = radii_[kindOf(rank)];
-    r = of.r;
-    return !of.mixed;
-  }
-
   bool contains(int32_t key) const {
     const auto& where = whereOf(key);
     const size_t i = static_cast<size_t>(indexOf(key));
@@ -184,10 +152,6 @@ class RayGrid {
     const size_t i = static_cast<size_t>(indexOf(key));
     if (i >= where.size()) where.resize(i + 1, Entry{0, 0, 0, kNoKey});
     where[i] = Entry{x, y, r, key};
-    Radius& radius = radii_[kindOf(rankOf(key))];
-    radius.mixed |= radius.seen && !(radius.r == r);
-    radius.r = radius.seen ? radius.r : r;
-    radius.seen = true;
     forCells(x, y, r, [&](int c) { add(c, Entry{x, y, r, key}); });
     if (rankOf(key) == kRobotRank) {
       RobotSlots& slots = slotsOf(key);
@@ -282,7 +246,7 @@ class RayGrid {
     slots.rows = packedSpan(ny0, ny1);
   }
 
-  // the index of rank RANK's kind in where_ and radii_: robots 0, tokens 1
+  // the index of rank RANK's kind in where_: robots 0, tokens 1
   static int kindOf(int rank) {
     return rank == kRobotRank ? 0 : 1;
   }
@@ -338,17 +302,19 @@ class RayGrid {
   int32_t keyAt(int c, int lane) {
     return groupOf(c, lane).key[lane % kLanes];
   }
-  void rebuildLaneLines() {
-    laneLines_.resize(groups_.size());
-    laneLinesFor(nearWall_.data(), laneLines_.data());
-  }
-  // the count of cell C changed between FROM and FROM + 1 discs: the one group whose "a further
-  // group follows" that can change
+  // the count of cell C changed between FROM and FROM + 1 discs: listed when a group came
+  // into use or went out of it (groupChanges), or a new epoch when the list is full
   void countChanged(int c, int from) {
     if (from == 0 || from % kLanes != 0) return;
-    const int g = from / kLanes - 1;
-    laneLines_[groupBase(c) + static_cast<size_t>(g)] =
-        laneLine(g, count_[static_cast<size_t>(c)], nearWall_[static_cast<size_t>(c)] != 0);
+    if (groupChanges_.size() < count_.size()) {
+      groupChanges_.push_back(c);
+    } else {
+      newEpoch();
+    }
+  }
+  void newEpoch() {
+    ++epoch_;
+    groupChanges_.clear();
   }
   // every cell at CAPACITY lanes, keeping what they hold; the rest empty
   void relayout(int capacity) {
@@ -366,7 +332,7 @@ class RayGrid {
         set(cell, lane, from[lane / kLanes].entry(lane % kLanes));
       }
     }
-    rebuildLaneLines();
+    newEpoch();
   }
   void add(int c, const Entry& e) {
     if (count_[c] == capacity_) relayout(capacity_ + 2 * kLanes);
@@ -457,17 +423,10 @@ class RayGrid {
   std::vector<int> count_;  // discs in each cell
   // cell c: capacity_ / kLanes groups from groupBase(c)
   std::vector<Group> groups_;
-  std::vector<int32_t> laneLines_;           // per group, laneLine() with nearWall_
-  std::vector<uint8_t> nearWall_;            // per cell, 1 when near a wall
-  const uint8_t* nearWallSource_ = nullptr;  // the flags setNearWall() copied
-  std::vector<Entry> where_[2];              // robots, tokens: where each was inserted
-  std::vector<RobotSlots> robotSlots_;       // per robot index
-  // robots', tokens' radius since reset() (sharedRadius)
-  struct Radius {
-    float r = 0;
-    bool seen = false, mixed = false;
-  };
-  Radius radii_[2];
+  uint64_t epoch_ = 0;                  // counts the epochs of groupChanges_
+  std::vector<int32_t> groupChanges_;   // cells, in the order their groups in use changed
+  std::vector<Entry> where_[2];         // robots, tokens: where each was inserted
+  std::vector<RobotSlots> robotSlots_;  // per robot index
   std::vector<uint32_t> boxColumns_, boxRows_;  // moveRobots' scratch: the new boxes
 };
 

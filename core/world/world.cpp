@@ -47,9 +47,14 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
       closePairs_(2 * params.robotRadius, closePairSkin(params)) {
   const int n = params.robotCount;
   const size_t rays = params.rays.size();
-  // the layout's origins well inside the body: as robots never overlap and no token lies
-  // under a robot, no other disc holds one (RayScene::clearOrigins)
-  clearOrigins_ = originsWellInside(params.rays, params.robotRadius);
+  // what the world promises its caster: the layout's origins well inside the body (as robots
+  // never overlap and no token lies under a robot, no other disc holds one); every disc
+  // inserted with the radius of its kind (placeToken, moveRobots); the tokens placed
+  // type-major, token t of type t / gTokenCount (below)
+  rayPromises_.clearOrigins = originsWellInside(params.rays, params.robotRadius);
+  rayPromises_.sharedRadii = true;
+  rayPromises_.tokensPerType = params.tokenCount;
+  rayPromises_.tokenTypes = params.tokenTypes;
   // robots: arrays sized once
   robots_.x.resize(n);
   robots_.y.resize(n);
@@ -84,7 +89,6 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
   const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
   robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));
   rayGrid_.reset(w, h, kRayCellSize);
-  rayGrid_.setNearWall(caster_.wallCellsFor(rayGrid_));
   placeRobots();
   robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
   rayGrid_.moveRobots(robots_.x.data(), robots_.y.data(), n, params.robotRadius);
@@ -101,6 +105,7 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
     checkNotStopped();
     placeToken(t);
   }
+  caster_.follow(rayGrid_);
 }
 
 void World::checkNotStopped() const {
@@ -268,10 +273,6 @@ RayScene World::rayScene() const {
   s.tokenRadius = params_.tokenRadius;
   s.tokenAlive = tokens_.alive.data();
   s.grid = &rayGrid_;
-  s.clearOrigins = clearOrigins_;
-  // (placed type-major: token t is of type t / gTokenCount)
-  s.tokensPerType = params_.tokenCount;
-  s.tokenTypes = params_.tokenTypes;
   return s;
 }
 

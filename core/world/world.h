@@ -90,13 +90,16 @@ class World {
   // world: tokens due by the next iteration reappear (a token consumed at t is back at
   // t + respawnDelay); seasons need no state: values follow WorldParams::tokenValueAt
   void respawn();
-  // the iteration counter moves on (after the observers saw this iteration)
-  void advance() { ++iteration_; }
+  // the iteration counter moves on (after the observers saw this iteration), and the caster's
+  // lane index catches up with the step's changes to the disc grid
+  void advance();
   // robots().headingDeg was written outside the phases (tests, tools): the next sense works
   // the headings' cos and sin out again
   void headingsEdited() { trigCurrent_ = false; }
 
   RayScene rayScene() const;
+  // what the world promises the fast casters of its scene and rays (SceneGuarantees)
+  const SceneGuarantees& rayPromises() const { return rayPromises_; }
   // FNV-1a over the whole mutable state, for determinism tests
   uint64_t stateHash() const;
   // swarms up to this size test overlaps robot against robot, larger ones through a grid
@@ -133,7 +136,7 @@ class World {
   // until the first move, or after headingsEdited(), sense() computes its own robots'
   std::vector<float> cosHeading_, sinHeading_;
   bool trigCurrent_ = false;  // cosHeading_ and sinHeading_ are those of robots_.headingDeg
-  bool clearOrigins_ = false;  // the layout's rays start well inside the body (rayScene())
+  SceneGuarantees rayPromises_;  // what sense() promises the caster (set once)
   // per ray of the layout: cos and sin of its angle to the heading
   std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)

@@ -42,10 +42,17 @@ void World::sense(int begin, int end) {
                   sinHeading_.data() + begin);
   }
   const size_t rays = params_.rays.size();
-  caster_.castFans(rayScene(), begin, end, robots_.x.data(), robots_.y.data(), cosHeading_.data(),
-                   sinHeading_.data(), params_.rays.data(), rayCos_.data(), raySin_.data(),
-                   static_cast<int>(rays), params_.sensorRange,
+  caster_.castFans(rayScene(), rayPromises_, begin, end, robots_.x.data(), robots_.y.data(),
+                   cosHeading_.data(), sinHeading_.data(), params_.rays.data(), rayCos_.data(),
+                   raySin_.data(), static_cast<int>(rays), params_.sensorRange,
                    &robots_.hits[static_cast<size_t>(begin) * rays]);
+}
+
+void World::advance() {
+  ++iteration_;
+  // (a serial point after every phase and plugin that changes the grid this step, before the
+  // next sense: the few cells whose groups in use changed)
+  caster_.follow(rayGrid_);
 }
 
 void World::move() {

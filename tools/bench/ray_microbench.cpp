@@ -124,10 +124,15 @@ void marchWallsOnly(benchmark::State& state, const std::string& name) {
 
 void castFansAll(benchmark::State& state, const std::string& name) {
   const BenchWorld& w = world(name);
-  // (a caster with the grid's wall cells, as the engine builds it)
-  const RayCaster caster(w.arena, kRange, kCellSize);
+  // (a caster with the grid's wall cells following its grid, and the world's promises, as the
+  // engine has them)
+  RayCaster caster(w.arena, kRange, kCellSize);
+  caster.follow(*w.scene().grid);
   const RayScene scene = w.scene();
   const std::vector<RaySpec> layout = parseSensorLayout(kDefaultSensorLayout);
+  SceneGuarantees promises;
+  promises.clearOrigins = originsWellInside(layout, scene.robotRadius);
+  promises.sharedRadii = true;
   const int count = static_cast<int>(layout.size());
   std::vector<float> rayCos, raySin;
   for (const RaySpec& spec : layout) {
@@ -148,9 +153,9 @@ void castFansAll(benchmark::State& state, const std::string& name) {
   std::vector<RayHit> out(static_cast<size_t>(robots * count));
   size_t h = 0;
   for (auto _ : state) {
-    caster.castFans(scene, 0, robots, w.discs.robotX.data(), w.discs.robotY.data(), c[h].data(),
-                    s[h].data(), layout.data(), rayCos.data(), raySin.data(), count, kRange,
-                    out.data());
+    caster.castFans(scene, promises, 0, robots, w.discs.robotX.data(), w.discs.robotY.data(),
+                    c[h].data(), s[h].data(), layout.data(), rayCos.data(), raySin.data(), count,
+                    kRange, out.data());
     benchmark::DoNotOptimize(out.data());
     h = h + 1 == c.size() ? 0 : h + 1;
   }

@@ -50,14 +50,18 @@ struct Fans {
   int count() const { return static_cast<int>(rays.size()); }
 };
 
-// every robot's fan both ways; returns how many rays hit something other than nothing. Where
-// the layout's origins lie within the bodies, at least 1 px from the edge (the world's
-// RandomWorld places no robot on another and no token under a robot), also with
-// RayScene::clearOrigins, the lane walk's shortcut for such origins; and with the tokens'
-// types type-major (RayScene::tokensPerType, which the readings work out instead of reading)
+// every robot's fan both ways; returns how many rays hit something other than nothing. The
+// lanes twice: by a caster that builds its lane index per call, and by one that follows the
+// grid (RayCaster::follow). With each of the promises (SceneGuarantees) that hold: where the
+// layout's origins lie within the bodies, at least 1 px from the edge (RandomWorld places no
+// robot on another and no token under a robot), clearOrigins; the tokens' types type-major
+// (tokensPerType, which the readings work out instead of reading); and, where every disc has
+// its kind's radius (RADIISHARED), sharedRadii
 int expectSameFans(const Arena& arena, const RandomWorld& world, const Fans& fans, float range,
-                   float casterCell) {
+                   float casterCell, bool radiiShared = true) {
   const RayCaster caster(arena, range, casterCell);
+  RayCaster followed(arena, range, casterCell);
+  followed.follow(world.grid);
   const int robots = static_cast<int>(fans.x.size()), count = fans.count();
   const bool clearLayout = originsWellInside(fans.rays, world.robotRadius);
   // (the type-major types: ceil(tokens / 3) of each of 3 types)
@@ -65,14 +69,17 @@ int expectSameFans(const Arena& arena, const RandomWorld& world, const Fans& fan
   std::vector<int32_t> typeMajor(world.tokenX.size());
   for (size_t t = 0; t < typeMajor.size(); ++t) typeMajor[t] = static_cast<int32_t>(t) / perType;
   int hits = 0;
-  for (int mode = 0; mode < 3; ++mode) {
+  for (int mode = 0; mode < 4; ++mode) {
     if (mode == 1 && !clearLayout) continue;
+    if (mode == 3 && !radiiShared) continue;
     RayScene scene = world.scene();
-    scene.clearOrigins = mode == 1 && clearLayout;
+    SceneGuarantees promises;
+    promises.clearOrigins = mode == 1;
+    promises.sharedRadii = mode != 0 && radiiShared;
     if (mode == 2) {
       scene.tokenType = typeMajor.data();
-      scene.tokensPerType = perType;
-      scene.tokenTypes = 3;
+      promises.tokensPerType = perType;
+      promises.tokenTypes = 3;
     }
     std::vector<RayHit> one(static_cast<size_t>(robots * count));
     for (int i = 0; i < robots; ++i) {
@@ -80,14 +87,22 @@ int expectSameFans(const Arena& arena, const RandomWorld& world, const Fans& fan
                      fans.rayCos.data(), fans.raySin.data(), count, range, i,
                      one.data() + static_cast<size_t>(i * count));
     }
-    std::vector<RayHit> lanes(static_cast<size_t>(robots * count));
-    caster.castFans(scene, 0, robots, fans.x.data(), fans.y.data(), fans.c.data(), fans.s.data(),
-                    fans.rays.data(), fans.rayCos.data(), fans.raySin.data(), count, range,
-                    lanes.data());
+    std::vector<RayHit> lanes(static_cast<size_t>(robots * count)), indexed(lanes.size());
+    caster.castFans(scene, promises, 0, robots, fans.x.data(), fans.y.data(), fans.c.data(),
+                    fans.s.data(), fans.rays.data(), fans.rayCos.data(), fans.raySin.data(), count,
+                    range, lanes.data());
+    followed.castFans(scene, promises, 0, robots, fans.x.data(), fans.y.data(), fans.c.data(),
+                      fans.s.data(), fans.rays.data(), fans.rayCos.data(), fans.raySin.data(),
+                      count, range, indexed.data());
     hits = 0;
     for (size_t q = 0; q < lanes.size(); ++q) {
       const RayHit& a = lanes[q];
       const RayHit& b = one[q];
+      const RayHit& i = indexed[q];
+      EXPECT_EQ(std::bit_cast<uint32_t>(i.distance), std::bit_cast<uint32_t>(b.distance));
+      EXPECT_EQ(i.kind, b.kind);
+      EXPECT_EQ(i.index, b.index);
+      EXPECT_EQ(i.type, b.type);
       SCOPED_TRACE("robot " + std::to_string(q / static_cast<size_t>(count)) + " ray " +
                    std::to_string(q % static_cast<size_t>(count)) + " mode " +
                    std::to_string(mode));
@@ -164,8 +179,9 @@ TEST(LaneWalk, RobotSubrangesWriteOnlyTheirRays) {
   const int count = fans.count();
   const RayHit sentinel{-1.0f, HitKind::Wall, 99, 99};
   std::vector<RayHit> out(static_cast<size_t>(12 * count + 1), sentinel);
-  caster.castFans(world.scene(), 10, 22, fans.x.data(), fans.y.data(), fans.c.data(), fans.s.data(),
-                  fans.rays.data(), fans.rayCos.data(), fans.raySin.data(), count, 196, out.data());
+  caster.castFans(world.scene(), SceneGuarantees{}, 10, 22, fans.x.data(), fans.y.data(),
+                  fans.c.data(), fans.s.data(), fans.rays.data(), fans.rayCos.data(),
+                  fans.raySin.data(), count, 196, out.data());
   EXPECT_EQ(out.back().distance, -1.0f);
   std::vector<RayHit> one(static_cast<size_t>(count));
   for (int i = 10; i < 22; ++i) {
@@ -206,7 +222,7 @@ TEST(LaneWalk, RobotsInsideTheirNeighboursAndTokensUnderOrigins) {
 }
 
 TEST(LaneWalk, TokensOfUnlikeRadiiKeepTheirOwn) {
-  // a token of radius 7 among tokens of 4: the grid's radii are no longer shared, and the
+  // a token of radius 7 among tokens of 4: the radii are not shared (no promise), and the
   // lane walks load each disc's own (the forward ray from the centre meets it at 40 - 7 px)
   const Arena arena = dataArena("arena_small.png", 256, 256);
   RandomWorld world(arena, 0, 0, 1, 32, 1);
@@ -218,17 +234,15 @@ TEST(LaneWalk, TokensOfUnlikeRadiiKeepTheirOwn) {
   world.grid.moveRobots(world.robotX.data(), world.robotY.data(), 1, world.robotRadius);
   world.grid.insert(RayGrid::tokenKey(0), 140, 100, 7);
   world.grid.insert(RayGrid::tokenKey(1), 100, 160, world.tokenRadius);
-  float r = 0;
-  EXPECT_FALSE(world.grid.sharedRadius(kTokenRank, r));
-  EXPECT_TRUE(world.grid.sharedRadius(kRobotRank, r));
   Fans fans("0,0,0; 0,0,90; 0,3,0", world, 1, false);
   fans.c = {1};
   fans.s = {0};
-  expectSameFans(arena, world, fans, 196, 32);
+  expectSameFans(arena, world, fans, 196, 32, false);
   const RayCaster caster(arena, 196, 32);
   std::vector<RayHit> out(3);
-  caster.castFans(world.scene(), 0, 1, fans.x.data(), fans.y.data(), fans.c.data(), fans.s.data(),
-                  fans.rays.data(), fans.rayCos.data(), fans.raySin.data(), 3, 196, out.data());
+  caster.castFans(world.scene(), SceneGuarantees{}, 0, 1, fans.x.data(), fans.y.data(),
+                  fans.c.data(), fans.s.data(), fans.rays.data(), fans.rayCos.data(),
+                  fans.raySin.data(), 3, 196, out.data());
   EXPECT_EQ(out[0].kind, HitKind::Token);
   EXPECT_EQ(out[0].distance, 33.0f);
   EXPECT_EQ(out[1].kind, HitKind::Token);
@@ -248,9 +262,9 @@ void expectOutsideOriginsMatch(const Arena& arena) {
   expectSameFans(arena, world, fans, 196, 32);
   const RayCaster caster(arena, 196, 32);
   std::vector<RayHit> out(static_cast<size_t>(5 * fans.count()));
-  caster.castFans(world.scene(), 0, 5, fans.x.data(), fans.y.data(), fans.c.data(), fans.s.data(),
-                  fans.rays.data(), fans.rayCos.data(), fans.raySin.data(), fans.count(), 196,
-                  out.data());
+  caster.castFans(world.scene(), SceneGuarantees{}, 0, 5, fans.x.data(), fans.y.data(),
+                  fans.c.data(), fans.s.data(), fans.rays.data(), fans.rayCos.data(),
+                  fans.raySin.data(), fans.count(), 196, out.data());
   for (int i = 0; i < 4; ++i) {
     EXPECT_EQ(out[static_cast<size_t>(i * fans.count())].kind, HitKind::Wall);
     EXPECT_EQ(out[static_cast<size_t>(i * fans.count())].distance, 0.0f);

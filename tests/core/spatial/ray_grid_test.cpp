@@ -55,43 +55,47 @@ TEST(RayGrid, ADiscIsInEveryCellItsBoxOverlapsWithItsRadius) {
   EXPECT_TRUE(keysOf(grid, 1).empty());
 }
 
-TEST(RayGrid, TellsWhetherEachKindSharesOneRadius) {
+TEST(RayGrid, ListsTheCellsWhoseGroupsInUseChanged) {
+  // 4 x 4 cells of 64 px, each first of two groups of four lanes (capacity 8)
   RayGrid grid(256, 256, 64);
-  float r = -1;
-  // none yet: shared, 0
-  EXPECT_TRUE(grid.sharedRadius(kTokenRank, r));
-  EXPECT_EQ(r, 0.0f);
-  grid.insert(RayGrid::tokenKey(0), 30, 30, 4);
-  grid.insert(RayGrid::tokenKey(1), 90, 30, 4);
-  grid.insert(RayGrid::robotKey(0), 100, 100, 16);
-  EXPECT_TRUE(grid.sharedRadius(kTokenRank, r));
-  EXPECT_EQ(r, 4.0f);
-  EXPECT_TRUE(grid.sharedRadius(kRobotRank, r));
-  EXPECT_EQ(r, 16.0f);
-  // one token of another radius: the tokens' no longer, the robots' still; even once it left
-  grid.insert(RayGrid::tokenKey(2), 150, 30, 4.5f);
-  EXPECT_FALSE(grid.sharedRadius(kTokenRank, r));
-  EXPECT_TRUE(grid.sharedRadius(kRobotRank, r));
-  grid.remove(RayGrid::tokenKey(2));
-  EXPECT_FALSE(grid.sharedRadius(kTokenRank, r));
-  // until the grid starts again
-  grid.reset(256, 256, 64);
-  EXPECT_TRUE(grid.sharedRadius(kTokenRank, r));
-  EXPECT_EQ(r, 0.0f);
-}
-
-// the grid's lane-walk words are RayGrid::laneLine() of every group: a further group holds
-// discs, and the cell's wall flag (NEAR, one per cell)
-void expectLaneLines(const RayGrid& grid, const std::vector<uint8_t>& near) {
-  const int per = grid.groupsPerCell();
-  for (int c = 0; c < grid.nx() * grid.ny(); ++c) {
-    for (int g = 0; g < per; ++g) {
-      const int32_t expected = ((g + 1) * RayGrid::kLanes < grid.counts()[c] ? 1 : 0) |
-                               (near[static_cast<size_t>(c)] != 0 ? 1 << 16 : 0);
-      ASSERT_EQ(grid.laneLines()[static_cast<size_t>(c * per + g)], expected)
-          << "cell " << c << " group " << g << " of " << grid.counts()[c] << " discs";
+  const uint64_t start = grid.epoch();
+  EXPECT_TRUE(grid.groupChanges().empty());
+  // four tokens in cell 0 fill its first group: no group came into use
+  for (int t = 0; t < 4; ++t) grid.insert(RayGrid::tokenKey(t), static_cast<float>(10 + 10 * t), 10, 4);
+  EXPECT_TRUE(grid.groupChanges().empty());
+  // the fifth starts its second group, its removal ends it; a robot moving inside its cells
+  // changes no count
+  grid.insert(RayGrid::tokenKey(4), 50, 10, 4);
+  EXPECT_EQ(grid.groupChanges(), std::vector<int32_t>{0});
+  const float x = 160, y = 160;
+  grid.moveRobots(&x, &y, 1, 16);
+  const float x2 = 161;
+  grid.moveRobots(&x2, &y, 1, 16);
+  grid.remove(RayGrid::tokenKey(4));
+  EXPECT_EQ(grid.groupChanges(), (std::vector<int32_t>{0, 0}));
+  EXPECT_EQ(grid.epoch(), start);
+  // the ninth disc of cell 0 is past the capacity: every cell's capacity grows, a new epoch,
+  // whose list starts with the ninth's new group (the fifth's came and went in the old one)
+  for (int t = 4; t < 9; ++t) grid.insert(RayGrid::tokenKey(t), static_cast<float>(10 + 5 * t), 40, 4);
+  EXPECT_EQ(grid.capacity(), 16);
+  EXPECT_EQ(grid.epoch(), start + 1);
+  EXPECT_EQ(grid.groupChanges(), std::vector<int32_t>{0});
+  // a list of one entry per cell (16) is full: the next change starts an epoch instead
+  for (int k = 0; k < 15; ++k) {
+    if (k % 2 == 0) {
+      grid.remove(RayGrid::tokenKey(8));
+    } else {
+      grid.insert(RayGrid::tokenKey(8), 50, 40, 4);
     }
+    EXPECT_EQ(grid.groupChanges().size(), static_cast<size_t>(k + 2)) << k;
   }
+  EXPECT_EQ(grid.epoch(), start + 1);
+  grid.insert(RayGrid::tokenKey(8), 50, 40, 4);
+  EXPECT_TRUE(grid.groupChanges().empty());
+  EXPECT_EQ(grid.epoch(), start + 2);
+  // and reset() starts one too
+  grid.reset(256, 256, 64);
+  EXPECT_EQ(grid.epoch(), start + 3);
 }
 
 // many discs in few cells of side CELLSIZE (every cell overflows its first capacity several
@@ -108,12 +112,6 @@ void expectModelThroughGrowthRemovalsAndMoves(float cellSize) {
     y = static_cast<float>(rng.uniform(0, size));
   };
   for (int i = 0; i < 30; ++i) place(robotX[i], robotY[i]);
-  // (after reset every cell counts as near a wall; then every third, the flags kept)
-  expectLaneLines(grid, std::vector<uint8_t>(static_cast<size_t>(grid.nx() * grid.ny()), 1));
-  std::vector<uint8_t> near(static_cast<size_t>(grid.nx() * grid.ny()));
-  for (size_t c = 0; c < near.size(); ++c) near[c] = c % 3 == 0 ? 1 : 0;
-  grid.setNearWall(near.data());
-  EXPECT_EQ(grid.nearWallSource(), near.data());
   grid.moveRobots(robotX.data(), robotY.data(), 30, robotR);
   // every cell holds exactly the discs whose box overlaps it, at their current centres
   const auto expectModel = [&](int step) {
@@ -140,9 +138,7 @@ void expectModelThroughGrowthRemovalsAndMoves(float cellSize) {
     }
   };
   for (int step = 0; step < 400; ++step) {
-    // (the walk words follow the counts through growth, removals and moves; the cells every
-    // tenth step, so that a robot's lanes gone stale show soon)
-    if (step % 25 == 0) expectLaneLines(grid, near);
+    // (the cells every tenth step, so that a robot's lanes gone stale show soon)
     if (step % 10 == 0) expectModel(step);
     // tokens come and go
     const int32_t token = static_cast<int32_t>(rng.uniform(0, 120));
@@ -168,7 +164,6 @@ void expectModelThroughGrowthRemovalsAndMoves(float cellSize) {
     grid.moveRobots(robotX.data(), robotY.data(), 30, robotR);
   }
   EXPECT_GT(grid.capacity(), 8);
-  expectLaneLines(grid, near);
   expectModel(400);
 }
 
