@@ -3,13 +3,14 @@
 #include "sense/ray_caster.h"
 
 #include "sense/nearest_hit.h"
+#include "sense/ray_disc.h"
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <limits>
 
-#include "simd/simd.h"
+#include "simd/float4.h"
 
 namespace swarmsim {
 namespace {
@@ -20,122 +21,54 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 using Nearest = NearestHit<float>;
 
-// one ray against discs of one radius
+// one ray against discs of one radius, one at a time (rayDisc)
 struct DiscTest {
   float ox, oy, dx, dy;
-  float radius, radius2;
+  float radius;
   int rank;
   // offers the disc centred at (cx, cy) with id I to BEST when the ray hits it before BEST
   void operator()(float cx, float cy, int32_t i, Nearest& best) const {
-    const float fx = cx - ox, fy = cy - oy;
-    // the squared half-chord from the cross product, which keeps its precision at grazing
-    const float across = fx * dy - fy * dx;
-    const float disc = radius2 - across * across;
-    // the line misses the disc (most discs of a cell)
-    if (disc < 0) return;
-    const float along = fx * dx + fy * dy;
-    // entirely behind the origin, or cannot come before the nearest hit
-    if (along + radius < 0 || along - radius > best.t) return;
-    // from outside (the centre's distance along the ray beyond the half-chord), the entry
-    float t = 0;
-    if (!(along * along <= disc)) {
-      if (along <= 0) return;
-      t = along - std::sqrt(disc);
-    }
-    best.offer(t, rank, i);
+    const RayDiscHit<float> at = rayDisc(cx - ox, cy - oy, radius, dx, dy, best.t, 0.0f);
+    if (at.hit) best.offer(at.entry(0.0f), rank, i);
   }
 };
 
-// the ray's origin, direction and ignored robot, once per lane
+// the ray's origin, direction and ignored key, once per lane
 struct RayLanes {
-#if SWARMSIM_SIMD_SSE2
-  __m128 ox, oy, dx, dy;
-  __m128i ignore;
-#endif
-  DiscTest test;  // the same ray, for discs tested one at a time
-  int32_t ignoreKey;
+  simd::Float4 ox, oy, dx, dy;
+  simd::Int4 ignore;
+  float originX, originY, directionX, directionY;  // the same, one lane
 };
 
-#if !SWARMSIM_SIMD_SSE2
-// offers the disc KEY at (x, y) of radius R to BEST, as DiscTest does
-inline void offerDisc(const RayLanes& ray, float x, float y, float r, int32_t key, Nearest& best) {
-  if (key == ray.ignoreKey || key == RayGrid::kNoKey) return;
-  DiscTest test = ray.test;
-  test.radius = r;
-  test.radius2 = r * r;
-  test.rank = RayGrid::rankOf(key);
-  test(x, y, RayGrid::indexOf(key), best);
-}
-#endif
-
-#if SWARMSIM_SIMD_SSE2
-// the disc test of DiscTest on four lanes, in two halves: which lanes may hit (a cheap mask,
-// all clear for most groups), then the distances of those lanes. The same single-precision
-// operations in the same order, so every lane's distance is the one DiscTest computes.
-struct LaneTest {
-  __m128 inside, hit, along, disc;
-};
-
-inline LaneTest laneTest(const RayGrid::CellView& cell, int first, const RayLanes& ray,
-                         __m128 limit) {
-  const RayGrid::Group& g = cell.groups[first / RayGrid::kLanes];
-  const __m128 x = _mm_load_ps(g.x), y = _mm_load_ps(g.y);
-  const __m128 r = _mm_load_ps(g.r);
-  const __m128i key = _mm_load_si128(reinterpret_cast<const __m128i*>(g.key));
-  const __m128 zero = _mm_setzero_ps();
-  const __m128 fx = _mm_sub_ps(x, ray.ox), fy = _mm_sub_ps(y, ray.oy);
-  const __m128 r2 = _mm_mul_ps(r, r);
-  const __m128 across = _mm_sub_ps(_mm_mul_ps(fx, ray.dy), _mm_mul_ps(fy, ray.dx));
-  LaneTest lanes;
-  lanes.disc = _mm_sub_ps(r2, _mm_mul_ps(across, across));
-  lanes.along = _mm_add_ps(_mm_mul_ps(fx, ray.dx), _mm_mul_ps(fy, ray.dy));
-  // a hit: origin inside (along^2 + across^2 <= r^2, as along^2 <= disc), or the line crosses
-  // the disc ahead; within [0, limit]; not the ignored robot (NaN lanes fail every comparison)
-  lanes.inside = _mm_cmple_ps(_mm_mul_ps(lanes.along, lanes.along), lanes.disc);
-  const __m128 ahead = _mm_and_ps(_mm_cmpgt_ps(lanes.along, zero), _mm_cmpge_ps(lanes.disc, zero));
-  const __m128 inRange = _mm_and_ps(_mm_cmpge_ps(_mm_add_ps(lanes.along, r), zero),
-                                    _mm_cmple_ps(_mm_sub_ps(lanes.along, r), limit));
-  const __m128 self = _mm_castsi128_ps(_mm_cmpeq_epi32(key, ray.ignore));
-  lanes.hit = _mm_andnot_ps(self, _mm_and_ps(_mm_or_ps(lanes.inside, ahead), inRange));
-  return lanes;
-}
-
-// the distance to each lane's disc, +inf for lanes that miss
-inline __m128 laneDistances(const LaneTest& lanes) {
-  // the entry distance, along - sqrt(disc); 0 from inside
-  const __m128 entry = _mm_sub_ps(lanes.along, _mm_sqrt_ps(lanes.disc));
-  const __m128 t = _mm_andnot_ps(lanes.inside, entry);
-  return _mm_or_ps(_mm_and_ps(lanes.hit, t), _mm_andnot_ps(lanes.hit, _mm_set1_ps(kInf)));
-}
-#endif
-
-#if SWARMSIM_SIMD_SSE2
-// offers the nearest discs of group G of CELL to BEST
+// offers the nearest discs of group G of CELL to BEST: rayDisc four discs at a time, which
+// lanes hit first (a cheap mask, all clear for most groups), then their distances
 inline void offerGroup(const RayGrid::CellView& cell, int first, const RayLanes& ray,
                        Nearest& best) {
-  const LaneTest lanes = laneTest(cell, first, ray, _mm_set1_ps(best.t));
-  if (_mm_movemask_ps(lanes.hit) == 0) return;
-  const __m128 t = laneDistances(lanes);
-  // the smallest distance of the four lanes
-  __m128 least = _mm_min_ps(t, _mm_shuffle_ps(t, t, _MM_SHUFFLE(1, 0, 3, 2)));
-  least = _mm_min_ps(least, _mm_shuffle_ps(least, least, _MM_SHUFFLE(2, 3, 0, 1)));
-  const float nearest = _mm_cvtss_f32(least);
+  const RayGrid::Group& g = cell.groups[first / RayGrid::kLanes];
+  const simd::Float4 zero = simd::zero4();
+  const RayDiscHit<simd::Float4> at =
+      rayDisc(simd::loadAligned(g.x) - ray.ox, simd::loadAligned(g.y) - ray.oy,
+              simd::loadAligned(g.r), ray.dx, ray.dy, simd::splat(best.t), zero);
+  // not the ignored robot (empty lanes' NaN centres fail every comparison)
+  const simd::Mask4 hit = simd::andNot(simd::loadIntAligned(g.key) == ray.ignore, at.hit);
+  if (simd::bits(hit) == 0) return;
+  // the least distance of the four lanes (+inf where they miss)
+  const simd::Float4 t = simd::select(hit, at.entry(zero), simd::splat(kInf));
+  const float nearest = simd::minAcross(t);
   if (nearest <= best.t) {
     // the lanes at that distance (nearly always one), ties broken by NearestHit
-    unsigned at = static_cast<unsigned>(_mm_movemask_ps(_mm_cmpeq_ps(t, least)));
-    while (at != 0) {
-      const int32_t key = cell.groups[first / RayGrid::kLanes].key[__builtin_ctz(at)];
-      at &= at - 1;
+    unsigned lanes = simd::bits(t == simd::splat(nearest));
+    while (lanes != 0) {
+      const int32_t key = g.key[__builtin_ctz(lanes)];
+      lanes &= lanes - 1;
       best.offer(nearest, RayGrid::rankOf(key), RayGrid::indexOf(key));
     }
   }
 }
-#endif
 
 // offers the nearest discs of cell C to BEST, four lanes at a time
 inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& best) {
   const RayGrid::CellView cell = grid.cell(c);
-#if SWARMSIM_SIMD_SSE2
   // the first group whether or not the cell holds anything (its empty lanes are NaN, which
   // no test accepts): a branch on "empty" would be a coin flip; further groups are rare
   offerGroup(cell, 0, ray, best);
@@ -144,11 +77,6 @@ inline void offerCell(const RayGrid& grid, int c, const RayLanes& ray, Nearest& 
       offerGroup(cell, first, ray, best);
     }
   }
-#else
-  for (int lane = 0; lane < cell.count; ++lane) {
-    offerDisc(ray, cell.x(lane), cell.y(lane), cell.r(lane), cell.key(lane), best);
-  }
-#endif
 }
 
 // a walk through the cells the ray passes through, in order (Amanatides-Woo), testing the
@@ -169,7 +97,7 @@ struct Walk {
 
   static Walk start(const RayGrid& grid, const RayLanes& ray, const uint8_t* wallCells) {
     const CellWalkStart at =
-        cellWalkStart(grid.layout(), ray.test.ox, ray.test.oy, ray.test.dx, ray.test.dy);
+        cellWalkStart(grid.layout(), ray.originX, ray.originY, ray.directionX, ray.directionY);
     Walk w;
     w.nearWall = wallCells == nullptr ? 1 : 0;
     w.cx = at.cx;
@@ -234,19 +162,18 @@ inline int32_t ignoredKey(int ignoreRobot) {
   return ignoreRobot >= 0 ? RayGrid::robotKey(ignoreRobot) : RayGrid::kNoKey;
 }
 
-// the ray's lanes: its test, and its origin, direction and ignored robot broadcast
-inline RayLanes rayLanes(float ox, float oy, float dx, float dy, float tokenRadius,
-                         int32_t ignoreKey) {
+// the ray's lanes: its origin, direction and ignored key broadcast
+inline RayLanes rayLanes(float ox, float oy, float dx, float dy, int32_t ignoreKey) {
   RayLanes ray;
-  ray.test = DiscTest{ox, oy, dx, dy, tokenRadius, tokenRadius * tokenRadius, kTokenRank};
-  ray.ignoreKey = ignoreKey;
-#if SWARMSIM_SIMD_SSE2
-  ray.ox = _mm_set1_ps(ox);
-  ray.oy = _mm_set1_ps(oy);
-  ray.dx = _mm_set1_ps(dx);
-  ray.dy = _mm_set1_ps(dy);
-  ray.ignore = _mm_set1_epi32(ignoreKey);
-#endif
+  ray.ox = simd::splat(ox);
+  ray.oy = simd::splat(oy);
+  ray.dx = simd::splat(dx);
+  ray.dy = simd::splat(dy);
+  ray.ignore = simd::splatInt(ignoreKey);
+  ray.originX = ox;
+  ray.originY = oy;
+  ray.directionX = dx;
+  ray.directionY = dy;
   return ray;
 }
 
@@ -314,8 +241,8 @@ SWARMSIM_FAN_CLONES void RayCaster::castFan(const RayScene& scene, float x, floa
     for (; k + 1 < count; k += 2) {
       geometry(k, 0);
       geometry(k + 1, 1);
-      const RayLanes a = rayLanes(ox[0], oy[0], dx[0], dy[0], scene.tokenRadius, ignoreKey);
-      const RayLanes b = rayLanes(ox[1], oy[1], dx[1], dy[1], scene.tokenRadius, ignoreKey);
+      const RayLanes a = rayLanes(ox[0], oy[0], dx[0], dy[0], ignoreKey);
+      const RayLanes b = rayLanes(ox[1], oy[1], dx[1], dy[1], ignoreKey);
       Walk wa = Walk::start(grid, a, wallCells), wb = Walk::start(grid, b, wallCells);
       Nearest na{range}, nb{range};
       bool goA = true, goB = true;
@@ -352,7 +279,7 @@ const uint8_t* RayCaster::wallCellsFor(const RayGrid& grid) const {
     // keeps in registers: it cannot alias the grid)
     const RayGrid& grid = *scene.grid;
     const uint8_t* wallCells = wallCellsFor(grid);
-    const RayLanes ray = rayLanes(ox, oy, dx, dy, scene.tokenRadius, ignoredKey(ignoreRobot));
+    const RayLanes ray = rayLanes(ox, oy, dx, dy, ignoredKey(ignoreRobot));
     Walk walk = Walk::start(grid, ray, wallCells);
     Nearest nearest = best;
     while (walk.step(grid, ray, wallCells, nearest)) {
@@ -362,8 +289,8 @@ const uint8_t* RayCaster::wallCellsFor(const RayGrid& grid) const {
   } else {
     // no grids: every live token and every other robot
     const float rt = scene.tokenRadius, rr = scene.robotRadius;
-    const DiscTest tokens{ox, oy, dx, dy, rt, rt * rt, kTokenRank};
-    const DiscTest robots{ox, oy, dx, dy, rr, rr * rr, kRobotRank};
+    const DiscTest tokens{ox, oy, dx, dy, rt, kTokenRank};
+    const DiscTest robots{ox, oy, dx, dy, rr, kRobotRank};
     for (int i = 0; i < scene.tokenCount; ++i) {
       if (scene.tokenAlive == nullptr || scene.tokenAlive[i]) {
         tokens(scene.tokenX[i], scene.tokenY[i], i, best);

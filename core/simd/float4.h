@@ -8,6 +8,7 @@
 #pragma once
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 
 #include "simd/simd.h"
@@ -35,6 +36,9 @@ inline Int4 splatInt(int32_t x) { return {_mm_set1_epi32(x)}; }
 inline Int4 loadInt(const int32_t* p) {
   return {_mm_loadu_si128(reinterpret_cast<const __m128i*>(p))};
 }
+inline Int4 loadIntAligned(const int32_t* p) {
+  return {_mm_load_si128(reinterpret_cast<const __m128i*>(p))};
+}
 // the first two 32-bit words of four 16-byte records R0..R3, as columns: the floats at offset
 // 0 into FIRST, the integers at offset 4 into SECOND (one record per lane)
 inline void loadColumns(const void* r0, const void* r1, const void* r2, const void* r3,
@@ -53,18 +57,29 @@ inline Float4 operator+(Float4 a, Float4 b) { return {_mm_add_ps(a.v, b.v)}; }
 inline Float4 operator-(Float4 a, Float4 b) { return {_mm_sub_ps(a.v, b.v)}; }
 inline Float4 operator*(Float4 a, Float4 b) { return {_mm_mul_ps(a.v, b.v)}; }
 inline Float4 operator/(Float4 a, Float4 b) { return {_mm_div_ps(a.v, b.v)}; }
+inline Float4 sqrt(Float4 a) { return {_mm_sqrt_ps(a.v)}; }
 // a < b ? a : b and a > b ? a : b
 inline Float4 min(Float4 a, Float4 b) { return {_mm_min_ps(a.v, b.v)}; }
 inline Float4 max(Float4 a, Float4 b) { return {_mm_max_ps(a.v, b.v)}; }
+// the least of the four lanes, as min(min(a0, a2), min(a1, a3)) (two shuffles and mins)
+inline float minAcross(Float4 a) {
+  const __m128 pairs = _mm_min_ps(a.v, _mm_shuffle_ps(a.v, a.v, _MM_SHUFFLE(1, 0, 3, 2)));
+  return _mm_cvtss_f32(_mm_min_ps(pairs, _mm_shuffle_ps(pairs, pairs, _MM_SHUFFLE(2, 3, 0, 1))));
+}
 
 // comparisons (false where either side is NaN)
 inline Mask4 operator<(Float4 a, Float4 b) { return {_mm_cmplt_ps(a.v, b.v)}; }
 inline Mask4 operator>(Float4 a, Float4 b) { return {_mm_cmpgt_ps(a.v, b.v)}; }
+inline Mask4 operator<=(Float4 a, Float4 b) { return {_mm_cmple_ps(a.v, b.v)}; }
+inline Mask4 operator>=(Float4 a, Float4 b) { return {_mm_cmpge_ps(a.v, b.v)}; }
+inline Mask4 operator==(Float4 a, Float4 b) { return {_mm_cmpeq_ps(a.v, b.v)}; }
 inline Mask4 operator==(Int4 a, Int4 b) { return {_mm_castsi128_ps(_mm_cmpeq_epi32(a.v, b.v))}; }
 inline Mask4 operator>(Int4 a, Int4 b) { return {_mm_castsi128_ps(_mm_cmpgt_epi32(a.v, b.v))}; }
 inline Int4 operator&(Int4 a, Int4 b) { return {_mm_and_si128(a.v, b.v)}; }
 inline Mask4 operator&(Mask4 a, Mask4 b) { return {_mm_and_ps(a.v, b.v)}; }
 inline Mask4 operator|(Mask4 a, Mask4 b) { return {_mm_or_ps(a.v, b.v)}; }
+// b where a does not hold: ~a & b
+inline Mask4 andNot(Mask4 a, Mask4 b) { return {_mm_andnot_ps(a.v, b.v)}; }
 // a mask of one value for every lane
 inline Mask4 maskAll(bool on) { return {_mm_castsi128_ps(_mm_set1_epi32(on ? -1 : 0))}; }
 
@@ -113,6 +128,7 @@ inline void storeAligned(float* p, Float4 a) {
 }
 inline Int4 splatInt(int32_t x) { return {{x, x, x, x}}; }
 inline Int4 loadInt(const int32_t* p) { return {{p[0], p[1], p[2], p[3]}}; }
+inline Int4 loadIntAligned(const int32_t* p) { return loadInt(p); }
 inline void loadColumns(const void* r0, const void* r1, const void* r2, const void* r3,
                         Float4& first, Int4& second) {
   const void* records[4] = {r0, r1, r2, r3};
@@ -135,8 +151,15 @@ inline Float4 operator*(Float4 a, Float4 b) {
 inline Float4 operator/(Float4 a, Float4 b) {
   return detail::lanes<Float4>(a, b, [](float x, float y) { return x / y; });
 }
+inline Float4 sqrt(Float4 a) {
+  return detail::lanes<Float4>(a, [](float x) { return std::sqrt(x); });
+}
 inline Float4 min(Float4 a, Float4 b) {
   return detail::lanes<Float4>(a, b, [](float x, float y) { return x < y ? x : y; });
+}
+inline float minAcross(Float4 a) {
+  const auto least = [](float x, float y) { return x < y ? x : y; };
+  return least(least(a.v[0], a.v[2]), least(a.v[1], a.v[3]));
 }
 inline Float4 max(Float4 a, Float4 b) {
   return detail::lanes<Float4>(a, b, [](float x, float y) { return x > y ? x : y; });
@@ -147,6 +170,15 @@ inline Mask4 operator<(Float4 a, Float4 b) {
 }
 inline Mask4 operator>(Float4 a, Float4 b) {
   return detail::lanes<Mask4>(a, b, [](float x, float y) { return detail::truth(x > y); });
+}
+inline Mask4 operator<=(Float4 a, Float4 b) {
+  return detail::lanes<Mask4>(a, b, [](float x, float y) { return detail::truth(x <= y); });
+}
+inline Mask4 operator>=(Float4 a, Float4 b) {
+  return detail::lanes<Mask4>(a, b, [](float x, float y) { return detail::truth(x >= y); });
+}
+inline Mask4 operator==(Float4 a, Float4 b) {
+  return detail::lanes<Mask4>(a, b, [](float x, float y) { return detail::truth(x == y); });
 }
 inline Mask4 operator==(Int4 a, Int4 b) {
   return detail::lanes<Mask4>(a, b, [](int32_t x, int32_t y) { return detail::truth(x == y); });
@@ -162,6 +194,9 @@ inline Mask4 operator&(Mask4 a, Mask4 b) {
 }
 inline Mask4 operator|(Mask4 a, Mask4 b) {
   return detail::lanes<Mask4>(a, b, [](uint32_t x, uint32_t y) { return x | y; });
+}
+inline Mask4 andNot(Mask4 a, Mask4 b) {
+  return detail::lanes<Mask4>(a, b, [](uint32_t x, uint32_t y) { return ~x & y; });
 }
 inline Mask4 maskAll(bool on) {
   const uint32_t t = detail::truth(on);
