@@ -7,6 +7,7 @@
 #include <map>
 #include <utility>
 
+#include "simd/float4.h"
 #include "simd/simd.h"
 
 namespace swarmsim {
@@ -98,71 +99,40 @@ float WallBoxes::cast(float ox, float oy, float dx, float dy, float limit) const
 
 float WallBoxes::nearestEntry(const Group* groups, size_t count, float ox, float oy, float dx,
                               float dy) {
-  float nearest = kInf;
-#if SWARMSIM_SIMD_SSE2
+  using simd::Float4, simd::Mask4, simd::select;
   // per axis: the edge crossed going in and the one going out (which depends on the sign of the
   // direction), each crossing (edge - origin) * (1 / direction) (crossing(), in wall_boxes.h);
-  // along an axis the ray does not move on, the slab holds every t or none
-  const __m128 pointsX = _mm_castsi128_ps(_mm_set1_epi32(dx > 0 ? -1 : 0));
-  const __m128 pointsY = _mm_castsi128_ps(_mm_set1_epi32(dy > 0 ? -1 : 0));
-  const __m128 stillX = _mm_castsi128_ps(_mm_set1_epi32(dx == 0 ? -1 : 0));
-  const __m128 stillY = _mm_castsi128_ps(_mm_set1_epi32(dy == 0 ? -1 : 0));
-  const __m128 vox = _mm_set1_ps(ox), voy = _mm_set1_ps(oy);
-  const __m128 perX = _mm_set1_ps(1.0f / dx), perY = _mm_set1_ps(1.0f / dy);
-  const __m128 inf = _mm_set1_ps(kInf), minusInf = _mm_set1_ps(-kInf);
-  const __m128 zero = _mm_setzero_ps();
-  const auto select = [](__m128 mask, __m128 a, __m128 b) {
-    return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
-  };
+  // along an axis the ray does not move on, the slab holds every t or none. Four boxes at a
+  // time (SSE2, or the scalar build's plain loops: the same operations)
+  const Mask4 pointsX = simd::maskAll(dx > 0), pointsY = simd::maskAll(dy > 0);
+  const Mask4 stillX = simd::maskAll(dx == 0), stillY = simd::maskAll(dy == 0);
+  const Float4 vox = simd::splat(ox), voy = simd::splat(oy);
+  const Float4 perX = simd::splat(1.0f / dx), perY = simd::splat(1.0f / dy);
+  const Float4 inf = simd::splat(kInf), minusInf = simd::splat(-kInf);
+  const Float4 zero = simd::zero4();
   // the slab of one axis: where the ray is in it, [enter, leave)
-  const auto slab = [&](__m128 lo, __m128 hi, __m128 o, __m128 per, __m128 points, __m128 still,
-                        __m128& enter, __m128& leave) {
-    const __m128 in = _mm_mul_ps(_mm_sub_ps(select(points, lo, hi), o), per);
-    const __m128 out = _mm_mul_ps(_mm_sub_ps(select(points, hi, lo), o), per);
-    const __m128 inside = _mm_and_ps(_mm_cmple_ps(lo, o), _mm_cmplt_ps(o, hi));
+  const auto slab = [&](Float4 lo, Float4 hi, Float4 o, Float4 per, Mask4 points, Mask4 still,
+                        Float4& enter, Float4& leave) {
+    const Float4 in = (select(points, lo, hi) - o) * per;
+    const Float4 out = (select(points, hi, lo) - o) * per;
+    const Mask4 inside = (lo <= o) & (o < hi);
     enter = select(still, select(inside, minusInf, inf), in);
     leave = select(still, inf, out);
   };
-  __m128 least = inf;
+  Float4 least = inf;
   for (size_t k = 0; k < count; ++k) {
     const Group& g = groups[k];
-    __m128 enterX, leaveX, enterY, leaveY;
-    slab(_mm_load_ps(g.x0), _mm_load_ps(g.x1), vox, perX, pointsX, stillX, enterX, leaveX);
-    slab(_mm_load_ps(g.y0), _mm_load_ps(g.y1), voy, perY, pointsY, stillY, enterY, leaveY);
+    Float4 enterX, leaveX, enterY, leaveY;
+    slab(simd::loadAligned(g.x0), simd::loadAligned(g.x1), vox, perX, pointsX, stillX, enterX,
+         leaveX);
+    slab(simd::loadAligned(g.y0), simd::loadAligned(g.y1), voy, perY, pointsY, stillY, enterY,
+         leaveY);
     // in the box from the later entry (0 when the origin is in it) until the earlier exit
-    const __m128 enter = _mm_max_ps(_mm_max_ps(enterX, enterY), zero);
-    const __m128 leave = _mm_min_ps(leaveX, leaveY);
-    const __m128 hit = _mm_cmplt_ps(enter, leave);
-    least = _mm_min_ps(least, select(hit, enter, inf));
+    const Float4 enter = simd::max(simd::max(enterX, enterY), zero);
+    const Float4 leave = simd::min(leaveX, leaveY);
+    least = simd::min(least, select(enter < leave, enter, inf));
   }
-  least = _mm_min_ps(least, _mm_shuffle_ps(least, least, _MM_SHUFFLE(1, 0, 3, 2)));
-  least = _mm_min_ps(least, _mm_shuffle_ps(least, least, _MM_SHUFFLE(2, 3, 0, 1)));
-  nearest = _mm_cvtss_f32(least);
-#else
-  // (each direction's inverse once per ray, as the SSE2 code takes it)
-  const float perX = 1.0f / dx, perY = 1.0f / dy;
-  const auto slab = [](float lo, float hi, float o, float d, float per, float& enter,
-                       float& leave) {
-    if (d == 0) {
-      enter = lo <= o && o < hi ? -kInf : kInf;
-      leave = kInf;
-    } else {
-      enter = crossing(d > 0 ? lo : hi, o, per);
-      leave = crossing(d > 0 ? hi : lo, o, per);
-    }
-  };
-  for (size_t k = 0; k < count; ++k) {
-    const Group& g = groups[k];
-    for (int lane = 0; lane < kLanes; ++lane) {
-      float enterX, leaveX, enterY, leaveY;
-      slab(g.x0[lane], g.x1[lane], ox, dx, perX, enterX, leaveX);
-      slab(g.y0[lane], g.y1[lane], oy, dy, perY, enterY, leaveY);
-      const float enter = std::max(std::max(enterX, enterY), 0.0f);
-      if (enter < std::min(leaveX, leaveY)) nearest = std::min(nearest, enter);
-    }
-  }
-#endif
-  return nearest;
+  return simd::minAcross(least);
 }
 
 float WallBoxes::leastField(int a0, int a1, int b0, int b1) const {
