@@ -294,7 +294,7 @@ struct Flight {
       const __m512 DY = _mm512_permutexvar_ps(spread, dy);
       [[maybe_unused]] __m512i IGNORE;
       if constexpr (!Clear) IGNORE = _mm512_permutexvar_epi32(spread, ignore);
-      // the disc test of RayCaster's laneTest, operation for operation, but without its cut
+      // the disc test of rayDisc (ray_disc.h), operation for operation, but without its cut
       // to the ray's nearest so far (along - r <= limit, along + r >= 0; the one-ray walk uses
       // it to skip the square root): a disc beyond that limit enters beyond it too (its entry is
       // at least along - r), which the minimum below drops, and from inside a disc along is at
