@@ -1,10 +1,14 @@
 // run_bench.cpp — the whole-run benchmark: robot-steps per second of the engine with a plugin
 // on the study's world. Not a test: it prints numbers, it asserts nothing.
 //
-//   swarmsim_bench [--iterations N] [--repeat K] [--phases] [CASE...]
+//   swarmsim_bench [--iterations N] [--repeat K] [--phases] [--cpu-time] [CASE...]
 //   a case is NAME=FILE.properties[,KEY=VALUE...]; without cases it runs the standard set.
+//   --cpu-time: per second of the process's processor time instead of wall time (on a loaded
+//   machine a run is off its processor much of the time, which wall time counts)
 //   --phases: one more run of each case with a clock read after each phase of the step
 //   (Simulation::setPhaseTimes), printed as nanoseconds per robot-step and share of the step
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -33,12 +37,24 @@ BenchCase parseCase(const std::string& text) {
   return c;
 }
 
-// robot-steps per second of ITERATIONS iterations, after the world is built
-double runOnce(const BenchCase& c, int64_t iterations, const PluginRegistry& registry) {
+// the seconds of processor time this process has used (all its threads)
+double processSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// robot-steps per second of ITERATIONS iterations, after the world is built (per second of
+// processor time with CPUTIME)
+double runOnce(const BenchCase& c, int64_t iterations, const PluginRegistry& registry,
+               bool cpuTime) {
   BenchRun run(c, iterations, registry);
   const auto t0 = std::chrono::steady_clock::now();
+  const double c0 = processSeconds();
   for (int64_t i = 0; i < iterations; ++i) run.sim().step();
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double s = cpuTime ? processSeconds() - c0
+                           : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
+                                 .count();
   return static_cast<double>(iterations) * run.params().robotCount / s;
 }
 
@@ -63,7 +79,7 @@ void printPhases(const BenchCase& c, int64_t iterations, const PluginRegistry& r
 int main(int argc, char** argv) {
   int64_t iterations = 20000;
   int repeat = 3;
-  bool phases = false;
+  bool phases = false, cpuTime = false;
   std::vector<BenchCase> cases;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--iterations") && i + 1 < argc) {
@@ -72,11 +88,15 @@ int main(int argc, char** argv) {
       repeat = std::stoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--phases")) {
       phases = true;
+    } else if (!std::strcmp(argv[i], "--cpu-time")) {
+      cpuTime = true;
     } else if (std::strchr(argv[i], '=')) {
       cases.push_back(parseCase(argv[i]));
     } else {
       std::fprintf(
-          stderr, "usage: %s [--iterations N] [--repeat K] [--phases] [NAME=FILE[,KEY=VALUE...]]\n",
+          stderr,
+          "usage: %s [--iterations N] [--repeat K] [--phases] [--cpu-time] "
+          "[NAME=FILE[,KEY=VALUE...]]\n",
           argv[0]);
       return 2;
     }
@@ -87,7 +107,7 @@ int main(int argc, char** argv) {
   for (const BenchCase& c : cases) {
     try {
       std::vector<double> rates;
-      for (int k = 0; k < repeat; ++k) rates.push_back(runOnce(c, iterations, registry));
+      for (int k = 0; k < repeat; ++k) rates.push_back(runOnce(c, iterations, registry, cpuTime));
       std::sort(rates.begin(), rates.end());
       std::printf("%-24s %12lld %16.0f %16.0f\n", c.name.c_str(),
                   static_cast<long long>(iterations), rates.back(), rates[rates.size() / 2]);
