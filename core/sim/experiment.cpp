@@ -16,11 +16,7 @@
 #include "sim/core_keys.h"
 #include "sim/logging.h"
 #include "sim/progress.h"
-#include "sim/run_directory.h"
-#include "sim/run_folder.h"
-#include "sim/simulation.h"
-#include "sim/snapshot_observer.h"
-#include "arena/arena.h"
+#include "sim/run.h"
 
 namespace swarmsim {
 
@@ -31,35 +27,6 @@ namespace {
 std::atomic<int> interruptSignal{0};
 
 extern "C" void onInterrupt(int sig) { interruptSignal.store(sig); }
-
-// F(file) on the image named by a Path key; errors say which key and where it was set
-template <class F>
-auto withImage(const Experiment& e, const std::string& key, F&& f) {
-  const SourceLocation& where = e.config.where(key);
-  const fs::path file = e.config.getPath(key);
-  if (file.empty()) {
-    throw ConfigError(where.str() + ": key '" + key + "': value is empty; expected a PNG file");
-  }
-  try {
-    return f(file);
-  } catch (const ConfigError& err) {
-    throw ConfigError(where.str() + ": key '" + key + "': " + err.what());
-  }
-}
-
-// where KEY was set, for messages about two or more keys: "gX set at f.properties:3"
-std::string setAt(const Config& config, const std::string& key) {
-  return key + " set at " + config.where(key).str();
-}
-
-// a placement error named at the key to change, with where the others were set
-ConfigError placementError(const Config& config, const PlacementError& err) {
-  const std::vector<std::string>& keys = err.keys();
-  std::string others;
-  for (size_t i = 1; i < keys.size(); ++i) others += (i > 1 ? ", " : "") + setAt(config, keys[i]);
-  return ConfigError(config.where(keys.front()).str() + ": key '" + keys.front() + "': " +
-                     err.what() + " (" + others + ")");
-}
 
 // SIGINT and SIGTERM set the flag from before the first long step (parsing, images,
 // placement) to the end of the run; the previous handlers come back after
@@ -86,19 +53,6 @@ class InterruptHandlers {
   void (*previousInt_)(int) = SIG_DFL;
   void (*previousTerm_)(int) = SIG_DFL;
 };
-
-// the run folder claimed: --out, or the new folder under runs/ named before the world was
-// built (the plugin knows it), which must not exist yet
-std::unique_ptr<RunFolderClaim> claimRunFolder(const RunRequest& request, const fs::path& outDir) {
-  if (!request.outDir.empty()) return std::make_unique<RunFolderClaim>(outDir, request.force, false);
-  try {
-    return std::make_unique<RunFolderClaim>(outDir, false, true);
-  } catch (const RunFolderClaim::FolderExists&) {
-    throw ConfigError(escapeText(outDir.string()) +
-                      ": another run made this folder at the same moment; run again, or give "
-                      "--out");
-  }
-}
 
 }  // namespace
 
@@ -142,131 +96,57 @@ void drawSeedIfUnset(Experiment& e) {
 int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
   using Clock = std::chrono::steady_clock;
   const InterruptHandlers handlers;
-  const auto interrupted = [](const SetupInterrupted& during) {
+  // load, check and build (core/sim/run.cpp): bad input is one line and exit 2, nothing written
+  std::unique_ptr<Run> run;
+  try {
+    run = std::make_unique<Run>(request, plugins, &interruptSignal);
+  } catch (const ConfigError& err) {
+    std::cerr << "swarmsim: " << escapeText(err.what()) << "\n";
+    return 2;
+  } catch (const SetupInterrupted& during) {
     std::cerr << "swarmsim: interrupted by signal " << InterruptHandlers::signal() << " "
               << during.what() << "; nothing written\n";
     return 130;
-  };
-  // everything that can be wrong with the input is found before the folder is touched
-  std::unique_ptr<Experiment> e;
-  std::unique_ptr<Arena> arena;
-  fs::path outDir;
-  try {
-    e = std::make_unique<Experiment>(loadExperiment(request.properties, request.overrides, plugins));
-    InterruptHandlers::check("while reading the configuration");
-    drawSeedIfUnset(*e);
-    const int w = e->params.width, h = e->params.height;
-    arena = withImage(*e, "gEnvironmentImageFilename", [&](const fs::path& file) {
-      return std::make_unique<Arena>(Arena::load(file, w, h));
-    });
-    // the background is only drawn: its size is checked, no arena is built from it
-    if (!e->params.backgroundImage.empty()) {
-      withImage(*e, "gBackgroundImageFilename",
-                [&](const fs::path& file) { Arena::checkImage(file, w, h); });
-    }
-    InterruptHandlers::check("while reading the images");
-    outDir = request.outDir.empty() ? defaultRunDir(e->plugin.name, e->params.seed)
-                                    : request.outDir;
-    checkOutDir(outDir, request.force, e->inputs);
-  } catch (const ConfigError& err) {
-    std::cerr << "swarmsim: " << escapeText(err.what()) << "\n";
-    return 2;
-  } catch (const SetupInterrupted& during) {
-    return interrupted(during);
   }
-
-  // the world and the plugin are built next: placement and plugin checks are input errors
-  std::unique_ptr<Simulation> sim;
-  RunDirectory run(outDir);
-  std::unique_ptr<RunFolderClaim> claim;
+  const Experiment& e = run->experiment();
+  Simulation& sim = run->sim();
+  int64_t it = 0;
   try {
-    try {
-      sim = std::make_unique<Simulation>(e->config, e->params, *arena, *e->plugin.descriptor, run,
-                                         &interruptSignal);
-    } catch (const PlacementError& err) {
-      throw placementError(e->config, err);
-    }
-    InterruptHandlers::check("while building the world");
-    // the folder, claimed for this run alone (a second run on it is refused here)
-    claim = claimRunFolder(request, outDir);
-  } catch (const ConfigError& err) {
-    std::cerr << "swarmsim: " << escapeText(err.what()) << "\n";
-    return 2;
-  } catch (const SetupInterrupted& during) {
-    return interrupted(during);
-  }
-  RunRecord& record = run.record;
-  record.seed = e->params.seed;
-  record.controller = e->plugin.name;
-  record.properties = request.properties.string();
-  record.iterations = e->params.maxIterations;
-  record.robots = e->params.robotCount;
-  record.startTime = isoTimeNow();
-  std::unique_ptr<SnapshotObserver> snapshots;
-  try {
-    // the run folder: config.properties, run.json (running), log.txt, snapshots/
-    const bool wantSnapshots = e->config.getBool("gSnapshots");
-    if (wantSnapshots) fs::create_directories(outDir / "snapshots");
-    writeFileAtomic(outDir / "config.properties", e->config.toProperties(e->schema));
-    run.writeRunJson();
-    setupLogging(request.logLevel, request.quiet, outDir / "log.txt");
-    logInfo(std::string("swarmsim " SWARMSIM_VERSION " (") + gitCommit() + "), ray kernels " +
-            kernelsInUse() + ", controller " + e->plugin.name + " from " +
-            escapeText(e->plugin.file.string()));
-    logInfo("seed " + std::to_string(e->params.seed) + (e->seedDrawn ? " (drawn)" : "") +
-            ", " + std::to_string(e->params.robotCount) + " robots, " +
-            std::to_string(e->params.maxIterations) + " iterations, output " +
-            escapeText(outDir.string()));
-    if (wantSnapshots) {
-      snapshots = std::make_unique<SnapshotObserver>(*sim, outDir / "snapshots",
-                                                     e->config.getInt("gSnapshotsFrequency"),
-                                                     e->config.getBool("gSnapshotRays"));
-      sim->addObserver(snapshots.get());
-    }
-
+    run->open();
     // the loop, with a progress line on a terminal; SIGINT/SIGTERM stop it cleanly
-    ProgressLine progress(e->params.maxIterations,
+    ProgressLine progress(e.params.maxIterations,
                           !request.quiet && ::isatty(STDERR_FILENO) != 0);
     const auto t0 = Clock::now();
-    sim->start();
-    int64_t it = 0;
-    for (; it < e->params.maxIterations && interruptSignal.load() == 0; ++it) {
-      sim->step();
+    sim.start();
+    for (; it < e.params.maxIterations && interruptSignal.load() == 0; ++it) {
+      sim.step();
       progress.update(it + 1);
     }
-    if (interruptSignal.load() == 0) sim->finish();
+    if (interruptSignal.load() == 0) sim.finish();
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     progress.clear();
 
     // run.json: complete, or failed with the reason
-    record.iterationsDone = it;
-    record.wallSeconds = seconds;
-    record.robotStepsPerSecond =
-        seconds > 0 ? static_cast<double>(it) * e->params.robotCount / seconds : 0;
-    record.stateHash = sim->world().stateHash();
-    record.endTime = isoTimeNow();
     const int sig = interruptSignal.load();
     if (sig != 0) {
-      record.status = "failed";
-      record.error = std::string("interrupted by signal ") + std::to_string(sig) +
-                     " at iteration " + std::to_string(it);
-      run.writeRunJson();
-      logWarning(record.error);
-      shutdownLogging();
+      const std::string why = std::string("interrupted by signal ") + std::to_string(sig) +
+                              " at iteration " + std::to_string(it);
+      run->record(it, seconds, why);
+      logWarning(why);
       return 130;
     }
-    record.status = "complete";
-    run.writeRunJson();
+    run->record(it, seconds, "");
     logInfo("done: " + std::to_string(it) + " iterations in " + formatNumber(seconds) + " s, " +
-            formatNumber(std::round(record.robotStepsPerSecond)) + " robot-steps/s");
-    shutdownLogging();
+            formatNumber(std::round(run->runRecord().robotStepsPerSecond)) + " robot-steps/s");
+    const fs::path dir = run->dir();
+    run.reset();
     // the folder's name on stdout, for scripts; a closed pipe or a full device is an error
     if (!request.quiet) {
-      std::cout << outDir.string() << "\n";
+      std::cout << dir.string() << "\n";
       const std::string problem = flushStdout();
       if (!problem.empty()) {
         std::cerr << "swarmsim: " << problem << " (the run itself is complete in "
-                  << escapeText(outDir.string()) << ")\n";
+                  << escapeText(dir.string()) << ")\n";
         return 1;
       }
     }
@@ -277,15 +157,10 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     const bool output = dynamic_cast<const OutputError*>(&err) != nullptr;
     std::cerr << "swarmsim: " << (output ? "" : "internal error: ") << escapeText(err.what())
               << "\n";
-    record.status = "failed";
-    record.error = err.what();
-    record.endTime = isoTimeNow();
-    if (output) claim->releaseReserve();
     try {
-      run.writeRunJson();
+      run->record(it, 0, err.what(), output);
     } catch (const std::exception&) {
     }
-    shutdownLogging();
     return 1;
   }
 }

@@ -41,6 +41,8 @@ struct RunRequest {
   bool force = false;
   bool quiet = false;
   LogLevel logLevel = LogLevel::Info;
+  // false (the Python module without out=): no run folder, run.json or log.txt
+  bool writeFolder = true;
 };
 
 // runs one experiment end to end; returns the exit code (0 ok, 2 bad input, 1 internal error

@@ -41,13 +41,7 @@ void Simulation::start() {
 void Simulation::control(int begin, int end) {
   RobotArrays& r = world_.robots();
   const int rays = static_cast<int>(params_.rays.size());
-  const float vMax = params_.maxTranslation, wMax = params_.maxRotationDeg;
-  // the engine enforces the speed limits; NaN (a broken controller) means standing still
-  const auto limit = [&](int i, const Actuators& act) {
-    r.translation[i] =
-        act.translation == act.translation ? std::clamp(act.translation, -vMax, vMax) : 0.0f;
-    r.rotation[i] = act.rotation == act.rotation ? std::clamp(act.rotation, -wMax, wMax) : 0.0f;
-  };
+  // (the engine enforces the speed limits: limit())
   if (pluginControlsRanges_) {
     // the range's readings and contexts at once, for the plugin (each range its own part of
     // the arrays: ranges run in parallel)
@@ -71,12 +65,27 @@ void Simulation::control(int begin, int end) {
   }
 }
 
+void Simulation::controlSwarm() {
+  const size_t n = static_cast<size_t>(params_.robotCount);
+  swarmActuators_.assign(2 * n, 0.0f);
+  swarmController_->control(world_, swarmActuators_.data());
+  for (size_t i = 0; i < n; ++i) {
+    limit(static_cast<int>(i), Actuators{swarmActuators_[2 * i], swarmActuators_[2 * i + 1]});
+  }
+}
+
 void Simulation::step() {
   const int n = params_.robotCount;
   // (a clock read after each phase when the phases are timed)
   Clock::time_point since = phaseTimes_ != nullptr ? Clock::now() : Clock::time_point{};
-  // sense and control: per robot, in parallel (timed apart on one thread)
-  if (phaseTimes_ != nullptr && pool_.threads() == 1) {
+  // sense and control: per robot, in parallel (timed apart on one thread); a swarm
+  // controller sees every robot's readings at once, on this thread
+  if (swarmController_ != nullptr) {
+    pool_.parallelFor(n, [this](int b, int e) { world_.sense(b, e); });
+    mark(PhaseTimes::Sense, since);
+    controlSwarm();
+    mark(PhaseTimes::Control, since);
+  } else if (phaseTimes_ != nullptr && pool_.threads() == 1) {
     world_.sense(0, n);
     mark(PhaseTimes::Sense, since);
     control(0, n);

@@ -25,6 +25,16 @@ struct PhaseTimes {
   int64_t steps = 0;
 };
 
+// a controller of the whole swarm at once (the Python module's batched controller): once per
+// step, after every robot has sensed, control() fills ACTUATORS, robots x 2 (translation,
+// rotation; zeros on entry), on the thread that steps. The engine clamps them as it does a
+// Controller's; the plugin's controllers are not asked
+class SwarmController {
+ public:
+  virtual ~SwarmController() = default;
+  virtual void control(const World& world, float* actuators) = 0;
+};
+
 class Simulation final : public WorldView {
  public:
   // builds the world (placement) and the plugin with one controller per robot; throws
@@ -37,6 +47,8 @@ class Simulation final : public WorldView {
 
   // observers beyond the plugin (snapshots...), called after it, in the order added
   void addObserver(Observer* observer) { observers_.push_back(observer); }
+  // from now on CONTROLLER (nullptr: none, the plugin's controllers again) drives every robot
+  void setSwarmController(SwarmController* controller) { swarmController_ = controller; }
 
   void start();
   // one iteration: sense, control, move, consume, world, observe
@@ -79,6 +91,16 @@ class Simulation final : public WorldView {
     return RobotContext{robot,  world_.iteration(), &r.rng[i], &r.energy[i], &r.status[i], r.x[i],
                         r.y[i], r.headingDeg[i]};
   }
+  // ACT clamped into robot I's actuators (NaN, a broken controller, means standing still)
+  void limit(int i, const Actuators& act) {
+    RobotArrays& r = world_.robots();
+    const float vMax = params_.maxTranslation, wMax = params_.maxRotationDeg;
+    r.translation[i] =
+        act.translation == act.translation ? std::clamp(act.translation, -vMax, vMax) : 0.0f;
+    r.rotation[i] = act.rotation == act.rotation ? std::clamp(act.rotation, -wMax, wMax) : 0.0f;
+  }
+  // the control phase of a swarm controller: every robot at once, on this thread
+  void controlSwarm();
   // when the phases are timed: the time since SINCE added to PHASE, and SINCE now
   using Clock = std::chrono::steady_clock;
   void mark(PhaseTimes::Phase phase, Clock::time_point& since) {
@@ -99,6 +121,8 @@ class Simulation final : public WorldView {
   std::vector<Actuators> rangeActuators_;
   std::vector<RobotContext> rangeContexts_;
   std::vector<Observer*> observers_;
+  SwarmController* swarmController_ = nullptr;
+  std::vector<float> swarmActuators_;  // robots x 2, for the swarm controller
   ThreadPool pool_;
   // the plugins' neighbour queries (a const query fills its caches)
   mutable RobotNeighbours neighbours_;
