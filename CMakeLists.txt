@@ -14,6 +14,15 @@ option(SWARMSIM_WERROR "treat warnings as errors" ON)
 option(SWARMSIM_BUILD_TESTS "build the test suite" ON)
 option(SWARMSIM_BUILD_BENCHMARKS "build the benchmarks" ON)
 option(SWARMSIM_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# the Python module (core/python/). Off under the sanitizers by default: an instrumented
+# extension only loads into Debian's uninstrumented python3 with libasan preloaded, and then
+# reports the interpreter's own allocations, not ours
+if(SWARMSIM_SANITIZE)
+  set(SWARMSIM_PYTHON_DEFAULT OFF)
+else()
+  set(SWARMSIM_PYTHON_DEFAULT ON)
+endif()
+option(SWARMSIM_BUILD_PYTHON "build the Python module swarmsim (pybind11)" ${SWARMSIM_PYTHON_DEFAULT})
 # the vector code (core/simd/simd.h): native (SSE2, and AVX-512 kernels picked at run time) or
 # scalar (plain loops everywhere, the build CI tests so that every fallback compiles and agrees)
 set(SWARMSIM_SIMD native CACHE STRING "vector code: native or scalar")
@@ -58,6 +67,9 @@ find_package(Threads REQUIRED)
 include(cmake/SwarmsimPlugin.cmake)
 add_subdirectory(core)
 add_subdirectory(plugins)
+if(SWARMSIM_BUILD_PYTHON)
+  add_subdirectory(core/python)
+endif()
 
 if(SWARMSIM_BUILD_TESTS)
   enable_testing()

@@ -79,3 +79,18 @@ else()
 endif()
 set_tests_properties(determinism.pinned_hashes PROPERTIES LABELS "${SWARMSIM_PINNED_LABELS}" TIMEOUT 600
   ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")
+
+# the Python module (core/python/): pytest, one CTest test per file of tests/python/, against
+# this build's module and binary (built and tested wherever the module is built: not under the
+# sanitizers, see SWARMSIM_BUILD_PYTHON)
+if(SWARMSIM_BUILD_PYTHON)
+  file(GLOB SWARMSIM_MODULE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/*_test.py)
+  foreach(file ${SWARMSIM_MODULE_TESTS})
+    get_filename_component(stem ${file} NAME_WE)
+    add_test(NAME pymodule.${stem}
+      COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider ${file}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(pymodule.${stem} PROPERTIES LABELS "pymodule" TIMEOUT 600
+      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${CMAKE_BINARY_DIR}/python;SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")
+  endforeach()
+endif()

@@ -1,0 +1,125 @@
+// module.cpp — the compiled module swarmsim._swarmsim (the package swarmsim re-exports it).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <string>
+#include <vector>
+
+#include "python/py_simulation.h"
+#include "sim/build_info.h"
+
+namespace py = pybind11;
+using swarmsim::python::PySimulation;
+
+namespace {
+
+// a --set value from a Python value: bools as true/false, numbers as the shortest text that
+// reads back the same (repr), text as it is
+std::string overrideText(py::handle value) {
+  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::int_>(value) || py::isinstance<py::float_>(value)) {
+    return py::repr(value).cast<std::string>();
+  }
+  if (py::isinstance(value, py::module_::import("os").attr("PathLike"))) {
+    return py::str(py::module_::import("os").attr("fspath")(value)).cast<std::string>();
+  }
+  throw py::type_error("set: a value must be a str, int, float, bool or path, not " +
+                       py::str(value.get_type().attr("__name__")).cast<std::string>());
+}
+
+std::string pathText(py::handle path) {
+  return py::str(py::module_::import("os").attr("fspath")(path)).cast<std::string>();
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_swarmsim, m) {
+  m.doc() = "swarmsim's engine: runs, NumPy views of the world, Python controllers and observers";
+  m.attr("__version__") = SWARMSIM_VERSION;
+  m.attr("git_commit") = swarmsim::gitCommit();
+
+  // bad input: one line, the command line's message (without its "swarmsim: ")
+  static py::exception<swarmsim::ConfigError> configError(m, "ConfigError", PyExc_ValueError);
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const swarmsim::ConfigError& e) {
+      PyErr_SetString(configError.ptr(), swarmsim::escapeText(e.what()).c_str());
+    } catch (const swarmsim::OutputError& e) {
+      PyErr_SetString(PyExc_OSError, swarmsim::escapeText(e.what()).c_str());
+    }
+  });
+
+  py::class_<swarmsim::Consumption>(m, "Consumption", "a token consumed by a robot")
+      .def_readonly("robot", &swarmsim::Consumption::robot)
+      .def_readonly("token_type", &swarmsim::Consumption::tokenType)
+      .def_readonly("token_index", &swarmsim::Consumption::tokenIndex)
+      .def_readonly("value", &swarmsim::Consumption::value)
+      .def_readonly("iteration", &swarmsim::Consumption::iteration)
+      .def("__repr__", [](const swarmsim::Consumption& c) {
+        return "Consumption(robot=" + std::to_string(c.robot) +
+               ", token_type=" + std::to_string(c.tokenType) +
+               ", token_index=" + std::to_string(c.tokenIndex) +
+               ", value=" + swarmsim::formatNumber(c.value) +
+               ", iteration=" + std::to_string(c.iteration) + ")";
+      });
+
+  py::class_<PySimulation>(m, "Simulation")
+      .def(py::init([](py::object properties, py::object set, py::object seed, py::object out,
+                       bool force, py::object controller, py::object observers,
+                       const std::string& logLevel) {
+             // the overrides as --set takes them; seed= is --seed (gRandomSeed)
+             std::vector<std::string> overrides;
+             if (!set.is_none()) {
+               for (auto [key, value] : set.cast<py::dict>()) {
+                 overrides.push_back(py::str(key).cast<std::string>() + "=" + overrideText(value));
+               }
+             }
+             if (!seed.is_none()) overrides.push_back("gRandomSeed=" + overrideText(seed));
+             const std::string outDir = out.is_none() ? "" : pathText(out);
+             if (!out.is_none() && outDir.empty()) {
+               throw py::value_error("out='' is empty; expected a folder path (or None: no run "
+                                     "folder)");
+             }
+             py::list observerList = observers.is_none() ? py::list() : py::list(observers);
+             return std::make_unique<PySimulation>(pathText(properties), overrides, outDir,
+                                                   force, logLevel, controller, observerList);
+           }),
+           py::arg("properties"), py::arg("set") = py::none(), py::arg("seed") = py::none(),
+           py::arg("out") = py::none(), py::arg("force") = false,
+           py::arg("controller") = py::none(), py::arg("observers") = py::none(),
+           py::arg("log_level") = "warning")
+      .def("step", &PySimulation::step, py::arg("n") = 1,
+           "runs N iterations (the first one starts the run)")
+      .def("run", &PySimulation::run, "runs to gMaxIt, then ends the run (run.json complete)")
+      .def("close", &PySimulation::close,
+           "ends the run if it has not ended and frees its folder; views keep their memory")
+      .def("stop", &PySimulation::requestStop,
+           "from an observer: the run ends after this step (early stop)")
+      .def("state_hash", &PySimulation::stateHash,
+           "FNV-1a of the whole state, as run.json's state hash")
+      .def("neighbors", &PySimulation::neighbors, py::arg("robot"), py::arg("radius"),
+           "robots other than ROBOT within RADIUS px of its centre, ascending")
+      .def("set_energy", &PySimulation::setEnergy, py::arg("robot"), py::arg("energy"),
+           "sets a robot's energy (an observer's world-level power)")
+      .def("token_values", &PySimulation::tokenValues,
+           "every token's value now (a new array; values follow the season)")
+      .def_property_readonly("iteration", &PySimulation::iteration)
+      .def_property_readonly("max_iterations", &PySimulation::maxIterations)
+      .def_property_readonly("params", &PySimulation::params)
+      .def_property_readonly("results", &PySimulation::results)
+      .def_property_readonly("out", &PySimulation::outDir)
+      .def_property_readonly("controller", &PySimulation::controllerName)
+      .def_property_readonly("closed", &PySimulation::closed)
+      .def_property_readonly("finished", &PySimulation::finished)
+      .def_property_readonly("robots", &PySimulation::robots)
+      .def_property_readonly("tokens", &PySimulation::tokens)
+      .def_property_readonly("sensors", &PySimulation::sensors)
+      .def("__enter__", [](py::object self) { return self; })
+      .def("__exit__", [](PySimulation& s, py::args) {
+        s.close();
+        return false;
+      });
+}

@@ -1,0 +1,310 @@
+// py_simulation.cpp — the life of a run driven from Python: load, step, record, close.
+#include "python/py_simulation.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "python/py_views.h"
+#include "sim/logging.h"
+
+namespace swarmsim::python {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// the folders plugins are looked for in: beside libswarmsim.so (the build's plugins/, the
+// install's lib/swarmsim/plugins/), then the command line's own search path
+std::vector<fs::path> pluginSearchPath() {
+  std::vector<fs::path> folders;
+  Dl_info info{};
+  if (::dladdr(reinterpret_cast<void*>(&escapeText), &info) != 0 && info.dli_fname != nullptr) {
+    const fs::path libDir = fs::absolute(info.dli_fname).parent_path();
+    folders.push_back(libDir / "plugins");
+    folders.push_back(libDir / "swarmsim" / "plugins");
+  }
+  for (const fs::path& f : PluginRegistry::defaultSearchPath()) {
+    if (std::find(folders.begin(), folders.end(), f) == folders.end()) folders.push_back(f);
+  }
+  return folders;
+}
+
+// the text of the Python exception E, for run.json: "ValueError: what it said"
+std::string pythonErrorText(const py::error_already_set& e) {
+  return std::string(py::str(e.type().attr("__name__"))) + ": " + std::string(py::str(e.value()));
+}
+
+}  // namespace
+
+PySimulation::PySimulation(const std::string& properties,
+                           const std::vector<std::string>& overrides, const std::string& out,
+                           bool force, const std::string& logLevel, py::object controller,
+                           py::list observers) {
+  const auto level = parseLogLevel(logLevel);
+  if (!level) {
+    throw py::value_error("log_level " + quoteText(logLevel) +
+                          " is not one of: trace, debug, info, warning, error");
+  }
+  // the observers are checked before anything is built
+  for (py::handle o : observers) {
+    observers_.push_back(std::make_unique<PyObserver>(py::reinterpret_borrow<py::object>(o)));
+  }
+  if (!controller.is_none() && !py::hasattr(controller, "control")) {
+    throw py::type_error("controller " + std::string(py::repr(controller)) +
+                         " has no control(sensors, actuators, iteration) method");
+  }
+  RunRequest request;
+  request.properties = properties;
+  request.overrides = overrides;
+  request.outDir = out;
+  request.force = force;
+  request.logLevel = *level;
+  request.writeFolder = !out.empty();
+  const PluginRegistry registry(pluginSearchPath());
+  run_ = std::make_shared<Run>(request, registry);
+  run_->open();
+  robotsView_ = robotViews(run_);
+  tokensView_ = tokenViews(run_);
+  sensorsView_ = sensorViews(run_);
+  if (!controller.is_none()) {
+    controller_ = std::make_unique<PyController>(controller, sensorsView_,
+                                                 run_->experiment().params.robotCount);
+    sim().setSwarmController(controller_.get());
+  }
+}
+
+PySimulation::~PySimulation() {
+  // an unclosed simulation closes when it goes (its errors have nowhere to go then)
+  try {
+    close();
+  } catch (py::error_already_set& e) {
+    e.discard_as_unraisable("swarmsim.Simulation.__del__");
+  } catch (const std::exception&) {
+  }
+}
+
+void PySimulation::checkOpen(const char* what) const {
+  if (closed_) {
+    throw py::value_error(std::string("swarmsim.Simulation.") + what +
+                          ": the simulation is closed");
+  }
+}
+
+void PySimulation::ensureStarted() {
+  if (started_) return;
+  started_ = true;
+  // the observers receive this Simulation; they run after the plugin and the snapshots
+  const py::handle self = py::cast(this, py::return_value_policy::reference);
+  for (auto& o : observers_) {
+    o->setSim(self);
+    sim().addObserver(o.get());
+  }
+  t0_ = std::chrono::steady_clock::now();
+  try {
+    py::gil_scoped_release release;
+    sim().start();
+  } catch (py::error_already_set& e) {
+    fail(pythonErrorText(e));
+    throw;
+  } catch (const std::exception& e) {
+    fail(e.what());
+    throw;
+  }
+}
+
+void PySimulation::fail(const std::string& error) {
+  failed_ = finished_ = true;
+  failure_ = error;
+  seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  try {
+    run_->record(iteration(), seconds_, error);
+  } catch (const std::exception&) {
+  }
+}
+
+void PySimulation::oneStep() {
+  try {
+    py::gil_scoped_release release;
+    sim().step();
+  } catch (py::error_already_set& e) {
+    fail(pythonErrorText(e));
+    throw;
+  } catch (const std::exception& e) {
+    fail(e.what());
+    throw;
+  }
+}
+
+void PySimulation::step(int64_t n) {
+  checkOpen("step");
+  if (n < 0) throw py::value_error("step(n): n = " + std::to_string(n) + " is negative");
+  if (finished_) {
+    throw std::runtime_error("swarmsim.Simulation.step: the run has ended" +
+                             (failed_ ? " (failed: " + failure_ + ")" : std::string()));
+  }
+  ensureStarted();
+  for (int64_t k = 0; k < n && !stopRequested_; ++k) {
+    // Ctrl-C (or any Python signal handler's exception) stops the run between two steps
+    if (PyErr_CheckSignals() != 0) {
+      fail("interrupted at iteration " + std::to_string(iteration()));
+      throw py::error_already_set();
+    }
+    oneStep();
+  }
+  if (stopRequested_) finishRun();
+}
+
+void PySimulation::run() {
+  checkOpen("run");
+  if (finished_) {
+    throw std::runtime_error("swarmsim.Simulation.run: the run has ended" +
+                             (failed_ ? " (failed: " + failure_ + ")" : std::string()));
+  }
+  ensureStarted();
+  while (iteration() < maxIterations() && !stopRequested_) {
+    if (PyErr_CheckSignals() != 0) {
+      fail("interrupted at iteration " + std::to_string(iteration()));
+      throw py::error_already_set();
+    }
+    oneStep();
+  }
+  finishRun();
+}
+
+void PySimulation::finishRun() {
+  if (finished_) return;
+  try {
+    py::gil_scoped_release release;
+    sim().finish();
+  } catch (py::error_already_set& e) {
+    fail(pythonErrorText(e));
+    throw;
+  } catch (const std::exception& e) {
+    fail(e.what());
+    throw;
+  }
+  finished_ = true;
+  seconds_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+  try {
+    run_->record(iteration(), seconds_, "");
+  } catch (const OutputError& e) {
+    failed_ = true;
+    failure_ = e.what();
+    throw;
+  }
+}
+
+void PySimulation::close() {
+  if (closed_ || !run_) return;
+  // a run closed before its end ends here: onEnd, and run.json complete at this iteration
+  if (!finished_) {
+    ensureStarted();
+    finishRun();
+  }
+  closed_ = true;
+  sim().setSwarmController(nullptr);
+  run_->closeFolder();
+  // (the views share the state and keep it while they live)
+  robotsView_ = tokensView_ = sensorsView_ = py::object();
+  run_.reset();
+}
+
+int64_t PySimulation::iteration() const {
+  checkOpen("iteration");
+  return run_->sim().world().iteration();
+}
+
+int64_t PySimulation::maxIterations() const {
+  checkOpen("max_iterations");
+  return run_->experiment().params.maxIterations;
+}
+
+uint64_t PySimulation::stateHash() const {
+  checkOpen("state_hash");
+  return run_->sim().world().stateHash();
+}
+
+py::dict PySimulation::params() const {
+  checkOpen("params");
+  py::dict d;
+  for (const auto& [key, item] : run_->experiment().config.items) {
+    std::visit([&](const auto& v) { d[py::str(key)] = py::cast(v); }, item.value);
+  }
+  return d;
+}
+
+py::dict PySimulation::results() const {
+  checkOpen("results");
+  py::dict d;
+  for (const auto& [key, value] : run_->runRecord().results) {
+    d[py::str(key)] = value ? py::cast(*value) : py::object(py::none());
+  }
+  return d;
+}
+
+py::object PySimulation::outDir() const {
+  checkOpen("out");
+  if (!run_->writesFolder()) return py::none();
+  return py::module_::import("pathlib").attr("Path")(run_->dir().string());
+}
+
+std::string PySimulation::controllerName() const {
+  checkOpen("controller");
+  return run_->experiment().plugin.name;
+}
+
+py::object PySimulation::robots() const {
+  checkOpen("robots");
+  return robotsView_;
+}
+
+py::object PySimulation::tokens() const {
+  checkOpen("tokens");
+  return tokensView_;
+}
+
+py::object PySimulation::sensors() const {
+  checkOpen("sensors");
+  return sensorsView_;
+}
+
+py::array PySimulation::tokenValues() const {
+  checkOpen("token_values");
+  const World& world = run_->sim().world();
+  const std::vector<int32_t>& types = world.tokens().type;
+  py::array_t<double> values(static_cast<py::ssize_t>(types.size()));
+  double* out = values.mutable_data();
+  for (size_t i = 0; i < types.size(); ++i) {
+    out[i] = world.params().tokenValueAt(types[i], world.iteration());
+  }
+  return values;
+}
+
+std::vector<int> PySimulation::neighbors(int robot, float radius) const {
+  checkOpen("neighbors");
+  if (robot < 0 || robot >= run_->experiment().params.robotCount) {
+    throw py::index_error("neighbors: robot " + std::to_string(robot) + " is not in [0, " +
+                          std::to_string(run_->experiment().params.robotCount) + ")");
+  }
+  if (!(radius >= 0) || !std::isfinite(radius)) {
+    throw py::value_error("neighbors: radius must be a finite number >= 0");
+  }
+  std::vector<int> out;
+  run_->sim().neighbors(robot, radius, out);
+  return out;
+}
+
+void PySimulation::setEnergy(int robot, double value) {
+  checkOpen("set_energy");
+  if (robot < 0 || robot >= run_->experiment().params.robotCount) {
+    throw py::index_error("set_energy: robot " + std::to_string(robot) + " is not in [0, " +
+                          std::to_string(run_->experiment().params.robotCount) + ")");
+  }
+  if (!std::isfinite(value)) throw py::value_error("set_energy: the energy must be finite");
+  run_->sim().energy()[robot] = value;
+}
+
+}  // namespace swarmsim::python

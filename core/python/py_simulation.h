@@ -1,0 +1,85 @@
+// py_simulation.h — swarmsim.Simulation: one run driven from Python.
+//
+// The run is loaded, checked, built and recorded by core/sim/run.h, exactly as the command
+// line does it. The engine's state (a Run) is held by a shared pointer that every NumPy view
+// shares, so a view stays valid memory for as long as it lives, even after close().
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "python/py_callbacks.h"
+#include "sim/run.h"
+
+namespace swarmsim::python {
+
+namespace py = pybind11;
+
+class PySimulation {
+ public:
+  // loads and builds the run; OVERRIDES are KEY=VALUE as --set takes them. OUT empty: no
+  // run folder. Throws ConfigError on bad input
+  PySimulation(const std::string& properties, const std::vector<std::string>& overrides,
+               const std::string& out, bool force, const std::string& logLevel,
+               py::object controller, py::list observers);
+  ~PySimulation();
+
+  // N iterations (the first step starts the run); run() the rest up to gMaxIt, then the end
+  void step(int64_t n);
+  void run();
+  // ends the run (the plugin's onEnd, run.json complete) and frees its folder; views keep
+  // their memory. Idempotent
+  void close();
+  // an observer asks the run to end after this step (run() returns, run.json complete)
+  void requestStop() { stopRequested_ = true; }
+
+  int64_t iteration() const;
+  int64_t maxIterations() const;
+  uint64_t stateHash() const;
+  py::dict params() const;
+  py::dict results() const;
+  py::object outDir() const;
+  bool closed() const { return closed_; }
+  bool finished() const { return finished_; }
+  std::string controllerName() const;
+
+  // the views: namespaces of read-only arrays over the engine's state (robots, tokens, the
+  // last sensor readings); an error once the simulation is closed
+  py::object robots() const;
+  py::object tokens() const;
+  py::object sensors() const;
+  // the tokens' values now (a new array: values follow the season, they are not stored)
+  py::array tokenValues() const;
+  // robots other than ROBOT within RADIUS px of its centre, ascending (as WorldView)
+  std::vector<int> neighbors(int robot, float radius) const;
+  // world-level power of an observer (as WorldView::energy): robot ROBOT's energy
+  void setEnergy(int robot, double value);
+
+  Simulation& sim() { return run_->sim(); }
+
+ private:
+  void checkOpen(const char* what) const;
+  void ensureStarted();
+  // the run stopped on ERROR: run.json failed, nothing more runs
+  void fail(const std::string& error);
+  void finishRun();
+  void oneStep();
+
+  std::shared_ptr<Run> run_;
+  std::unique_ptr<PyController> controller_;
+  std::vector<std::unique_ptr<PyObserver>> observers_;
+  py::object robotsView_, tokensView_, sensorsView_;
+  bool started_ = false, finished_ = false, closed_ = false, failed_ = false;
+  bool stopRequested_ = false;
+  std::string failure_;
+  std::chrono::steady_clock::time_point t0_;
+  double seconds_ = 0;
+};
+
+
+}  // namespace swarmsim::python
