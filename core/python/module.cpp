@@ -66,6 +66,11 @@ PYBIND11_MODULE(_swarmsim, m) {
                ", iteration=" + std::to_string(c.iteration) + ")";
       });
 
+  py::class_<swarmsim::python::IdleController>(
+      m, "IdleController",
+      "as controller=: a C++ swarm controller that asks for nothing (the benchmark's baseline)")
+      .def(py::init<>());
+
   py::class_<PySimulation>(m, "Simulation")
       .def(py::init([](py::object properties, py::object set, py::object seed, py::object out,
                        bool force, py::object controller, py::object observers,

@@ -29,6 +29,14 @@ class PyController final : public SwarmController {
   int robots_;
 };
 
+// a C++ swarm controller that asks for nothing (every robot stands still), passed from Python
+// as swarmsim._swarmsim.IdleController(): the baseline that measures what the Python layer
+// costs per step (tools/bench/python_bench.py)
+class IdleController final : public SwarmController {
+ public:
+  void control(const World& /*world*/, float* /*actuators*/) override {}
+};
+
 // an object with any of on_start(sim), on_step(sim), on_epoch(sim, epoch),
 // on_consume(event), on_end(sim); SIM is the Python Simulation
 class PyObserver final : public Observer {

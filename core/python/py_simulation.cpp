@@ -52,7 +52,8 @@ PySimulation::PySimulation(const std::string& properties,
   for (py::handle o : observers) {
     observers_.push_back(std::make_unique<PyObserver>(py::reinterpret_borrow<py::object>(o)));
   }
-  if (!controller.is_none() && !py::hasattr(controller, "control")) {
+  const bool idle = py::isinstance<IdleController>(controller);
+  if (!controller.is_none() && !idle && !py::hasattr(controller, "control")) {
     throw py::type_error("controller " + std::string(py::repr(controller)) +
                          " has no control(sensors, actuators, iteration) method");
   }
@@ -69,7 +70,10 @@ PySimulation::PySimulation(const std::string& properties,
   robotsView_ = robotViews(run_);
   tokensView_ = tokenViews(run_);
   sensorsView_ = sensorViews(run_);
-  if (!controller.is_none()) {
+  if (idle) {
+    idle_ = std::make_unique<IdleController>();
+    sim().setSwarmController(idle_.get());
+  } else if (!controller.is_none()) {
     controller_ = std::make_unique<PyController>(controller, sensorsView_,
                                                  run_->experiment().params.robotCount);
     sim().setSwarmController(controller_.get());

@@ -72,6 +72,7 @@ class PySimulation {
 
   std::shared_ptr<Run> run_;
   std::unique_ptr<PyController> controller_;
+  std::unique_ptr<IdleController> idle_;
   std::vector<std::unique_ptr<PyObserver>> observers_;
   py::object robotsView_, tokensView_, sensorsView_;
   bool started_ = false, finished_ = false, closed_ = false, failed_ = false;
