@@ -47,6 +47,7 @@ struct Sinks {
   std::mutex mutex;
   boost::shared_ptr<TextSink> console;
   boost::shared_ptr<TextSink> file;
+  uint64_t setups = 0;  // set-ups so far: the current one's number
 };
 
 Sinks& sinksState() {
@@ -64,9 +65,10 @@ std::optional<LogLevel> parseLogLevel(const std::string& text) {
   return std::nullopt;
 }
 
-void setupLogging(LogLevel console, bool quiet, const std::filesystem::path& file) {
+uint64_t setupLogging(LogLevel console, bool quiet, const std::filesystem::path& file) {
   auto& state = sinksState();
   std::lock_guard lock(state.mutex);
+  const uint64_t setup = ++state.setups;
   auto core = logging::core::get();
   // stderr: the chosen level and above (errors only when quiet)
   if (state.console) core->remove_sink(state.console);
@@ -91,11 +93,13 @@ void setupLogging(LogLevel console, bool quiet, const std::filesystem::path& fil
     state.file->set_formatter(&formatRecord);
     core->add_sink(state.file);
   }
+  return setup;
 }
 
-void shutdownLogging() {
+void shutdownLogging(uint64_t setup) {
   auto& state = sinksState();
   std::lock_guard lock(state.mutex);
+  if (setup != 0 && setup != state.setups) return;  // a later set-up owns the sinks
   auto core = logging::core::get();
   if (state.file) {
     state.file->flush();

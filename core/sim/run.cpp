@@ -126,8 +126,8 @@ Run::~Run() {
 }
 
 void Run::closeFolder() {
-  if (logging_) shutdownLogging();
-  logging_ = false;
+  if (logging_ != 0) shutdownLogging(logging_);
+  logging_ = 0;
   claim_.reset();
   if (temporaryDir_) {
     std::error_code ignored;
@@ -139,8 +139,7 @@ void Run::closeFolder() {
 void Run::open() {
   const Experiment& e = *experiment_;
   // the log: stderr, and log.txt in a run folder
-  setupLogging(logLevel_, quiet_, writeFolder_ ? dir_ / "log.txt" : fs::path());
-  logging_ = true;
+  logging_ = setupLogging(logLevel_, quiet_, writeFolder_ ? dir_ / "log.txt" : fs::path());
   if (!writeFolder_) return;
   // the run folder: config.properties, run.json (running), log.txt, snapshots/
   const bool wantSnapshots = e.config.getBool("gSnapshots");

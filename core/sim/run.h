@@ -57,7 +57,7 @@ class Run {
   std::filesystem::path dir_;
   bool writeFolder_ = true;
   bool temporaryDir_ = false;
-  bool logging_ = false;
+  uint64_t logging_ = 0;  // our log set-up (setupLogging), 0: none
   LogLevel logLevel_ = LogLevel::Info;
   bool quiet_ = false;
   std::unique_ptr<RunDirectory> output_;

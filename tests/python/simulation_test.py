@@ -155,3 +155,18 @@ def test_medea_rf_runs_from_python_unchanged(tmp_path, in_tmp):
     sim.close()
     for name in ("epochs.csv",):
         assert (in_tmp / "py" / name).read_text() == (tmp_path / "cli" / name).read_text()
+
+
+def test_two_simulations_at_once_keep_their_own_folders(tmp_path, in_tmp):
+    record = cli_run(tmp_path, TINY)
+    a = swarmsim.Simulation(TINY, out="a")
+    b = swarmsim.Simulation(TINY, out="b")
+    a.step(3)
+    b.run()
+    a.run()
+    b.close()
+    a.close()
+    for name in ("a", "b"):
+        r = json.loads((in_tmp / name / "run.json").read_text())
+        assert r["status"] == "complete" and r["state_hash"] == record["state_hash"]
+        assert (in_tmp / name / "log.txt").exists()
