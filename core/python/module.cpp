@@ -111,6 +111,11 @@ PYBIND11_MODULE(_swarmsim, m) {
            "sets a robot's energy (an observer's world-level power)")
       .def("token_values", &PySimulation::tokenValues,
            "every token's value now (a new array; values follow the season)")
+      .def("set_result", &PySimulation::setResult, py::arg("key"), py::arg("value"),
+           "a value for run.json's results (None: null), as a C++ plugin's setResult")
+      .def("active_tokens", &PySimulation::activeTokens, "live tokens of each type")
+      .def_property_readonly("season", &PySimulation::season)
+      .def_property_readonly("positive_type", &PySimulation::positiveType)
       .def_property_readonly("iteration", &PySimulation::iteration)
       .def_property_readonly("max_iterations", &PySimulation::maxIterations)
       .def_property_readonly("params", &PySimulation::params)

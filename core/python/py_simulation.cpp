@@ -311,4 +311,30 @@ void PySimulation::setEnergy(int robot, double value) {
   run_->sim().energy()[robot] = value;
 }
 
+
+int64_t PySimulation::season() const {
+  checkOpen("season");
+  return run_->sim().season();
+}
+
+int PySimulation::positiveType() const {
+  checkOpen("positive_type");
+  return run_->sim().positiveType();
+}
+
+std::vector<int> PySimulation::activeTokens() const {
+  checkOpen("active_tokens");
+  std::vector<int> live;
+  for (int type = 0; type < run_->experiment().params.tokenTypes; ++type) {
+    live.push_back(run_->sim().activeTokens(type));
+  }
+  return live;
+}
+
+void PySimulation::setResult(const std::string& key, std::optional<double> value) {
+  checkOpen("set_result");
+  if (key.empty()) throw py::value_error("set_result: the key is empty");
+  run_->sim().output().setResult(key, value);
+}
+
 }  // namespace swarmsim::python

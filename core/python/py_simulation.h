@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,12 @@ class PySimulation {
   std::vector<int> neighbors(int robot, float radius) const;
   // world-level power of an observer (as WorldView::energy): robot ROBOT's energy
   void setEnergy(int robot, double value);
+  // the season now and its positive type (as WorldView), live tokens of each type
+  int64_t season() const;
+  int positiveType() const;
+  std::vector<int> activeTokens() const;
+  // a value for run.json's "results" (as RunOutput::setResult); None is written as null
+  void setResult(const std::string& key, std::optional<double> value);
 
   Simulation& sim() { return run_->sim(); }
 

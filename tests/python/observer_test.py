@@ -181,3 +181,27 @@ def test_ctrl_c_inside_a_callback_stops_the_run_too(in_tmp):
     assert sim.iteration in (10, 11)
     record = json.loads((in_tmp / "run" / "run.json").read_text())
     assert record["status"] == "failed" and "interrupt" in record["error"].lower()
+
+
+def test_season_tokens_and_results_as_a_cpp_observer_sees_them(in_tmp):
+    seen = []
+
+    class Look:
+        def on_step(self, sim):
+            seen.append((sim.iteration, sim.season, sim.positive_type, sim.active_tokens()))
+
+        def on_end(self, sim):
+            sim.set_result("python_steps", float(len(seen)))
+            sim.set_result("python_nothing", None)
+
+    sim = swarmsim.Simulation(TINY, set={"gSeasonLength": 5}, observers=[Look()], out="run")
+    sim.run()
+    # seasons of 5 iterations, the positive type alternating 0, 1, 0, 1
+    assert [(it, season, positive) for it, season, positive, _ in seen[::5]] == [
+        (0, 0, 0), (5, 1, 1), (10, 2, 0), (15, 3, 1)]
+    for it, _, _, live in seen:
+        assert len(live) == 2 and all(0 <= n <= 10 for n in live)
+    assert seen[-1][3] == [int((sim.tokens.alive[sim.tokens.type == t]).sum()) for t in (0, 1)]
+    sim.close()
+    record = json.loads((in_tmp / "run" / "run.json").read_text())
+    assert record["results"]["python_steps"] == 20 and record["results"]["python_nothing"] is None
