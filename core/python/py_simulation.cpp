@@ -97,6 +97,24 @@ void PySimulation::checkOpen(const char* what) const {
   }
 }
 
+void PySimulation::checkIdle(const char* what) const {
+  checkOpen(what);
+  if (busy_) {
+    throw std::runtime_error(std::string("swarmsim.Simulation.") + what +
+                             ": the simulation is running (called from one of its callbacks, "
+                             "or from another thread during a step)");
+  }
+}
+
+// busy_ for the life of a scope
+struct BusyScope {
+  explicit BusyScope(bool& flag) : flag_(flag) { flag_ = true; }
+  ~BusyScope() { flag_ = false; }
+  BusyScope(const BusyScope&) = delete;
+  BusyScope& operator=(const BusyScope&) = delete;
+  bool& flag_;
+};
+
 void PySimulation::ensureStarted() {
   if (started_) return;
   started_ = true;
@@ -108,6 +126,7 @@ void PySimulation::ensureStarted() {
   }
   t0_ = std::chrono::steady_clock::now();
   try {
+    const BusyScope busy(busy_);
     py::gil_scoped_release release;
     sim().start();
   } catch (py::error_already_set& e) {
@@ -131,6 +150,7 @@ void PySimulation::fail(const std::string& error) {
 
 void PySimulation::oneStep() {
   try {
+    const BusyScope busy(busy_);
     py::gil_scoped_release release;
     sim().step();
   } catch (py::error_already_set& e) {
@@ -143,7 +163,7 @@ void PySimulation::oneStep() {
 }
 
 void PySimulation::step(int64_t n) {
-  checkOpen("step");
+  checkIdle("step");
   if (n < 0) throw py::value_error("step(n): n = " + std::to_string(n) + " is negative");
   if (finished_) {
     throw std::runtime_error("swarmsim.Simulation.step: the run has ended" +
@@ -162,7 +182,7 @@ void PySimulation::step(int64_t n) {
 }
 
 void PySimulation::run() {
-  checkOpen("run");
+  checkIdle("run");
   if (finished_) {
     throw std::runtime_error("swarmsim.Simulation.run: the run has ended" +
                              (failed_ ? " (failed: " + failure_ + ")" : std::string()));
@@ -181,6 +201,7 @@ void PySimulation::run() {
 void PySimulation::finishRun() {
   if (finished_) return;
   try {
+    const BusyScope busy(busy_);
     py::gil_scoped_release release;
     sim().finish();
   } catch (py::error_already_set& e) {
@@ -203,6 +224,7 @@ void PySimulation::finishRun() {
 
 void PySimulation::close() {
   if (closed_ || !run_) return;
+  checkIdle("close");
   // a run closed before its end ends here: onEnd, and run.json complete at this iteration
   if (!finished_) {
     ensureStarted();

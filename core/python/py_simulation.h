@@ -71,6 +71,8 @@ class PySimulation {
 
  private:
   void checkOpen(const char* what) const;
+  // checkOpen, and not from inside a callback or another thread while the engine runs
+  void checkIdle(const char* what) const;
   void ensureStarted();
   // the run stopped on ERROR: run.json failed, nothing more runs
   void fail(const std::string& error);
@@ -84,6 +86,9 @@ class PySimulation {
   py::object robotsView_, tokensView_, sensorsView_;
   bool started_ = false, finished_ = false, closed_ = false, failed_ = false;
   bool stopRequested_ = false;
+  // the engine is inside a step, a start or an end (the GIL released, or a callback
+  // running): step, run and close are refused until it is out
+  bool busy_ = false;
   std::string failure_;
   std::chrono::steady_clock::time_point t0_;
   double seconds_ = 0;

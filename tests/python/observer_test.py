@@ -205,3 +205,18 @@ def test_season_tokens_and_results_as_a_cpp_observer_sees_them(in_tmp):
     sim.close()
     record = json.loads((in_tmp / "run" / "run.json").read_text())
     assert record["results"]["python_steps"] == 20 and record["results"]["python_nothing"] is None
+
+
+@pytest.mark.parametrize("call", ["step", "run", "close"])
+def test_a_callback_cannot_step_or_close_its_own_run(in_tmp, call):
+    class Reenters:
+        def on_step(self, sim):
+            getattr(sim, call)()
+
+    sim = swarmsim.Simulation(TINY, observers=[Reenters()], out="run")
+    with pytest.raises(RuntimeError, match="the simulation is running"):
+        sim.step()
+    record = json.loads((in_tmp / "run" / "run.json").read_text())
+    assert record["status"] == "failed" and "running" in record["error"]
+    sim.close()
+    assert sim.closed
