@@ -256,8 +256,10 @@ uint64_t PySimulation::stateHash() const {
 py::dict PySimulation::params() const {
   checkOpen("params");
   py::dict d;
-  for (const auto& [key, item] : run_->experiment().config.items) {
-    std::visit([&](const auto& v) { d[py::str(key)] = py::cast(v); }, item.value);
+  // (a named entry, not a structured binding: clang does not capture those in lambdas)
+  for (const auto& entry : run_->experiment().config.items) {
+    const py::str key(entry.first);
+    std::visit([&](const auto& v) { d[key] = py::cast(v); }, entry.second.value);
   }
   return d;
 }
