@@ -4,6 +4,9 @@
   arena_square.png     1024x1024, 8 px border wall (the study's default arena)
   arena_obstacles.png  1024x1024, the same border plus rectangles and discs inside
   arena_small.png      256x256, 8 px border wall (for fast tests)
+  arena_square_N.png   NxN for N = 2048, 4096, 10240, the same border, 1-bit gray: the
+                       density-scaling benchmarks (400, 1,600 and 10,000 robots at the study's
+                       density of 100 robots per 1024x1024 px; swarmsim_bench --scaling)
 
 Run from anywhere: /usr/bin/python3 tools/make_arenas.py
 """
@@ -12,6 +15,7 @@ import pathlib
 from PIL import Image, ImageDraw
 
 BORDER = 8  # px of wall on every side
+SCALED_SIZES = (2048, 4096, 10240)  # the density-scaling arenas' sides, px
 DATA = pathlib.Path(__file__).resolve().parent.parent / "data"
 
 
@@ -51,6 +55,9 @@ def main():
     walled_square(1024).save(DATA / "arena_square.png")
     with_obstacles(walled_square(1024)).save(DATA / "arena_obstacles.png")
     walled_square(256).save(DATA / "arena_small.png")
+    # (1-bit: a 10240x10240 square is 25 KB instead of 330 KB as RGB)
+    for size in SCALED_SIZES:
+        walled_square(size).convert("1").save(DATA / f"arena_square_{size}.png", optimize=True)
 
 
 if __name__ == "__main__":

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,38 @@ inline std::vector<BenchCase> standardBenchCases() {
     const std::string file = study + env + "-s5000-evo_il.properties";
     if (std::filesystem::exists(file)) {
       cases.push_back({std::string("medea-evo_il-") + env, file, {}});
+    }
+  }
+  return cases;
+}
+
+// the density-scaling set: wander and mEDEA_rf EVO+IL (balanced, static) with 100, 400, 1,600
+// and 10,000 robots at the study's density, 100 robots and 2x625 tokens per 1024x1024 px, the
+// walled square scaled up (data/arena_square_N.png, tools/make_arenas.py); the cost per
+// robot-step should not grow much with the swarm
+inline std::vector<BenchCase> scalingBenchCases() {
+  const std::string data = SWARMSIM_SOURCE_DIR "/data/";
+  const std::string wander = SWARMSIM_SOURCE_DIR "/config/wander.properties";
+  const std::string medea = SWARMSIM_SOURCE_DIR "/config/gecco2017/balanced-s0-evo_il.properties";
+  struct Scale {
+    int robots, side;
+  };
+  std::vector<BenchCase> cases;
+  for (const auto& [controller, file] : {std::pair{"wander", wander}, std::pair{"medea", medea}}) {
+    if (!std::filesystem::exists(file)) continue;
+    for (const Scale s : {Scale{100, 1024}, Scale{400, 2048}, Scale{1600, 4096},
+                          Scale{10000, 10240}}) {
+      const std::string image =
+          s.side == 1024 ? data + "arena_square.png"
+                         : data + "arena_square_" + std::to_string(s.side) + ".png";
+      const int tokens = 625 * s.robots / 100;  // per type
+      cases.push_back({std::string(controller) + "-" + std::to_string(s.robots),
+                       file,
+                       {"gInitialNumberOfRobots=" + std::to_string(s.robots),
+                        "gScreenWidth=" + std::to_string(s.side),
+                        "gScreenHeight=" + std::to_string(s.side),
+                        "gEnvironmentImageFilename=" + image,
+                        "gTokenCount=" + std::to_string(tokens)}});
     }
   }
   return cases;

@@ -1,8 +1,9 @@
 // run_bench.cpp — the whole-run benchmark: robot-steps per second of the engine with a plugin
 // on the study's world. Not a test: it prints numbers, it asserts nothing.
 //
-//   swarmsim_bench [--iterations N] [--repeat K] [--phases] [CASE...]
+//   swarmsim_bench [--iterations N] [--repeat K] [--phases] [--scaling] [CASE...]
 //   a case is NAME=FILE.properties[,KEY=VALUE...]; without cases it runs the standard set.
+//   --scaling: the density-scaling set instead (scalingBenchCases: 100 to 10,000 robots)
 //   --phases: one more run of each case with a clock read after each phase of the step
 //   (Simulation::setPhaseTimes), printed as nanoseconds per robot-step and share of the step
 #include <algorithm>
@@ -64,6 +65,7 @@ int main(int argc, char** argv) {
   int64_t iterations = 20000;
   int repeat = 3;
   bool phases = false;
+  bool scaling = false;
   std::vector<BenchCase> cases;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--iterations") && i + 1 < argc) {
@@ -72,14 +74,21 @@ int main(int argc, char** argv) {
       repeat = std::stoi(argv[++i]);
     } else if (!std::strcmp(argv[i], "--phases")) {
       phases = true;
+    } else if (!std::strcmp(argv[i], "--scaling")) {
+      scaling = true;
     } else if (std::strchr(argv[i], '=')) {
       cases.push_back(parseCase(argv[i]));
     } else {
       std::fprintf(
-          stderr, "usage: %s [--iterations N] [--repeat K] [--phases] [NAME=FILE[,KEY=VALUE...]]\n",
+          stderr, "usage: %s [--iterations N] [--repeat K] [--phases] [--scaling] "
+          "[NAME=FILE[,KEY=VALUE...]]\n",
           argv[0]);
       return 2;
     }
+  }
+  if (scaling) {
+    const std::vector<BenchCase> more = scalingBenchCases();
+    cases.insert(cases.end(), more.begin(), more.end());
   }
   if (cases.empty()) cases = standardBenchCases();
   const PluginRegistry registry(PluginRegistry::defaultSearchPath());
