@@ -12,7 +12,6 @@ void RobotNeighbours::rebin(const float* x, const float* y, int count, float rad
     start_.resize(static_cast<size_t>(layout_.cells()) + 1);
     binned_.resize(static_cast<size_t>(count));
     cellOf_.resize(static_cast<size_t>(count));
-    found_.assign(static_cast<size_t>(count + 63) / 64, 0);
     ids_.resize(static_cast<size_t>(count));
     radius_ = radius;
   }

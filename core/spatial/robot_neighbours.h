@@ -7,8 +7,9 @@
 // larger one bins the robot centres in cells as large as the radius (a communication range
 // spans 3x3 cells instead of 9x9 body-sized ones): one flat array in cell order, robots
 // ascending within a cell, so a row of cells is one contiguous run, rebuilt by a counting
-// sort on the first query after the positions change. Both give the same set in the same
-// (ascending) order.
+// sort on the first query after the positions change; a query collects the robots in range
+// from the cells' runs and sorts those few. Both give the same set in the same (ascending)
+// order.
 #pragma once
 
 #include <algorithm>
@@ -42,14 +43,15 @@ class RobotNeighbours {
     int32_t robot;
   };
   void rebin(const float* x, const float* y, int count, float radius);
+  // sorts [FIRST, LAST) ascending (a query's few robots)
+  static void sortFew(int32_t* first, int32_t* last);
 
   float width_, height_, robotRadius_;
   CellLayout layout_;
   std::vector<int32_t> start_;  // cell c (row-major) holds binned_[start_[c], start_[c + 1])
   std::vector<BinnedRobot> binned_;
   std::vector<int32_t> cellOf_;  // each robot's cell, kept between the count and the scatter
-  std::vector<uint64_t> found_;  // a query's neighbours as bits, robot i bit i % 64 of word i / 64
-  std::vector<int32_t> ids_;     // the same in ascending order
+  std::vector<int32_t> ids_;     // a query's neighbours (room for every robot)
   // a small swarm's neighbours, robot i's the bits of row i (robotsWithinAll)
   std::vector<uint64_t> withinRows_;
   // the positions and radius the cells or the rows hold (-1: none yet)
@@ -84,24 +86,37 @@ inline void RobotNeighbours::query(const float* x, const float* y, int count, in
   const float px = x[robot], py = y[robot], r2 = radius * radius;
   const int x0 = layout_.cellX(px - radius), x1 = layout_.cellX(px + radius);
   const int y0 = layout_.cellY(py - radius), y1 = layout_.cellY(py + radius);
-  // (each candidate within range sets its bit, without a branch on the distance, which is a
-  // coin flip for the predictor; the bits then read out in ascending order, no sort needed)
-  uint64_t* found = found_.data();
+  // (each candidate written, kept by moving on only when within range: no branch on the
+  // distance, which is a coin flip for the predictor)
+  int32_t* const first = ids_.data();
+  int32_t* next = first;
   for (int cy = y0; cy <= y1; ++cy) {
-    const BinnedRobot* first = binned_.data() + start_[cy * layout_.nx + x0];
-    const BinnedRobot* last = binned_.data() + start_[cy * layout_.nx + x1 + 1];
-    for (const BinnedRobot* b = first; b != last; ++b) {
+    const BinnedRobot* b = binned_.data() + start_[cy * layout_.nx + x0];
+    const BinnedRobot* const last = binned_.data() + start_[cy * layout_.nx + x1 + 1];
+    for (; b != last; ++b) {
       const float dx = b->x - px, dy = b->y - py;
-      const uint64_t kept = (dx * dx + dy * dy <= r2) & (b->robot != robot);
-      found[b->robot >> 6] |= kept << (b->robot & 63);
+      *next = b->robot;
+      next += (dx * dx + dy * dy <= r2) & (b->robot != robot);
     }
   }
-  // every word (one per 64 robots, so a few), cleared for the next query
-  const int words = static_cast<int>(found_.size());
-  int32_t* next = ids_.data();
-  forEachRobotIn(found, words, [&](int32_t j) { *next++ = j; });
-  std::fill(found, found + words, uint64_t{0});
-  out.assign(ids_.data(), next);
+  // ascending: each cell's run ascends, the few runs are merged by insertion (a crowd by a
+  // sort; either costs the found robots only, where marking them as bits cost a word per 64
+  // robots of the swarm per query, the part of a 10,000-robot step that grew with the swarm)
+  sortFew(first, next);
+  out.assign(first, next);
+}
+
+inline void RobotNeighbours::sortFew(int32_t* first, int32_t* last) {
+  if (last - first > 48) {
+    std::sort(first, last);
+    return;
+  }
+  for (int32_t* i = first + 1; i < last; ++i) {
+    const int32_t v = *i;
+    int32_t* j = i;
+    for (; j > first && j[-1] > v; --j) *j = j[-1];
+    *j = v;
+  }
 }
 
 }  // namespace swarmsim

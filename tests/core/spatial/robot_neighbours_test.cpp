@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "swarmsim/rng.h"
@@ -40,6 +41,35 @@ TEST(RobotNeighbours, TheSetsOfBruteForceSmallAndLargeSwarms) {
               << count << " robots, stamp " << stamp << ", radius " << radius << ", robot " << robot;
         }
       }
+    }
+  }
+}
+
+TEST(RobotNeighbours, TheSetsOfBruteForceInALargeSwarmWithACrowd) {
+  // 2,000 robots in a 4096 px square, a fifth of them crowded into 200 px (a query there finds
+  // hundreds, sorted another way than a street's few); cells of one radius, then another
+  const int count = 2000;
+  Rng draw(7);
+  RobotNeighbours neighbours(4096, 4096, 16);
+  std::vector<float> x(static_cast<size_t>(count)), y(static_cast<size_t>(count));
+  std::vector<int> got;
+  for (int64_t stamp = 0; stamp < 3; ++stamp) {
+    for (int i = 0; i < count; ++i) {
+      const bool crowd = i % 5 == 0;
+      const double side = crowd ? 200 : 4096, offset = crowd ? 1900 : 0;
+      x[static_cast<size_t>(i)] = static_cast<float>(offset + draw.uniform() * side);
+      y[static_cast<size_t>(i)] = static_cast<float>(offset + draw.uniform() * side);
+    }
+    for (float radius : {128.0f, 300.0f}) {
+      size_t most = 0;
+      for (int robot = 0; robot < count; robot += 3) {
+        neighbours.query(x.data(), y.data(), count, stamp, robot, radius, got);
+        ASSERT_EQ(got, bruteForce(x, y, robot, radius))
+            << "stamp " << stamp << ", radius " << radius << ", robot " << robot;
+        most = std::max(most, got.size());
+      }
+      // (the crowd's queries took the sort: 400 robots in 200 x 200 px)
+      EXPECT_GT(most, 300u);
     }
   }
 }
