@@ -26,12 +26,20 @@ class Inbox {
   // stores GENOME with RF and returns true, or updates the rf of the entry already holding it
   // (or ignores the robot's own genome, id OWN) and returns false (gInboxKey = genome)
   bool offer(const GenomePtr& genome, double rf, uint64_t own) {
-    return offerKeyed<false>(genome, rf, own, genome->id);
+    return offerKeyed<false>(genome, genome->id, rf, own, genome->id);
+  }
+  // the same, ID being GENOME's id (a caller that knows it spares the read of the genome)
+  bool offer(const GenomePtr& genome, uint64_t id, double rf, uint64_t own) {
+    return offerKeyed<false>(genome, id, rf, own, id);
   }
   // gInboxKey = sender: one entry per SENDER robot, as Roborobo's mEDEA keeps them. A sender's
   // new genome replaces its entry in place (stored: true); its genome again only updates the rf
   bool offerFromSender(const GenomePtr& genome, double rf, uint64_t own, uint64_t sender) {
-    return offerKeyed<true>(genome, rf, own, sender);
+    return offerKeyed<true>(genome, genome->id, rf, own, sender);
+  }
+  bool offerFromSender(const GenomePtr& genome, uint64_t id, double rf, uint64_t own,
+                       uint64_t sender) {
+    return offerKeyed<true>(genome, id, rf, own, sender);
   }
   // empties the list (stale hints are harmless: each is checked before use)
   void clear() {
@@ -52,18 +60,19 @@ class Inbox {
   }
 
  private:
-  // the entry keyed KEY (the genome id, or with BYSENDER the sender) takes GENOME and RF
+  // the entry keyed KEY (the genome id, or with BYSENDER the sender) takes GENOME (of id ID)
+  // and RF
   template <bool kBySender>
-  bool offerKeyed(const GenomePtr& genome, double rf, uint64_t own, uint64_t key) {
-    if (genome->id == own) return false;
+  bool offerKeyed(const GenomePtr& genome, uint64_t id, double rf, uint64_t own, uint64_t key) {
+    if (id == own) return false;
     // the hinted entry first (a stale hint points past the end or at another key)
     uint32_t& hint = hints_[hintSlot(key)];
-    if (hint < ids_.size() && ids_[hint] == key) return update<kBySender>(hint, genome, rf);
+    if (hint < ids_.size() && ids_[hint] == key) return update<kBySender>(hint, genome, id, rf);
     // else every entry; the hint now points at the one found, or at the new one
     for (size_t e = 0; e < ids_.size(); ++e) {
       if (ids_[e] == key) {
         hint = static_cast<uint32_t>(e);
-        return update<kBySender>(e, genome, rf);
+        return update<kBySender>(e, genome, id, rf);
       }
     }
     hint = static_cast<uint32_t>(ids_.size());
@@ -72,11 +81,12 @@ class Inbox {
     genomes_.push_back(genome);
     return true;
   }
-  // ENTRY, of the same key, takes RF, and GENOME when it is another one (only by sender)
+  // ENTRY, of the same key, takes RF, and GENOME (of id ID) when it is another one (only by
+  // sender)
   template <bool kBySender>
-  bool update(size_t entry, const GenomePtr& genome, double rf) {
+  bool update(size_t entry, const GenomePtr& genome, uint64_t id, double rf) {
     rf_[entry] = rf;
-    if (!kBySender || genomes_[entry]->id == genome->id) return false;
+    if (!kBySender || genomes_[entry]->id == id) return false;
     genomes_[entry] = genome;
     return true;
   }

@@ -1,7 +1,9 @@
 // medea_plugin.cpp — the swarm-level half of mEDEA_rf: lives, broadcasts, loads and logs.
 #include "medea_plugin.h"
 
+#include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "energy.h"
 #include "relative_fitness.h"
@@ -57,7 +59,11 @@ MedeaPlugin::MedeaPlugin(const PluginEnv& env)
   wasActive_.resize(robots);
   delta_.resize(robots);
   ownId_.resize(robots);
-  cost_.resize(robots);
+  genomeOf_.resize(robots);
+  rf_.resize(robots);
+  broadcasts_.resize(robots);
+  listStart_.resize(robots + 1);
+  sentCursor_.resize(robots);
   neighbours_.reserve(robots);
   neighbourDelta_.reserve(robots);
 }
@@ -134,13 +140,22 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
     wasActive_[robot] = a.active() ? 1 : 0;
     delta_[robot] = a.active() ? a.deltaEnergy(energy[robot]) : 0.0;
     ownId_[robot] = a.active() ? a.genome()->id : ~uint64_t{0};
-    cost_[robot] = 0.0;
+    genomeOf_[robot] = &a.genome();
   }
 
-  for (size_t sender = 0; sender < robots; ++sender) {
-    if (!wasActive_[sender]) continue;
-    // the active robots in range form the rf neighbourhood; none: no broadcast
-    world.neighbors(static_cast<int>(sender), range, neighbours_);
+  // every robot's robots in range, one list after the other (ascending within each); the
+  // relation is symmetric (the same squared distance both ways), so a robot's list is both
+  // whom it sends to and whom it hears. An active robot with an active robot in range
+  // broadcasts, with rf over itself and those
+  listStart_[0] = 0;
+  for (size_t robot = 0; robot < robots; ++robot) {
+    world.neighbors(static_cast<int>(robot), range, neighbours_);
+    const size_t at = listStart_[robot];
+    listStart_[robot + 1] = at + neighbours_.size();
+    if (lists_.size() < listStart_[robot + 1]) lists_.resize(2 * listStart_[robot + 1]);
+    std::copy(neighbours_.begin(), neighbours_.end(), lists_.begin() + static_cast<ptrdiff_t>(at));
+    broadcasts_[robot] = 0;
+    if (!wasActive_[robot]) continue;
     neighbourDelta_.clear();
     for (int other : neighbours_) {
       if (wasActive_[static_cast<size_t>(other)]) {
@@ -148,24 +163,71 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
       }
     }
     if (neighbourDelta_.empty()) continue;
-    const double rf = relativeFitness(delta_[sender], neighbourDelta_, p.rf);
-    // offer (genome, rf) to every robot in range; paid transmissions cost both sides
-    const GenomePtr& genome = agents_[sender].genome();
-    for (int other : neighbours_) {
-      const size_t receiver = static_cast<size_t>(other);
-      Inbox& inbox = agents_[receiver].inbox();
-      const bool stored = bySender ? inbox.offerFromSender(genome, rf, ownId_[receiver], sender)
-                                   : inbox.offer(genome, rf, ownId_[receiver]);
-      if (!stored && !payEveryone) continue;
-      const double dx = static_cast<double>(x[sender]) - static_cast<double>(x[receiver]);
-      const double dy = static_cast<double>(y[sender]) - static_cast<double>(y[receiver]);
-      cost_[receiver] += receiveCost(p.energy);
-      cost_[sender] += transmitCost(p.energy, std::sqrt(dx * dx + dy * dy));
+    broadcasts_[robot] = 1;
+    rf_[robot] = relativeFitness(delta_[robot], neighbourDelta_, p.rf);
+  }
+
+  // the offers, receiver by receiver (each inbox taken up once, its senders ascending: the
+  // same offers in the same order as sender by sender, which sent every step's offers to
+  // inboxes all over the memory of a large swarm). Which copies are paid is kept both ways:
+  // by the receiver's list, and by the sender's (a sender's receivers come in ascending
+  // order, so each sender's next slot is the next of its list)
+  const size_t pairs = listStart_[robots];
+  if (paidHeard_.size() < pairs) {
+    paidHeard_.resize(lists_.size());
+    paidSent_.resize(lists_.size());
+  }
+  std::copy(listStart_.begin(), listStart_.end() - 1, sentCursor_.begin());
+  for (size_t receiver = 0; receiver < robots; ++receiver) {
+    Inbox& inbox = agents_[receiver].inbox();
+    const uint64_t own = ownId_[receiver];
+    for (size_t k = listStart_[receiver]; k < listStart_[receiver + 1]; ++k) {
+      const size_t sender = static_cast<size_t>(lists_[k]);
+      uint8_t paid = 0;
+      if (broadcasts_[sender]) {
+        // (a broadcasting robot is active: its own id is its genome's, read from the
+        // snapshot, not from the genome)
+        const GenomePtr& genome = *genomeOf_[sender];
+        const uint64_t id = ownId_[sender];
+        const bool stored = bySender
+                                ? inbox.offerFromSender(genome, id, rf_[sender], own, sender)
+                                : inbox.offer(genome, id, rf_[sender], own);
+        paid = stored || payEveryone ? 1 : 0;
+        const size_t slot = sentCursor_[sender]++;
+        if (slot >= listStart_[sender + 1] || static_cast<size_t>(lists_[slot]) != receiver) {
+          throw std::logic_error("medea_rf: WorldView::neighbors is not symmetric");
+        }
+        paidSent_[slot] = paid;
+      }
+      paidHeard_[k] = paid;
     }
   }
 
-  // E_com, all at once
-  for (size_t robot = 0; robot < robots; ++robot) energy[robot] -= cost_[robot];
+  // E_com, all at once; each robot's sum taken in the order sender by sender gave it (the
+  // receptions from lower senders, its own transmissions to its receivers ascending, the
+  // receptions from higher senders), so the same bits
+  const double rx = receiveCost(p.energy);
+  for (size_t robot = 0; robot < robots; ++robot) {
+    const size_t begin = listStart_[robot], end = listStart_[robot + 1];
+    double cost = 0.0;
+    size_t k = begin;
+    for (; k < end && static_cast<size_t>(lists_[k]) < robot; ++k) {
+      if (paidHeard_[k]) cost += rx;
+    }
+    if (broadcasts_[robot]) {
+      for (size_t j = begin; j < end; ++j) {
+        if (!paidSent_[j]) continue;
+        const size_t receiver = static_cast<size_t>(lists_[j]);
+        const double dx = static_cast<double>(x[robot]) - static_cast<double>(x[receiver]);
+        const double dy = static_cast<double>(y[robot]) - static_cast<double>(y[receiver]);
+        cost += transmitCost(p.energy, std::sqrt(dx * dx + dy * dy));
+      }
+    }
+    for (; k < end; ++k) {
+      if (paidHeard_[k]) cost += rx;
+    }
+    energy[robot] -= cost;
+  }
 }
 
 void MedeaPlugin::loadGenomes(double* energy) {

@@ -65,13 +65,24 @@ class MedeaPlugin : public Plugin {
   std::vector<RobotAgent> agents_;
   SwarmLog log_;
   int64_t steps_ = 0;
-  // scratch buffers reused every step (no allocation on the per-step path)
+  // scratch buffers reused every step (no allocation on the per-step path once grown)
   std::vector<int> neighbours_;
   std::vector<double> neighbourDelta_;
+  // the step's snapshot, per robot
   std::vector<uint8_t> wasActive_;
   std::vector<double> delta_;
   std::vector<uint64_t> ownId_;
-  std::vector<double> cost_;
+  std::vector<const GenomePtr*> genomeOf_;  // its agent's genome (null inside while inactive)
+  std::vector<uint8_t> broadcasts_;         // active with an active robot in range
+  std::vector<double> rf_;                  // its rf, when it broadcasts
+  // every robot's robots in range: robot i's are lists_[listStart_[i], listStart_[i + 1]),
+  // and for each of those pairs whether the copy i heard from it was paid (paidHeard_) and
+  // whether the copy i sent to it was (paidSent_)
+  std::vector<size_t> listStart_;
+  std::vector<int32_t> lists_;
+  std::vector<uint8_t> paidHeard_;
+  std::vector<uint8_t> paidSent_;
+  std::vector<size_t> sentCursor_;  // each sender's next slot of paidSent_
 };
 
 }  // namespace swarmsim::medea
