@@ -79,3 +79,11 @@ else()
 endif()
 set_tests_properties(determinism.pinned_hashes PROPERTIES LABELS "${SWARMSIM_PINNED_LABELS}" TIMEOUT 600
   ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")
+
+# 10,000 robots (the large swarm's paths): the same state at 1 and 2 threads, pinned
+add_test(NAME determinism.large_swarm
+  COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/determinism
+    -p large_swarm_test.py -v
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(determinism.large_swarm PROPERTIES LABELS "${SWARMSIM_PINNED_LABELS}" TIMEOUT 600
+  ENVIRONMENT "SWARMSIM_BINARY=$<TARGET_FILE:swarmsim>;SDL_VIDEODRIVER=dummy")
