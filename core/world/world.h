@@ -11,6 +11,7 @@
 #include <string>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "sense/ray_caster.h"
@@ -99,8 +100,9 @@ class World {
   RayScene rayScene() const;
   // FNV-1a over the whole mutable state, for determinism tests
   uint64_t stateHash() const;
-  // swarms up to this size test overlaps robot against robot, larger ones through a grid
-  // (kPairwiseRobots; the same moves either way, which the tests check by changing it)
+  // swarms up to this size test overlaps through the close-pair list, larger ones through a
+  // grid (by default every swarm uses the list: a large one makes it through cells; the same
+  // moves either way, which the tests check by changing it)
   void setPairwiseOverlapRobots(int robots) { pairwiseOverlapRobots_ = robots; }
 
  private:
@@ -124,9 +126,9 @@ class World {
   TokenArrays tokens_;
   std::vector<int> liveByType_;
   std::deque<PendingRespawn> respawns_;
-  UniformGrid robotGrid_;  // robot centres: overlaps while moving (a larger swarm)
-  ClosePairs closePairs_;  // the pairs that can touch (a small swarm)
-  int pairwiseOverlapRobots_ = kPairwiseRobots;
+  UniformGrid robotGrid_;  // robot centres: placement; overlaps when the list is turned off
+  ClosePairs closePairs_;  // the pairs that can touch
+  int pairwiseOverlapRobots_ = std::numeric_limits<int>::max();
   // robot and live token discs in every cell they overlap: rays, consumption, placement
   RayGrid rayGrid_;
   // per robot: its heading's cos and sin (headingCosSin). move() computes them after the turn;

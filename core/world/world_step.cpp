@@ -80,9 +80,9 @@ void World::move() {
   // robots that now overlap another robot go back, in rounds, until nobody overlaps: a round
   // decides from one snapshot, so the outcome does not depend on robot order. The first round
   // checks every robot that moved; a later one only the moved robots near a place a robot just
-  // went back to (nothing changed around the others). A small swarm tests the pairs of its
+  // went back to (nothing changed around the others). The robots test the pairs of the
   // close-pair list (made again when a robot strayed from where it was then; the first round
-  // each pair once), a larger one goes through the robot grid
+  // each pair once), or, when it is turned off, go through the robot grid
   const bool pairwise = n <= pairwiseOverlapRobots_;
   // (not restrict: the rounds below put robots back through robots_.x and .y)
   const float* px = robots_.x.data();

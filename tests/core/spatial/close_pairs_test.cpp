@@ -48,6 +48,35 @@ TEST(ClosePairs, ListsPairsWithinReachAndTwiceTheSkinAndAPixel) {
   EXPECT_FALSE(list.update(x.data(), y.data(), x.data(), y.data(), 5));
 }
 
+TEST(ClosePairs, ALargeSwarmListsThePairsOfBruteForce) {
+  // 3,000 robots (over kPairwiseRobots: made through cells) in a 4000 px box, a tenth of them
+  // crowded into 150 px and some on one spot: exactly the pairs within 53 px (edge included,
+  // dx = x[j] - x[i] as robotsWithinAll computes it), in ascending order
+  const int n = 3000;
+  ClosePairs list(32, 10);
+  Rng rng(12);
+  std::vector<float> x(n), y(n);
+  for (int i = 0; i < n; ++i) {
+    const bool crowd = i % 10 == 0;
+    x[i] = static_cast<float>((crowd ? 1000 : 0) + rng.uniform() * (crowd ? 150 : 4000));
+    y[i] = i % 97 == 0 ? 2000.0f : static_cast<float>((crowd ? 1000 : 0) + rng.uniform() * (crowd ? 150 : 4000));
+  }
+  x[7] = x[8] + 53;  // a pair at exactly the listed distance
+  y[7] = y[8];
+  ASSERT_TRUE(list.update(x.data(), y.data(), x.data(), y.data(), n));
+  std::vector<std::pair<int, int>> want, got;
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const float dx = x[j] - x[i], dy = y[j] - y[i];
+      if (dx * dx + dy * dy <= 53.0f * 53.0f) want.push_back({i, j});
+    }
+  }
+  for (const ClosePairs::Pair& p : list.pairs()) got.push_back({p.i, p.j});
+  EXPECT_EQ(got, want);
+  EXPECT_GT(want.size(), 5000u);  // the crowd: 300 robots in 150 x 150 px
+  expectConsistent(list, n);
+}
+
 TEST(ClosePairs, EveryPairThatCanTouchIsListedWhileNobodyStrays) {
   // 60 robots in a 300 px box moving up to 2 px a step at random: at every step every pair
   // closer than the reach, where the robots were or would go, is on the list; the list is

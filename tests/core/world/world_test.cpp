@@ -156,6 +156,36 @@ TEST(World, PairwiseAndGridOverlapTestsMoveTheSame) {
   EXPECT_GT(blocked, 1500);  // robots stopped by others or walls many times
 }
 
+TEST(World, ALargeSwarmsCloseListAndTheGridMoveTheSame) {
+  // 400 robots (over kPairwiseRobots: the close-pair list made through cells) crowded into a
+  // 1000 px box: the same state as the grid's after every step
+  const Arena arena = test::walledSquare(1000, 4);
+  WorldParams p = test::smallParams(1000, 400, 0);
+  World pairwise(p, arena, 6), grid(p, arena, 6);
+  grid.setPairwiseOverlapRobots(0);
+  Rng rng(23);
+  int blocked = 0;
+  for (int it = 0; it < 300; ++it) {
+    for (int i = 0; i < p.robotCount; ++i) {
+      const float v = static_cast<float>(rng.uniform(-2.0, 2.0));
+      const float w = static_cast<float>(rng.uniform(-30.0, 30.0));
+      pairwise.robots().translation[i] = grid.robots().translation[i] = v;
+      pairwise.robots().rotation[i] = grid.robots().rotation[i] = w;
+    }
+    const std::vector<float> before = pairwise.robots().x;
+    pairwise.move();
+    grid.move();
+    for (int i = 0; i < p.robotCount; ++i) {
+      blocked += pairwise.robots().x[i] == before[i] ? 1 : 0;
+    }
+    ASSERT_EQ(pairwise.stateHash(), grid.stateHash()) << "iteration " << it;
+    pairwise.advance();
+    grid.advance();
+  }
+  expectNoOverlap(pairwise);
+  EXPECT_GT(blocked, 300);
+}
+
 TEST(World, ConsumptionMatchesBruteForceThroughRespawnsAndDrift) {
   // 30 robots driving at random through 2 x 150 tokens that come back after 3 iterations (so
   // they often reappear next to robots, onto their near lists): every step's consumptions are
