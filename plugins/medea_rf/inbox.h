@@ -52,7 +52,24 @@ class Inbox {
   std::span<const double> rf() const { return rf_; }
   const GenomePtr& genome(size_t entry) const { return genomes_[entry]; }
 
+  // the lines an offer reads, asked for ahead of it (a large swarm's exchange, whose inboxes
+  // do not stay in cache between steps): the hints and the lists' heads (the Inbox itself),
+  // then, once those are in, the entry an offer of KEY is hinted at
+  void prefetchSelf() const {
+    __builtin_prefetch(hints_.data());
+    __builtin_prefetch(&ids_);
+  }
+  void prefetchEntry(uint64_t key) const {
+    const size_t hint = hints_[hintSlot(key)];
+    if (hint >= ids_.size()) return;
+    __builtin_prefetch(ids_.data() + hint);
+    __builtin_prefetch(rf_.data() + hint, 1);
+  }
+
   static constexpr int kHintBits = 6;
+  // a hint names entries 0..254; 255 names 255 and every later one (which then are scanned
+  // for): a byte, so the 64 hints are one cache line
+  static constexpr size_t kLastHint = 255;
   // the hint slot of genome ID: the top bits of a multiplicative hash (ids differ in the
   // robot, high bits, and the life, low bits; the product mixes both into the top)
   static size_t hintSlot(uint64_t id) {
@@ -66,20 +83,23 @@ class Inbox {
   bool offerKeyed(const GenomePtr& genome, uint64_t id, double rf, uint64_t own, uint64_t key) {
     if (id == own) return false;
     // the hinted entry first (a stale hint points past the end or at another key)
-    uint32_t& hint = hints_[hintSlot(key)];
+    uint8_t& hint = hints_[hintSlot(key)];
     if (hint < ids_.size() && ids_[hint] == key) return update<kBySender>(hint, genome, id, rf);
     // else every entry; the hint now points at the one found, or at the new one
     for (size_t e = 0; e < ids_.size(); ++e) {
       if (ids_[e] == key) {
-        hint = static_cast<uint32_t>(e);
+        hint = hintOf(e);
         return update<kBySender>(e, genome, id, rf);
       }
     }
-    hint = static_cast<uint32_t>(ids_.size());
+    hint = hintOf(ids_.size());
     ids_.push_back(key);
     rf_.push_back(rf);
     genomes_.push_back(genome);
     return true;
+  }
+  static uint8_t hintOf(size_t entry) {
+    return static_cast<uint8_t>(entry < kLastHint ? entry : kLastHint);
   }
   // ENTRY, of the same key, takes RF, and GENOME (of id ID) when it is another one (only by
   // sender)
@@ -91,10 +111,11 @@ class Inbox {
     return true;
   }
 
+  // (the hints first, on a line of their own, the lists' heads on the next)
+  alignas(64) std::array<uint8_t, size_t{1} << kHintBits> hints_{};  // entries, maybe stale
   std::vector<uint64_t> ids_;  // entry keys, searched on every receipt: kept apart, contiguous
   std::vector<double> rf_;
   std::vector<GenomePtr> genomes_;
-  std::array<uint32_t, size_t{1} << kHintBits> hints_{};  // entry indices, maybe stale
 };
 
 }  // namespace swarmsim::medea

@@ -38,6 +38,11 @@ LogSetup logSetup(const PluginEnv& env, const MedeaParams& params) {
   return setup;
 }
 
+// swarms from this size prefetch their inboxes in the exchange (smaller ones stay in cache),
+// this many receivers ahead
+constexpr size_t kPrefetchRobots = 1024;
+constexpr size_t kPrefetchAhead = 16;
+
 }  // namespace
 
 MedeaPlugin::MedeaPlugin(const PluginEnv& env)
@@ -178,7 +183,22 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
     paidSent_.resize(lists_.size());
   }
   std::copy(listStart_.begin(), listStart_.end() - 1, sentCursor_.begin());
+  // (a large swarm's inboxes are out of cache by the next step: each is asked for ahead, its
+  // hints and heads kPrefetchAhead receivers ahead, the hinted entries half as far; the same
+  // results either way)
+  const bool prefetch = robots >= kPrefetchRobots;
   for (size_t receiver = 0; receiver < robots; ++receiver) {
+    if (prefetch) {
+      const size_t far = receiver + kPrefetchAhead, near = receiver + kPrefetchAhead / 2;
+      if (far < robots) agents_[far].inbox().prefetchSelf();
+      if (near < robots) {
+        const Inbox& ahead = agents_[near].inbox();
+        for (size_t k = listStart_[near]; k < listStart_[near + 1]; ++k) {
+          const size_t sender = static_cast<size_t>(lists_[k]);
+          ahead.prefetchEntry(bySender ? sender : ownId_[sender]);
+        }
+      }
+    }
     Inbox& inbox = agents_[receiver].inbox();
     const uint64_t own = ownId_[receiver];
     for (size_t k = listStart_[receiver]; k < listStart_[receiver + 1]; ++k) {
