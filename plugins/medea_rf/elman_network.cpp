@@ -12,12 +12,13 @@ namespace swarmsim::medea {
 
 ElmanNetwork::ElmanNetwork(NetworkShape shape)
     : shape_(shape),
-      columns_(shape.inputs + 1 + shape.hidden),
-      hiddenColumns_(static_cast<size_t>(columns_) * static_cast<size_t>(shape.hidden), 0.0f),
-      outputWeights_(static_cast<size_t>(shape.outputs) * static_cast<size_t>(shape.hidden + 1),
-                     0.0f),
-      column_(static_cast<size_t>(columns_), 0.0f),
-      sums_(static_cast<size_t>(shape.hidden), 0.0f) {
+      columns_(shape.inputs + 1 + shape.hidden) {
+  const size_t hidden = static_cast<size_t>(shape.hidden);
+  const size_t columns = static_cast<size_t>(columns_);
+  outputAt_ = wholeLines(columns * hidden);
+  columnAt_ = outputAt_ + wholeLines(static_cast<size_t>(shape.outputs) * (hidden + 1));
+  sumsAt_ = columnAt_ + wholeLines(columns);
+  floats_.assign(sumsAt_ + wholeLines(hidden), 0.0f);
   resetContext();
 }
 
@@ -32,20 +33,20 @@ void ElmanNetwork::load(std::span<const double> weights) {
   const size_t columns = static_cast<size_t>(columns_);
   for (size_t h = 0; h < hidden; ++h) {
     for (size_t j = 0; j < columns; ++j) {
-      hiddenColumns_[j * hidden + h] = static_cast<float>(weights[h * columns + j]);
+      hiddenColumns()[j * hidden + h] = static_cast<float>(weights[h * columns + j]);
     }
   }
   // the output rows keep the genome order
   const size_t outputStart = hidden * columns;
   for (size_t w = outputStart; w < weights.size(); ++w) {
-    outputWeights_[w - outputStart] = static_cast<float>(weights[w]);
+    outputWeights()[w - outputStart] = static_cast<float>(weights[w]);
   }
   resetContext();
 }
 
 void ElmanNetwork::resetContext() {
-  std::fill(column_.begin(), column_.end(), 0.0f);
-  column_[static_cast<size_t>(shape_.inputs)] = 1.0f;  // the bias input
+  std::fill(column(), column() + columns_, 0.0f);
+  column()[shape_.inputs] = 1.0f;  // the bias input
 }
 
 namespace {
@@ -195,17 +196,15 @@ void stepAny(const float* __restrict hiddenColumns, const float* __restrict outp
 
 void ElmanNetwork::step(const float* inputs, float* outputs) {
   // the column holds [inputs, 1, previous hidden]; only the inputs change here
-  std::copy(inputs, inputs + shape_.inputs, column_.data());
+  std::copy(inputs, inputs + shape_.inputs, column());
   step(outputs);
 }
 
 void ElmanNetwork::step(float* outputs) {
-  float* column = column_.data();
   if (shape_.hidden == 16) {
-    step16(hiddenColumns_.data(), outputWeights_.data(), column, shape_.inputs, shape_.outputs,
-           outputs);
+    step16(hiddenColumns(), outputWeights(), column(), shape_.inputs, shape_.outputs, outputs);
   } else {
-    stepAny(hiddenColumns_.data(), outputWeights_.data(), column, sums_.data(), shape_, outputs);
+    stepAny(hiddenColumns(), outputWeights(), column(), sums(), shape_, outputs);
   }
 }
 
@@ -216,13 +215,12 @@ void ElmanNetwork::stepPair(ElmanNetwork& a, float* outputsA, ElmanNetwork& b, f
     b.step(outputsB);
     return;
   }
-  step16Pair(a.hiddenColumns_.data(), a.outputWeights_.data(), a.column_.data(), outputsA,
-             b.hiddenColumns_.data(), b.outputWeights_.data(), b.column_.data(), outputsB,
-             a.shape_.inputs, a.shape_.outputs);
+  step16Pair(a.hiddenColumns(), a.outputWeights(), a.column(), outputsA, b.hiddenColumns(),
+             b.outputWeights(), b.column(), outputsB, a.shape_.inputs, a.shape_.outputs);
 }
 
 std::span<const float> ElmanNetwork::hidden() const {
-  return {column_.data() + shape_.inputs + 1, static_cast<size_t>(shape_.hidden)};
+  return {column() + shape_.inputs + 1, static_cast<size_t>(shape_.hidden)};
 }
 
 void referenceElmanStep(const NetworkShape& shape, std::span<const double> weights,

@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "activation.h"
+#include "line_aligned.h"
 
 namespace swarmsim::medea {
 
@@ -51,7 +52,7 @@ class ElmanNetwork {
   void step(const float* inputs, float* outputs);
   // the shape().inputs slots the next step(outputs) reads; a caller that fills them in place
   // saves the copy (they keep their values between steps; load() sets them to 0)
-  float* inputSlots() { return column_.data(); }
+  float* inputSlots() { return column(); }
   // one step on the values in inputSlots()
   void step(float* outputs);
   // A.step(OUTPUTSA) and B.step(OUTPUTSB) at once, the two side by side (the same bits)
@@ -60,12 +61,20 @@ class ElmanNetwork {
   std::span<const float> hidden() const;
 
  private:
+  float* hiddenColumns() { return floats_.data(); }
+  float* outputWeights() { return floats_.data() + outputAt_; }
+  float* column() { return floats_.data() + columnAt_; }
+  const float* column() const { return floats_.data() + columnAt_; }
+  float* sums() { return floats_.data() + sumsAt_; }
+
   NetworkShape shape_;
-  int columns_;                       // inputs + bias + context
-  std::vector<float> hiddenColumns_;  // hidden-layer weights, column by column (H per column)
-  std::vector<float> outputWeights_;  // output weights in genome order
-  std::vector<float> column_;         // the hidden layer's input: [inputs, 1, context]
-  std::vector<float> sums_;           // the hidden units' weighted sums
+  int columns_;  // inputs + bias + context
+  // one block from a cache line's start, each part from a line's start (line_aligned.h):
+  //   hidden-layer weights, column by column (H per column: one line each for H = 16);
+  //   output weights in genome order; the hidden layer's input [inputs, 1, context]; the
+  //   hidden units' weighted sums
+  std::vector<float, LineAligned<float>> floats_;
+  size_t outputAt_, columnAt_, sumsAt_;  // where the parts after the first start
 };
 
 // the same network written the plain way, straight from the genome layout, in the order above
