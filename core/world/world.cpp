@@ -83,6 +83,8 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
   // grids: robot centres binned at a cell of one diameter; discs for rays at kRayCellSize
   const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
   robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));
+  anchorsBinned_ = n > kPairwiseRobots;
+  if (anchorsBinned_) anchorGrid_.reset(w, h, kAnchorCellSize);
   rayGrid_.reset(w, h, kRayCellSize);
   rayGrid_.setNearWall(caster_.wallCellsFor(rayGrid_));
   placeRobots();
@@ -191,6 +193,15 @@ void World::addNearToken(int32_t token, float x, float y) {
   const auto add = [&](int i) {
     nearCount_[i] = addToNearList(nearLists_[i], nearCount_[i], token, x, y);
   };
+  // a large swarm: the anchors of the cells the square of the reach (1 px wider) touches, each
+  // with the same test (the robots' lists do not depend on the order they are reached in)
+  if (anchorsBinned_) {
+    anchorGrid_.forEachCandidate(x, y, reach + 1.0f, [&](int32_t i) {
+      const float dx = x - ax[i], dy = y - ay[i];
+      if (nearCount_[i] >= 0 && dx * dx + dy * dy < reach2) add(i);
+    });
+    return;
+  }
   // four robots at a time, then the rest one by one
   const simd::Float4 px = simd::splat(x), py = simd::splat(y), limit = simd::splat(reach2);
   int first = 0;

@@ -151,7 +151,12 @@ class World {
   // (16 and 14 px: a list lasts about seven steps at full speed; 8 and 6 px made one every
   // three and cost 1-2 ns more per robot-step, swarmsim_bench --phases)
   static constexpr float kNearMargin = 16.0f, kNearDrift = 14.0f;
+  static constexpr float kAnchorCellSize = 64.0f;  // px (the study's reach, 36 px: 2x2 to 3x3 cells)
   std::vector<float> nearAnchorX_, nearAnchorY_;
+  // a large swarm's anchors binned (each robot once it has made a list), so a respawned token
+  // asks the few near it instead of every robot (kPairwiseRobots or fewer: every robot)
+  UniformGrid anchorGrid_;
+  bool anchorsBinned_ = false;
   std::vector<int32_t> nearCount_;
   // a list: its tokens and a copy of their centres, which a step tests four at a time without
   // reading the tokens' own arrays; NaN past the count and where the robot ate the token. A

@@ -207,6 +207,10 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
     nearCount_[i] = count;
     nearAnchorX_[i] = x;
     nearAnchorY_[i] = y;
+    if (anchorsBinned_) {
+      if (anchorGrid_.contains(i)) anchorGrid_.remove(i);
+      anchorGrid_.insert(i, x, y);
+    }
   }
   if (claims_.empty()) return;
   // a token under several robots goes to the nearest one (ties: the lowest index)

@@ -5,8 +5,9 @@ A hundred robots, the study's swarm, take the pairwise paths of the neighbour qu
 the overlaps (pinned_hashes_test.py); a large swarm takes the cells instead, and mEDEA_rf's
 exchange of genomes is shaped for it (issue 25). These runs are short (start-up is most of
 their time): wander and mEDEA_rf EVO+IL at the study's density in a 10240 x 10240 px square
-(data/arena_square_10240.png), mEDEA_rf with lives of 20 steps so that lives end, inboxes are
-drawn from and genomes loaded within the run. Each runs with gThreads = 1 and 2, the state
+(data/arena_square_10240.png): wander with tokens back after 5 steps (so respawns reach the
+near lists), mEDEA_rf with lives of 20 steps (so lives end, inboxes are drawn from and genomes
+loaded within the run). Each runs with gThreads = 1 and 2, the state
 hashes compared with each other and with the pinned one (`--print` prints the table anew:
 `/usr/bin/python3 tests/determinism/large_swarm_test.py --print`).
 """
@@ -28,13 +29,14 @@ LARGE = ["gInitialNumberOfRobots=10000", "gScreenWidth=10240", "gScreenHeight=10
 
 # name: (properties file, iterations, --set overrides), all with seed 5
 CASES = {
-    "wander, 10,000 robots": ("config/wander.properties", 40, LARGE),
+    "wander, 10,000 robots, respawns after 5": (
+        "config/wander.properties", 40, LARGE + ["gTokenRespawnDelay=5"]),
     "medea_rf evo_il, 10,000 robots, lives of 20": (
         "config/gecco2017/balanced-s0-evo_il.properties", 60, LARGE + ["gMaxLifetime=20"]),
 }
 
 PINNED = {
-    "wander, 10,000 robots": "2510331c491df9ac",
+    "wander, 10,000 robots, respawns after 5": "54da1180b9900658",
     "medea_rf evo_il, 10,000 robots, lives of 20": "4e6311b761bdad17",
 }
 

@@ -186,20 +186,21 @@ TEST(World, ALargeSwarmsCloseListAndTheGridMoveTheSame) {
   EXPECT_GT(blocked, 300);
 }
 
-TEST(World, ConsumptionMatchesBruteForceThroughRespawnsAndDrift) {
-  // 30 robots driving at random through 2 x 150 tokens that come back after 3 iterations (so
-  // they often reappear next to robots, onto their near lists): every step's consumptions are
-  // exactly the brute-force ones, each live token overlapped by a body going to the nearest
-  // robot (ties: the lowest index), whether the robot tested its near list or made a new one
-  const Arena arena = test::walledSquare(400, 4);
-  WorldParams p = test::smallParams(400, 30, 150);
+// ROBOTS driving at random through 2 x TOKENS tokens in a SIDE px square, the tokens back
+// after 3 iterations (so they often reappear next to robots, onto their near lists), for
+// ITERATIONS: every step's consumptions are exactly the brute-force ones, each live token
+// overlapped by a body going to the nearest robot (ties: the lowest index), whether the robot
+// tested its near list or made a new one; returns how many tokens were consumed
+int64_t consumeAgainstBruteForce(int side, int robots, int tokens, int iterations) {
+  const Arena arena = test::walledSquare(side, 4);
+  WorldParams p = test::smallParams(side, robots, tokens);
   p.respawnDelay = 3;
   World w(p, arena, 21);
   Rng rng(8);
   auto& r = w.robots();
   const float reach = p.tokenRadius + p.robotRadius;
   int64_t consumed = 0;
-  for (int it = 0; it < 3000; ++it) {
+  for (int it = 0; it < iterations; ++it) {
     for (int i = 0; i < p.robotCount; ++i) {
       r.translation[i] = static_cast<float>(rng.uniform(0.5, 2.0));
       r.rotation[i] = static_cast<float>(rng.uniform(-30.0, 30.0));
@@ -207,13 +208,13 @@ TEST(World, ConsumptionMatchesBruteForceThroughRespawnsAndDrift) {
     w.move();
     // the expected events: robot order, then token order
     std::vector<std::pair<int, int>> expected;
-    const TokenArrays& tokens = w.tokens();
-    for (int t = 0; t < static_cast<int>(tokens.x.size()); ++t) {
-      if (!tokens.alive[t]) continue;
+    const TokenArrays& all = w.tokens();
+    for (int t = 0; t < static_cast<int>(all.x.size()); ++t) {
+      if (!all.alive[t]) continue;
       int best = -1;
       float bestD2 = 0;
       for (int i = 0; i < p.robotCount; ++i) {
-        const float dx = tokens.x[t] - r.x[i], dy = tokens.y[t] - r.y[i];
+        const float dx = all.x[t] - r.x[i], dy = all.y[t] - r.y[i];
         const float d2 = dx * dx + dy * dy;
         if (d2 < reach * reach && (best < 0 || d2 < bestD2)) {
           best = i;
@@ -225,12 +226,23 @@ TEST(World, ConsumptionMatchesBruteForceThroughRespawnsAndDrift) {
     std::sort(expected.begin(), expected.end());
     std::vector<std::pair<int, int>> got;
     w.consume([&](const Consumption& c) { got.emplace_back(c.robot, c.tokenIndex); });
-    ASSERT_EQ(got, expected) << "iteration " << it;
+    EXPECT_EQ(got, expected) << "iteration " << it;
+    if (got != expected) break;
     consumed += static_cast<int64_t>(got.size());
     w.respawn();
     w.advance();
   }
-  EXPECT_GT(consumed, 500);
+  return consumed;
+}
+
+TEST(World, ConsumptionMatchesBruteForceThroughRespawnsAndDrift) {
+  EXPECT_GT(consumeAgainstBruteForce(400, 30, 150, 3000), 500);
+}
+
+TEST(World, ALargeSwarmsConsumptionMatchesBruteForce) {
+  // 300 robots (over kPairwiseRobots: a respawned token finds the near lists through the
+  // binned anchors) among 2 x 500 tokens
+  EXPECT_GT(consumeAgainstBruteForce(1100, 300, 500, 500), 1000);
 }
 
 TEST(World, CrowdedRobotsStayApart) {
