@@ -11,6 +11,7 @@
 #include <string>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "sense/ray_caster.h"
@@ -102,8 +103,9 @@ class World {
   const SceneGuarantees& rayPromises() const { return rayPromises_; }
   // FNV-1a over the whole mutable state, for determinism tests
   uint64_t stateHash() const;
-  // swarms up to this size test overlaps robot against robot, larger ones through a grid
-  // (kPairwiseRobots; the same moves either way, which the tests check by changing it)
+  // swarms up to this size test overlaps through the close-pair list, larger ones through a
+  // grid (by default every swarm uses the list: a large one makes it through cells; the same
+  // moves either way, which the tests check by changing it)
   void setPairwiseOverlapRobots(int robots) { pairwiseOverlapRobots_ = robots; }
 
  private:
@@ -127,9 +129,9 @@ class World {
   TokenArrays tokens_;
   std::vector<int> liveByType_;
   std::deque<PendingRespawn> respawns_;
-  UniformGrid robotGrid_;  // robot centres: overlaps while moving (a larger swarm)
-  ClosePairs closePairs_;  // the pairs that can touch (a small swarm)
-  int pairwiseOverlapRobots_ = kPairwiseRobots;
+  UniformGrid robotGrid_;  // robot centres: placement; overlaps when the list is turned off
+  ClosePairs closePairs_;  // the pairs that can touch
+  int pairwiseOverlapRobots_ = std::numeric_limits<int>::max();
   // robot and live token discs in every cell they overlap: rays, consumption, placement
   RayGrid rayGrid_;
   // per robot: its heading's cos and sin (headingCosSin). move() computes them after the turn;
@@ -152,7 +154,12 @@ class World {
   // (16 and 14 px: a list lasts about seven steps at full speed; 8 and 6 px made one every
   // three and cost 1-2 ns more per robot-step, swarmsim_bench --phases)
   static constexpr float kNearMargin = 16.0f, kNearDrift = 14.0f;
+  static constexpr float kAnchorCellSize = 64.0f;  // px (the study's reach, 36 px: 2x2 to 3x3 cells)
   std::vector<float> nearAnchorX_, nearAnchorY_;
+  // a large swarm's anchors binned (each robot once it has made a list), so a respawned token
+  // asks the few near it instead of every robot (kPairwiseRobots or fewer: every robot)
+  UniformGrid anchorGrid_;
+  bool anchorsBinned_ = false;
   std::vector<int32_t> nearCount_;
   // a list: its tokens and a copy of their centres, which a step tests four at a time without
   // reading the tokens' own arrays; NaN past the count and where the robot ate the token. A
