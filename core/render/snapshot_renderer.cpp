@@ -117,6 +117,20 @@ void SnapshotRenderer::render(const SnapshotScene& scene) {
   drawTokens(scene);
   drawRays(scene);
   drawRobots(scene);
+  drawCarried(scene);
+}
+
+void SnapshotRenderer::drawCarried(const SnapshotScene& scene) {
+  PixelView view = viewOf(image_.get());
+  const float r = 1.5f * scene.tokenRadius;
+  for (size_t j = 0; j < scene.tokenCarrier.size() && j < scene.tokenX.size(); ++j) {
+    if (scene.tokenCarrier[j] < 0) continue;
+    const int type = scene.tokenType[j];
+    const bool positive = type >= 0 && static_cast<size_t>(type) < scene.typePositive.size() &&
+                          scene.typePositive[type] != 0;
+    fillDisc(view, scene.tokenX[j], scene.tokenY[j], r, tokenColour(type, positive));
+    drawRing(view, scene.tokenX[j], scene.tokenY[j], r, 1.0f, kTokenRingColour);
+  }
 }
 
 void SnapshotRenderer::drawTokens(const SnapshotScene& scene) {
@@ -164,7 +178,9 @@ void SnapshotRenderer::drawRobots(const SnapshotScene& scene) {
     const bool active = scene.robotStatus.empty() || scene.robotStatus[i] == RobotStatus::Active;
     // body: filled with a rim when active, a hollow ring when stopped
     if (active) {
-      fillDisc(view, x, y, r, kRobotActiveColour);
+      const uint32_t fill =
+          scene.robotColour.empty() ? kRobotActiveColour : kOpaque | scene.robotColour[i];
+      fillDisc(view, x, y, r, fill);
       drawRing(view, x, y, r, 1.5f, kRobotOutlineColour);
     } else {
       drawRing(view, x, y, r, 2.0f, kRobotStoppedColour);

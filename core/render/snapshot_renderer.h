@@ -5,8 +5,9 @@
 // file atomically.
 //
 // What a snapshot shows, in drawing order:
-//   base     the background image if one is given (scaled to the arena), else white; every
-//            wall pixel of the arena on top in kWallColour
+//   base     the floor (gGroundImageFilename) if one is given, else the background image if
+//            one is given (scaled to the arena), else white; every wall pixel of the arena on
+//            top in kWallColour
 //   tokens   filled discs coloured by type (kTokenPalette, cycled for many types).
 //            A token of the type that is currently positive is a disc of the type's full
 //            colour. A token of a negative type is a disc of the same hue at 5/8 brightness,
@@ -14,10 +15,13 @@
 //            is exactly tokenColour(type, positive).
 //   rays     optional: one thin line per ray, from its origin to the hit (or to the range),
 //            coloured by what it hit (rayColour)
-//   robots   discs of the robot radius: an Active robot is filled kRobotActiveColour with a
-//            kRobotOutlineColour rim; a Stopped robot is a hollow kRobotStoppedColour ring.
-//            A heading line in kRobotHeadingColour runs from a third of the radius to the rim,
-//            so an active robot's centre pixel is exactly kRobotActiveColour.
+//   robots   discs of the robot radius: an Active robot is filled with its display colour
+//            (robotColour, kRobotActiveColour when none is given) with a kRobotOutlineColour
+//            rim; a Stopped robot is a hollow kRobotStoppedColour ring. A heading line in
+//            kRobotHeadingColour runs from a third of the radius to the rim, so an active
+//            robot's centre pixel is exactly its colour.
+//   carried  a token a robot carries (tokenCarrier): a disc of its type's colour at 1.5 token
+//            radii with a kTokenRingColour ring, on the robot's centre
 //
 // Colours are 0xAARRGGBB (always opaque), the value pixel() returns.
 #pragma once
@@ -66,11 +70,13 @@ struct SnapshotScene {
   // robots: index i in every span is robot i
   std::span<const float> robotX, robotY, robotHeadingDeg;
   std::span<const RobotStatus> robotStatus;  // empty: all Active
+  std::span<const uint32_t> robotColour;     // 0xRRGGBB of active bodies; empty: all default
   float robotRadius = 16.0f;
   // tokens: index j in every span is token j
   std::span<const float> tokenX, tokenY;
   std::span<const int32_t> tokenType;
   std::span<const uint8_t> tokenAlive;  // empty: all alive; 0 = consumed, not drawn
+  std::span<const int32_t> tokenCarrier;  // empty: none carried; >= 0: drawn on its robot
   float tokenRadius = 4.0f;
   // per type: nonzero when that type's current value is > 0
   std::span<const uint8_t> typePositive;
@@ -107,6 +113,7 @@ class SnapshotRenderer {
   void drawTokens(const SnapshotScene& scene);
   void drawRays(const SnapshotScene& scene);
   void drawRobots(const SnapshotScene& scene);
+  void drawCarried(const SnapshotScene& scene);
 
   int width_ = 0, height_ = 0;
   SurfacePtr base_;   // background and walls, drawn once

@@ -120,7 +120,8 @@ Experiment loadExperiment(const fs::path& file, const std::vector<std::string>& 
   e.config = validate(e.schema, raw);
   e.params = worldParamsFrom(e.config);
   for (const std::string& read : raw.files) e.inputs.emplace_back(read);
-  for (const char* image : {"gEnvironmentImageFilename", "gBackgroundImageFilename"}) {
+  for (const char* image :
+       {"gEnvironmentImageFilename", "gBackgroundImageFilename", "gGroundImageFilename"}) {
     if (!e.config.getPath(image).empty()) e.inputs.push_back(e.config.getPath(image));
   }
   e.inputs.push_back(e.plugin.file);
@@ -150,6 +151,7 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
   // everything that can be wrong with the input is found before the folder is touched
   std::unique_ptr<Experiment> e;
   std::unique_ptr<Arena> arena;
+  std::unique_ptr<Ground> ground;
   fs::path outDir;
   try {
     e = std::make_unique<Experiment>(loadExperiment(request.properties, request.overrides, plugins));
@@ -163,6 +165,12 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     if (!e->params.backgroundImage.empty()) {
       withImage(*e, "gBackgroundImageFilename",
                 [&](const fs::path& file) { Arena::checkImage(file, w, h); });
+    }
+    // the floor: the arena's size, every pixel a colour of the palette (when one is given)
+    if (!e->params.groundImage.empty()) {
+      ground = withImage(*e, "gGroundImageFilename", [&](const fs::path& file) {
+        return std::make_unique<Ground>(Ground::load(file, w, h, e->params.groundPalette));
+      });
     }
     InterruptHandlers::check("while reading the images");
     outDir = request.outDir.empty() ? defaultRunDir(e->plugin.name, e->params.seed)
@@ -186,6 +194,7 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     } catch (const PlacementError& err) {
       throw placementError(e->config, err);
     }
+    sim->setGround(ground.get());
     InterruptHandlers::check("while building the world");
     // the folder, claimed for this run alone (a second run on it is refused here)
     claim = claimRunFolder(request, outDir);
@@ -230,7 +239,8 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     const auto t0 = Clock::now();
     sim->start();
     int64_t it = 0;
-    for (; it < e->params.maxIterations && interruptSignal.load() == 0; ++it) {
+    for (; it < e->params.maxIterations && interruptSignal.load() == 0 && !sim->stopRequested();
+         ++it) {
       sim->step();
       progress.update(it + 1);
     }
@@ -256,7 +266,12 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
       return 130;
     }
     record.status = "complete";
+    record.stoppedBy = sim->stopReason();
     run.writeRunJson();
+    if (!record.stoppedBy.empty()) {
+      logInfo("stopped by the plugin after " + std::to_string(it) + " iterations: " +
+              record.stoppedBy);
+    }
     logInfo("done: " + std::to_string(it) + " iterations in " + formatNumber(seconds) + " s, " +
             formatNumber(std::round(record.robotStepsPerSecond)) + " robot-steps/s");
     shutdownLogging();
@@ -272,13 +287,19 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     }
     return 0;
   } catch (const std::exception& err) {
-    // a run file that cannot be written, or an internal error: the run stops here and its
-    // run.json says so if it still can be written
+    // a run file that cannot be written, an edit the world refused to the plugin, or an
+    // internal error: the run stops here and its run.json says so if it still can be written
     const bool output = dynamic_cast<const OutputError*>(&err) != nullptr;
-    std::cerr << "swarmsim: " << (output ? "" : "internal error: ") << escapeText(err.what())
+    const bool edit = dynamic_cast<const WorldEditError*>(&err) != nullptr;
+    const std::string what =
+        edit ? "plugin '" + e->plugin.name + "' at iteration " +
+                   std::to_string(sim->iteration()) + ": " + err.what()
+             : std::string(err.what());
+    std::cerr << "swarmsim: " << (output || edit ? "" : "internal error: ") << escapeText(what)
               << "\n";
     record.status = "failed";
-    record.error = err.what();
+    record.error = what;
+    if (edit) record.iterationsDone = sim->iteration();
     record.endTime = isoTimeNow();
     if (output) claim->releaseReserve();
     try {

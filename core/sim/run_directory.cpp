@@ -80,6 +80,7 @@ std::string runRecordJson(const RunRecord& r) {
   field("end_time", r.endTime.empty() ? "null" : jsonString(r.endTime));
   field("iterations", std::to_string(r.iterations));
   field("iterations_done", std::to_string(r.iterationsDone));
+  field("stopped_by", r.stoppedBy.empty() ? "null" : jsonString(r.stoppedBy));
   field("robots", std::to_string(r.robots));
   field("wall_seconds", jsonNumber(r.wallSeconds));
   field("robot_steps_per_second", jsonNumber(r.robotStepsPerSecond));

@@ -14,6 +14,7 @@ namespace swarmsim {
 struct RunRecord {
   std::string status = "running";  // running | complete | failed
   std::string error;               // "" = none
+  std::string stoppedBy;           // "" = ran every iteration (or failed); else the plugin's reason
   uint64_t seed = 0;
   std::string controller;
   std::string properties;  // the file given with -l

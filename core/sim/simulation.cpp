@@ -16,6 +16,7 @@ Simulation::Simulation(const Config& config, const WorldParams& params, const Ar
       pool_(params.threads),
       neighbours_(static_cast<float>(params.width), static_cast<float>(params.height),
                   params.robotRadius) {
+  robotColour_.assign(static_cast<size_t>(params.robotCount), kRobotDefaultColour);
   controllers_.reserve(params.robotCount);
   for (int i = 0; i < params.robotCount; ++i) controllers_.push_back(plugin_->makeController(i));
   pluginControlsRanges_ = plugin_->controlsRanges();
@@ -34,8 +35,10 @@ Simulation::~Simulation() {
 }
 
 void Simulation::start() {
-  plugin_->onStart(*this);
-  for (Observer* o : observers_) o->onStart(*this);
+  editing([this] {
+    plugin_->onStart(*this);
+    for (Observer* o : observers_) o->onStart(*this);
+  });
 }
 
 void Simulation::control(int begin, int end) {
@@ -47,13 +50,15 @@ void Simulation::control(int begin, int end) {
     r.translation[i] =
         act.translation == act.translation ? std::clamp(act.translation, -vMax, vMax) : 0.0f;
     r.rotation[i] = act.rotation == act.rotation ? std::clamp(act.rotation, -wMax, wMax) : 0.0f;
+    r.grip[i] = act.grip;
   };
   if (pluginControlsRanges_) {
     // the range's readings and contexts at once, for the plugin (each range its own part of
     // the arrays: ranges run in parallel)
     for (int i = begin; i < end; ++i) {
-      rangeSensors_[i] =
-          RobotSensors{&r.hits[static_cast<size_t>(i) * rays], rays, params_.sensorRange};
+      rangeSensors_[i] = RobotSensors{&r.hits[static_cast<size_t>(i) * rays], rays,
+                                      params_.sensorRange, r.groundColour[i], r.groundZone[i],
+                                      r.carrying[i]};
       rangeActuators_[i] = Actuators{};
       rangeContexts_[i] = context(i);
     }
@@ -63,7 +68,8 @@ void Simulation::control(int begin, int end) {
     return;
   }
   for (int i = begin; i < end; ++i) {
-    RobotSensors sensors{&r.hits[static_cast<size_t>(i) * rays], rays, params_.sensorRange};
+    RobotSensors sensors{&r.hits[static_cast<size_t>(i) * rays], rays, params_.sensorRange,
+                         r.groundColour[i], r.groundZone[i], r.carrying[i]};
     Actuators act;
     RobotContext ctx = context(i);
     controllers_[i]->control(sensors, act, ctx);
@@ -100,19 +106,30 @@ void Simulation::step() {
     plugin_->onConsume(c);
     for (Observer* o : observers_) o->onConsume(c);
   });
+  // carry: drops, then pick-ups, as the grips ask (nothing without carryable types)
+  if (world_.carrying()) {
+    world_.carry([this](const CarryEvent& c) {
+      RobotContext ctx = context(c.robot);
+      controllers_[c.robot]->onCarry(c, ctx);
+      plugin_->onCarry(c);
+      for (Observer* o : observers_) o->onCarry(c);
+    });
+  }
   mark(PhaseTimes::Consume, since);
   // world: respawns (seasons follow the iteration number)
   world_.respawn();
   mark(PhaseTimes::Respawn, since);
-  // observe: world-level logic, then per-epoch hooks
-  plugin_->onStep(*this);
-  for (Observer* o : observers_) o->onStep(*this);
-  const int64_t done = world_.iteration() + 1;
-  if (done % params_.logEpoch == 0) {
-    const int64_t epoch = done / params_.logEpoch;
-    plugin_->onEpoch(*this, epoch);
-    for (Observer* o : observers_) o->onEpoch(*this, epoch);
-  }
+  // observe: world-level logic, then per-epoch hooks; their edits apply at once
+  editing([this] {
+    plugin_->onStep(*this);
+    for (Observer* o : observers_) o->onStep(*this);
+    const int64_t done = world_.iteration() + 1;
+    if (done % params_.logEpoch == 0) {
+      const int64_t epoch = done / params_.logEpoch;
+      plugin_->onEpoch(*this, epoch);
+      for (Observer* o : observers_) o->onEpoch(*this, epoch);
+    }
+  });
   world_.advance();
   mark(PhaseTimes::Observe, since);
   if (phaseTimes_ != nullptr) ++phaseTimes_->steps;
@@ -121,6 +138,65 @@ void Simulation::step() {
 void Simulation::finish() {
   plugin_->onEnd(*this);
   for (Observer* o : observers_) o->onEnd(*this);
+}
+
+void Simulation::checkEditsAllowed(const char* edit) const {
+  if (!editsAllowed_) {
+    throw WorldEditError(std::string(edit) +
+                         ": the world is edited from onStart, onStep and onEpoch only");
+  }
+}
+
+void Simulation::placeToken(int token, float x, float y) {
+  checkEditsAllowed("placeToken");
+  world_.placeToken(token, x, y);
+}
+
+void Simulation::moveToken(int token, float x, float y) {
+  checkEditsAllowed("moveToken");
+  world_.moveToken(token, x, y);
+}
+
+void Simulation::removeToken(int token, int64_t respawnAfter) {
+  checkEditsAllowed("removeToken");
+  world_.removeToken(token, respawnAfter);
+}
+
+void Simulation::setTokenValue(int type, double value) {
+  checkEditsAllowed("setTokenValue");
+  world_.setTokenValue(type, value);
+}
+
+void Simulation::setRespawnDelay(int type, int64_t delay) {
+  checkEditsAllowed("setRespawnDelay");
+  world_.setRespawnDelay(type, delay);
+}
+
+void Simulation::teleportRobot(int robot, float x, float y, float headingDeg) {
+  checkEditsAllowed("teleportRobot");
+  world_.teleportRobot(robot, x, y, headingDeg);
+  neighbours_.positionsMoved();
+}
+
+void Simulation::setRobotColour(int robot, uint32_t rgb) {
+  checkEditsAllowed("setRobotColour");
+  if (robot < 0 || robot >= params_.robotCount) {
+    throw WorldEditError("setRobotColour: no robot " + std::to_string(robot) + " (robots 0-" +
+                         std::to_string(params_.robotCount - 1) + ")");
+  }
+  if (rgb > 0xFFFFFFu) {
+    throw WorldEditError("setRobotColour: robot " + std::to_string(robot) + ": colour " +
+                         std::to_string(rgb) + " is not 0xRRGGBB");
+  }
+  robotColour_[static_cast<size_t>(robot)] = rgb;
+}
+
+void Simulation::stopRun(const std::string& reason) {
+  checkEditsAllowed("stopRun");
+  if (reason.empty() || reason.find_first_of("\n\r") != std::string::npos) {
+    throw WorldEditError("stopRun: the reason must be one line, not empty");
+  }
+  if (stopReason_.empty()) stopReason_ = reason;
 }
 
 void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const {

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "sim/parallel.h"
@@ -51,6 +52,8 @@ class Simulation final : public WorldView {
   // public for the micro-benchmarks)
   void control(int begin, int end);
 
+  // the floor of the ground sensors (nullptr: none), before start(); it must outlive the run
+  void setGround(const Ground* ground) { world_.setGround(ground); }
   World& world() { return world_; }
   const World& world() const { return world_; }
   Plugin& plugin() { return *plugin_; }
@@ -67,9 +70,40 @@ class Simulation final : public WorldView {
   void neighbors(int robot, float radius, std::vector<int>& out) const override;
   int64_t season() const override { return params_.seasonAt(iteration()); }
   int positiveType() const override { return params_.positiveTypeAt(iteration()); }
-  double tokenValue(int type) const override { return params_.tokenValueAt(type, iteration()); }
+  double tokenValue(int type) const override { return world_.tokenValueAt(type, iteration()); }
   int activeTokens(int type) const override { return world_.liveTokens(type); }
   RunOutput& output() override { return output_; }
+  int tokenCount() const override { return static_cast<int>(world_.tokens().x.size()); }
+  const float* tokenX() const override { return world_.tokens().x.data(); }
+  const float* tokenY() const override { return world_.tokens().y.data(); }
+  const int32_t* tokenType() const override { return world_.tokens().type.data(); }
+  const uint8_t* tokenAlive() const override { return world_.tokens().alive.data(); }
+  const int32_t* tokenCarrier() const override { return world_.tokens().carrier.data(); }
+  const int32_t* robotCarrying() const override { return world_.robots().carrying.data(); }
+  bool tokenFits(float x, float y, int ignore) const override {
+    return world_.tokenFits(x, y, ignore);
+  }
+  void placeToken(int token, float x, float y) override;
+  void moveToken(int token, float x, float y) override;
+  void removeToken(int token, int64_t respawnAfter) override;
+  void setTokenValue(int type, double value) override;
+  void setRespawnDelay(int type, int64_t delay) override;
+  bool robotFits(int robot, float x, float y) const override {
+    return robot >= 0 && robot < params_.robotCount && world_.robotFits(robot, x, y);
+  }
+  void teleportRobot(int robot, float x, float y, float headingDeg) override;
+  void setRobotColour(int robot, uint32_t rgb) override;
+  const uint32_t* robotColour() const override { return robotColour_.data(); }
+  uint32_t groundColourAt(float x, float y) const override {
+    return world_.ground() ? world_.ground()->colour(x, y) : 0xFFFFFFu;
+  }
+  int groundZoneAt(float x, float y) const override {
+    return world_.ground() ? world_.ground()->zone(x, y) : -1;
+  }
+  void stopRun(const std::string& reason) override;
+  bool stopRequested() const override { return !stopReason_.empty(); }
+  // the reason stopRun gave ("" when none)
+  const std::string& stopReason() const { return stopReason_; }
 
  private:
   // robot ROBOT's context for its controller (here, to be inlined into the control loops)
@@ -88,6 +122,21 @@ class Simulation final : public WorldView {
     since = now;
   }
 
+  // throws WorldEditError unless a hook that may edit the world is running (EDIT names it)
+  void checkEditsAllowed(const char* edit) const;
+  // hooks that may edit the world run inside this (edits refused elsewhere)
+  template <class F>
+  void editing(F&& hooks) {
+    editsAllowed_ = true;
+    try {
+      hooks();
+    } catch (...) {
+      editsAllowed_ = false;
+      throw;
+    }
+    editsAllowed_ = false;
+  }
+
   const WorldParams& params_;
   World world_;
   RunOutput& output_;
@@ -103,6 +152,9 @@ class Simulation final : public WorldView {
   // the plugins' neighbour queries (a const query fills its caches)
   mutable RobotNeighbours neighbours_;
   PhaseTimes* phaseTimes_ = nullptr;
+  bool editsAllowed_ = false;
+  std::vector<uint32_t> robotColour_;  // per robot, 0xRRGGBB
+  std::string stopReason_;
 };
 
 }  // namespace swarmsim

@@ -11,7 +11,9 @@ SnapshotObserver::SnapshotObserver(Simulation& sim, std::filesystem::path folder
       folder_(std::move(folder)),
       every_(every),
       rays_(rays),
-      renderer_(sim.world().arena(), sim.params().backgroundImage) {}
+      renderer_(sim.world().arena(), sim.params().groundImage.empty()
+                                         ? sim.params().backgroundImage
+                                         : sim.params().groundImage) {}
 
 std::string SnapshotObserver::fileName(int64_t done) {
   char name[32];
@@ -27,7 +29,7 @@ void SnapshotObserver::snap(int64_t done) {
   // rays are re-cast for the state being drawn (the step's readings predate the move)
   if (rays_) world.sense(0, p.robotCount);
   positive_.assign(p.tokenTypes, 0);
-  for (int t = 0; t < p.tokenTypes; ++t) positive_[t] = p.tokenValueAt(t, done) > 0 ? 1 : 0;
+  for (int t = 0; t < p.tokenTypes; ++t) positive_[t] = world.tokenValueAt(t, done) > 0 ? 1 : 0;
   const RobotArrays& r = world.robots();
   const TokenArrays& k = world.tokens();
   SnapshotScene scene;
@@ -35,11 +37,13 @@ void SnapshotObserver::snap(int64_t done) {
   scene.robotY = r.y;
   scene.robotHeadingDeg = r.headingDeg;
   scene.robotStatus = r.status;
+  scene.robotColour = std::span<const uint32_t>(sim_.robotColour(), r.x.size());
   scene.robotRadius = p.robotRadius;
   scene.tokenX = k.x;
   scene.tokenY = k.y;
   scene.tokenType = k.type;
   scene.tokenAlive = k.alive;
+  if (world.carrying()) scene.tokenCarrier = k.carrier;
   scene.tokenRadius = p.tokenRadius;
   scene.typePositive = positive_;
   if (rays_) {

@@ -49,7 +49,9 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
   const size_t rays = params.rays.size();
   // the layout's origins well inside the body: as robots never overlap and no token lies
   // under a robot, no other disc holds one (RayScene::clearOrigins)
-  clearOrigins_ = originsWellInside(params.rays, params.robotRadius);
+  // (a carryable token lies under the robots that drive over it: no such promise then)
+  for (int type = 0; type < params.tokenTypes; ++type) anyCarryable_ |= params.carryableType(type);
+  clearOrigins_ = !anyCarryable_ && originsWellInside(params.rays, params.robotRadius);
   // robots: arrays sized once
   robots_.x.resize(n);
   robots_.y.resize(n);
@@ -59,6 +61,10 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
   robots_.energy.assign(n, 0.0);
   robots_.status.assign(n, RobotStatus::Active);
   robots_.hits.resize(static_cast<size_t>(n) * rays);
+  robots_.groundColour.assign(n, 0xFFFFFFu);
+  robots_.groundZone.assign(n, -1);
+  robots_.grip.assign(n, Grip::Keep);
+  robots_.carrying.assign(n, -1);
   robots_.rng.reserve(n);
   for (int i = 0; i < n; ++i) robots_.rng.push_back(Rng::stream(seed, StreamKind::Robot, i));
   // (the rays' angles to the heading as the headings: headingCosSin, the same on every machine)
@@ -94,12 +100,16 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
   tokens_.y.resize(total);
   tokens_.type.resize(total);
   tokens_.alive.assign(total, 0);
+  tokens_.carrier.assign(total, -1);
   liveByType_.assign(params.tokenTypes, 0);
+  value_.assign(params.tokenTypes, 0.0);
+  valueSet_.assign(params.tokenTypes, 0);
+  respawnDelay_.assign(params.tokenTypes, params.respawnDelay);
   checkTokensFit(total);
   for (int32_t t = 0; t < total; ++t) {
     tokens_.type[t] = t / params.tokenCount;
     checkNotStopped();
-    placeToken(t);
+    placeTokenAtRandom(t);
   }
 }
 
@@ -234,18 +244,39 @@ bool World::tokenSpotFree(float x, float y) const {
   return free;
 }
 
-void World::placeToken(int32_t index) {
+void World::putToken(int32_t index, float x, float y) {
+  tokens_.x[index] = x;
+  tokens_.y[index] = y;
+  tokens_.alive[index] = 1;
+  ++liveByType_[tokens_.type[index]];
+  rayGrid_.insert(RayGrid::tokenKey(index), x, y, params_.tokenRadius);
+  addNearToken(index, x, y);
+}
+
+void World::takeToken(int32_t index) {
+  // (a near list holding it tests its liveness again: it may stay there)
+  tokens_.alive[index] = 0;
+  --liveByType_[tokens_.type[index]];
+  rayGrid_.remove(RayGrid::tokenKey(index));
+}
+
+void World::queueRespawn(int32_t index, int64_t iteration) {
+  // (every delay the same, the default: always at the back)
+  auto at = respawns_.end();
+  if (!respawns_.empty() && respawns_.back().iteration > iteration) {
+    at = std::upper_bound(respawns_.begin(), respawns_.end(), iteration,
+                          [](int64_t due, const PendingRespawn& p) { return due < p.iteration; });
+  }
+  respawns_.insert(at, PendingRespawn{iteration, index});
+}
+
+void World::placeTokenAtRandom(int32_t index) {
   const float rt = params_.tokenRadius;
   for (int attempt = 0; attempt < kPlacementAttemptsPerObject; ++attempt) {
     const float x = static_cast<float>(tokenRng_.uniform(rt, static_cast<double>(params_.width) - rt));
     const float y = static_cast<float>(tokenRng_.uniform(rt, static_cast<double>(params_.height) - rt));
     if (!tokenSpotFree(x, y)) continue;
-    tokens_.x[index] = x;
-    tokens_.y[index] = y;
-    tokens_.alive[index] = 1;
-    ++liveByType_[tokens_.type[index]];
-    rayGrid_.insert(RayGrid::tokenKey(index), x, y, rt);
-    addNearToken(index, x, y);
+    putToken(index, x, y);
     return;
   }
   throw PlacementError(escapeText(params_.environmentImage.string()) + ": cannot place token " +
@@ -299,6 +330,11 @@ uint64_t World::stateHash() const {
   f.add(tokens_.x);
   f.add(tokens_.y);
   f.add(tokens_.alive);
+  // (carrying only where it can happen: the hashes of runs without it stay as they were)
+  if (anyCarryable_) {
+    f.add(tokens_.carrier);
+    f.add(robots_.carrying);
+  }
   return f.h;
 }
 

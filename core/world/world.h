@@ -16,6 +16,7 @@
 #include "sense/ray_caster.h"
 #include "swarmsim/plugin.h"
 #include "arena/arena.h"
+#include "arena/ground.h"
 #include "spatial/close_pairs.h"
 #include "spatial/grid.h"
 #include "spatial/ray_grid.h"
@@ -31,7 +32,13 @@ struct RobotArrays {
   std::vector<double> energy;
   std::vector<RobotStatus> status;
   std::vector<RayHit> hits;  // robot i's rays at [i * rays, (i + 1) * rays)
+  // the ground sensor's readings (sense, with a floor image): colour 0xRRGGBB and zone
+  std::vector<uint32_t> groundColour;
+  std::vector<int32_t> groundZone;
   std::vector<Rng> rng;      // one stream per robot, for its controller
+  // carrying: this step's grip (control writes it), the token held (-1 none)
+  std::vector<Grip> grip;
+  std::vector<int32_t> carrying;
 };
 
 // tokens, structure of arrays (per token: 2 floats + type + alive = 13 bytes)
@@ -39,6 +46,7 @@ struct TokenArrays {
   std::vector<float> x, y;
   std::vector<int32_t> type;
   std::vector<uint8_t> alive;
+  std::vector<int32_t> carrier;  // the robot carrying it, -1 none
 };
 
 struct PendingRespawn {
@@ -81,15 +89,43 @@ class World {
   const TokenArrays& tokens() const { return tokens_; }
   int liveTokens(int type) const { return liveByType_[type]; }
 
-  // sense: robots [begin, end) cast their rays against the state at this iteration
+  // sense: robots [begin, end) cast their rays against the state at this iteration, and read
+  // the floor under their centres (with a ground, setGround)
   void sense(int begin, int end);
+  // the floor the ground sensors read (nullptr: none; it must outlive the world)
+  void setGround(const Ground* ground) { ground_ = ground; }
+  const Ground* ground() const { return ground_; }
   // move: integrate the clamped actuators, resolve collisions (walls, robots)
   void move();
   // consume: tokens under robot bodies; calls onEvent for each, ordered by robot then token
   void consume(const std::function<void(const Consumption&)>& onEvent);
+  // carry: robots whose grip asks drop the token they hold just behind them, where it fits,
+  // then others pick up the nearest carryable token they touch (a token touched by several
+  // goes to the nearest robot, ties the lowest index; a robot touching several takes its
+  // nearest, ties the lowest index, the others wait); calls onEvent for each, drops first,
+  // each in robot order. Carried tokens then follow their robots
+  void carry(const std::function<void(const CarryEvent&)>& onEvent);
+  // whether some token type is carryable (WorldParams::carryable)
+  bool carrying() const { return anyCarryable_; }
   // world: tokens due by the next iteration reappear (a token consumed at t is back at
-  // t + respawnDelay); seasons need no state: values follow WorldParams::tokenValueAt
+  // t + its type's respawn delay); seasons need no state: values follow tokenValueAt
   void respawn();
+  // what a token of TYPE is worth at ITERATION: the value a plugin set, else the season's
+  double tokenValueAt(int type, int64_t iteration) const {
+    return valueSet_[static_cast<size_t>(type)] ? value_[static_cast<size_t>(type)]
+                                                : params_.tokenValueAt(type, iteration);
+  }
+
+  // the plugins' edits (world_edit.cpp, WorldView's in plugin.h): each checked against the
+  // state as it is, applied at once, WorldEditError with one line when refused
+  bool tokenFits(float x, float y, int32_t ignore) const;
+  bool robotFits(int robot, float x, float y) const;
+  void placeToken(int32_t token, float x, float y);
+  void moveToken(int32_t token, float x, float y);
+  void removeToken(int32_t token, int64_t respawnAfter);
+  void setTokenValue(int type, double value);
+  void setRespawnDelay(int type, int64_t delay);
+  void teleportRobot(int robot, float x, float y, float headingDeg);
   // the iteration counter moves on (after the observers saw this iteration)
   void advance() { ++iteration_; }
   // robots().headingDeg was written outside the phases (tests, tools): the next sense works
@@ -105,7 +141,18 @@ class World {
 
  private:
   void placeRobots();
-  void placeToken(int32_t index);
+  // token INDEX on the floor at a random free place (PlacementError when there is none)
+  void placeTokenAtRandom(int32_t index);
+  // token INDEX on the floor at (X, Y), known to fit
+  void putToken(int32_t index, float x, float y);
+  // token INDEX off the floor (the caller decides about its respawn)
+  void takeToken(int32_t index);
+  // token INDEX waits for its respawn at ITERATION (after those due no later)
+  void queueRespawn(int32_t index, int64_t iteration);
+  // the edit checks' "token 3", "robot 7": throws WorldEditError when out of range
+  void checkToken(int32_t token, const char* edit) const;
+  void checkRobot(int robot, const char* edit) const;
+  void checkType(int type, const char* edit) const;
   // set-up checks: SetupInterrupted once STOP is set; PlacementError when TOTAL tokens cannot
   // fit beside the robots
   void checkNotStopped() const;
@@ -115,6 +162,7 @@ class World {
 
   const WorldParams& params_;
   const Arena& arena_;
+  const Ground* ground_ = nullptr;
   RayCaster caster_;
   int64_t iteration_ = 0;
   Rng placementRng_;
@@ -123,7 +171,14 @@ class World {
   RobotArrays robots_;
   TokenArrays tokens_;
   std::vector<int> liveByType_;
-  std::deque<PendingRespawn> respawns_;
+  std::deque<PendingRespawn> respawns_;  // by iteration, then in the order queued
+  // per type: the plugin's value (valueSet_ nonzero) and respawn delay (-1: none)
+  std::vector<double> value_;
+  std::vector<uint8_t> valueSet_;
+  std::vector<int64_t> respawnDelay_;
+  bool anyCarryable_ = false;
+  // carried tokens' centres to their robots'
+  void followCarriers();
   UniformGrid robotGrid_;  // robot centres: overlaps while moving (a larger swarm)
   ClosePairs closePairs_;  // the pairs that can touch (a small swarm)
   int pairwiseOverlapRobots_ = kPairwiseRobots;

@@ -46,6 +46,13 @@ void World::sense(int begin, int end) {
                    sinHeading_.data(), params_.rays.data(), rayCos_.data(), raySin_.data(),
                    static_cast<int>(rays), params_.sensorRange,
                    &robots_.hits[static_cast<size_t>(begin) * rays]);
+  // the ground sensors: the floor under each centre
+  if (ground_ != nullptr) {
+    for (int i = begin; i < end; ++i) {
+      robots_.groundColour[i] = ground_->colour(robots_.x[i], robots_.y[i]);
+      robots_.groundZone[i] = ground_->zone(robots_.x[i], robots_.y[i]);
+    }
+  }
 }
 
 void World::move() {
@@ -224,11 +231,12 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
   });
   for (const Claim& c : claims_) {
     const int type = tokens_.type[c.token];
-    const double value = params_.tokenValueAt(type, iteration_);
-    tokens_.alive[c.token] = 0;
-    --liveByType_[type];
-    rayGrid_.remove(RayGrid::tokenKey(c.token));
-    respawns_.push_back({iteration_ + params_.respawnDelay, c.token});
+    // (a carryable token is picked up, never consumed: carry())
+    if (anyCarryable_ && params_.carryableType(type)) continue;
+    const double value = tokenValueAt(type, iteration_);
+    takeToken(c.token);
+    const int64_t delay = respawnDelay_[static_cast<size_t>(type)];
+    if (delay > 0) queueRespawn(c.token, iteration_ + delay);
     robots_.energy[c.robot] += value;
     // (off its eater's list, which would otherwise find it again at every step the robot
     // still covers the place)
@@ -244,7 +252,7 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
 void World::respawn() {
   // tokens whose delay is over reappear at a new random free place, in consumption order
   while (!respawns_.empty() && respawns_.front().iteration <= iteration_ + 1) {
-    placeToken(respawns_.front().token);
+    placeTokenAtRandom(respawns_.front().token);
     respawns_.pop_front();
   }
 }

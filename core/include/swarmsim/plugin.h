@@ -13,19 +13,34 @@
 //                or plugin->controlRange(...) over ranges of robots, see Plugin)
 //     move       the engine integrates speeds, resolves collisions (order-independent)
 //     consume    tokens under robot bodies are consumed; the token value is credited to the
-//                robot's energy, then controller[i]->onConsume(...) and observers' onConsume
+//                robot's energy, then controller[i]->onConsume(...) and observers' onConsume;
+//                then carryable tokens are dropped and picked up as Actuators::grip asks
+//                (controller[i]->onCarry, observers' onCarry)
 //     world      respawn timers, season change
 //     observe    plugin->onStep(world) and other observers (single-threaded, world-level logic)
 //                every logEpoch iterations: onEpoch(world, epoch)
+//                the run ends here when a hook called world.stopRun(reason)
 //   plugin->onEnd(world)
 //
 // Rules for determinism: control() touches only its own robot's state and ctx.rng; anything
 // that couples robots (communication, selection) belongs in onStep, which sees the whole world.
+//
+// Shaping the world (WorldView's edits: tokens placed, moved, removed; token values; respawn
+// delays; robots teleported and coloured; the run stopped) is allowed from onStart, onStep and
+// onEpoch only, which run on one thread, the plugin first, then the other observers in the
+// order added. An edit takes effect at once, in the order made: onStart's before the first
+// sense, onStep's and onEpoch's in the observe phase of iteration t, after respawn and before
+// the counter moves on, so the sense of t + 1 sees them. An edit the world cannot take (a
+// token on a wall, outside the arena, over a robot or another token; a robot into a wall or
+// another robot; an index out of range; an edit from another hook) throws WorldEditError with
+// one line saying why; check first with tokenFits / robotFits, or catch it. Left uncaught, it
+// ends the run: run.json says `status: failed` and the error, swarmsim exits 1.
 #pragma once
 
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,12 +52,31 @@
 
 namespace swarmsim {
 
-inline constexpr int kPluginApiVersion = 2;
+// 3: WorldView reads tokens and shapes the world (see above), WorldEditError; carryable
+// tokens (Grip, CarryEvent, onCarry); the ground sensor (RobotSensors::groundColour, zone)
+inline constexpr int kPluginApiVersion = 3;
+
+// an edit of the world refused (see above); what() is one line
+class WorldEditError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// a robot's display colour in snapshots (0xRRGGBB) until setRobotColour changes it
+inline constexpr uint32_t kRobotDefaultColour = 0x2060E0;
+
+// what a robot does with carryable tokens (gCarriedTokenTypes) this step
+enum class Grip : int32_t {  // (four bytes: Actuators has no padding)
+  Keep = 0,    // nothing
+  PickUp = 1,  // pick up the nearest carryable token its body touches, when it holds none
+  Drop = 2,    // put the token it holds on the floor just behind it, when there is room
+};
 
 // what a controller asks for this step; the engine clamps to the maxima of WorldParams
 struct Actuators {
   float translation = 0;  // px / iteration, may be negative
   float rotation = 0;     // degrees / iteration
+  Grip grip = Grip::Keep;
 };
 
 enum class RobotStatus : uint8_t { Stopped = 0, Active = 1 };
@@ -65,12 +99,23 @@ struct Consumption {
   int64_t iteration = 0;
 };
 
+// a carryable token picked up or dropped (the consume phase, after the consumptions)
+struct CarryEvent {
+  int robot = 0;
+  int tokenType = 0;
+  int tokenIndex = 0;
+  bool pickedUp = true;  // false: dropped
+  float x = 0, y = 0;    // where the token was picked up, or where it now lies
+  int64_t iteration = 0;
+};
+
 class Controller {
  public:
   virtual ~Controller() = default;
   virtual void control(const RobotSensors& sensors, Actuators& out, RobotContext& ctx) = 0;
   // the token's value has already been added to *ctx.energy
   virtual void onConsume(const Consumption& /*event*/, RobotContext& /*ctx*/) {}
+  virtual void onCarry(const CarryEvent& /*event*/, RobotContext& /*ctx*/) {}
 };
 
 // the world as observers see it (positions, energies, neighbour queries, season)
@@ -89,11 +134,75 @@ class WorldView {
   // For the world-level hooks (onStep, onEpoch...), which run on one thread; not for
   // Controller::control, which runs in parallel
   virtual void neighbors(int robot, float radius, std::vector<int>& out) const = 0;
+  // the built-in season clock (WorldParams::seasonAt): season and its positive type
   virtual int64_t season() const = 0;
   virtual int positiveType() const = 0;
+  // what a token of TYPE is worth when consumed now: the value setTokenValue gave it, else the
+  // season's (WorldParams::tokenValueAt)
   virtual double tokenValue(int type) const = 0;
   virtual int activeTokens(int type) const = 0;
   virtual RunOutput& output() = 0;
+
+  // tokens: tokenCount() of them, gTokenCount of each type in type-major order (token k is of
+  // type k / gTokenCount); index k in every array is token k. alive: 1 on the floor (rays see
+  // it, robots consume it), 0 off it (consumed and waiting, or removed). A token off the floor
+  // keeps the centre it last had
+  virtual int tokenCount() const { return 0; }
+  virtual const float* tokenX() const { return nullptr; }
+  virtual const float* tokenY() const { return nullptr; }
+  virtual const int32_t* tokenType() const { return nullptr; }
+  virtual const uint8_t* tokenAlive() const { return nullptr; }
+  // per token: the robot carrying it (-1 none; a carried token is off the floor, hidden from
+  // rays, its centre its carrier's); per robot: the token it carries (-1 none)
+  virtual const int32_t* tokenCarrier() const { return nullptr; }
+  virtual const int32_t* robotCarrying() const { return nullptr; }
+  // whether a token centred at (X, Y) would lie inside the arena, off every wall, and overlap
+  // no robot and no token on the floor (IGNORE: a token not counted, -1 none)
+  virtual bool tokenFits(float /*x*/, float /*y*/, int /*ignore*/) const { return false; }
+  // token TOKEN, off the floor, appears at (X, Y) (a respawn it waited for is cancelled)
+  virtual void placeToken(int /*token*/, float /*x*/, float /*y*/) { refuse("placeToken"); }
+  // token TOKEN, on the floor, moves to (X, Y)
+  virtual void moveToken(int /*token*/, float /*x*/, float /*y*/) { refuse("moveToken"); }
+  // token TOKEN, on the floor, leaves it; RESPAWNAFTER >= 1: it reappears at a random free
+  // place from iteration t + 1 + RESPAWNAFTER on (removed at t; as if consumed at t + 1), -1:
+  // only when placeToken puts it back
+  virtual void removeToken(int /*token*/, int64_t /*respawnAfter*/) { refuse("removeToken"); }
+  // from the next consumption on, a token of TYPE is worth VALUE (whatever the season); the
+  // plugin owns the schedule: set it again whenever it changes
+  virtual void setTokenValue(int /*type*/, double /*value*/) { refuse("setTokenValue"); }
+  // a token of TYPE consumed from now on reappears DELAY >= 1 iterations later at a random free
+  // place (consumed at t, back at t + DELAY: gTokenRespawnDelay, the default), or, -1, only
+  // when placeToken puts it back
+  virtual void setRespawnDelay(int /*type*/, int64_t /*delay*/) { refuse("setRespawnDelay"); }
+
+  // whether robot ROBOT centred at (X, Y) would lie inside the arena, off every wall, and
+  // overlap no other robot and no token on the floor
+  virtual bool robotFits(int /*robot*/, float /*x*/, float /*y*/) const { return false; }
+  // robot ROBOT jumps to (X, Y), facing HEADINGDEG (into [0, 360))
+  virtual void teleportRobot(int /*robot*/, float /*x*/, float /*y*/, float /*headingDeg*/) {
+    refuse("teleportRobot");
+  }
+  // robot ROBOT is drawn in snapshots with RGB (0xRRGGBB; kRobotDefaultColour at first)
+  virtual void setRobotColour(int /*robot*/, uint32_t /*rgb*/) { refuse("setRobotColour"); }
+  virtual const uint32_t* robotColour() const { return nullptr; }
+
+  // the floor under (X, Y), as a ground sensor there would read it (RobotSensors): colour
+  // 0xRRGGBB (white without gGroundImageFilename) and zone (-1 without gGroundPalette)
+  virtual uint32_t groundColourAt(float /*x*/, float /*y*/) const { return 0xFFFFFF; }
+  virtual int groundZoneAt(float /*x*/, float /*y*/) const { return -1; }
+
+  // the run ends after this iteration's observe phase (onStart: before the first step), then
+  // onEnd as usual; run.json says `status: complete` and `stopped_by: REASON` (the first
+  // reason given counts). REASON: one line, not empty
+  virtual void stopRun(const std::string& /*reason*/) { refuse("stopRun"); }
+  virtual bool stopRequested() const { return false; }
+
+ protected:
+  // (the defaults above are those of a world that is not the engine's, a test's: it has no
+  // tokens and refuses every edit; the engine's world overrides them all)
+  [[noreturn]] static void refuse(const char* edit) {
+    throw WorldEditError(std::string(edit) + ": this world cannot be edited");
+  }
 };
 
 class Observer {
@@ -101,6 +210,7 @@ class Observer {
   virtual ~Observer() = default;
   virtual void onStart(WorldView& /*world*/) {}
   virtual void onConsume(const Consumption& /*event*/) {}
+  virtual void onCarry(const CarryEvent& /*event*/) {}
   virtual void onStep(WorldView& /*world*/) {}
   virtual void onEpoch(WorldView& /*world*/, int64_t /*epoch*/) {}  // epoch 1, 2, ...
   virtual void onEnd(WorldView& /*world*/) {}

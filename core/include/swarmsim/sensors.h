@@ -39,12 +39,24 @@ struct RayHit {
 };
 static_assert(sizeof(RayHit) == 16, "RayHit's size is documented above");
 
+// a colour of the floor image named as a zone (gGroundPalette)
+struct GroundZone {
+  uint32_t rgb = 0;  // 0xRRGGBB
+  int32_t zone = 0;  // 0-255
+};
+
 // what a controller sees each step: its own readings only
 struct RobotSensors {
   const RayHit* rays = nullptr;
   int count = 0;
   float range = 0;  // sensor range in px (proximity = distance / range)
   const RayHit& operator[](int i) const { return rays[i]; }
+  // the ground sensor: the floor image's colour under the robot's centre (0xRRGGBB; white
+  // without gGroundImageFilename) and its zone in gGroundPalette (-1 without a palette)
+  uint32_t groundColour = 0xFFFFFF;
+  int32_t groundZone = -1;
+  // the carryable token the robot holds (-1 none)
+  int32_t carrying = -1;
 };
 
 }  // namespace swarmsim

@@ -17,6 +17,8 @@ struct WorldParams {
   int height = 1024;
   std::filesystem::path environmentImage;  // non-white pixels are walls
   std::filesystem::path backgroundImage;   // optional, rendering only ("" = none)
+  std::filesystem::path groundImage;       // optional floor for the ground sensor ("" = none)
+  std::vector<GroundZone> groundPalette;   // its colours as zones (empty: zones read -1)
   // robots
   int robotCount = 100;
   float robotRadius = 16.0f;
@@ -32,6 +34,7 @@ struct WorldParams {
   double tokenValue = 625.0;       // the positive type's value
   double tokenNegativeValue = -400.0;
   int64_t seasonLength = 0;        // 0 = static
+  std::vector<uint8_t> carryable;  // per type (empty: none): carried, never consumed
   // run
   int64_t maxIterations = 1000;
   int64_t logEpoch = 5000;
@@ -44,6 +47,9 @@ struct WorldParams {
   }
   int positiveTypeAt(int64_t iteration) const {
     return static_cast<int>(seasonAt(iteration) % tokenTypes);
+  }
+  bool carryableType(int type) const {
+    return static_cast<size_t>(type) < carryable.size() && carryable[type] != 0;
   }
   double tokenValueAt(int type, int64_t iteration) const {
     return type == positiveTypeAt(iteration) ? tokenValue : tokenNegativeValue;
