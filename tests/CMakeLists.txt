@@ -22,6 +22,14 @@ add_subdirectory(scenarios)
 if(TARGET wander)
   add_dependencies(core_tests wander)
 endif()
+# and a plugin registered as built against plugin API 2, beside the tests (not on the path)
+add_library(old_api_plugin MODULE ${CMAKE_CURRENT_SOURCE_DIR}/core/plugin/old_api_plugin.cpp)
+target_link_libraries(old_api_plugin PRIVATE swarmsim_core swarmsim_warnings)
+set_target_properties(old_api_plugin PROPERTIES PREFIX "" OUTPUT_NAME old_api
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(core_tests old_api_plugin)
+target_compile_definitions(core_tests PRIVATE
+  SWARMSIM_OLD_API_PLUGIN="${CMAKE_CURRENT_BINARY_DIR}/old_api.so")
 
 # the Python tools (campaign, analysis, calibration): one CTest test per test file, against
 # this build's binary

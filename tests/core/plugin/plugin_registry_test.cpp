@@ -73,6 +73,21 @@ TEST(PluginRegistry, ALibraryWithoutRegistrationIsNotAPlugin) {
   fs::remove_all(dir);
 }
 
+TEST(PluginRegistry, APluginBuiltAgainstAnOlderApiNamesBothVersions) {
+  // (a real library: tests/core/plugin/old_api_plugin.cpp, registered as of plugin API 2)
+  const fs::path dir = fs::temp_directory_path() / ("swarmsim-plug4-" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  fs::copy_file(SWARMSIM_OLD_API_PLUGIN, dir / "old_api.so");
+  const PluginRegistry registry({dir});
+  const std::string msg = errorOf([&] { registry.load("old_api", "test"); });
+  EXPECT_EQ(msg, (dir / "old_api.so").string() +
+                     ": plugin API version 2, this swarmsim expects 3: rebuild the plugin");
+  EXPECT_EQ(kPluginApiVersion, 3);
+  // (and list() skips it, as any foreign library)
+  EXPECT_TRUE(registry.list().empty());
+  fs::remove_all(dir);
+}
+
 TEST(PluginRegistry, AFileNamedForAnotherPluginIsRejected) {
   const fs::path dir = fs::temp_directory_path() / ("swarmsim-plug3-" + std::to_string(getpid()));
   fs::create_directories(dir);
