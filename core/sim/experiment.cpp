@@ -74,7 +74,8 @@ Experiment loadExperiment(const fs::path& file, const std::vector<std::string>& 
   e.config = validate(e.schema, raw);
   e.params = worldParamsFrom(e.config);
   for (const std::string& read : raw.files) e.inputs.emplace_back(read);
-  for (const char* image : {"gEnvironmentImageFilename", "gBackgroundImageFilename"}) {
+  for (const char* image :
+       {"gEnvironmentImageFilename", "gBackgroundImageFilename", "gGroundImageFilename"}) {
     if (!e.config.getPath(image).empty()) e.inputs.push_back(e.config.getPath(image));
   }
   e.inputs.push_back(e.plugin.file);
@@ -118,7 +119,8 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
                           !request.quiet && ::isatty(STDERR_FILENO) != 0);
     const auto t0 = Clock::now();
     sim.start();
-    for (; it < e.params.maxIterations && interruptSignal.load() == 0; ++it) {
+    for (; it < e.params.maxIterations && interruptSignal.load() == 0 && !sim.stopRequested();
+         ++it) {
       sim.step();
       progress.update(it + 1);
     }
@@ -136,6 +138,10 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
       return 130;
     }
     run->record(it, seconds, "");
+    if (!run->runRecord().stoppedBy.empty()) {
+      logInfo("stopped by the plugin after " + std::to_string(it) + " iterations: " +
+              run->runRecord().stoppedBy);
+    }
     logInfo("done: " + std::to_string(it) + " iterations in " + formatNumber(seconds) + " s, " +
             formatNumber(std::round(run->runRecord().robotStepsPerSecond)) + " robot-steps/s");
     const fs::path dir = run->dir();
@@ -152,13 +158,18 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     }
     return 0;
   } catch (const std::exception& err) {
-    // a run file that cannot be written, or an internal error: the run stops here and its
-    // run.json says so if it still can be written
+    // a run file that cannot be written, an edit the world refused to the plugin, or an
+    // internal error: the run stops here and its run.json says so if it still can be written
     const bool output = dynamic_cast<const OutputError*>(&err) != nullptr;
-    std::cerr << "swarmsim: " << (output ? "" : "internal error: ") << escapeText(err.what())
+    const bool edit = dynamic_cast<const WorldEditError*>(&err) != nullptr;
+    const std::string what =
+        edit ? "plugin '" + e.plugin.name + "' at iteration " +
+                   std::to_string(sim.iteration()) + ": " + err.what()
+             : std::string(err.what());
+    std::cerr << "swarmsim: " << (output || edit ? "" : "internal error: ") << escapeText(what)
               << "\n";
     try {
-      run->record(it, 0, err.what(), output);
+      run->record(it, 0, what, output);
     } catch (const std::exception&) {
     }
     return 1;

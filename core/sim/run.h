@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "arena/arena.h"
+#include "arena/ground.h"
 #include "sim/experiment.h"
 #include "sim/run_directory.h"
 #include "sim/run_folder.h"
@@ -54,6 +55,7 @@ class Run {
  private:
   std::unique_ptr<Experiment> experiment_;
   std::unique_ptr<Arena> arena_;
+  std::unique_ptr<Ground> ground_;  // the floor image, when gGroundImageFilename is set
   std::filesystem::path dir_;
   bool writeFolder_ = true;
   bool temporaryDir_ = false;
