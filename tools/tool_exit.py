@@ -44,6 +44,26 @@ def _raise_interrupted(signal_number, _frame):
     raise Interrupted(signal_number)
 
 
+class early_interrupts:
+    """Around a tool's own imports (before run_tool installs its handlers): SIGINT or SIGTERM
+    while the tool is still loading exits 130 with the same one line, not a traceback or a
+    death by the signal. `with early_interrupts("calibrate"): from ... import main`."""
+
+    def __init__(self, name: str):
+        self.name = name
+
+    def __enter__(self):
+        for signal_number in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(signal_number, _raise_interrupted)
+        return self
+
+    def __exit__(self, kind, value, _traceback):
+        if kind is not None and issubclass(kind, Interrupted):
+            print(f"{self.name}: interrupted by {value}", file=sys.stderr)
+            sys.exit(EXIT_INTERRUPTED)
+        return False
+
+
 def run_tool(name: str, main, bad_input: tuple, argv=None, error_prefix="error: ") -> int:
     """Calls main(argv) under the contract: BAD_INPUT exceptions are exit 2, anything else
     unexpected is exit 1, SIGINT/SIGTERM are 130; each with one stderr line."""

@@ -89,10 +89,26 @@ class ContractTest(unittest.TestCase):
                     return 0
                 self.assertEqual(run_tool("tool", interrupted, (ValueError,)), 130)
 
+    def test_a_signal_while_a_tool_loads_exits_130(self):
+        # the tools' entry scripts import under early_interrupts: a signal in that window is
+        # the same one line and exit 130 (it used to kill a loading tool outright)
+        code = ("import os, signal, sys, time\n"
+                f"sys.path.insert(0, {str(TOOLS)!r})\n"
+                "from tool_exit import early_interrupts\n"
+                "with early_interrupts('loader'):\n"
+                "    os.kill(os.getpid(), signal.SIGTERM)\n"
+                "    time.sleep(30)\n")
+        done = subprocess.run(["/usr/bin/python3", "-c", code], capture_output=True, text=True,
+                              timeout=60)
+        self.assertEqual(done.returncode, 130, done.stderr)
+        self.assertEqual(done.stderr.strip(), "loader: interrupted by SIGTERM")
+
     def test_sigterm_to_a_running_calibrate(self):
         with tempfile.TemporaryDirectory() as folder:
             slow = Path(folder) / "slow_swarmsim"
-            slow.write_text("#!/bin/sh\nexec sleep 30\n")
+            started = Path(folder) / "started"
+            # (says when calibrate has reached its runs, then runs for longer than the test)
+            slow.write_text(f"#!/bin/sh\ntouch '{started}'\nexec sleep 30\n")
             slow.chmod(0o755)
             base = Path(folder) / "base.properties"
             base.write_text("gController = medea_rf\n")
@@ -101,7 +117,11 @@ class ContractTest(unittest.TestCase):
                  "400", "--seeds", "1", "--binary", str(slow), "--base", str(base), "--out",
                  str(Path(folder) / "out")], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                 text=True)
-            time.sleep(1.5)
+            # a fixed wait raced a loaded machine's start-up; wait for the run itself
+            deadline = time.monotonic() + 60
+            while not started.exists() and time.monotonic() < deadline:
+                time.sleep(0.05)
+            self.assertTrue(started.exists(), "calibrate never started its run")
             process.send_signal(signal.SIGTERM)
             _, stderr = process.communicate(timeout=60)
             self.assertEqual(process.returncode, 130, stderr)
