@@ -64,9 +64,13 @@ PySimulation::PySimulation(const std::string& properties,
   request.force = force;
   request.logLevel = *level;
   request.writeFolder = !out.empty();
-  const PluginRegistry registry(pluginSearchPath());
-  run_ = std::make_shared<Run>(request, registry);
-  run_->open();
+  // (parsing, images, placement: C++ alone, without the GIL)
+  {
+    py::gil_scoped_release release;
+    const PluginRegistry registry(pluginSearchPath());
+    run_ = std::make_shared<Run>(request, registry);
+    run_->open();
+  }
   robotsView_ = robotViews(run_);
   tokensView_ = tokenViews(run_);
   sensorsView_ = sensorViews(run_);
