@@ -47,9 +47,14 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
       closePairs_(2 * params.robotRadius, closePairSkin(params)) {
   const int n = params.robotCount;
   const size_t rays = params.rays.size();
-  // the layout's origins well inside the body: as robots never overlap and no token lies
-  // under a robot, no other disc holds one (RayScene::clearOrigins)
-  clearOrigins_ = originsWellInside(params.rays, params.robotRadius);
+  // what the world promises its caster: the layout's origins well inside the body (as robots
+  // never overlap and no token lies under a robot, no other disc holds one); every disc
+  // inserted with the radius of its kind (placeToken, moveRobots); the tokens placed
+  // type-major, token t of type t / gTokenCount (below)
+  rayPromises_.clearOrigins = originsWellInside(params.rays, params.robotRadius);
+  rayPromises_.sharedRadii = true;
+  rayPromises_.tokensPerType = params.tokenCount;
+  rayPromises_.tokenTypes = params.tokenTypes;
   // robots: arrays sized once
   robots_.x.resize(n);
   robots_.y.resize(n);
@@ -83,8 +88,9 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
   // grids: robot centres binned at a cell of one diameter; discs for rays at kRayCellSize
   const float w = static_cast<float>(params.width), h = static_cast<float>(params.height);
   robotGrid_.reset(w, h, std::max(2 * params.robotRadius, 8.0f));
+  anchorsBinned_ = n > kPairwiseRobots;
+  if (anchorsBinned_) anchorGrid_.reset(w, h, kAnchorCellSize);
   rayGrid_.reset(w, h, kRayCellSize);
-  rayGrid_.setNearWall(caster_.wallCellsFor(rayGrid_));
   placeRobots();
   robotGrid_.rebuild(robots_.x.data(), robots_.y.data(), n);
   rayGrid_.moveRobots(robots_.x.data(), robots_.y.data(), n, params.robotRadius);
@@ -101,6 +107,7 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
     checkNotStopped();
     placeToken(t);
   }
+  caster_.follow(rayGrid_);
 }
 
 void World::checkNotStopped() const {
@@ -191,6 +198,15 @@ void World::addNearToken(int32_t token, float x, float y) {
   const auto add = [&](int i) {
     nearCount_[i] = addToNearList(nearLists_[i], nearCount_[i], token, x, y);
   };
+  // a large swarm: the anchors of the cells the square of the reach (1 px wider) touches, each
+  // with the same test (the robots' lists do not depend on the order they are reached in)
+  if (anchorsBinned_) {
+    anchorGrid_.forEachCandidate(x, y, reach + 1.0f, [&](int32_t i) {
+      const float dx = x - ax[i], dy = y - ay[i];
+      if (nearCount_[i] >= 0 && dx * dx + dy * dy < reach2) add(i);
+    });
+    return;
+  }
   // four robots at a time, then the rest one by one
   const simd::Float4 px = simd::splat(x), py = simd::splat(y), limit = simd::splat(reach2);
   int first = 0;
@@ -268,10 +284,6 @@ RayScene World::rayScene() const {
   s.tokenRadius = params_.tokenRadius;
   s.tokenAlive = tokens_.alive.data();
   s.grid = &rayGrid_;
-  s.clearOrigins = clearOrigins_;
-  // (placed type-major: token t is of type t / gTokenCount)
-  s.tokensPerType = params_.tokenCount;
-  s.tokenTypes = params_.tokenTypes;
   return s;
 }
 

@@ -42,10 +42,17 @@ void World::sense(int begin, int end) {
                   sinHeading_.data() + begin);
   }
   const size_t rays = params_.rays.size();
-  caster_.castFans(rayScene(), begin, end, robots_.x.data(), robots_.y.data(), cosHeading_.data(),
-                   sinHeading_.data(), params_.rays.data(), rayCos_.data(), raySin_.data(),
-                   static_cast<int>(rays), params_.sensorRange,
+  caster_.castFans(rayScene(), rayPromises_, begin, end, robots_.x.data(), robots_.y.data(),
+                   cosHeading_.data(), sinHeading_.data(), params_.rays.data(), rayCos_.data(),
+                   raySin_.data(), static_cast<int>(rays), params_.sensorRange,
                    &robots_.hits[static_cast<size_t>(begin) * rays]);
+}
+
+void World::advance() {
+  ++iteration_;
+  // (a serial point after every phase and plugin that changes the grid this step, before the
+  // next sense: the few cells whose groups in use changed)
+  caster_.follow(rayGrid_);
 }
 
 void World::move() {
@@ -80,9 +87,9 @@ void World::move() {
   // robots that now overlap another robot go back, in rounds, until nobody overlaps: a round
   // decides from one snapshot, so the outcome does not depend on robot order. The first round
   // checks every robot that moved; a later one only the moved robots near a place a robot just
-  // went back to (nothing changed around the others). A small swarm tests the pairs of its
+  // went back to (nothing changed around the others). The robots test the pairs of the
   // close-pair list (made again when a robot strayed from where it was then; the first round
-  // each pair once), a larger one goes through the robot grid
+  // each pair once), or, when it is turned off, go through the robot grid
   const bool pairwise = n <= pairwiseOverlapRobots_;
   // (not restrict: the rounds below put robots back through robots_.x and .y)
   const float* px = robots_.x.data();
@@ -207,6 +214,10 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
     nearCount_[i] = count;
     nearAnchorX_[i] = x;
     nearAnchorY_[i] = y;
+    if (anchorsBinned_) {
+      if (anchorGrid_.contains(i)) anchorGrid_.remove(i);
+      anchorGrid_.insert(i, x, y);
+    }
   }
   if (claims_.empty()) return;
   // a token under several robots goes to the nearest one (ties: the lowest index)
