@@ -135,9 +135,12 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
       logWarning(why);
       return 130;
     }
-    run->record(it, seconds, "");
+    // (the last line of the log first: between run.json's "complete" and the folder's lock
+    // going, as little as can be, see ~Run)
+    const double rate = seconds > 0 ? static_cast<double>(it) * e.params.robotCount / seconds : 0;
     logInfo("done: " + std::to_string(it) + " iterations in " + formatNumber(seconds) + " s, " +
-            formatNumber(std::round(run->runRecord().robotStepsPerSecond)) + " robot-steps/s");
+            formatNumber(std::round(rate)) + " robot-steps/s");
+    run->record(it, seconds, "");
     const fs::path dir = run->dir();
     run.reset();
     // the folder's name on stdout, for scripts; a closed pipe or a full device is an error

@@ -119,10 +119,13 @@ Run::Run(const RunRequest& request, const PluginRegistry& plugins, const std::at
 }
 
 Run::~Run() {
-  // the observers and the plugin go before the folder they write into
+  // the folder's lock goes first, right after run.json was last written, as the command line
+  // always did: a run killed between the two leaves a complete run.json and a stale lock
+  // file that nothing cleans up (a campaign does not run a complete run again). The world and
+  // the plugin, which write nothing when they go, are freed after it
   snapshots_.reset();
-  sim_.reset();
   closeFolder();
+  sim_.reset();
 }
 
 void Run::closeFolder() {
