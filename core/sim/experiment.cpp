@@ -137,13 +137,16 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
       logWarning(why);
       return 130;
     }
-    run->record(it, seconds, "");
-    if (!run->runRecord().stoppedBy.empty()) {
-      logInfo("stopped by the plugin after " + std::to_string(it) + " iterations: " +
-              run->runRecord().stoppedBy);
+    // (the last lines of the log first: between run.json's "complete" and the folder's lock
+    // going, as little as can be, see ~Run)
+    const double rate = seconds > 0 ? static_cast<double>(it) * e.params.robotCount / seconds : 0;
+    const std::string stoppedBy = sim.stopReason();
+    if (!stoppedBy.empty()) {
+      logInfo("stopped by the plugin after " + std::to_string(it) + " iterations: " + stoppedBy);
     }
     logInfo("done: " + std::to_string(it) + " iterations in " + formatNumber(seconds) + " s, " +
-            formatNumber(std::round(run->runRecord().robotStepsPerSecond)) + " robot-steps/s");
+            formatNumber(std::round(rate)) + " robot-steps/s");
+    run->record(it, seconds, "");
     const fs::path dir = run->dir();
     run.reset();
     // the folder's name on stdout, for scripts; a closed pipe or a full device is an error
