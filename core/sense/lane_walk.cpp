@@ -242,7 +242,7 @@ struct Flight {
   }
 
   // each ray's current group tested, then its walk one group on (CLEAR: laneWalk's
-  // clearOrigins; SHARED: the grid's sharedRadii)
+  // clearOrigins; SHARED: the grid's sharedRadii, SceneGuarantees')
   template <bool Clear, bool Shared>
   SWARMSIM_AVX512_INLINE void step(const LaneGrid& grid) {
     const __m512 zero = _mm512_setzero_ps();
@@ -255,7 +255,7 @@ struct Flight {
 
     const __mmask16 live = _mm512_cmpgt_epi32_mask(ray, none);
 
-    // each ray's current group (one cache line) and what RayGrid::laneLine() says of it
+    // each ray's current group (one cache line) and what LaneIndex::word() says of it
     alignas(64) int32_t lineAt[16];
     _mm512_store_si512(lineAt, line);
     const __m512i info = _mm512_i32gather_epi32(line, grid.lines, 4);
@@ -294,7 +294,7 @@ struct Flight {
       const __m512 DY = _mm512_permutexvar_ps(spread, dy);
       [[maybe_unused]] __m512i IGNORE;
       if constexpr (!Clear) IGNORE = _mm512_permutexvar_epi32(spread, ignore);
-      // the disc test of RayCaster's laneTest, operation for operation, but without its cut
+      // the disc test of rayDisc (ray_disc.h), operation for operation, but without its cut
       // to the ray's nearest so far (along - r <= limit, along + r >= 0; the one-ray walk uses
       // it to skip the square root): a disc beyond that limit enters beyond it too (its entry is
       // at least along - r), which the minimum below drops, and from inside a disc along is at

@@ -11,6 +11,7 @@
 #include <string>
 #include <deque>
 #include <functional>
+#include <limits>
 #include <vector>
 
 #include "sense/ray_caster.h"
@@ -126,17 +127,23 @@ class World {
   void setTokenValue(int type, double value);
   void setRespawnDelay(int type, int64_t delay);
   void teleportRobot(int robot, float x, float y, float headingDeg);
-  // the iteration counter moves on (after the observers saw this iteration)
-  void advance() { ++iteration_; }
+  // edits made outside a step (onStart's): the caster's lane index catches up, as advance()
+  void editsMade() { caster_.follow(rayGrid_); }
+  // the iteration counter moves on (after the observers saw this iteration), and the caster's
+  // lane index catches up with the step's changes to the disc grid
+  void advance();
   // robots().headingDeg was written outside the phases (tests, tools): the next sense works
   // the headings' cos and sin out again
   void headingsEdited() { trigCurrent_ = false; }
 
   RayScene rayScene() const;
+  // what the world promises the fast casters of its scene and rays (SceneGuarantees)
+  const SceneGuarantees& rayPromises() const { return rayPromises_; }
   // FNV-1a over the whole mutable state, for determinism tests
   uint64_t stateHash() const;
-  // swarms up to this size test overlaps robot against robot, larger ones through a grid
-  // (kPairwiseRobots; the same moves either way, which the tests check by changing it)
+  // swarms up to this size test overlaps through the close-pair list, larger ones through a
+  // grid (by default every swarm uses the list: a large one makes it through cells; the same
+  // moves either way, which the tests check by changing it)
   void setPairwiseOverlapRobots(int robots) { pairwiseOverlapRobots_ = robots; }
 
  private:
@@ -179,16 +186,16 @@ class World {
   bool anyCarryable_ = false;
   // carried tokens' centres to their robots'
   void followCarriers();
-  UniformGrid robotGrid_;  // robot centres: overlaps while moving (a larger swarm)
-  ClosePairs closePairs_;  // the pairs that can touch (a small swarm)
-  int pairwiseOverlapRobots_ = kPairwiseRobots;
+  UniformGrid robotGrid_;  // robot centres: placement; overlaps when the list is turned off
+  ClosePairs closePairs_;  // the pairs that can touch
+  int pairwiseOverlapRobots_ = std::numeric_limits<int>::max();
   // robot and live token discs in every cell they overlap: rays, consumption, placement
   RayGrid rayGrid_;
   // per robot: its heading's cos and sin (headingCosSin). move() computes them after the turn;
   // until the first move, or after headingsEdited(), sense() computes its own robots'
   std::vector<float> cosHeading_, sinHeading_;
   bool trigCurrent_ = false;  // cosHeading_ and sinHeading_ are those of robots_.headingDeg
-  bool clearOrigins_ = false;  // the layout's rays start well inside the body (rayScene())
+  SceneGuarantees rayPromises_;  // what sense() promises the caster (set once)
   // per ray of the layout: cos and sin of its angle to the heading
   std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)
@@ -204,7 +211,12 @@ class World {
   // (16 and 14 px: a list lasts about seven steps at full speed; 8 and 6 px made one every
   // three and cost 1-2 ns more per robot-step, swarmsim_bench --phases)
   static constexpr float kNearMargin = 16.0f, kNearDrift = 14.0f;
+  static constexpr float kAnchorCellSize = 64.0f;  // px (the study's reach, 36 px: 2x2 to 3x3 cells)
   std::vector<float> nearAnchorX_, nearAnchorY_;
+  // a large swarm's anchors binned (each robot once it has made a list), so a respawned token
+  // asks the few near it instead of every robot (kPairwiseRobots or fewer: every robot)
+  UniformGrid anchorGrid_;
+  bool anchorsBinned_ = false;
   std::vector<int32_t> nearCount_;
   // a list: its tokens and a copy of their centres, which a step tests four at a time without
   // reading the tokens' own arrays; NaN past the count and where the robot ate the token. A
