@@ -28,8 +28,15 @@ target_link_libraries(old_api_plugin PRIVATE swarmsim_core swarmsim_warnings)
 set_target_properties(old_api_plugin PROPERTIES PREFIX "" OUTPUT_NAME old_api
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_dependencies(core_tests old_api_plugin)
+# and one whose uncaught refused edit must fail its run (world_hooks_test.cpp)
+add_library(bad_edit_plugin MODULE ${CMAKE_CURRENT_SOURCE_DIR}/core/plugin/bad_edit_plugin.cpp)
+target_link_libraries(bad_edit_plugin PRIVATE swarmsim_core swarmsim_warnings)
+set_target_properties(bad_edit_plugin PROPERTIES PREFIX "" OUTPUT_NAME bad_edit
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_dependencies(core_tests bad_edit_plugin)
 target_compile_definitions(core_tests PRIVATE
-  SWARMSIM_OLD_API_PLUGIN="${CMAKE_CURRENT_BINARY_DIR}/old_api.so")
+  SWARMSIM_OLD_API_PLUGIN="${CMAKE_CURRENT_BINARY_DIR}/old_api.so"
+  SWARMSIM_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 
 # the Python tools (campaign, analysis, calibration): one CTest test per test file, against
 # this build's binary

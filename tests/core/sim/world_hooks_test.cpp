@@ -7,8 +7,12 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <functional>
+#include <sstream>
 
+#include "plugin/plugin_registry.h"
+#include "sim/experiment.h"
 #include "sim/run_directory.h"
 #include "sim/simulation.h"
 #include "swarmsim/config.h"
@@ -18,6 +22,10 @@ namespace swarmsim {
 namespace {
 
 namespace fs = std::filesystem;
+
+// (Grip is four bytes: Actuators has no padding, and a plugin's outputs compare bytewise, as
+// the mEDEA_rf range tests do)
+static_assert(sizeof(Actuators) == 12, "Actuators without padding");
 
 // a plugin whose hooks are the test's lambdas; its robots drive straight at SPEED px per
 // step (set between steps), turning by their own streams when TURN
@@ -433,6 +441,29 @@ TEST(WorldHooks, ATokenTouchedByTwoRobotsGoesToTheNearer) {
   EXPECT_EQ(events[0].robot, 1);
   EXPECT_EQ(s.sim->robotCarrying()[0], -1);
   EXPECT_EQ(s.sim->robotCarrying()[1], 0);
+}
+
+TEST(WorldHooks, AnUncaughtRefusedEditFailsTheRun) {
+  // the real bad_edit.so (tests/core/plugin/bad_edit_plugin.cpp) teleports robot 0 to
+  // (-50, -50) at iteration 3 and lets the WorldEditError go: exit 1, run.json failed
+  TempDir dir;
+  RunRequest request;
+  request.properties = SWARMSIM_SOURCE_DIR "/tests/scenarios/common/tiny.properties";
+  request.overrides = {"gController=bad_edit", "gSnapshots=false"};
+  request.outDir = dir.path / "run";
+  request.quiet = true;
+  request.logLevel = LogLevel::Error;
+  EXPECT_EQ(runExperiment(request, PluginRegistry({SWARMSIM_TEST_PLUGIN_DIR})), 1);
+  std::ifstream in(request.outDir / "run.json");
+  std::stringstream json;
+  json << in.rdbuf();
+  EXPECT_NE(json.str().find("\"status\": \"failed\""), std::string::npos) << json.str();
+  EXPECT_NE(json.str().find("\"error\": \"plugin 'bad_edit' at iteration 3: teleportRobot: robot "
+                            "0 cannot go to (-50, -50): outside the arena"),
+            std::string::npos)
+      << json.str();
+  EXPECT_NE(json.str().find("\"iterations_done\": 3"), std::string::npos) << json.str();
+  EXPECT_NE(json.str().find("\"stopped_by\": null"), std::string::npos) << json.str();
 }
 
 // a busy run: every step the plugin teleports one robot, moves a token, removes one, colours
