@@ -140,6 +140,29 @@ TEST(SnapshotRenderer, DrawsArenaTokensRobotsInMemory) {
   EXPECT_THROW(renderer.pixel(kSize, 0), std::out_of_range);
 }
 
+TEST(SnapshotRenderer, RobotsTakeTheirColoursAndCarriedTokensLieOnThem) {
+  SnapshotRenderer renderer(squareArena(), {});
+  Scene scene;
+  SnapshotScene view = scene.view(false);
+  // the active robot in 0x123456; token 2 (type 0, off the floor) carried by it: a disc of
+  // 1.5 token radii (6 px) on its centre, ringed; the body around it in the robot's colour
+  const std::vector<uint32_t> colours{0x123456, 0xABCDEF};
+  const std::vector<int32_t> carriers{-1, -1, 0, -1};
+  scene.tokenX[2] = scene.robotX[0];
+  scene.tokenY[2] = scene.robotY[0];
+  view.robotColour = colours;
+  view.tokenCarrier = carriers;
+  renderer.render(view);
+  EXPECT_EQ(renderer.pixel(300, 300), tokenColour(0, true));
+  EXPECT_EQ(renderer.pixel(300, 310), 0xFF123456u);
+  // (a stopped robot stays a grey ring whatever its colour)
+  EXPECT_EQ(renderer.pixel(715, 300), kRobotStoppedColour);
+  // without carriers the robot's centre is its colour
+  view.tokenCarrier = {};
+  renderer.render(view);
+  EXPECT_EQ(renderer.pixel(300, 300), 0xFF123456u);
+}
+
 TEST(SnapshotRenderer, RaysAreDrawnToTheHitOnly) {
   SnapshotRenderer renderer(squareArena(), {});
   Scene scene;
