@@ -35,6 +35,7 @@ Simulation::~Simulation() {
 }
 
 void Simulation::start() {
+  readsMore_ = world_.ground() != nullptr || world_.carrying();
   editing([this] {
     plugin_->onStart(*this);
     for (Observer* o : observers_) o->onStart(*this);
@@ -43,16 +44,13 @@ void Simulation::start() {
 }
 
 void Simulation::control(int begin, int end) {
-  RobotArrays& r = world_.robots();
   const int rays = static_cast<int>(params_.rays.size());
   // (the engine enforces the speed limits: limit())
   if (pluginControlsRanges_) {
     // the range's readings and contexts at once, for the plugin (each range its own part of
     // the arrays: ranges run in parallel)
     for (int i = begin; i < end; ++i) {
-      rangeSensors_[i] = RobotSensors{&r.hits[static_cast<size_t>(i) * rays], rays,
-                                      params_.sensorRange, r.groundColour[i], r.groundZone[i],
-                                      r.carrying[i]};
+      rangeSensors_[i] = sensorsOf(i, rays);
       rangeActuators_[i] = Actuators{};
       rangeContexts_[i] = context(i);
     }
@@ -62,8 +60,7 @@ void Simulation::control(int begin, int end) {
     return;
   }
   for (int i = begin; i < end; ++i) {
-    RobotSensors sensors{&r.hits[static_cast<size_t>(i) * rays], rays, params_.sensorRange,
-                         r.groundColour[i], r.groundZone[i], r.carrying[i]};
+    const RobotSensors sensors = sensorsOf(i, rays);
     Actuators act;
     RobotContext ctx = context(i);
     controllers_[i]->control(sensors, act, ctx);

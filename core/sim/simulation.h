@@ -125,6 +125,17 @@ class Simulation final : public WorldView {
     return RobotContext{robot,  world_.iteration(), &r.rng[i], &r.energy[i], &r.status[i], r.x[i],
                         r.y[i], r.headingDeg[i]};
   }
+  // robot I's readings: its RAYS hits, and the floor and what it carries when there are any
+  RobotSensors sensorsOf(int i, int rays) {
+    RobotArrays& r = world_.robots();
+    RobotSensors s{&r.hits[static_cast<size_t>(i) * rays], rays, params_.sensorRange};
+    if (readsMore_) {
+      s.groundColour = r.groundColour[i];
+      s.groundZone = r.groundZone[i];
+      s.carrying = r.carrying[i];
+    }
+    return s;
+  }
   // ACT clamped into robot I's actuators (NaN, a broken controller, means standing still)
   void limit(int i, const Actuators& act) {
     RobotArrays& r = world_.robots();
@@ -132,7 +143,7 @@ class Simulation final : public WorldView {
     r.translation[i] =
         act.translation == act.translation ? std::clamp(act.translation, -vMax, vMax) : 0.0f;
     r.rotation[i] = act.rotation == act.rotation ? std::clamp(act.rotation, -wMax, wMax) : 0.0f;
-    r.grip[i] = act.grip;
+    if (readsMore_) r.grip[i] = act.grip;
   }
   // the control phase of a swarm controller: every robot at once, on this thread
   void controlSwarm();
@@ -178,6 +189,9 @@ class Simulation final : public WorldView {
   mutable RobotNeighbours neighbours_;
   PhaseTimes* phaseTimes_ = nullptr;
   bool editsAllowed_ = false;
+  // a floor or carried tokens: the controllers get the ground and carrying readings and the
+  // grips are kept (start() decides; without, the control loop touches neither)
+  bool readsMore_ = false;
   std::vector<uint32_t> robotColour_;  // per robot, 0xRRGGBB
   std::string stopReason_;
 };
