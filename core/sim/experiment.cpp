@@ -165,14 +165,13 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
     // internal error: the run stops here and its run.json says so if it still can be written
     const bool output = dynamic_cast<const OutputError*>(&err) != nullptr;
     const bool edit = dynamic_cast<const WorldEditError*>(&err) != nullptr;
-    const std::string what =
-        edit ? "plugin '" + e.plugin.name + "' at iteration " +
-                   std::to_string(sim.iteration()) + ": " + err.what()
-             : std::string(err.what());
+    const std::string what = edit ? "plugin '" + e.plugin.name + "' at iteration " +
+                                        std::to_string(sim.iteration()) + ": " + err.what()
+                                  : std::string(err.what());
     std::cerr << "swarmsim: " << (output || edit ? "" : "internal error: ") << escapeText(what)
               << "\n";
     try {
-      run->record(it, 0, what, output);
+      run->record(edit ? sim.iteration() : it, 0, what, output);
     } catch (const std::exception&) {
     }
     return 1;

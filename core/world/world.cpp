@@ -48,12 +48,13 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
   const int n = params.robotCount;
   const size_t rays = params.rays.size();
   // what the world promises its caster: the layout's origins well inside the body (as robots
-  // never overlap and no token lies under a robot, no other disc holds one; a carryable token
-  // lies under the robots that drive over it: no such promise then); every disc inserted with
-  // the radius of its kind (placeToken, moveRobots); the tokens placed type-major, token t of
-  // type t / gTokenCount (below; the plugins' edits keep each token's type)
+  // never overlap and no token lies under a robot, no other disc holds one: not so when some
+  // type is carried, whose tokens lie under the robots driving over them); every disc
+  // inserted with the radius of its kind (placeToken, moveRobots); the tokens placed
+  // type-major, token t of type t / gTokenCount (below)
   for (int type = 0; type < params.tokenTypes; ++type) anyCarryable_ |= params.carryableType(type);
-  rayPromises_.clearOrigins = !anyCarryable_ && originsWellInside(params.rays, params.robotRadius);
+  rayPromises_.clearOrigins =
+      !anyCarryable_ && originsWellInside(params.rays, params.robotRadius);
   rayPromises_.sharedRadii = true;
   rayPromises_.tokensPerType = params.tokenCount;
   rayPromises_.tokenTypes = params.tokenTypes;

@@ -127,6 +127,8 @@ class World {
   void setTokenValue(int type, double value);
   void setRespawnDelay(int type, int64_t delay);
   void teleportRobot(int robot, float x, float y, float headingDeg);
+  // edits made outside a step (onStart's): the caster's lane index catches up, as advance()
+  void editsMade() { caster_.follow(rayGrid_); }
   // the iteration counter moves on (after the observers saw this iteration), and the caster's
   // lane index catches up with the step's changes to the disc grid
   void advance();
