@@ -40,7 +40,7 @@ LogSetup logSetup(const PluginEnv& env, const MedeaParams& params) {
 
 // swarms from this size prefetch their inboxes in the exchange (smaller ones stay in cache),
 // this many receivers ahead
-constexpr size_t kPrefetchRobots = 1024;
+constexpr size_t kPrefetchRobots = 2048;
 constexpr size_t kPrefetchAhead = 16;
 
 }  // namespace
@@ -69,6 +69,7 @@ MedeaPlugin::MedeaPlugin(const PluginEnv& env)
   broadcasts_.resize(robots);
   listStart_.resize(robots + 1);
   sentCursor_.resize(robots);
+  cost_.resize(robots);
   neighbours_.reserve(robots);
   neighbourDelta_.reserve(robots);
 }
@@ -129,13 +130,7 @@ void MedeaPlugin::endLives(double* energy) {
 }
 
 void MedeaPlugin::exchangeGenomes(WorldView& world) {
-  const MedeaParams& p = setup_->params;
-  const float* x = world.x();
-  const float* y = world.y();
-  double* energy = world.energy();
-  const float range = static_cast<float>(p.communicationRange);
-  const bool payEveryone = p.communicationCost == CommunicationCost::EveryNeighbour;
-  const bool bySender = p.inboxKey == InboxKey::Sender;
+  const double* energy = world.energy();
   const size_t robots = agents_.size();
 
   // the snapshot every broadcast of this step is computed from
@@ -147,6 +142,67 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
     ownId_[robot] = a.active() ? a.genome()->id : ~uint64_t{0};
     genomeOf_[robot] = &a.genome();
   }
+
+  // a swarm that stays in cache sender by sender; a larger one receiver by receiver (the same
+  // offers in the same order, the same sums: the same bits)
+  if (robots < receiverOrderFrom_) {
+    exchangeBySender(world);
+  } else {
+    exchangeByReceiver(world);
+  }
+}
+
+void MedeaPlugin::exchangeBySender(WorldView& world) {
+  const MedeaParams& p = setup_->params;
+  const float* x = world.x();
+  const float* y = world.y();
+  double* energy = world.energy();
+  const float range = static_cast<float>(p.communicationRange);
+  const bool payEveryone = p.communicationCost == CommunicationCost::EveryNeighbour;
+  const bool bySender = p.inboxKey == InboxKey::Sender;
+  const size_t robots = agents_.size();
+
+  for (size_t robot = 0; robot < robots; ++robot) cost_[robot] = 0.0;
+  for (size_t sender = 0; sender < robots; ++sender) {
+    if (!wasActive_[sender]) continue;
+    // the active robots in range form the rf neighbourhood; none: no broadcast
+    world.neighbors(static_cast<int>(sender), range, neighbours_);
+    neighbourDelta_.clear();
+    for (int other : neighbours_) {
+      if (wasActive_[static_cast<size_t>(other)]) {
+        neighbourDelta_.push_back(delta_[static_cast<size_t>(other)]);
+      }
+    }
+    if (neighbourDelta_.empty()) continue;
+    const double rf = relativeFitness(delta_[sender], neighbourDelta_, p.rf);
+    // offer (genome, rf) to every robot in range; paid transmissions cost both sides
+    const GenomePtr& genome = agents_[sender].genome();
+    for (int other : neighbours_) {
+      const size_t receiver = static_cast<size_t>(other);
+      Inbox& inbox = agents_[receiver].inbox();
+      const bool stored = bySender ? inbox.offerFromSender(genome, rf, ownId_[receiver], sender)
+                                   : inbox.offer(genome, rf, ownId_[receiver]);
+      if (!stored && !payEveryone) continue;
+      const double dx = static_cast<double>(x[sender]) - static_cast<double>(x[receiver]);
+      const double dy = static_cast<double>(y[sender]) - static_cast<double>(y[receiver]);
+      cost_[receiver] += receiveCost(p.energy);
+      cost_[sender] += transmitCost(p.energy, std::sqrt(dx * dx + dy * dy));
+    }
+  }
+
+  // E_com, all at once
+  for (size_t robot = 0; robot < robots; ++robot) energy[robot] -= cost_[robot];
+}
+
+void MedeaPlugin::exchangeByReceiver(WorldView& world) {
+  const MedeaParams& p = setup_->params;
+  const float* x = world.x();
+  const float* y = world.y();
+  double* energy = world.energy();
+  const float range = static_cast<float>(p.communicationRange);
+  const bool payEveryone = p.communicationCost == CommunicationCost::EveryNeighbour;
+  const bool bySender = p.inboxKey == InboxKey::Sender;
+  const size_t robots = agents_.size();
 
   // every robot's robots in range, one list after the other (ascending within each); the
   // relation is symmetric (the same squared distance both ways), so a robot's list is both

@@ -54,10 +54,19 @@ class MedeaPlugin : public Plugin {
   const SwarmLog& log() const { return log_; }
   // iterations whose onStep has run
   int64_t steps() const { return steps_; }
+  // swarms from this size exchange receiver by receiver (default kReceiverOrderRobots; the
+  // same results either way, which a test checks by changing it)
+  static constexpr size_t kReceiverOrderRobots = 1024;
+  void setReceiverOrderFrom(size_t robots) { receiverOrderFrom_ = robots; }
 
  private:
   void endLives(double* energy);
   void exchangeGenomes(WorldView& world);
+  // the broadcasts and E_com from the snapshot: sender by sender (each sender's offers to its
+  // robots in range, ascending), or receiver by receiver (each inbox's offers at once, its
+  // senders ascending; the costs summed per robot in the order sender by sender adds them)
+  void exchangeBySender(WorldView& world);
+  void exchangeByReceiver(WorldView& world);
   void loadGenomes(double* energy);
   SwarmSample sample(WorldView& world) const;
 
@@ -75,6 +84,8 @@ class MedeaPlugin : public Plugin {
   std::vector<const GenomePtr*> genomeOf_;  // its agent's genome (null inside while inactive)
   std::vector<uint8_t> broadcasts_;         // active with an active robot in range
   std::vector<double> rf_;                  // its rf, when it broadcasts
+  std::vector<double> cost_;                // E_com, sender by sender
+  size_t receiverOrderFrom_ = kReceiverOrderRobots;
   // every robot's robots in range: robot i's are lists_[listStart_[i], listStart_[i + 1]),
   // and for each of those pairs whether the copy i heard from it was paid (paidHeard_) and
   // whether the copy i sent to it was (paidSent_)

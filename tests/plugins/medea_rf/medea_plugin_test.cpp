@@ -341,6 +341,52 @@ TEST(MedeaPlugin, SameSeedSameSwarm) {
   EXPECT_EQ(run("same_a"), run("same_b"));
 }
 
+// the exchange receiver by receiver (a large swarm's) gives what sender by sender gives, to
+// the bit: energies, genomes, every inbox's entries in order and their rf, step by step,
+// through lives that end and load, in both inbox keyings and both ways of paying
+TEST(MedeaPlugin, ReceiverByReceiverExchangesLikeSenderBySender) {
+  for (const std::string keys : {"", "gInboxKey = sender\ngCommunicationCost = every-neighbour\n"}) {
+    const std::string properties = "gLearningMode = evo_il\ngMaxLifetime = 25\n" + keys;
+    const int n = 40;
+    TestWorld bySender(testParams(n), properties, "order_s", 91);
+    TestWorld byReceiver(testParams(n), properties, "order_r", 91);
+    byReceiver.plugin->setReceiverOrderFrom(0);
+    int offered = 0;
+    for (int t = 0; t < 200; ++t) {
+      for (TestWorld* world : {&bySender, &byReceiver}) {
+        // robots circling in two groups, crossing each other's range; some eat now and then
+        for (int r = 0; r < n; ++r) {
+          const float angle = 0.03f * static_cast<float>(t) * (r % 2 == 0 ? 1.0f : -1.0f) +
+                              static_cast<float>(r);
+          world->place(r, 400 + 150 * std::cos(angle) + 3 * static_cast<float>(r),
+                       400 + 120 * std::sin(angle));
+          if ((t * 7 + r * 3) % 23 == 0) world->consumeNext(r, r % 2, r % 2 == 0 ? 625 : -400);
+        }
+        world->step();
+      }
+      for (int r = 0; r < n; ++r) {
+        ASSERT_EQ(bySender.energy()[r], byReceiver.energy()[r]) << "step " << t << " robot " << r;
+        const RobotAgent& a = bySender.plugin->agent(r);
+        const RobotAgent& b = byReceiver.plugin->agent(r);
+        ASSERT_EQ(a.active(), b.active());
+        if (a.active()) {
+          ASSERT_EQ(a.genome()->id, b.genome()->id);
+        }
+        ASSERT_EQ(a.inbox().size(), b.inbox().size()) << "step " << t << " robot " << r;
+        for (size_t e = 0; e < a.inbox().size(); ++e) {
+          ASSERT_EQ(a.inbox().genome(e)->id, b.inbox().genome(e)->id);
+          ASSERT_EQ(a.inbox().rf()[e], b.inbox().rf()[e]);
+        }
+        offered += static_cast<int>(a.inbox().size());
+      }
+    }
+    EXPECT_GT(offered, 1000);  // inboxes held genomes all along
+    uint64_t loads = 0;
+    for (int r = 0; r < n; ++r) loads += bySender.plugin->agent(r).lives();
+    EXPECT_GT(loads, 20u);  // lives ended and loaded
+  }
+}
+
 // the control phase two robots at a time (controlRange, the networks side by side) gives
 // every robot the actuators, energy, status and network state robot-by-robot control gives,
 // to the bit, however the robots are cut into ranges (the engine's threads), with robots that
