@@ -79,15 +79,23 @@ void Arena::checkImage(const std::filesystem::path& image, int width, int height
 }
 
 Arena Arena::load(const std::filesystem::path& image, int width, int height) {
-  const RgbaImage decoded = readPng(image, width, height, " (gScreenWidth x gScreenHeight)");
-  // wall unless white
-  std::vector<uint8_t> walls(static_cast<size_t>(width) * height);
-  for (size_t i = 0; i < walls.size(); ++i) {
-    const uint8_t* px = decoded.rgba.data() + 4 * i;
-    const bool white = px[0] >= kWhiteLevel && px[1] >= kWhiteLevel && px[2] >= kWhiteLevel;
-    walls[i] = white ? 0 : 1;
-  }
-  return fromWalls(width, height, std::move(walls));
+  // wall unless white, row by row as the image is decoded (a 10240 x 10240 px image is 400 MB
+  // as RGBA, its wall bitmap 100 MB)
+  struct Rows {
+    std::vector<uint8_t> walls;
+    int width;
+  } rows{std::vector<uint8_t>(static_cast<size_t>(width) * height), width};
+  const auto toWalls = [](void* context, const uint8_t* rgba, int y) {
+    Rows& r = *static_cast<Rows*>(context);
+    uint8_t* row = r.walls.data() + static_cast<size_t>(y) * r.width;
+    for (int i = 0; i < r.width; ++i) {
+      const uint8_t* px = rgba + 4 * i;
+      const bool white = px[0] >= kWhiteLevel && px[1] >= kWhiteLevel && px[2] >= kWhiteLevel;
+      row[i] = white ? 0 : 1;
+    }
+  };
+  readPngRows(image, width, height, " (gScreenWidth x gScreenHeight)", toWalls, &rows);
+  return fromWalls(width, height, std::move(rows.walls));
 }
 
 std::vector<float> Arena::buildLattice() const {

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <new>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "config/input_file.h"
 #include "swarmsim/config.h"
@@ -66,12 +68,22 @@ std::string notPngReason(const std::string& bytes) {
   return what + ")";
 }
 
+// where the decoded pixels go: ALLOCATE(TARGET, BYTES) gives a buffer (nullptr: out of
+// memory); without ROW it is the whole image's, with ROW one row's, handed to ROW(TARGET,
+// pixels, y) row by row, top to bottom (an interlaced image is decoded whole first, into a
+// buffer of its own size, then handed over row by row). Neither may throw
+struct PixelSink {
+  unsigned char* (*allocate)(void* target, size_t bytes);
+  void (*row)(void* target, const unsigned char* pixels, int y);
+  void* target;
+};
+
 // the decoding, apart from everything with a destructor (longjmp skips destructors). Returns
 // 0 on success, 1 on a libpng error (CONTEXT.error), 2 on a size other than WIDTH x HEIGHT
 // (SEEN_WIDTH and SEEN_HEIGHT hold the size; a WIDTH of 0 takes any size up to kMaxSide).
-// PIXELS is allocated by ALLOCATE once the size is known to be right.
+// The pixels go to SINK, allocated once the size is known to be right.
 int decode(PngContext& context, int width, int height, png_uint_32& seenWidth,
-           png_uint_32& seenHeight, unsigned char* (*allocate)(void*, size_t), void* target) {
+           png_uint_32& seenHeight, const PixelSink& sink) {
   png_structp png =
       png_create_read_struct(PNG_LIBPNG_VER_STRING, &context, onPngError, onPngWarning);
   if (!png) throw std::bad_alloc();
@@ -110,11 +122,26 @@ int decode(PngContext& context, int width, int height, png_uint_32& seenWidth,
   // (the size from here on is the file's, known to be the one wanted)
   const size_t stride = static_cast<size_t>(seenWidth) * 4;
   if (png_get_rowbytes(png, info) != stride) png_error(png, "unexpected row layout");
-  unsigned char* pixels = allocate(target, stride * seenHeight);
-  if (!pixels) png_error(png, "out of memory");
-  rows = static_cast<png_bytep*>(png_malloc(png, sizeof(png_bytep) * seenHeight));
-  for (png_uint_32 y = 0; y < seenHeight; ++y) rows[y] = pixels + stride * y;
-  png_read_image(png, rows);
+  if (sink.row != nullptr && png_get_interlace_type(png, info) == PNG_INTERLACE_NONE) {
+    // row by row through one row's buffer
+    unsigned char* pixels = sink.allocate(sink.target, stride);
+    if (!pixels) png_error(png, "out of memory");
+    for (png_uint_32 y = 0; y < seenHeight; ++y) {
+      png_read_row(png, pixels, nullptr);
+      sink.row(sink.target, pixels, static_cast<int>(y));
+    }
+  } else {
+    unsigned char* pixels = sink.allocate(sink.target, stride * seenHeight);
+    if (!pixels) png_error(png, "out of memory");
+    rows = static_cast<png_bytep*>(png_malloc(png, sizeof(png_bytep) * seenHeight));
+    for (png_uint_32 y = 0; y < seenHeight; ++y) rows[y] = pixels + stride * y;
+    png_read_image(png, rows);
+    if (sink.row != nullptr) {
+      for (png_uint_32 y = 0; y < seenHeight; ++y) {
+        sink.row(sink.target, rows[y], static_cast<int>(y));
+      }
+    }
+  }
   png_read_end(png, nullptr);
   png_free(png, rows);
   png_destroy_read_struct(&png, &info, nullptr);
@@ -132,10 +159,31 @@ unsigned char* allocatePixels(void* target, size_t bytes) {
   }
 }
 
-}  // namespace
+// a rows reader's buffer and the caller's row function
+struct RowTarget {
+  std::vector<unsigned char> buffer;
+  void (*row)(void* context, const uint8_t* rgba, int y);
+  void* context;
+};
 
-RgbaImage readPng(const std::filesystem::path& file, int width, int height,
-                  const std::string& sizeNote) {
+unsigned char* allocateRows(void* target, size_t bytes) {
+  try {
+    auto& rows = *static_cast<RowTarget*>(target);
+    rows.buffer.resize(bytes);
+    return rows.buffer.data();
+  } catch (const std::bad_alloc&) {
+    return nullptr;
+  }
+}
+
+void handRow(void* target, const unsigned char* pixels, int y) {
+  auto& rows = *static_cast<RowTarget*>(target);
+  rows.row(rows.context, pixels, y);
+}
+
+// reads FILE and decodes it into SINK (readPng's checks and messages); returns its size
+std::pair<int, int> readInto(const std::filesystem::path& file, int width, int height,
+                             const std::string& sizeNote, const PixelSink& sink) {
   const std::string name = escapeText(file.string());
   const std::string expected =
       width == 0 ? "at most " + std::to_string(kMaxSide) + "x" + std::to_string(kMaxSide)
@@ -154,9 +202,8 @@ RgbaImage readPng(const std::filesystem::path& file, int width, int height,
   PngContext context;
   context.data = reinterpret_cast<const unsigned char*>(bytes->data());
   context.size = bytes->size();
-  RgbaImage image;
   png_uint_32 seenWidth = 0, seenHeight = 0;
-  const int result = decode(context, width, height, seenWidth, seenHeight, allocatePixels, &image);
+  const int result = decode(context, width, height, seenWidth, seenHeight, sink);
   if (result == 1) {
     if (context.outOfMemory) throw std::bad_alloc();
     throw ConfigError(name + ": cannot read image: corrupt PNG (" + escapeText(context.error) +
@@ -166,9 +213,25 @@ RgbaImage readPng(const std::filesystem::path& file, int width, int height,
     throw ConfigError(name + ": image is " + std::to_string(seenWidth) + "x" +
                       std::to_string(seenHeight) + " px, expected " + expected);
   }
-  image.width = static_cast<int>(seenWidth);
-  image.height = static_cast<int>(seenHeight);
+  return {static_cast<int>(seenWidth), static_cast<int>(seenHeight)};
+}
+
+}  // namespace
+
+RgbaImage readPng(const std::filesystem::path& file, int width, int height,
+                  const std::string& sizeNote) {
+  RgbaImage image;
+  const auto [w, h] = readInto(file, width, height, sizeNote, {allocatePixels, nullptr, &image});
+  image.width = w;
+  image.height = h;
   return image;
+}
+
+void readPngRows(const std::filesystem::path& file, int width, int height,
+                 const std::string& sizeNote, void (*row)(void*, const uint8_t*, int),
+                 void* context) {
+  RowTarget target{{}, row, context};
+  readInto(file, width, height, sizeNote, {allocateRows, handRow, &target});
 }
 
 RgbaImage readPngAnySize(const std::filesystem::path& file) {

@@ -28,6 +28,14 @@ struct RgbaImage {
 RgbaImage readPng(const std::filesystem::path& file, int width, int height,
                   const std::string& sizeNote);
 
+// readPng's reading, but each row of 8-bit RGBA (WIDTH * 4 bytes) handed to ROW(CONTEXT, rgba,
+// y), top to bottom, as it is decoded, without the whole image in memory (but for an
+// interlaced PNG, which is decoded whole first); ROW must not throw. The same errors, some
+// perhaps after the first rows were handed over
+void readPngRows(const std::filesystem::path& file, int width, int height,
+                 const std::string& sizeNote, void (*row)(void* context, const uint8_t* rgba, int y),
+                 void* context);
+
 // the same for a PNG of any size up to 16384 px a side (a background, scaled when drawn)
 RgbaImage readPngAnySize(const std::filesystem::path& file);
 

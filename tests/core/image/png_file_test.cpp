@@ -71,8 +71,11 @@ TEST(PngFile, ReadsEveryArenaAsSdlImageDoes) {
   // (the walls, and so every state hash, come from these pixels)
   PngDir dir;
   std::vector<fs::path> files;
+  // (but the 10240 px square, 400 MB as RGBA, twice: the next test reads it row by row)
   for (const auto& entry : fs::directory_iterator(SWARMSIM_SOURCE_DIR "/data")) {
-    if (entry.path().extension() == ".png") files.push_back(entry.path());
+    if (entry.path().extension() == ".png" && entry.path().filename() != "arena_square_10240.png") {
+      files.push_back(entry.path());
+    }
   }
   files.push_back(writeRandomRgbaPng(dir.path / "random.png", 37, 23, 5));
   ASSERT_GE(files.size(), 4u);
@@ -84,7 +87,48 @@ TEST(PngFile, ReadsEveryArenaAsSdlImageDoes) {
     EXPECT_EQ(image.width, width);
     EXPECT_EQ(image.height, height);
     EXPECT_TRUE(image.rgba == expected) << file;
+    // and row by row: the same bytes, each row once, top to bottom
+    struct Rows {
+      std::vector<uint8_t> rgba;
+      int width, next = 0;
+      bool inOrder = true;
+    } rows{{}, width};
+    readPngRows(
+        file, width, height, "",
+        [](void* context, const uint8_t* rgba, int y) {
+          Rows& r = *static_cast<Rows*>(context);
+          r.inOrder = r.inOrder && y == r.next++;
+          r.rgba.insert(r.rgba.end(), rgba, rgba + 4 * r.width);
+        },
+        &rows);
+    EXPECT_TRUE(rows.inOrder) << file;
+    EXPECT_EQ(rows.next, height) << file;
+    EXPECT_TRUE(rows.rgba == expected) << file;
   }
+}
+
+TEST(PngFile, TheLargestArenaReadRowByRow) {
+  // data/arena_square_10240.png (1-bit gray): white but for an 8 px black border, in rows of
+  // 10240 RGBA pixels, never the whole image at once
+  struct Rows {
+    int next = 0;
+    int64_t wrong = 0;
+  } rows;
+  readPngRows(
+      SWARMSIM_SOURCE_DIR "/data/arena_square_10240.png", 10240, 10240, "",
+      [](void* context, const uint8_t* rgba, int y) {
+        Rows& r = *static_cast<Rows*>(context);
+        r.wrong += y != r.next++ ? 1 : 0;
+        for (int x = 0; x < 10240; ++x) {
+          const bool border = x < 8 || x >= 10232 || y < 8 || y >= 10232;
+          const uint8_t grey = border ? 0 : 255;
+          const uint8_t* px = rgba + 4 * x;
+          r.wrong += px[0] != grey || px[1] != grey || px[2] != grey || px[3] != 255 ? 1 : 0;
+        }
+      },
+      &rows);
+  EXPECT_EQ(rows.next, 10240);
+  EXPECT_EQ(rows.wrong, 0);
 }
 
 TEST(PngFile, EncodedPixelsReadBackExactly) {
