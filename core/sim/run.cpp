@@ -89,6 +89,12 @@ Run::Run(const RunRequest& request, const PluginRegistry& plugins, const std::at
     withImage(e, "gBackgroundImageFilename",
               [&](const fs::path& file) { Arena::checkImage(file, w, h); });
   }
+  // the floor: the arena's size, every pixel a colour of the palette (when one is given)
+  if (!e.params.groundImage.empty()) {
+    ground_ = withImage(e, "gGroundImageFilename", [&](const fs::path& file) {
+      return std::make_unique<Ground>(Ground::load(file, w, h, e.params.groundPalette));
+    });
+  }
   checkNotStopped(stop, "while reading the images");
   if (writeFolder_) {
     dir_ = request.outDir.empty() ? defaultRunDir(e.plugin.name, e.params.seed) : request.outDir;
@@ -106,6 +112,7 @@ Run::Run(const RunRequest& request, const PluginRegistry& plugins, const std::at
   } catch (const PlacementError& err) {
     throw placementError(e.config, err);
   }
+  sim_->setGround(ground_.get());
   checkNotStopped(stop, "while building the world");
   // the folder, claimed for this run alone (a second run on it is refused here)
   if (writeFolder_) claim_ = claimRunFolder(request, dir_);
@@ -171,6 +178,8 @@ void Run::record(int64_t done, double seconds, const std::string& error, bool ou
   r.endTime = isoTimeNow();
   r.status = error.empty() ? "complete" : "failed";
   r.error = error;
+  // a plugin that ended the run early (WorldView::stopRun) says why
+  r.stoppedBy = error.empty() ? sim_->stopReason() : "";
   if (!writeFolder_) return;
   if (outputError && claim_) claim_->releaseReserve();
   output_->writeRunJson();
