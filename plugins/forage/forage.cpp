@@ -46,8 +46,9 @@ std::vector<KeyDecl> forageKeys() {
              "stop the run once this many tokens were delivered (0: run every iteration)"),
       realKey("gForageAvoidDistance", 30, 0, 10000,
               "a wall or robot closer than this (px) ahead makes a robot turn away"),
-      realKey("gForageCruiseTurnDeg", 2, -180, 180,
-              "turn per iteration when a searching robot sees no token, degrees"),
+      realKey("gForageCruiseTurnDeg", 10, 0, 180,
+              "a searching robot that sees no token turns a random angle in +-this per "
+              "iteration, degrees (a zero-mean walk: searchers spread out)"),
       boolKey("gForageCsv", true, "write forage.csv: tokens delivered per logging epoch"),
   };
 }
@@ -123,7 +124,7 @@ class ForageController : public Controller {
       out.grip = Grip::PickUp;
       out.rotation = nearest <= sensors.range
                          ? tokenBearing
-                         : s.cruiseDeg + static_cast<float>(ctx.rng->uniform(-3.0, 3.0));
+                         : static_cast<float>(ctx.rng->uniform(-s.cruiseDeg, s.cruiseDeg));
     }
   }
 

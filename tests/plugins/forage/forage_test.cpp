@@ -132,9 +132,23 @@ TEST_F(ForageTest, EmptyHandedItSweepsAndAsksToPickUp) {
   const Actuators out = step(100, 100, 0);
   EXPECT_EQ(out.grip, Grip::PickUp);
   EXPECT_FLOAT_EQ(out.translation, 2.0f);
-  // the cruise turn, 2 degrees, plus up to 3 of noise
-  EXPECT_GE(out.rotation, -1.0f);
-  EXPECT_LE(out.rotation, 5.0f);
+  // a random turn within +-gForageCruiseTurnDeg (10 degrees), from the robot's own stream
+  EXPECT_GE(out.rotation, -10.0f);
+  EXPECT_LE(out.rotation, 10.0f);
+  EXPECT_NE(out.rotation, 0.0f);
+  // zero-mean: over 400 steps both ways, the mean near 0 (sd of a uniform +-10: 5.77, so the
+  // mean's sd is 0.29)
+  double sum = 0;
+  float lowest = 0, highest = 0;
+  for (int k = 0; k < 400; ++k) {
+    const float turn = step(100, 100, 0).rotation;
+    sum += turn;
+    lowest = std::min(lowest, turn);
+    highest = std::max(highest, turn);
+  }
+  EXPECT_NEAR(sum / 400, 0.0, 1.5);
+  EXPECT_LT(lowest, -8.0f);
+  EXPECT_GT(highest, 8.0f);
 }
 
 TEST_F(ForageTest, SteersToTheTokenARaySees) {
