@@ -2,7 +2,8 @@
 """The state hashes of a few fixed runs, pinned.
 
 A run's state hash (run.json) digests every robot's and token's state at the end. These cases
-cover the wander example, the four mEDEA_rf variants and every reading key of docs/MODEL.md
+cover the wander example, the four mEDEA_rf variants, forage (the floor, carried tokens,
+the world edits) and every reading key of docs/MODEL.md
 whose alternative is not the default. A change that moves any of them changes results: update
 the hash here in the same commit, and say why in its body (`--print` prints the table anew:
 `/usr/bin/python3 tests/determinism/pinned_hashes_test.py --print`). The same bits without
@@ -44,6 +45,9 @@ CASES = {
     "baseline, every neighbour pays, 5 px robots": (
         GECCO + "abundant-s0-baseline.properties", 3000,
         ["gCommunicationCost=every-neighbour", "gRobotDiameter=5"]),
+    # the floor (ground sensor), carried tokens and the plugins' world edits (removals,
+    # colours), through the forage example
+    "forage: floor, carried tokens, world edits": ("config/forage.properties", 2000, []),
 }
 
 PINNED = {
@@ -61,6 +65,7 @@ PINNED = {
     "evo_il, cap 500, delta E as flows": "c7bea059ceb00eff",
     "evo_il, start energy at every load": "e461ea62d62afd85",
     "baseline, every neighbour pays, 5 px robots": "70ad3ac458ca2054",
+    "forage: floor, carried tokens, world edits": "975932b9e9aa3471",
 }
 
 
