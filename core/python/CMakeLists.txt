@@ -7,7 +7,7 @@ find_package(pybind11 CONFIG REQUIRED)
 
 set(SWARMSIM_PYTHON_PACKAGE_DIR ${CMAKE_BINARY_DIR}/python/swarmsim)
 pybind11_add_module(swarmsim_python MODULE NO_EXTRAS
-  module.cpp py_simulation.cpp py_callbacks.cpp py_views.cpp)
+  module.cpp py_simulation.cpp py_world.cpp py_callbacks.cpp py_views.cpp)
 target_link_libraries(swarmsim_python PRIVATE swarmsim_core swarmsim_core_internal swarmsim_warnings
   ${CMAKE_DL_LIBS})
 target_compile_definitions(swarmsim_python PRIVATE SWARMSIM_VERSION="${PROJECT_VERSION}")
@@ -18,7 +18,7 @@ set_target_properties(swarmsim_python PROPERTIES
   BUILD_RPATH "$ORIGIN/../.."
   INSTALL_RPATH "$ORIGIN/../../..")
 # the plugins are found beside libswarmsim.so: build them with the module
-add_dependencies(swarmsim_python wander medea_rf)
+add_dependencies(swarmsim_python wander medea_rf forage)
 
 # the pure-Python part of the package, copied next to the extension at every build
 file(GLOB SWARMSIM_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/swarmsim/*.py)

@@ -42,6 +42,9 @@ PYBIND11_MODULE(_swarmsim, m) {
 
   // bad input: one line, the command line's message (without its "swarmsim: ")
   static py::exception<swarmsim::ConfigError> configError(m, "ConfigError", PyExc_ValueError);
+  // an edit of the world refused (plugin.h's WorldEditError): one line saying why
+  static py::exception<swarmsim::WorldEditError> worldEditError(m, "WorldEditError",
+                                                                PyExc_RuntimeError);
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -49,6 +52,8 @@ PYBIND11_MODULE(_swarmsim, m) {
       PyErr_SetString(configError.ptr(), swarmsim::escapeText(e.what()).c_str());
     } catch (const swarmsim::OutputError& e) {
       PyErr_SetString(PyExc_OSError, swarmsim::escapeText(e.what()).c_str());
+    } catch (const swarmsim::WorldEditError& e) {
+      PyErr_SetString(worldEditError.ptr(), e.what());
     }
   });
 
@@ -63,6 +68,23 @@ PYBIND11_MODULE(_swarmsim, m) {
                ", token_type=" + std::to_string(c.tokenType) +
                ", token_index=" + std::to_string(c.tokenIndex) +
                ", value=" + swarmsim::formatNumber(c.value) +
+               ", iteration=" + std::to_string(c.iteration) + ")";
+      });
+
+  py::class_<swarmsim::CarryEvent>(m, "CarryEvent", "a carryable token picked up or dropped")
+      .def_readonly("robot", &swarmsim::CarryEvent::robot)
+      .def_readonly("token_type", &swarmsim::CarryEvent::tokenType)
+      .def_readonly("token_index", &swarmsim::CarryEvent::tokenIndex)
+      .def_readonly("picked_up", &swarmsim::CarryEvent::pickedUp)
+      .def_readonly("x", &swarmsim::CarryEvent::x)
+      .def_readonly("y", &swarmsim::CarryEvent::y)
+      .def_readonly("iteration", &swarmsim::CarryEvent::iteration)
+      .def("__repr__", [](const swarmsim::CarryEvent& c) {
+        return "CarryEvent(robot=" + std::to_string(c.robot) +
+               ", token_type=" + std::to_string(c.tokenType) +
+               ", token_index=" + std::to_string(c.tokenIndex) +
+               ", picked_up=" + (c.pickedUp ? "True" : "False") +
+               ", x=" + swarmsim::formatNumber(c.x) + ", y=" + swarmsim::formatNumber(c.y) +
                ", iteration=" + std::to_string(c.iteration) + ")";
       });
 
@@ -101,8 +123,9 @@ PYBIND11_MODULE(_swarmsim, m) {
       .def("run", &PySimulation::run, "runs to gMaxIt, then ends the run (run.json complete)")
       .def("close", &PySimulation::close,
            "ends the run if it has not ended and frees its folder; views keep their memory")
-      .def("stop", &PySimulation::requestStop,
-           "from an observer: the run ends after this step (early stop)")
+      .def("stop", &PySimulation::stop, py::arg("reason") = "stop() from Python",
+           "from on_start, on_step or on_epoch: the run ends after this step, run.json "
+           "complete with stopped_by REASON (WorldView::stopRun)")
       .def("state_hash", &PySimulation::stateHash,
            "FNV-1a of the whole state, as run.json's state hash")
       .def("neighbors", &PySimulation::neighbors, py::arg("robot"), py::arg("radius"),
@@ -114,6 +137,40 @@ PYBIND11_MODULE(_swarmsim, m) {
       .def("set_result", &PySimulation::setResult, py::arg("key"), py::arg("value"),
            "a value for run.json's results (None: null), as a C++ plugin's setResult")
       .def("active_tokens", &PySimulation::activeTokens, "live tokens of each type")
+      // the world's edits (plugin.h's WorldView): from on_start, on_step and on_epoch only,
+      // refused with WorldEditError otherwise or when the world cannot take them
+      .def("place_token", &PySimulation::placeToken, py::arg("token"), py::arg("x"),
+           py::arg("y"), "token TOKEN, off the floor, appears at (X, Y)")
+      .def("move_token", &PySimulation::moveToken, py::arg("token"), py::arg("x"), py::arg("y"),
+           "token TOKEN, on the floor, moves to (X, Y)")
+      .def("remove_token", &PySimulation::removeToken, py::arg("token"),
+           py::arg("respawn_after"),
+           "token TOKEN leaves the floor; back at a random free place RESPAWN_AFTER >= 1 "
+           "iterations later, or -1: only when place_token puts it back")
+      .def("set_token_value", &PySimulation::setTokenValue, py::arg("type"), py::arg("value"),
+           "from the next consumption on, a token of TYPE is worth VALUE (whatever the season)")
+      .def("set_respawn_delay", &PySimulation::setRespawnDelay, py::arg("type"),
+           py::arg("delay"),
+           "a token of TYPE consumed from now on is back DELAY >= 1 iterations later (-1: "
+           "only when place_token puts it back)")
+      .def("teleport_robot", &PySimulation::teleportRobot, py::arg("robot"), py::arg("x"),
+           py::arg("y"), py::arg("heading"), "robot ROBOT jumps to (X, Y) facing HEADING degrees")
+      .def("set_robot_colour", &PySimulation::setRobotColour, py::arg("robot"), py::arg("rgb"),
+           "robot ROBOT's colour in snapshots, 0xRRGGBB")
+      .def("token_fits", &PySimulation::tokenFits, py::arg("x"), py::arg("y"),
+           py::arg("ignore") = -1,
+           "whether a token at (X, Y) would be in the arena, off walls, robots and tokens "
+           "(IGNORE: a token not counted)")
+      .def("robot_fits", &PySimulation::robotFits, py::arg("robot"), py::arg("x"), py::arg("y"),
+           "whether robot ROBOT at (X, Y) would be in the arena, off walls, robots and tokens")
+      .def("token_value", &PySimulation::tokenValue, py::arg("type"),
+           "what a token of TYPE is worth if consumed now")
+      .def("ground_colour_at", &PySimulation::groundColourAt, py::arg("x"), py::arg("y"),
+           "the floor's colour under (X, Y), 0xRRGGBB (white without a floor image)")
+      .def("ground_zone_at", &PySimulation::groundZoneAt, py::arg("x"), py::arg("y"),
+           "the floor's zone under (X, Y) (-1 without gGroundPalette)")
+      .def_property_readonly("stopped_by", &PySimulation::stoppedBy,
+                             "the reason a hook gave to stop the run, else None")
       .def_property_readonly("season", &PySimulation::season)
       .def_property_readonly("positive_type", &PySimulation::positiveType)
       .def_property_readonly("iteration", &PySimulation::iteration)

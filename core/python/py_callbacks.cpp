@@ -37,13 +37,15 @@ void PyController::control(const World& world, float* actuators) {
 PyObserver::PyObserver(py::object observer) : observer_(std::move(observer)) {
   onStart_ = method("on_start");
   onConsume_ = method("on_consume");
+  onCarry_ = method("on_carry");
   onStep_ = method("on_step");
   onEpoch_ = method("on_epoch");
   onEnd_ = method("on_end");
-  if (onStart_.is_none() && onConsume_.is_none() && onStep_.is_none() && onEpoch_.is_none() &&
-      onEnd_.is_none()) {
+  if (onStart_.is_none() && onConsume_.is_none() && onCarry_.is_none() && onStep_.is_none() &&
+      onEpoch_.is_none() && onEnd_.is_none()) {
     throw py::type_error("observer " + std::string(py::repr(observer_)) +
-                         " has none of on_start, on_step, on_epoch, on_consume, on_end");
+                         " has none of on_start, on_step, on_epoch, on_consume, on_carry, "
+                         "on_end");
   }
 }
 
@@ -62,6 +64,12 @@ void PyObserver::onConsume(const Consumption& event) {
   if (onConsume_.is_none()) return;
   py::gil_scoped_acquire gil;
   onConsume_(event);
+}
+
+void PyObserver::onCarry(const CarryEvent& event) {
+  if (onCarry_.is_none()) return;
+  py::gil_scoped_acquire gil;
+  onCarry_(event);
 }
 
 void PyObserver::onStep(WorldView&) {

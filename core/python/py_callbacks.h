@@ -38,7 +38,8 @@ class IdleController final : public SwarmController {
 };
 
 // an object with any of on_start(sim), on_step(sim), on_epoch(sim, epoch),
-// on_consume(event), on_end(sim); SIM is the Python Simulation
+// on_consume(event), on_carry(event), on_end(sim); SIM is the Python Simulation. Edits of
+// the world (sim.place_token...) are allowed from on_start, on_step and on_epoch only
 class PyObserver final : public Observer {
  public:
   // throws TypeError when OBSERVER has none of the methods
@@ -47,6 +48,7 @@ class PyObserver final : public Observer {
   void setSim(py::handle sim) { sim_ = sim; }
   void onStart(WorldView& world) override;
   void onConsume(const Consumption& event) override;
+  void onCarry(const CarryEvent& event) override;
   void onStep(WorldView& world) override;
   void onEpoch(WorldView& world, int64_t epoch) override;
   void onEnd(WorldView& world) override;
@@ -55,7 +57,7 @@ class PyObserver final : public Observer {
   py::object method(const char* name) const;
   py::object observer_;
   py::handle sim_;  // (borrowed: the Simulation owns this observer)
-  py::object onStart_, onConsume_, onStep_, onEpoch_, onEnd_;
+  py::object onStart_, onConsume_, onCarry_, onStep_, onEpoch_, onEnd_;
 };
 
 }  // namespace swarmsim::python

@@ -110,9 +110,12 @@ void PySimulation::checkIdle(const char* what) const {
   }
 }
 
-// busy_ for the life of a scope
+// busy_ for the life of a scope, and the thread that runs the engine meanwhile
 struct BusyScope {
-  explicit BusyScope(bool& flag) : flag_(flag) { flag_ = true; }
+  BusyScope(bool& flag, std::thread::id& stepper) : flag_(flag) {
+    stepper = std::this_thread::get_id();
+    flag_ = true;
+  }
   ~BusyScope() { flag_ = false; }
   BusyScope(const BusyScope&) = delete;
   BusyScope& operator=(const BusyScope&) = delete;
@@ -130,16 +133,24 @@ void PySimulation::ensureStarted() {
   }
   t0_ = std::chrono::steady_clock::now();
   try {
-    const BusyScope busy(busy_);
+    const BusyScope busy(busy_, stepper_);
     py::gil_scoped_release release;
     sim().start();
   } catch (py::error_already_set& e) {
     fail(pythonErrorText(e));
     throw;
   } catch (const std::exception& e) {
-    fail(e.what());
+    fail(failureText(e));
     throw;
   }
+}
+
+std::string PySimulation::failureText(const std::exception& e) const {
+  // (an edit refused to a Python observer reaches here as its Python exception: this one is
+  // a C++ plugin's or observer's)
+  if (dynamic_cast<const WorldEditError*>(&e) == nullptr) return e.what();
+  return "plugin '" + run_->experiment().plugin.name + "' at iteration " +
+         std::to_string(run_->sim().iteration()) + ": " + e.what();
 }
 
 void PySimulation::fail(const std::string& error) {
@@ -154,14 +165,14 @@ void PySimulation::fail(const std::string& error) {
 
 void PySimulation::oneStep() {
   try {
-    const BusyScope busy(busy_);
+    const BusyScope busy(busy_, stepper_);
     py::gil_scoped_release release;
     sim().step();
   } catch (py::error_already_set& e) {
     fail(pythonErrorText(e));
     throw;
   } catch (const std::exception& e) {
-    fail(e.what());
+    fail(failureText(e));
     throw;
   }
 }
@@ -174,7 +185,7 @@ void PySimulation::step(int64_t n) {
                              (failed_ ? " (failed: " + failure_ + ")" : std::string()));
   }
   ensureStarted();
-  for (int64_t k = 0; k < n && !stopRequested_; ++k) {
+  for (int64_t k = 0; k < n && !sim().stopRequested(); ++k) {
     // Ctrl-C (or any Python signal handler's exception) stops the run between two steps
     if (PyErr_CheckSignals() != 0) {
       fail("interrupted at iteration " + std::to_string(iteration()));
@@ -182,7 +193,8 @@ void PySimulation::step(int64_t n) {
     }
     oneStep();
   }
-  if (stopRequested_) finishRun();
+  // (a stop asked for by a hook, the plugin's or an observer's, ends the run here)
+  if (sim().stopRequested()) finishRun();
 }
 
 void PySimulation::run() {
@@ -192,7 +204,7 @@ void PySimulation::run() {
                              (failed_ ? " (failed: " + failure_ + ")" : std::string()));
   }
   ensureStarted();
-  while (iteration() < maxIterations() && !stopRequested_) {
+  while (iteration() < maxIterations() && !sim().stopRequested()) {
     if (PyErr_CheckSignals() != 0) {
       fail("interrupted at iteration " + std::to_string(iteration()));
       throw py::error_already_set();
@@ -205,14 +217,14 @@ void PySimulation::run() {
 void PySimulation::finishRun() {
   if (finished_) return;
   try {
-    const BusyScope busy(busy_);
+    const BusyScope busy(busy_, stepper_);
     py::gil_scoped_release release;
     sim().finish();
   } catch (py::error_already_set& e) {
     fail(pythonErrorText(e));
     throw;
   } catch (const std::exception& e) {
-    fail(e.what());
+    fail(failureText(e));
     throw;
   }
   finished_ = true;
@@ -310,7 +322,7 @@ py::array PySimulation::tokenValues() const {
   py::array_t<double> values(static_cast<py::ssize_t>(types.size()));
   double* out = values.mutable_data();
   for (size_t i = 0; i < types.size(); ++i) {
-    out[i] = world.params().tokenValueAt(types[i], world.iteration());
+    out[i] = world.tokenValueAt(types[i], world.iteration());
   }
   return values;
 }

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "python/py_callbacks.h"
@@ -36,8 +37,10 @@ class PySimulation {
   // ends the run (the plugin's onEnd, run.json complete) and frees its folder; views keep
   // their memory. Idempotent
   void close();
-  // an observer asks the run to end after this step (run() returns, run.json complete)
-  void requestStop() { stopRequested_ = true; }
+  // an observer ends the run after this step (WorldView::stopRun: run() returns, run.json
+  // complete with stopped_by REASON); the reason a plugin or an observer gave, else None
+  void stop(const std::string& reason);
+  py::object stoppedBy() const;
 
   int64_t iteration() const;
   int64_t maxIterations() const;
@@ -54,7 +57,7 @@ class PySimulation {
   py::object robots() const;
   py::object tokens() const;
   py::object sensors() const;
-  // the tokens' values now (a new array: values follow the season, they are not stored)
+  // the tokens' values now (a new array: set_token_value's, else the season's)
   py::array tokenValues() const;
   // robots other than ROBOT within RADIUS px of its centre, ascending (as WorldView)
   std::vector<int> neighbors(int robot, float radius) const;
@@ -67,12 +70,32 @@ class PySimulation {
   // a value for run.json's "results" (as RunOutput::setResult); None is written as null
   void setResult(const std::string& key, std::optional<double> value);
 
+  // the WorldView edits (py_world.cpp), refused by the engine (WorldEditError) unless
+  // on_start, on_step or on_epoch is running, and the reads that go with them
+  void placeToken(int token, float x, float y);
+  void moveToken(int token, float x, float y);
+  void removeToken(int token, int64_t respawnAfter);
+  void setTokenValue(int type, double value);
+  void setRespawnDelay(int type, int64_t delay);
+  void teleportRobot(int robot, float x, float y, float headingDeg);
+  void setRobotColour(int robot, int64_t rgb);
+  bool tokenFits(float x, float y, int ignore) const;
+  bool robotFits(int robot, float x, float y) const;
+  double tokenValue(int type) const;
+  uint32_t groundColourAt(float x, float y) const;
+  int groundZoneAt(float x, float y) const;
+
   Simulation& sim() { return run_->sim(); }
 
  private:
   void checkOpen(const char* what) const;
   // checkOpen, and not from inside a callback or another thread while the engine runs
   void checkIdle(const char* what) const;
+  // checkOpen, and not from another thread while the engine runs (the engine checks the rest)
+  void checkEdit(const char* edit) const;
+  // the text run.json gives a failure E of the step (a C++ plugin's refused edit as the
+  // command line words it)
+  std::string failureText(const std::exception& e) const;
   void ensureStarted();
   // the run stopped on ERROR: run.json failed, nothing more runs
   void fail(const std::string& error);
@@ -85,10 +108,10 @@ class PySimulation {
   std::vector<std::unique_ptr<PyObserver>> observers_;
   py::object robotsView_, tokensView_, sensorsView_;
   bool started_ = false, finished_ = false, closed_ = false, failed_ = false;
-  bool stopRequested_ = false;
   // the engine is inside a step, a start or an end (the GIL released, or a callback
   // running): step, run and close are refused until it is out
   bool busy_ = false;
+  std::thread::id stepper_;  // the thread inside while busy_
   std::string failure_;
   std::chrono::steady_clock::time_point t0_;
   double seconds_ = 0;

@@ -46,6 +46,13 @@ py::object robotViews(const std::shared_ptr<Run>& run) {
                      {static_cast<py::ssize_t>(r.status.size())}, {1});
   f["translation"] = column(run, r.translation);
   f["rotation"] = column(run, r.rotation);
+  // the ground sensor (white and -1 without a floor), the token carried (-1 none), the
+  // display colour (0xRRGGBB, set_robot_colour)
+  f["ground_colour"] = column(run, r.groundColour);
+  f["ground_zone"] = column(run, r.groundZone);
+  f["carrying"] = column(run, r.carrying);
+  f["colour"] = view(run, run->sim().robotColour(), {static_cast<py::ssize_t>(r.x.size())},
+                     {static_cast<py::ssize_t>(sizeof(uint32_t))});
   return simpleNamespace(f);
 }
 
@@ -56,6 +63,7 @@ py::object tokenViews(const std::shared_ptr<Run>& run) {
   f["y"] = column(run, t.y);
   f["type"] = column(run, t.type);
   f["alive"] = column(run, t.alive);
+  f["carrier"] = column(run, t.carrier);  // the robot carrying it, -1 none
   return simpleNamespace(f);
 }
 
@@ -81,6 +89,10 @@ py::object sensorViews(const std::shared_ptr<Run>& run) {
   f["index"] =
       view(run, reinterpret_cast<const int32_t*>(field(offsetof(RayHit, index))), shape, strides);
   f["range"] = world.params().sensorRange;
+  // per robot (as RobotSensors): the floor under it and the token it carries
+  f["ground_colour"] = column(run, r.groundColour);
+  f["ground_zone"] = column(run, r.groundZone);
+  f["carrying"] = column(run, r.carrying);
   return simpleNamespace(f);
 }
 

@@ -17,11 +17,13 @@ namespace swarmsim::python {
 
 namespace py = pybind11;
 
-// types.SimpleNamespace(x, y, heading, energy, status, translation, rotation): robots
+// types.SimpleNamespace(x, y, heading, energy, status, translation, rotation, ground_colour,
+// ground_zone, carrying, colour): robots
 py::object robotViews(const std::shared_ptr<Run>& run);
-// types.SimpleNamespace(x, y, type, alive): tokens
+// types.SimpleNamespace(x, y, type, alive, carrier): tokens
 py::object tokenViews(const std::shared_ptr<Run>& run);
-// types.SimpleNamespace(distance, kind, type, index: robots x rays; range): the last readings
+// types.SimpleNamespace(distance, kind, type, index: robots x rays; range; ground_colour,
+// ground_zone, carrying: per robot): the last readings
 py::object sensorViews(const std::shared_ptr<Run>& run);
 
 }  // namespace swarmsim::python

@@ -121,6 +121,7 @@ def test_stop_ends_the_run_early_and_complete(in_tmp):
     assert sim.iteration == 5 and sim.finished
     record = json.loads((in_tmp / "run" / "run.json").read_text())
     assert record["status"] == "complete" and record["iterations_done"] == 5
+    assert record["stopped_by"] == "stop() from Python" == sim.stopped_by
 
 
 def test_set_energy_is_seen_by_the_engine(in_tmp):
