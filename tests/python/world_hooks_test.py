@@ -294,3 +294,29 @@ def test_robot_colours_are_set_and_read(in_tmp):
     sim = swarmsim.Simulation(TINY, observers=[Paint()])
     sim.step()
     assert list(sim.robots.colour) == [0x2060E0, 0x00FF00, 0x2060E0, 0x2060E0]
+
+
+def test_on_carry_sees_forages_pick_ups_as_the_arrays_do(in_tmp):
+    # forage's robots pick up tokens and drop them in the nest; a pick-up at t leaves the
+    # token with its robot when the observers' on_step of t runs (drops come before pick-ups)
+    class Carries:
+        def __init__(self):
+            self.events, self.checked = [], 0
+
+        def on_carry(self, e):
+            self.events.append(e)
+
+        def on_step(self, sim):
+            for e in self.events:
+                if e.iteration == sim.iteration and e.picked_up:
+                    assert sim.robots.carrying[e.robot] == e.token_index
+                    assert sim.tokens.carrier[e.token_index] == e.robot
+                    assert sim.tokens.alive[e.token_index] == 0
+                    self.checked += 1
+
+    observer = Carries()
+    sim = swarmsim.Simulation(FORAGE, set={"gSnapshots": False, "gMaxIt": 300},
+                              observers=[observer])
+    sim.run()
+    assert observer.checked > 0 and any(not e.picked_up for e in observer.events)
+    assert "CarryEvent(robot=" in repr(observer.events[0])
