@@ -200,6 +200,23 @@ def test_an_edit_between_steps_is_refused(in_tmp):
     assert sim.iteration == 20 and sim.stopped_by is None
 
 
+def test_an_edit_from_the_controller_is_refused(in_tmp):
+    class Meddles:
+        errors = []
+
+        def control(self, sensors, actuators, iteration):
+            with pytest.raises(swarmsim.WorldEditError) as refused:
+                self.sim.teleport_robot(0, 128, 128, 0)
+            self.errors.append(str(refused.value))
+
+    controller = Meddles()
+    sim = swarmsim.Simulation(TINY, controller=controller)
+    controller.sim = sim
+    sim.step(3)
+    assert controller.errors == ["teleportRobot: the world is edited from onStart, onStep and "
+                                 "onEpoch only"] * 3
+
+
 def test_stop_from_an_observer_ends_run_with_stopped_by(in_tmp):
     class StopAt4:
         def on_step(self, sim):
