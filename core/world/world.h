@@ -238,6 +238,9 @@ class World {
     int32_t robot;
   };
   std::vector<Claim> claims_;
+  // CLAIMS reduced to one a token, its nearest robot's (ties: the lower robot index), in
+  // token order (consume and carry share the rule)
+  static void keepNearestClaims(std::vector<Claim>& claims);
 };
 
 }  // namespace swarmsim

@@ -52,14 +52,7 @@ void World::carry(const std::function<void(const CarryEvent&)>& onEvent) {
   }
   if (claims_.empty()) return;
   // a token to its nearest robot (ties: lowest index), each token once
-  std::sort(claims_.begin(), claims_.end(), [](const Claim& a, const Claim& b) {
-    if (a.token != b.token) return a.token < b.token;
-    if (a.distance2 != b.distance2) return a.distance2 < b.distance2;
-    return a.robot < b.robot;
-  });
-  claims_.erase(std::unique(claims_.begin(), claims_.end(),
-                            [](const Claim& a, const Claim& b) { return a.token == b.token; }),
-                claims_.end());
+  keepNearestClaims(claims_);
   // a robot takes its nearest (ties: lowest index), in robot order
   std::sort(claims_.begin(), claims_.end(), [](const Claim& a, const Claim& b) {
     if (a.robot != b.robot) return a.robot < b.robot;

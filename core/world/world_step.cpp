@@ -179,6 +179,18 @@ void World::move() {
   rayGrid_.moveRobots(robots_.x.data(), robots_.y.data(), n, r);
 }
 
+void World::keepNearestClaims(std::vector<Claim>& claims) {
+  // by token, then distance, then robot: the first of each token's run is the one it goes to
+  std::sort(claims.begin(), claims.end(), [](const Claim& a, const Claim& b) {
+    if (a.token != b.token) return a.token < b.token;
+    if (a.distance2 != b.distance2) return a.distance2 < b.distance2;
+    return a.robot < b.robot;
+  });
+  claims.erase(std::unique(claims.begin(), claims.end(),
+                           [](const Claim& a, const Claim& b) { return a.token == b.token; }),
+               claims.end());
+}
+
 void World::consume(const std::function<void(const Consumption&)>& onEvent) {
   const int n = params_.robotCount;
   // every (token, robot) overlap of a robot that moved (tokens never appear under a robot):
@@ -228,14 +240,7 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
   }
   if (claims_.empty()) return;
   // a token under several robots goes to the nearest one (ties: the lowest index)
-  std::sort(claims_.begin(), claims_.end(), [](const Claim& a, const Claim& b) {
-    if (a.token != b.token) return a.token < b.token;
-    if (a.distance2 != b.distance2) return a.distance2 < b.distance2;
-    return a.robot < b.robot;
-  });
-  claims_.erase(std::unique(claims_.begin(), claims_.end(),
-                            [](const Claim& a, const Claim& b) { return a.token == b.token; }),
-                claims_.end());
+  keepNearestClaims(claims_);
   // events in robot order, then token order; each token leaves and waits for its respawn
   std::sort(claims_.begin(), claims_.end(), [](const Claim& a, const Claim& b) {
     return a.robot != b.robot ? a.robot < b.robot : a.token < b.token;
