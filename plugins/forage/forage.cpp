@@ -12,8 +12,8 @@
 //     floor image), and once the ground sensor has read the nest zone for gForageDropDepth
 //     steps in a row (well inside it), drop the token (Grip::Drop) and turn back out.
 // The plugin, at the world level (onStep, one thread):
-//   - a token lying in the nest is delivered: counted and removed, back on the floor at a
-//     random free place after gTokenRespawnDelay (removeToken);
+//   - a token a robot dropped in the nest is delivered: counted and removed, back on the
+//     floor at a random free place after gTokenRespawnDelay (removeToken);
 //   - robots that carry are drawn orange, the others in the default blue (setRobotColour);
 //   - with gForageStopAfter > 0 the run stops once that many were delivered (stopRun);
 //   - forage.csv: tokens delivered per logging epoch; run.json: the totals.
@@ -199,18 +199,25 @@ class ForagePlugin : public Plugin {
   }
 
   void onCarry(const CarryEvent& event) override {
-    if (event.pickedUp) ++pickedUp_;
+    if (event.pickedUp) {
+      ++pickedUp_;
+    } else {
+      dropped_.push_back(event.tokenIndex);  // a delivery if it lies in the nest (onStep)
+    }
   }
 
   void onStep(WorldView& world) override {
-    // tokens lying in the nest are delivered, and go back to the floor later
-    for (int t = 0; t < world.tokenCount(); ++t) {
+    // tokens a robot dropped in the nest this step are delivered, and go back to the floor
+    // later (edits wait for onStep; a token that was placed or came back in the nest by
+    // itself is no delivery)
+    for (const int t : dropped_) {
       if (!world.tokenAlive()[t]) continue;
       if (world.groundZoneAt(world.tokenX()[t], world.tokenY()[t]) != settings_->nestZone) continue;
       world.removeToken(t, respawnDelay_);
       ++delivered_;
       ++total_;
     }
+    dropped_.clear();
     // the carriers in orange
     for (int i = 0; i < world.robotCount(); ++i) {
       world.setRobotColour(i, world.robotCarrying()[i] >= 0 ? kCarryingColour
@@ -242,6 +249,7 @@ class ForagePlugin : public Plugin {
   std::shared_ptr<Settings> settings_;
   int64_t stopAfter_ = 0, respawnDelay_ = 1;
   int64_t delivered_ = 0, total_ = 0, pickedUp_ = 0;  // this epoch, the run, the run
+  std::vector<int> dropped_;  // tokens dropped this step (onCarry), in event order
   std::unique_ptr<CsvFile> csv_;
 };
 

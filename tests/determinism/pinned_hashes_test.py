@@ -65,7 +65,7 @@ PINNED = {
     "evo_il, cap 500, delta E as flows": "c7bea059ceb00eff",
     "evo_il, start energy at every load": "e461ea62d62afd85",
     "baseline, every neighbour pays, 5 px robots": "70ad3ac458ca2054",
-    "forage: floor, carried tokens, world edits": "975932b9e9aa3471",
+    "forage: floor, carried tokens, world edits": "e1558db4488dd708",
 }
 
 

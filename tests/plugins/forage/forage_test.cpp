@@ -264,5 +264,19 @@ TEST(ForageRun, StopsOnceEnoughWereDelivered) {
   EXPECT_EQ(json.find("\"iterations_done\": 4000"), std::string::npos) << json;
 }
 
+TEST(ForageRun, OnlyATokenDroppedInTheNestIsADelivery) {
+  // a token placed in the nest at the start is no delivery: the first needs a robot to pick
+  // one up and drive gForageDropDepth (12) steps on the nest before it drops it, so a run
+  // that stops at the first delivery does at least 13 iterations (it stopped after 1 when a
+  // token lying in the nest counted)
+  TempDir dir("first");
+  ASSERT_EQ(runForage(dir.path / "out", 4000, {"gForageStopAfter=1"}), 0);
+  const std::string json = slurp(dir.path / "out" / "run.json");
+  const size_t at = json.find("\"iterations_done\": ");
+  ASSERT_NE(at, std::string::npos) << json;
+  EXPECT_GE(std::stoi(json.substr(at + 19)), 13) << json;
+  EXPECT_NE(json.find("\"stopped_by\": \"forage: 1 tokens delivered"), std::string::npos) << json;
+}
+
 }  // namespace
 }  // namespace swarmsim
