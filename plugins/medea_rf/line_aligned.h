@@ -21,9 +21,8 @@ struct LineAligned {
   T* allocate(size_t n) {
     return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{kCacheLine}));
   }
-  void deallocate(T* p, size_t n) {
-    ::operator delete(p, n * sizeof(T), std::align_val_t{kCacheLine});
-  }
+  // (the unsized aligned delete: clang declares the sized one only with -fsized-deallocation)
+  void deallocate(T* p, size_t /*n*/) { ::operator delete(p, std::align_val_t{kCacheLine}); }
   template <class U>
   bool operator==(const LineAligned<U>&) const {
     return true;
