@@ -138,11 +138,13 @@ TEST(WorldHooks, TokensGoOnlyWhereTheyFit) {
   h.start = [&](WorldView& w) {
     clearTokens(w);
     w.teleportRobot(0, 100, 100, 0);
-    for (auto [x, y] : {std::pair{5.0f, 50.0f},     // in the 10 px border wall
-                        std::pair{12.0f, 50.0f},    // 2 px from the wall: the disc overlaps it
-                        std::pair{-20.0f, 50.0f},   // outside the arena
-                        std::pair{119.0f, 100.0f},  // 19 px from the robot: under its body
-                        std::pair{100.0f, 100.0f}}) {
+    for (const auto& spot : {std::pair{5.0f, 50.0f},     // in the 10 px border wall
+                             std::pair{12.0f, 50.0f},    // 2 px from the wall: the disc overlaps it
+                             std::pair{-20.0f, 50.0f},   // outside the arena
+                             std::pair{119.0f, 100.0f},  // 19 px from the robot: under its body
+                             std::pair{100.0f, 100.0f}}) {
+      // (a copy: clang 14 cannot capture a structured binding)
+      const float x = spot.first, y = spot.second;
       errors.push_back(editError([&] { w.placeToken(0, x, y); }));
     }
     w.placeToken(0, 121, 100);  // 21 px from the robot: fits
