@@ -13,15 +13,14 @@ hashes compared with each other and with the pinned one (`--print` prints the ta
 """
 
 from pathlib import Path
-import json
-import os
-import subprocess
 import sys
 import tempfile
 import unittest
 
-ROOT = Path(__file__).resolve().parents[2]
-BINARY = Path(os.environ.get("SWARMSIM_BINARY", ROOT / "build" / "swarmsim"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import run_state  # noqa: E402
+
+ROOT = run_state.ROOT
 # 100 robots and 2x625 tokens per 1024 x 1024 px, ten times the side
 LARGE = ["gInitialNumberOfRobots=10000", "gScreenWidth=10240", "gScreenHeight=10240",
          f"gEnvironmentImageFilename={ROOT / 'data' / 'arena_square_10240.png'}",
@@ -42,16 +41,8 @@ PINNED = {
 
 
 def state_hash(properties, iterations, overrides, threads, out):
-    command = [str(BINARY), "-l", properties, "--seed", "5", "--iterations", str(iterations),
-               "--out", str(out), "--quiet", "--set", "gSnapshots=false",
-               "--set", f"gThreads={threads}"]
-    for override in overrides:
-        command += ["--set", override]
-    env = dict(os.environ, SDL_VIDEODRIVER="dummy")
-    done = subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
-    if done.returncode != 0:
-        raise AssertionError(f"{' '.join(command)} exited {done.returncode}: {done.stderr}")
-    return json.loads((out / "run.json").read_text())["state_hash"]
+    return run_state.state_hash(properties, iterations, overrides, out, seed=5,
+                                threads=threads)
 
 
 class LargeSwarmTest(unittest.TestCase):

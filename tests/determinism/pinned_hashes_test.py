@@ -11,15 +11,13 @@ AVX-512 are instruction_sets_test.py's business.
 """
 
 from pathlib import Path
-import json
-import os
-import subprocess
 import sys
 import tempfile
 import unittest
 
-ROOT = Path(__file__).resolve().parents[2]
-BINARY = Path(os.environ.get("SWARMSIM_BINARY", ROOT / "build" / "swarmsim"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import run_state  # noqa: E402
+
 GECCO = "config/gecco2017/"
 
 # name: (properties file, iterations, --set overrides), all with seed 3
@@ -70,15 +68,7 @@ PINNED = {
 
 
 def state_hash(properties, iterations, overrides, out):
-    command = [str(BINARY), "-l", properties, "--seed", "3", "--iterations", str(iterations),
-               "--out", str(out), "--quiet", "--set", "gSnapshots=false"]
-    for override in overrides:
-        command += ["--set", override]
-    env = dict(os.environ, SDL_VIDEODRIVER="dummy")
-    done = subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
-    if done.returncode != 0:
-        raise AssertionError(f"{' '.join(command)} exited {done.returncode}: {done.stderr}")
-    return json.loads((out / "run.json").read_text())["state_hash"]
+    return run_state.state_hash(properties, iterations, overrides, out, seed=3)
 
 
 class PinnedHashesTest(unittest.TestCase):
