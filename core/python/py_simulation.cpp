@@ -132,17 +132,7 @@ void PySimulation::ensureStarted() {
     sim().addObserver(o.get());
   }
   t0_ = std::chrono::steady_clock::now();
-  try {
-    const BusyScope busy(busy_, stepper_);
-    py::gil_scoped_release release;
-    sim().start();
-  } catch (py::error_already_set& e) {
-    fail(pythonErrorText(e));
-    throw;
-  } catch (const std::exception& e) {
-    fail(failureText(e));
-    throw;
-  }
+  callEngine(&Simulation::start);
 }
 
 std::string PySimulation::failureText(const std::exception& e) const {
@@ -163,11 +153,11 @@ void PySimulation::fail(const std::string& error) {
   }
 }
 
-void PySimulation::oneStep() {
+void PySimulation::callEngine(void (Simulation::*phase)()) {
   try {
     const BusyScope busy(busy_, stepper_);
     py::gil_scoped_release release;
-    sim().step();
+    (sim().*phase)();
   } catch (py::error_already_set& e) {
     fail(pythonErrorText(e));
     throw;
@@ -191,7 +181,7 @@ void PySimulation::step(int64_t n) {
       fail("interrupted at iteration " + std::to_string(iteration()));
       throw py::error_already_set();
     }
-    oneStep();
+    callEngine(&Simulation::step);
   }
   // (a stop asked for by a hook, the plugin's or an observer's, ends the run here)
   if (sim().stopRequested()) finishRun();
@@ -209,7 +199,7 @@ void PySimulation::run() {
       fail("interrupted at iteration " + std::to_string(iteration()));
       throw py::error_already_set();
     }
-    oneStep();
+    callEngine(&Simulation::step);
   }
   finishRun();
 }

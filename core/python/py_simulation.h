@@ -100,7 +100,9 @@ class PySimulation {
   // the run stopped on ERROR: run.json failed, nothing more runs
   void fail(const std::string& error);
   void finishRun();
-  void oneStep();
+  // the engine's PHASE (Simulation::start or step) with the GIL released and the run busy; an
+  // exception fails the run (run.json) and propagates
+  void callEngine(void (Simulation::*phase)());
 
   std::shared_ptr<Run> run_;
   std::unique_ptr<PyController> controller_;
