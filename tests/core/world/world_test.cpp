@@ -126,6 +126,28 @@ TEST(World, RobotsNeverOverlapAfter10000RandomSteps) {
   }
 }
 
+// STEPS steps of PAIRWISE and GRID (one world, two overlap paths) driven by the same random
+// speeds from RNG: the same state after every step; BLOCKED counts the robots of PAIRWISE a
+// step left where they were (stopped by others or walls)
+void moveSideBySide(World& pairwise, World& grid, int robots, Rng& rng, int steps,
+                    int& blocked) {
+  for (int it = 0; it < steps; ++it) {
+    for (int i = 0; i < robots; ++i) {
+      const float v = static_cast<float>(rng.uniform(-2.0, 2.0));
+      const float w = static_cast<float>(rng.uniform(-30.0, 30.0));
+      pairwise.robots().translation[i] = grid.robots().translation[i] = v;
+      pairwise.robots().rotation[i] = grid.robots().rotation[i] = w;
+    }
+    const std::vector<float> before = pairwise.robots().x;
+    pairwise.move();
+    grid.move();
+    for (int i = 0; i < robots; ++i) blocked += pairwise.robots().x[i] == before[i] ? 1 : 0;
+    ASSERT_EQ(pairwise.stateHash(), grid.stateHash()) << "iteration " << it;
+    pairwise.advance();
+    grid.advance();
+  }
+}
+
 TEST(World, PairwiseAndGridOverlapTestsMoveTheSame) {
   // the same crowded world moved with robot-against-robot tests and with the grid: the same
   // state after every step (reverts included: 40 robots in a 400 px box collide all the time)
@@ -135,23 +157,7 @@ TEST(World, PairwiseAndGridOverlapTestsMoveTheSame) {
   grid.setPairwiseOverlapRobots(0);
   Rng rng(17);
   int blocked = 0;
-  for (int it = 0; it < 1500; ++it) {
-    for (int i = 0; i < p.robotCount; ++i) {
-      const float v = static_cast<float>(rng.uniform(-2.0, 2.0));
-      const float w = static_cast<float>(rng.uniform(-30.0, 30.0));
-      pairwise.robots().translation[i] = grid.robots().translation[i] = v;
-      pairwise.robots().rotation[i] = grid.robots().rotation[i] = w;
-    }
-    const std::vector<float> before = pairwise.robots().x;
-    pairwise.move();
-    grid.move();
-    for (int i = 0; i < p.robotCount; ++i) {
-      blocked += pairwise.robots().x[i] == before[i] ? 1 : 0;
-    }
-    ASSERT_EQ(pairwise.stateHash(), grid.stateHash()) << "iteration " << it;
-    pairwise.advance();
-    grid.advance();
-  }
+  ASSERT_NO_FATAL_FAILURE(moveSideBySide(pairwise, grid, p.robotCount, rng, 1500, blocked));
   expectNoOverlap(pairwise);
   EXPECT_GT(blocked, 1500);  // robots stopped by others or walls many times
 }
@@ -165,23 +171,7 @@ TEST(World, ALargeSwarmsCloseListAndTheGridMoveTheSame) {
   grid.setPairwiseOverlapRobots(0);
   Rng rng(23);
   int blocked = 0;
-  for (int it = 0; it < 300; ++it) {
-    for (int i = 0; i < p.robotCount; ++i) {
-      const float v = static_cast<float>(rng.uniform(-2.0, 2.0));
-      const float w = static_cast<float>(rng.uniform(-30.0, 30.0));
-      pairwise.robots().translation[i] = grid.robots().translation[i] = v;
-      pairwise.robots().rotation[i] = grid.robots().rotation[i] = w;
-    }
-    const std::vector<float> before = pairwise.robots().x;
-    pairwise.move();
-    grid.move();
-    for (int i = 0; i < p.robotCount; ++i) {
-      blocked += pairwise.robots().x[i] == before[i] ? 1 : 0;
-    }
-    ASSERT_EQ(pairwise.stateHash(), grid.stateHash()) << "iteration " << it;
-    pairwise.advance();
-    grid.advance();
-  }
+  ASSERT_NO_FATAL_FAILURE(moveSideBySide(pairwise, grid, p.robotCount, rng, 300, blocked));
   expectNoOverlap(pairwise);
   EXPECT_GT(blocked, 300);
 }
