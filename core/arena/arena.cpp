@@ -17,6 +17,9 @@ namespace {
 constexpr uint8_t kWhiteLevel = 250;
 // half the diagonal of a pixel, rounded up with room for float rounding of the field
 constexpr float kHalfDiagonal = 0.708f;
+// a pixel centre this far from the walls has the largest step, 255 (254 px free and one
+// more px of room for the float rounding of the subtraction)
+constexpr float kCapped = 255.0f + kHalfDiagonal;
 // clearance() subtracts this so float rounding never lifts it above the exact value
 constexpr float kClearanceMargin = 1e-3f;
 
@@ -163,26 +166,43 @@ void Arena::derive(FieldSource source) {
   const auto fieldAt = [&](int a, int b) {
     return fromBoxes ? boxes_.field(a, b) : lattice[static_cast<size_t>(b) * nx + a];
   };
-  // per pixel: 0 for walls, else 1 + the free radius valid over the whole pixel square
+  // per pixel: 0 for walls, else 1 + the free radius valid over the whole pixel square;
+  // per block (the last ones may be cut by the image edge) the smallest of its pixels'
   steps_.assign(walls_.size(), 0);
-  for (int j = 0; j < height_; ++j) {
-    for (int i = 0; i < width_; ++i) {
-      const size_t p = static_cast<size_t>(j) * width_ + i;
-      if (walls_[p] != 0) continue;
-      const float centre = fieldAt(2 * i + 1, 2 * j + 1);
-      const float radius = std::clamp(std::floor(centre - kHalfDiagonal), 0.0f, 254.0f);
-      steps_[p] = static_cast<uint8_t>(1 + static_cast<int>(radius));
-    }
-  }
-  // per block (the last ones may be cut by the image edge)
   blocksX_ = (width_ + kBlockSize - 1) >> kBlockShift;
   blocksY_ = (height_ + kBlockSize - 1) >> kBlockShift;
   blockSteps_.assign(static_cast<size_t>(blocksX_) * blocksY_, 255);
   blockClearance_.assign(blockSteps_.size(), std::numeric_limits<float>::infinity());
-  for (int j = 0; j < height_; ++j) {
-    for (int i = 0; i < width_; ++i) {
-      uint8_t& block = blockSteps_[(j >> kBlockShift) * blocksX_ + (i >> kBlockShift)];
-      block = std::min(block, steps_[static_cast<size_t>(j) * width_ + i]);
+  for (int by = 0; by < blocksY_; ++by) {
+    for (int bx = 0; bx < blocksX_; ++bx) {
+      const int i0 = bx << kBlockShift, i1 = std::min(width_, i0 + kBlockSize);
+      const int j0 = by << kBlockShift, j1 = std::min(height_, j0 + kBlockSize);
+      uint8_t& block = blockSteps_[static_cast<size_t>(by) * blocksX_ + bx];
+      // a block whose every pixel centre is at least kCapped from the walls (so no wall pixel
+      // in it) has every pixel at the cap: a float field of kCapped less kHalfDiagonal floors
+      // to 254 or more (most of a large arena; the boxes' least field over the block's lattice
+      // range is at most that of its centres)
+      const bool capped =
+          fromBoxes && boxes_.leastField(2 * i0 + 1, 2 * i1 - 1, 2 * j0 + 1, 2 * j1 - 1) >= kCapped;
+      if (capped) {
+        for (int j = j0; j < j1; ++j) {
+          std::fill_n(steps_.begin() + static_cast<ptrdiff_t>(j) * width_ + i0, i1 - i0, 255);
+        }
+        continue;
+      }
+      for (int j = j0; j < j1; ++j) {
+        for (int i = i0; i < i1; ++i) {
+          const size_t p = static_cast<size_t>(j) * width_ + i;
+          if (walls_[p] != 0) {
+            block = 0;
+            continue;
+          }
+          const float centre = fieldAt(2 * i + 1, 2 * j + 1);
+          const float radius = std::clamp(std::floor(centre - kHalfDiagonal), 0.0f, 254.0f);
+          steps_[p] = static_cast<uint8_t>(1 + static_cast<int>(radius));
+          block = std::min(block, steps_[p]);
+        }
+      }
     }
   }
   // clearance() at a point of a block reads a lattice point a = round(2x), b = round(2y) of
