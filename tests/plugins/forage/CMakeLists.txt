@@ -8,3 +8,5 @@ target_compile_definitions(forage_tests PRIVATE SWARMSIM_SOURCE_DIR="${PROJECT_S
 add_dependencies(forage_tests forage)
 gtest_discover_tests(forage_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR} DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "SDL_VIDEODRIVER=dummy")
+# (plugin_test_support.h: the scratch output and the still world the plugins' tests share)
+target_include_directories(forage_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/plugins)

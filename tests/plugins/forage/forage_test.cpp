@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "plugin/plugin_registry.h"
+#include "plugin_test_support.h"
 #include "sim/core_keys.h"
 #include "sim/experiment.h"
 #include "swarmsim/config.h"
@@ -33,49 +34,17 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-class MemoryOutput : public RunOutput {
- public:
-  explicit MemoryOutput(fs::path dir) : dir_(std::move(dir)) {}
-  const fs::path& dir() const override { return dir_; }
-  void setResult(const std::string& key, std::optional<double> value) override {
-    results[key] = value;
-  }
-  std::map<std::string, std::optional<double>> results;
-
- private:
-  fs::path dir_;
-};
+using testing::ScratchRunOutput;
 
 // a still world for onStart: one robot, a floor whose zone 1 is the disc of radius 50 px
 // around (300, 200)
-class NestWorld : public WorldView {
+class NestWorld : public testing::StillWorld {
  public:
-  NestWorld(const WorldParams& params, RunOutput& output) : params_(params), output_(output) {}
-  const WorldParams& params() const override { return params_; }
-  int64_t iteration() const override { return 0; }
-  int robotCount() const override { return 1; }
-  const float* x() const override { return &zero_; }
-  const float* y() const override { return &zero_; }
-  const float* headingDeg() const override { return &zero_; }
-  double* energy() override { return &energy_; }
-  const RobotStatus* status() const override { return &status_; }
-  void neighbors(int, float, std::vector<int>& out) const override { out.clear(); }
-  int64_t season() const override { return 0; }
-  int positiveType() const override { return 0; }
-  double tokenValue(int) const override { return 0; }
-  int activeTokens(int) const override { return 0; }
-  RunOutput& output() override { return output_; }
+  using StillWorld::StillWorld;
   int groundZoneAt(float x, float y) const override {
     const float dx = x - 300, dy = y - 200;
     return dx * dx + dy * dy < 50 * 50 ? 1 : 0;
   }
-
- private:
-  const WorldParams& params_;
-  RunOutput& output_;
-  float zero_ = 0;
-  double energy_ = 0;
-  RobotStatus status_ = RobotStatus::Active;
 };
 
 // the plugin from forage.so with the properties TEXT (and the engine's keys), in a 400 x 400
@@ -108,8 +77,7 @@ class ForageTest : public ::testing::Test {
   }
 
   PluginInfo info_ = openPlugin(fs::path(SWARMSIM_PLUGIN_DIR) / "forage.so");
-  TempDir dir_{"unit"};
-  MemoryOutput output_{dir_.path};
+  ScratchRunOutput output_{"forage-unit"};
   Config config_;
   WorldParams world_;
   std::unique_ptr<Plugin> plugin_;

@@ -28,3 +28,5 @@ add_test(NAME medea_rf_gecco2017_configs_validate
     --binary $<TARGET_FILE:swarmsim> --configs ${PROJECT_SOURCE_DIR}/config/gecco2017)
 set_tests_properties(medea_rf_gecco2017_configs_validate PROPERTIES TIMEOUT 120
   LABELS "integration;medea_rf")
+# (plugin_test_support.h: the scratch output and the still world the plugins' tests share)
+target_include_directories(medea_rf_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/plugins)

@@ -4,42 +4,20 @@
 // the step loop itself (control of every robot, then onStep), as the engine would.
 #pragma once
 
-#include <unistd.h>
-
 #include <cmath>
-#include <filesystem>
-#include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include "medea_params.h"
 #include "medea_plugin.h"
+#include "plugin_test_support.h"
 #include "swarmsim/config.h"
 #include "swarmsim/plugin.h"
 
 namespace swarmsim::medea::testing {
 
-class TestOutput : public RunOutput {
- public:
-  explicit TestOutput(std::filesystem::path dir) : dir_(std::move(dir)) {
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  ~TestOutput() override {
-    std::error_code ignored;
-    std::filesystem::remove_all(dir_, ignored);
-  }
-  const std::filesystem::path& dir() const override { return dir_; }
-  void setResult(const std::string& key, std::optional<double> value) override {
-    results[key] = value;
-  }
-  std::map<std::string, std::optional<double>> results;
-
- private:
-  std::filesystem::path dir_;
-};
+using TestOutput = swarmsim::testing::ScratchRunOutput;
 
 // a validated Config of the plugin's keys from properties TEXT (defaults for the rest)
 inline Config medeaConfig(const std::string& text) {
@@ -54,8 +32,7 @@ class TestWorld : public WorldView {
             uint64_t seed = 1)
       : params_(std::move(params)),
         config_(medeaConfig(properties)),
-        output_(std::filesystem::temp_directory_path() /
-                ("medea_rf_test_" + name + "_" + std::to_string(::getpid()))),
+        output_("medea_rf-" + name),
         x_(static_cast<size_t>(params_.robotCount), 0.0f),
         y_(static_cast<size_t>(params_.robotCount), 0.0f),
         heading_(static_cast<size_t>(params_.robotCount), 0.0f),

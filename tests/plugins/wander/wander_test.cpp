@@ -1,20 +1,18 @@
 // wander through its descriptor: steering away from obstacles, ignoring tokens, the csv log.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <memory>
 #include <numbers>
-#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "plugin_test_support.h"
 #include "swarmsim/plugin.h"
 
 extern "C" const swarmsim::PluginDescriptor* swarmsim_plugin_descriptor();
@@ -24,55 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// a run directory in the system temp folder, removed afterwards
-class TempRunOutput : public RunOutput {
- public:
-  TempRunOutput()
-      : dir_(fs::temp_directory_path() / ("swarmsim_wander_" + std::to_string(::getpid()))) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~TempRunOutput() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-  const fs::path& dir() const override { return dir_; }
-  void setResult(const std::string& key, std::optional<double> value) override {
-    results[key] = value;
-  }
-  std::map<std::string, std::optional<double>> results;
-
- private:
-  fs::path dir_;
-};
-
-// just enough world for onEpoch and onEnd
-class StillWorld : public WorldView {
- public:
-  StillWorld(const WorldParams& params, RunOutput& output) : params_(params), output_(output) {}
-  const WorldParams& params() const override { return params_; }
-  int64_t iteration() const override { return iteration_; }
-  int robotCount() const override { return 1; }
-  const float* x() const override { return &x_; }
-  const float* y() const override { return &x_; }
-  const float* headingDeg() const override { return &x_; }
-  double* energy() override { return &energy_; }
-  const RobotStatus* status() const override { return &status_; }
-  void neighbors(int, float, std::vector<int>& out) const override { out.clear(); }
-  int64_t season() const override { return 0; }
-  int positiveType() const override { return 0; }
-  double tokenValue(int type) const override { return params_.tokenValueAt(type, 0); }
-  int activeTokens(int) const override { return 0; }
-  RunOutput& output() override { return output_; }
-  int64_t iteration_ = 0;
-
- private:
-  const WorldParams& params_;
-  RunOutput& output_;
-  float x_ = 100;
-  double energy_ = 0;
-  RobotStatus status_ = RobotStatus::Active;
-};
+using testing::ScratchRunOutput;
+using testing::StillWorld;
 
 // a wander plugin built from properties text, with one controller
 class WanderTest : public ::testing::Test {
@@ -106,7 +57,7 @@ class WanderTest : public ::testing::Test {
 
   WorldParams world_;
   Config config_;
-  TempRunOutput output_;
+  ScratchRunOutput output_{"wander"};
   Rng rng_{7};
   std::unique_ptr<Plugin> plugin_;
   std::unique_ptr<Controller> controller_;
@@ -322,7 +273,7 @@ TEST_F(WanderTest, NoiseJittersTheHeadingWithinTheLimit) {
 
 TEST_F(WanderTest, LogsTokensPerEpochAndTotals) {
   make(kQuiet);
-  StillWorld world(world_, output_);
+  StillWorld world(world_, output_, 100);
   plugin_->onConsume(Consumption{0, 0, 5, 625, 10});
   plugin_->onConsume(Consumption{0, 1, 6, -400, 11});
   plugin_->onConsume(Consumption{0, 0, 7, 625, 12});
@@ -346,7 +297,7 @@ TEST_F(WanderTest, LogsTokensPerEpochAndTotals) {
 
 TEST_F(WanderTest, NoCsvWhenSwitchedOff) {
   make("gWanderCsv = false\n");
-  StillWorld world(world_, output_);
+  StillWorld world(world_, output_, 100);
   plugin_->onEpoch(world, 1);
   plugin_->onEnd(world);
   EXPECT_FALSE(fs::exists(output_.dir() / "wander.csv"));
