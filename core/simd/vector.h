@@ -15,6 +15,7 @@ using Float16 = float __attribute__((vector_size(64)));
 using Float8 = float __attribute__((vector_size(32)));
 using Float4v = float __attribute__((vector_size(16)));
 using Int16 = int32_t __attribute__((vector_size(64)));
+using Int8 = int32_t __attribute__((vector_size(32)));
 using Int4v = int32_t __attribute__((vector_size(16)));
 
 // a vector from and to any float's address (memcpy: clang emits aligned moves through a
@@ -36,6 +37,35 @@ template <class V, class T>
   const Float4v p4 =
       __builtin_shufflevector(p8, p8, 0, 1, 2, 3) + __builtin_shufflevector(p8, p8, 4, 5, 6, 7);
   return (p4[0] + p4[2]) + (p4[1] + p4[3]);
+}
+
+// the sums of eight vectors P[0..7], each folded in halves as foldSixteen folds one, into
+// lanes 0..7 of SUMS (lane k: P[k]'s sum, the same bits as foldSixteen(P[k])): at each level two
+// vectors' halves side by side in one, so that the eight folds take eight vector additions
+[[gnu::always_inline]] inline void foldSixteenEight(const Float16 (&p)[8], Float8& sums) {
+  // lanes i and i + 8 of P[2k] and P[2k + 1]: q[k] is their eight sums, then the other's
+  Float16 q[4];
+  for (int k = 0; k < 4; ++k) {
+    q[k] = __builtin_shufflevector(p[2 * k], p[2 * k + 1], 0, 1, 2, 3, 4, 5, 6, 7, 16, 17, 18,
+                                   19, 20, 21, 22, 23) +
+           __builtin_shufflevector(p[2 * k], p[2 * k + 1], 8, 9, 10, 11, 12, 13, 14, 15, 24, 25,
+                                   26, 27, 28, 29, 30, 31);
+  }
+  // lanes i and i + 4 of each eight: four sums of four vectors per vector
+  Float16 r[2];
+  for (int k = 0; k < 2; ++k) {
+    r[k] = __builtin_shufflevector(q[2 * k], q[2 * k + 1], 0, 1, 2, 3, 8, 9, 10, 11, 16, 17, 18,
+                                   19, 24, 25, 26, 27) +
+           __builtin_shufflevector(q[2 * k], q[2 * k + 1], 4, 5, 6, 7, 12, 13, 14, 15, 20, 21,
+                                   22, 23, 28, 29, 30, 31);
+  }
+  // lanes i and i + 2 of each four, then the two that are left
+  const Float16 s = __builtin_shufflevector(r[0], r[1], 0, 1, 4, 5, 8, 9, 12, 13, 16, 17, 20, 21,
+                                            24, 25, 28, 29) +
+                    __builtin_shufflevector(r[0], r[1], 2, 3, 6, 7, 10, 11, 14, 15, 18, 19, 22,
+                                            23, 26, 27, 30, 31);
+  sums = __builtin_shufflevector(s, s, 0, 2, 4, 6, 8, 10, 12, 14) +
+         __builtin_shufflevector(s, s, 1, 3, 5, 7, 9, 11, 13, 15);
 }
 
 // into OUT, word W (0..3) of eight 16-byte records, four in FIRST and four in SECOND, each in

@@ -52,29 +52,41 @@ class ElmanNetwork {
   void step(const float* inputs, float* outputs);
   // the shape().inputs slots the next step(outputs) reads; a caller that fills them in place
   // saves the copy (they keep their values between steps; load() sets them to 0)
-  float* inputSlots() { return column(); }
+  float* inputSlots() { return inputs(); }
   // one step on the values in inputSlots()
   void step(float* outputs);
   // A.step(OUTPUTSA) and B.step(OUTPUTSB) at once, the two side by side (the same bits)
   static void stepPair(ElmanNetwork& a, float* outputsA, ElmanNetwork& b, float* outputsB);
+  // NETWORKS[k].step(OUTPUTS[k]) for k < COUNT: four at a time side by side where they have
+  // the study's shape, then two, then one (the same bits as one by one); while four step,
+  // the processor is asked for the lines of the next four, of NETWORKS or after them of
+  // UPCOMING[0..UPCOMINGCOUNT) (the networks a caller steps next)
+  static void stepAll(ElmanNetwork* const* networks, float* const* outputs, int count,
+                      const ElmanNetwork* const* upcoming = nullptr, int upcomingCount = 0);
   // the hidden activations of the last step (the next step's context)
   std::span<const float> hidden() const;
 
  private:
   float* hiddenColumns() { return floats_.data(); }
   float* outputWeights() { return floats_.data() + outputAt_; }
-  float* column() { return floats_.data() + columnAt_; }
-  const float* column() const { return floats_.data() + columnAt_; }
+  float* outputBiases() { return floats_.data() + outputBiasAt_; }
+  float* inputs() { return floats_.data() + inputsAt_; }
+  float* context() { return floats_.data() + contextAt_; }
+  const float* context() const { return floats_.data() + contextAt_; }
   float* sums() { return floats_.data() + sumsAt_; }
 
   NetworkShape shape_;
   int columns_;  // inputs + bias + context
   // one block from a cache line's start, each part from a line's start (line_aligned.h):
-  //   hidden-layer weights, column by column (H per column: one line each for H = 16);
-  //   output weights in genome order; the hidden layer's input [inputs, 1, context]; the
-  //   hidden units' weighted sums
+  //   hidden-layer weights, column by column (H per column: one line each for H = 16; the
+  //   bias column is added as it is, w * 1 being w);
+  //   output weights, row by row, each row from a line's start; the output biases;
+  //   the inputs; the context (the previous hidden activations); the hidden units' weighted
+  //   sums (the step for H != 16 only)
+  // 38 lines read a step for the study's shape
   std::vector<float, LineAligned<float>> floats_;
-  size_t outputAt_, columnAt_, sumsAt_;  // where the parts after the first start
+  size_t outputRow_;  // floats from one output row to the next
+  size_t outputAt_, outputBiasAt_, inputsAt_, contextAt_, sumsAt_;  // where the parts start
 };
 
 // the same network written the plain way, straight from the genome layout, in the order above

@@ -80,15 +80,15 @@ std::unique_ptr<Controller> MedeaPlugin::makeController(int robot) {
 
 void MedeaPlugin::controlRange(int begin, int end, const RobotSensors* sensors, Actuators* out,
                                RobotContext* ctx) {
-  // (pairs of neighbours in robot order, an odd one out alone; what a robot gets does not
-  // depend on its partner)
-  int i = begin;
-  for (; i + 1 < end; i += 2) {
-    const int k = i - begin;
-    RobotAgent::controlPair(agent(i), sensors[k], out[k], ctx[k], agent(i + 1), sensors[k + 1],
-                            out[k + 1], ctx[k + 1]);
+  // (groups of consecutive robots, a shorter one last; what a robot gets does not depend on
+  // its group)
+  const int group = RobotAgent::kGroup;
+  for (int i = begin; i < end; i += group) {
+    const int k = i - begin, next = i + group;
+    RobotAgent::controlGroup(&agent(i), sensors + k, out + k, ctx + k, std::min(group, end - i),
+                             agents_.data() + std::min(next, end),
+                             std::max(0, std::min(group, end - next)));
   }
-  if (i < end) agent(i).control(sensors[i - begin], out[i - begin], ctx[i - begin]);
 }
 
 void MedeaPlugin::onStart(WorldView& world) {

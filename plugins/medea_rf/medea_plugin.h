@@ -38,8 +38,8 @@ class MedeaPlugin : public Plugin {
   explicit MedeaPlugin(const PluginEnv& env);
 
   std::unique_ptr<Controller> makeController(int robot) override;
-  // the control phase two robots at a time (RobotAgent::controlPair), the same bits as robot
-  // by robot
+  // the control phase in groups of robots (RobotAgent::controlGroup: four networks side by
+  // side), the same bits as robot by robot
   bool controlsRanges() const override { return true; }
   void controlRange(int begin, int end, const RobotSensors* sensors, Actuators* out,
                     RobotContext* ctx) override;

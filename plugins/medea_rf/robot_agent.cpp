@@ -39,21 +39,32 @@ void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotConte
   endControl(outputs, out, ctx);
 }
 
-void RobotAgent::controlPair(RobotAgent& a, const RobotSensors& sensorsA, Actuators& outA,
-                             RobotContext& ctxA, RobotAgent& b, const RobotSensors& sensorsB,
-                             Actuators& outB, RobotContext& ctxB) {
-  const bool activeA = a.beginControl(sensorsA, outA, ctxA);
-  const bool activeB = b.beginControl(sensorsB, outB, ctxB);
-  float outputsA[2], outputsB[2];
-  if (activeA && activeB) {
-    ElmanNetwork::stepPair(a.network_, outputsA, b.network_, outputsB);
-  } else if (activeA) {
-    a.network_.step(outputsA);
-  } else if (activeB) {
-    b.network_.step(outputsB);
+void RobotAgent::controlGroup(RobotAgent* agents, const RobotSensors* sensors, Actuators* out,
+                              RobotContext* ctx, int count, const RobotAgent* upcoming,
+                              int upcomingCount) {
+  // the next group's multipliers and networks (these are asked for while the networks step)
+  const ElmanNetwork* next[kGroup] = {};
+  for (int k = 0; k < upcomingCount; ++k) {
+    __builtin_prefetch(upcoming[k].learning_.multipliers());
+    next[k] = &upcoming[k].network_;
   }
-  if (activeA) a.endControl(outputsA, outA, ctxA);
-  if (activeB) b.endControl(outputsB, outB, ctxB);
+  // the inputs of every robot with a genome, then their networks, then their actuators
+  ElmanNetwork* networks[kGroup] = {};
+  float outputs[kGroup][2];
+  float* outputsOf[kGroup] = {};
+  int active[kGroup];
+  int n = 0;
+  for (int k = 0; k < count; ++k) {
+    if (!agents[k].beginControl(sensors[k], out[k], ctx[k])) continue;
+    networks[n] = &agents[k].network_;
+    outputsOf[n] = outputs[n];
+    active[n++] = k;
+  }
+  ElmanNetwork::stepAll(networks, outputsOf, n, next, upcomingCount);
+  for (int j = 0; j < n; ++j) {
+    const int k = active[j];
+    agents[k].endControl(outputs[j], out[k], ctx[k]);
+  }
 }
 
 bool RobotAgent::beginControl(const RobotSensors& sensors, Actuators& out, RobotContext& ctx) {

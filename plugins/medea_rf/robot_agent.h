@@ -35,11 +35,15 @@ class RobotAgent {
   // the control phase: an active robot senses, runs its network, pays E_step and ages by
   // one; a stopped robot stands still and pays nothing
   void control(const RobotSensors& sensors, Actuators& out, RobotContext& ctx);
-  // the same for two robots, their networks stepped side by side (ElmanNetwork::stepPair):
-  // the same bits as A.control(...) then B.control(...)
-  static void controlPair(RobotAgent& a, const RobotSensors& sensorsA, Actuators& outA,
-                          RobotContext& ctxA, RobotAgent& b, const RobotSensors& sensorsB,
-                          Actuators& outB, RobotContext& ctxB);
+  // the same for COUNT consecutive robots AGENTS[0..COUNT) (at most kGroup), their networks
+  // stepped side by side (ElmanNetwork::stepAll): the same bits as each one's control(...);
+  // meanwhile the processor is asked for what the next group, UPCOMING[0..UPCOMINGCOUNT)
+  // (at most kGroup), reads beyond the agents: networks and multipliers (a large swarm's come
+  // from memory)
+  static constexpr int kGroup = 8;
+  static void controlGroup(RobotAgent* agents, const RobotSensors* sensors, Actuators* out,
+                           RobotContext* ctx, int count, const RobotAgent* upcoming = nullptr,
+                           int upcomingCount = 0);
   // a token was consumed (its value is already in the energy account, which this holds to
   // gEnergyMax): the learning update, or with gLearningValue = step its type kept for
   // learnFromStep

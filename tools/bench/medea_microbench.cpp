@@ -107,4 +107,28 @@ void BM_ElmanStepPair(benchmark::State& state) {
 }
 BENCHMARK(BM_ElmanStepPair);
 
+// eight networks a step, four side by side (ElmanNetwork::stepAll); items are network steps
+void BM_ElmanStepAll(benchmark::State& state) {
+  Rng rng(3);
+  std::vector<ElmanNetwork> networks = randomNetworks(rng);
+  for (auto& network : networks) {
+    for (int i = 0; i < network.shape().inputs; ++i) {
+      network.inputSlots()[i] = static_cast<float>(rng.uniform());
+    }
+  }
+  float outputs[8][2];
+  float* outputsOf[8];
+  for (int k = 0; k < 8; ++k) outputsOf[k] = outputs[k];
+  ElmanNetwork* group[8];
+  size_t n = 0;
+  for (auto _ : state) {
+    for (int k = 0; k < 8; ++k) group[k] = &networks[n + static_cast<size_t>(k)];
+    ElmanNetwork::stepAll(group, outputsOf, 8);
+    benchmark::DoNotOptimize(outputs);
+    n = n + 16 > networks.size() ? 0 : n + 8;
+  }
+  state.SetItemsProcessed(8 * static_cast<int64_t>(state.iterations()));
+}
+BENCHMARK(BM_ElmanStepAll);
+
 }  // namespace

@@ -259,6 +259,69 @@ TEST(ElmanNetwork, TwoSideBySideStepLikeEachAlone) {
   expectPairMatchesSteps({16, 7, 2}, 54);
 }
 
+// COUNT networks stepped by stepAll (four side by side, then two, then one; the next ones'
+// lines asked for) give each what its own step gives, to the bit; SHAPES cycles over the
+// networks (a mix makes stepAll fall back)
+void expectAllMatchSteps(const std::vector<NetworkShape>& shapes, int count, uint64_t seed,
+                         bool upcoming) {
+  Rng rng(seed);
+  std::vector<ElmanNetwork> alone, together;
+  for (int n = 0; n < count + 3; ++n) {
+    const NetworkShape& shape = shapes[static_cast<size_t>(n) % shapes.size()];
+    std::vector<double> weights(shape.weightCount());
+    for (double& w : weights) w = rng.uniform(-1.0, 1.0);
+    alone.emplace_back(shape);
+    together.emplace_back(shape);
+    alone.back().load(weights);
+    together.back().load(weights);
+  }
+  std::vector<ElmanNetwork*> networks;
+  std::vector<const ElmanNetwork*> next;
+  for (int n = 0; n < count; ++n) networks.push_back(&together[static_cast<size_t>(n)]);
+  for (int n = count; n < count + 3; ++n) next.push_back(&together[static_cast<size_t>(n)]);
+  std::vector<std::vector<float>> a(static_cast<size_t>(count)), t(static_cast<size_t>(count));
+  std::vector<float*> outputs;
+  for (int n = 0; n < count; ++n) {
+    const size_t k = static_cast<size_t>(n);
+    a[k].resize(static_cast<size_t>(together[k].shape().outputs));
+    t[k].resize(a[k].size());
+    outputs.push_back(t[k].data());
+  }
+  for (int step = 0; step < 300; ++step) {
+    for (int n = 0; n < count; ++n) {
+      const size_t k = static_cast<size_t>(n);
+      for (int i = 0; i < alone[k].shape().inputs; ++i) {
+        const float value = static_cast<float>(rng.uniform());
+        alone[k].inputSlots()[i] = value;
+        together[k].inputSlots()[i] = value;
+      }
+      alone[k].step(a[k].data());
+    }
+    ElmanNetwork::stepAll(networks.data(), outputs.data(), count,
+                          upcoming ? next.data() : nullptr, upcoming ? 3 : 0);
+    for (int n = 0; n < count; ++n) {
+      const size_t k = static_cast<size_t>(n);
+      ASSERT_EQ(std::memcmp(a[k].data(), t[k].data(), a[k].size() * sizeof(float)), 0)
+          << "step " << step << " network " << n << " of " << count;
+      ASSERT_TRUE(std::equal(alone[k].hidden().begin(), alone[k].hidden().end(),
+                             together[k].hidden().begin()))
+          << "step " << step << " network " << n << " of " << count;
+    }
+  }
+}
+
+TEST(ElmanNetwork, AllSideBySideStepLikeEachAlone) {
+  for (int count = 0; count <= 9; ++count) {
+    expectAllMatchSteps({{16, 16, 2}}, count, 60 + static_cast<uint64_t>(count), count % 2 == 0);
+  }
+  expectAllMatchSteps({{16, 16, 2}}, 8, 71, true);
+  expectAllMatchSteps({{16, 16, 5}}, 9, 72, true);
+  expectAllMatchSteps({{15, 16, 1}}, 8, 73, false);
+  expectAllMatchSteps({{16, 7, 2}}, 5, 74, true);
+  // a mix: the fours fall back to pairs and single steps
+  expectAllMatchSteps({{16, 16, 2}, {16, 16, 2}, {16, 7, 2}, {16, 16, 3}}, 9, 75, true);
+}
+
 TEST(ElmanNetwork, RejectsAWrongWeightCount) {
   ElmanNetwork net({16, 16, 2});
   EXPECT_THROW(net.load(std::vector<double>(561, 0.0)), std::invalid_argument);
