@@ -83,11 +83,13 @@ void MedeaPlugin::controlRange(int begin, int end, const RobotSensors* sensors, 
   // (groups of consecutive robots, a shorter one last; what a robot gets does not depend on
   // its group)
   const int group = RobotAgent::kGroup;
+  const int further = agents_.size() >= RobotAgent::kFetchAgentsFrom ? group : 0;
   for (int i = begin; i < end; i += group) {
     const int k = i - begin, next = i + group;
     RobotAgent::controlGroup(&agent(i), sensors + k, out + k, ctx + k, std::min(group, end - i),
                              agents_.data() + std::min(next, end),
-                             std::max(0, std::min(group, end - next)));
+                             std::clamp(end - next, 0, group),
+                             std::clamp(end - next - group, 0, further));
   }
 }
 

@@ -41,7 +41,19 @@ void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotConte
 
 void RobotAgent::controlGroup(RobotAgent* agents, const RobotSensors* sensors, Actuators* out,
                               RobotContext* ctx, int count, const RobotAgent* upcoming,
-                              int upcomingCount) {
+                              int upcomingCount, int furtherCount) {
+  // the agents after the next group: the lines of what control reads and writes of them
+  for (int k = kGroup; k < kGroup + furtherCount; ++k) {
+    const RobotAgent& a = upcoming[k];
+    for (const void* line : {static_cast<const void*>(&a.genome_),
+                             static_cast<const void*>(&a.network_),
+                             static_cast<const void*>(&a.learning_),
+                             static_cast<const void*>(&a.lifetime_),
+                             static_cast<const void*>(&a.energyAtStepStart_),
+                             static_cast<const void*>(&a.networkRays_)}) {
+      __builtin_prefetch(line, 1);
+    }
+  }
   // the next group's multipliers and networks (these are asked for while the networks step)
   const ElmanNetwork* next[kGroup] = {};
   for (int k = 0; k < upcomingCount; ++k) {

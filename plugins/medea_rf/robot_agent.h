@@ -38,12 +38,16 @@ class RobotAgent {
   // the same for COUNT consecutive robots AGENTS[0..COUNT) (at most kGroup), their networks
   // stepped side by side (ElmanNetwork::stepAll): the same bits as each one's control(...);
   // meanwhile the processor is asked for what the next group, UPCOMING[0..UPCOMINGCOUNT)
-  // (at most kGroup), reads beyond the agents: networks and multipliers (a large swarm's come
-  // from memory)
+  // (at most kGroup), reads beyond the agents (networks, multipliers), and for the agents of
+  // the group after it, UPCOMING[kGroup..kGroup + FURTHERCOUNT) (a large swarm's all come
+  // from memory; a pointer read from an agent not yet fetched held up the whole step)
   static constexpr int kGroup = 8;
+  // swarms from this size ask for the agents after the next group too (a smaller swarm's stay
+  // in cache, where those requests cost 3% of the control phase)
+  static constexpr size_t kFetchAgentsFrom = 2048;
   static void controlGroup(RobotAgent* agents, const RobotSensors* sensors, Actuators* out,
                            RobotContext* ctx, int count, const RobotAgent* upcoming = nullptr,
-                           int upcomingCount = 0);
+                           int upcomingCount = 0, int furtherCount = 0);
   // a token was consumed (its value is already in the energy account, which this holds to
   // gEnergyMax): the learning update, or with gLearningValue = step its type kept for
   // learnFromStep
