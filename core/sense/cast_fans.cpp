@@ -20,6 +20,29 @@ void RayCaster::castFans(const RayScene& scene, const SceneGuarantees& promises,
                          int end, const float* x, const float* y, const float* c, const float* s,
                          const RaySpec* rays, const float* rayCos, const float* raySin, int count,
                          float range, RayHit* out) const {
+  castFansOf(scene, promises, nullptr, begin, end, x, y, c, s, rays, rayCos, raySin, count, range,
+             out, begin);
+}
+
+void RayCaster::castFansInOrder(const RayScene& scene, const SceneGuarantees& promises,
+                                const int32_t* order, int begin, int end, const float* x,
+                                const float* y, const float* c, const float* s,
+                                const RaySpec* rays, const float* rayCos, const float* raySin,
+                                int count, float range, RayHit* out) const {
+  castFansOf(scene, promises, order, begin, end, x, y, c, s, rays, rayCos, raySin, count, range,
+             out, 0);
+}
+
+void RayCaster::castFansOf(const RayScene& scene, const SceneGuarantees& promises,
+                           const int32_t* order, int begin, int end, const float* x,
+                           const float* y, const float* c, const float* s, const RaySpec* rays,
+                           const float* rayCos, const float* raySin, int count, float range,
+                           RayHit* out, int outBase) const {
+  // robot k of the call: order[k], or k itself; its rays into out[(robot - outBase) * count ...]
+  const auto robotAt = [order](int k) { return order != nullptr ? order[k] : k; };
+  const auto fanOf = [out, outBase, count](int robot) {
+    return out + static_cast<ptrdiff_t>(robot - outBase) * static_cast<ptrdiff_t>(count);
+  };
   // the rays in streams of whole fans, up to kStream rays, each ray's geometry and walk start
   // as castFan's; robot by robot without a grid, without AVX-512, or for a fan over kStream
   // (1024: a hundred robots' eight rays are one stream, whose flights run dry once per step
@@ -27,9 +50,9 @@ void RayCaster::castFans(const RayScene& scene, const SceneGuarantees& promises,
   // ~75 KB)
   constexpr int kStream = 1024;
   if (scene.grid == nullptr || count <= 0 || count > kStream || !laneWalkSupported()) {
-    for (int i = begin; i < end; ++i) {
-      castFan(scene, x[i], y[i], c[i], s[i], rays, rayCos, raySin, count, range, i,
-              out + static_cast<size_t>(i - begin) * static_cast<size_t>(count));
+    for (int k = begin; k < end; ++k) {
+      const int i = robotAt(k);
+      castFan(scene, x[i], y[i], c[i], s[i], rays, rayCos, raySin, count, range, i, fanOf(i));
     }
     return;
   }
@@ -79,13 +102,29 @@ void RayCaster::castFans(const RayScene& scene, const SceneGuarantees& promises,
                         static_cast<int>(boxes.boxes().size())};
   alignas(64) int32_t march[kStream];
   const LaneTokenTypes tokenTypes{scene.tokenType, promises.tokensPerType, promises.tokenTypes};
+  // a stream's robots (their numbers, centres, headings' cos and sin), gathered in the order
+  // given; and its readings, written to the robots' fans after
+  alignas(64) int32_t id[kStream];
+  alignas(64) float rx[kStream], ry[kStream], rc[kStream], rs[kStream];
+  thread_local std::vector<RayHit> gatheredStore;
+  if (order != nullptr && gatheredStore.size() < static_cast<size_t>(kStream)) {
+    gatheredStore.resize(kStream);
+  }
+  RayHit* gathered = gatheredStore.data();
   const int robotsPerStream = kStream / count;
   for (int from = begin; from < end; from += robotsPerStream) {
     const int to = std::min(end, from + robotsPerStream);
-    const int n = (to - from) * count;
-    const size_t first = static_cast<size_t>(from - begin) * static_cast<size_t>(count);
+    const int m = to - from, n = m * count;
+    for (int j = 0; j < m; ++j) {
+      const int i = robotAt(from + j);
+      id[j] = i;
+      rx[j] = x[i];
+      ry[j] = y[i];
+      rc[j] = c[i];
+      rs[j] = s[i];
+    }
     // the rays' origins and directions, robot by robot, as castFan's
-    laneGeometry(layout, from, to, x, y, c, s, ox, oy, dx, dy, ignore);
+    laneGeometry(layout, m, id, rx, ry, rc, rs, ox, oy, dx, dy, ignore);
     // and their walks' starts (walkStart's, sixteen at a time)
     laneStarts(grid.cellSize(), 1.0f / grid.cellSize(), grid.nx(), grid.ny(), ox, oy, dx, dy, n,
                starts);
@@ -100,13 +139,18 @@ void RayCaster::castFans(const RayScene& scene, const SceneGuarantees& promises,
     laneWalk(lanes, stream, n, range, hits, promises.clearOrigins);
     // the walls up to each ray's nearest disc, and the readings (the rays the gate does not
     // clear in an arena without wall boxes go through castWalls here: its wall index, or the
-    // march)
-    RayHit* readings = out + first;
+    // march); in the given order, into the gathered readings first
+    RayHit* readings = order != nullptr ? gathered : fanOf(robotAt(from));
     const int marched = laneFinish(walls, ox, oy, dx, dy, hits, tokenTypes, n, readings, march);
     for (int k = 0; k < marched; ++k) {
       const int q = march[k];
       const float wallT = castWalls(ox[q], oy[q], dx[q], dy[q], readings[q].distance);
       if (wallT >= 0) readings[q] = RayHit{wallT, HitKind::Wall, -1, -1};
+    }
+    if (order != nullptr) {
+      for (int j = 0; j < m; ++j) {
+        std::copy(gathered + j * count, gathered + (j + 1) * count, fanOf(id[j]));
+      }
     }
   }
 }

@@ -11,9 +11,9 @@ bool laneWalkSupported() {
 
 #if defined(SWARMSIM_AVX512_KERNELS)
 
-SWARMSIM_AVX512 void laneGeometry(const LaneLayout& layout, int from, int to, const float* x,
-                                  const float* y, const float* c, const float* s, float* ox,
-                                  float* oy, float* dx, float* dy, int32_t* ignore) {
+SWARMSIM_AVX512 void laneGeometry(const LaneLayout& layout, int robots, const int32_t* id,
+                                  const float* x, const float* y, const float* c, const float* s,
+                                  float* ox, float* oy, float* dx, float* dy, int32_t* ignore) {
   for (int first = 0; first < layout.count; first += 16) {
     // sixteen rays of the layout at a time, each robot's in turn
     const int left = layout.count - first;
@@ -23,8 +23,8 @@ SWARMSIM_AVX512 void laneGeometry(const LaneLayout& layout, int from, int to, co
     const __m512 lateral = _mm512_maskz_loadu_ps(m, layout.lateral + first);
     const __m512 rayCos = _mm512_maskz_loadu_ps(m, layout.rayCos + first);
     const __m512 raySin = _mm512_maskz_loadu_ps(m, layout.raySin + first);
-    for (int i = from; i < to; ++i) {
-      const int q = (i - from) * layout.count + first;
+    for (int i = 0; i < robots; ++i) {
+      const int q = i * layout.count + first;
       const __m512 px = _mm512_set1_ps(x[i]), py = _mm512_set1_ps(y[i]);
       const __m512 hc = _mm512_set1_ps(c[i]), hs = _mm512_set1_ps(s[i]);
       // castFan's geometry, operation for operation
@@ -38,7 +38,7 @@ SWARMSIM_AVX512 void laneGeometry(const LaneLayout& layout, int from, int to, co
                             _mm512_sub_ps(_mm512_mul_ps(hc, rayCos), _mm512_mul_ps(hs, raySin)));
       _mm512_mask_storeu_ps(dy + q, m,
                             _mm512_add_ps(_mm512_mul_ps(hs, rayCos), _mm512_mul_ps(hc, raySin)));
-      _mm512_mask_storeu_epi32(ignore + q, m, _mm512_set1_epi32(RayGrid::robotKey(i)));
+      _mm512_mask_storeu_epi32(ignore + q, m, _mm512_set1_epi32(RayGrid::robotKey(id[i])));
     }
   }
 }
@@ -402,8 +402,8 @@ SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n,
 
 #else
 
-void laneGeometry(const LaneLayout&, int, int, const float*, const float*, const float*,
-                  const float*, float*, float*, float*, float*, int32_t*) {}
+void laneGeometry(const LaneLayout&, int, const int32_t*, const float*, const float*,
+                  const float*, const float*, float*, float*, float*, float*, int32_t*) {}
 void laneStarts(float, float, int, int, const float*, const float*, const float*, const float*, int,
                 const LaneStarts&) {}
 void laneWalk(const LaneGrid&, const LaneRays&, int, float, const LaneHits&, bool) {}

@@ -66,12 +66,12 @@ struct LaneLayout {
   const float *forward, *lateral, *rayCos, *raySin;
   int count;
 };
-// the rays of robots [FROM, TO) (robot i at X[i], Y[i], heading cos and sin C[i], S[i]) as
-// castFan computes them, robot by robot, the layout's rays in lanes: origin OX, OY,
+// the rays of robots ID[j], j < ROBOTS (robot ID[j] at X[j], Y[j], heading cos and sin C[j],
+// S[j]) as castFan computes them, robot by robot, the layout's rays in lanes: origin OX, OY,
 // direction DX, DY and the robot's own key IGNORE, from entry 0; only where laneWalkSupported()
-void laneGeometry(const LaneLayout& layout, int from, int to, const float* x, const float* y,
-                  const float* c, const float* s, float* ox, float* oy, float* dx, float* dy,
-                  int32_t* ignore);
+void laneGeometry(const LaneLayout& layout, int robots, const int32_t* id, const float* x,
+                  const float* y, const float* c, const float* s, float* ox, float* oy, float* dx,
+                  float* dy, int32_t* ignore);
 
 // true when laneWalk can run here (built for x86-64 and the processor has AVX-512F)
 bool laneWalkSupported();

@@ -95,6 +95,14 @@ class RayCaster {
                 const float* x, const float* y, const float* c, const float* s,
                 const RaySpec* rays, const float* rayCos, const float* raySin, int count,
                 float range, RayHit* out) const;
+  // the same for robots ORDER[k], k in [BEGIN, END), in that order: robot i's COUNT rays into
+  // OUT[i * COUNT ...], each exactly as castFan() gives it. An order that puts robots near
+  // each other next to each other (the world's: by cell) walks cells a neighbour's rays have
+  // just brought into the cache
+  void castFansInOrder(const RayScene& scene, const SceneGuarantees& promises,
+                       const int32_t* order, int begin, int end, const float* x, const float* y,
+                       const float* c, const float* s, const RaySpec* rays, const float* rayCos,
+                       const float* raySin, int count, float range, RayHit* out) const;
   // keeps the lane walk's index of GRID (which must outlive the caster's casts on it) up to
   // date: call after GRID changed and before casting on it, never during a cast (the world
   // calls it between steps). Without it castFans builds the index each call, the same words
@@ -119,6 +127,12 @@ class RayCaster {
   // a cell counts as near a wall when a wall pixel lies within this many px of its square
   // (far more than the float error of the cell walk, which may cut a corner cell by 1e-4 px)
   static constexpr int kWallCellMargin = 2;
+  // castFans and castFansInOrder: robot ORDER[k] (nullptr: k) for k in [BEGIN, END), robot i's
+  // rays into OUT[(i - OUTBASE) * COUNT ...]
+  void castFansOf(const RayScene& scene, const SceneGuarantees& promises, const int32_t* order,
+                  int begin, int end, const float* x, const float* y, const float* c,
+                  const float* s, const RaySpec* rays, const float* rayCos, const float* raySin,
+                  int count, float range, RayHit* out, int outBase) const;
   RayHit castInline(const RayScene& scene, float ox, float oy, float dx, float dy, float range,
                     int ignoreRobot) const;
   // the walls up to the nearest disc BEST (marched unless NEARWALLS is false or the block map

@@ -54,7 +54,16 @@ class UniformGrid {
     v.pop_back();
     c = -1;
   }
-  bool contains(int32_t index) const {
+  // item INDEX's centre now (x, y): put in the grid or into another cell, unless it is in
+  // the cell of (x, y) already
+  void move(int32_t index, float x, float y) {
+    if (contains(index)) {
+      if (where_[index] == cellY(y) * layout_.nx + cellX(x)) return;
+      remove(index);
+    }
+    insert(index, x, y);
+  }
+    bool contains(int32_t index) const {
     return static_cast<size_t>(index) < where_.size() && where_[index] >= 0;
   }
   // rebuilds from scratch with items 0..count-1 (emptying only the cells in use)

@@ -102,6 +102,13 @@ class RayGrid {
   // float; a disc may come more than once (once per cell it shares with the query square)
   template <class F>
   void forEachOverlapping(float x, float y, float extra, int rank, F&& f) const {
+    forEachOverlappingDisc(x, y, extra, rank,
+                           [&f](int32_t key, float d2, float, float) { f(key, d2); });
+  }
+  // the same, calling f(key, d2, cx, cy) with the disc's centre (cx, cy) as inserted or last
+  // moved: read from the line the test read, where a disc's own arrays would be a miss each
+  template <class F>
+  void forEachOverlappingDisc(float x, float y, float extra, int rank, F&& f) const {
     // a disc reaching the circle of radius EXTRA overlaps the square around it with its box
     forCells(x, y, extra, [&](int c) {
       const CellView cell = this->cell(c);
@@ -125,7 +132,7 @@ class RayGrid {
         while (lanes != 0) {
           const int lane = __builtin_ctz(lanes);
           lanes &= lanes - 1;
-          f(g.key[lane], distances[lane]);
+          f(g.key[lane], distances[lane], g.x[lane], g.y[lane]);
         }
 #else
         for (int lane = 0; lane < std::min(kLanes, cell.count - first); ++lane) {
@@ -133,7 +140,7 @@ class RayGrid {
           const float dx = g.x[lane] - x, dy = g.y[lane] - y;
           const float d2 = dx * dx + dy * dy;
           const float reach = g.r[lane] + extra;
-          if (d2 < reach * reach) f(g.key[lane], d2);
+          if (d2 < reach * reach) f(g.key[lane], d2, g.x[lane], g.y[lane]);
         }
 #endif
       }

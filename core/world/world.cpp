@@ -119,6 +119,17 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
     placeTokenAtRandom(t);
   }
   caster_.follow(rayGrid_);
+  // (a swarm of up to kPairwiseRobots robots: its grid is in the cache whatever the order)
+  if (n > kPairwiseRobots) {
+    senseCells_.reset(rayGrid_.layout());
+    senseOrder_.resize(static_cast<size_t>(n));
+    orderSense();
+  }
+}
+
+void World::orderSense() {
+  if (senseOrder_.empty()) return;
+  senseCells_.sort(robots_.x.data(), robots_.y.data(), params_.robotCount, senseOrder_.data());
 }
 
 void World::checkNotStopped() const {

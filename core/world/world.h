@@ -18,6 +18,7 @@
 #include "swarmsim/plugin.h"
 #include "arena/arena.h"
 #include "arena/ground.h"
+#include "spatial/cell_order.h"
 #include "spatial/close_pairs.h"
 #include "spatial/grid.h"
 #include "spatial/ray_grid.h"
@@ -128,7 +129,10 @@ class World {
   void setRespawnDelay(int type, int64_t delay);
   void teleportRobot(int robot, float x, float y, float headingDeg);
   // edits made outside a step (onStart's): the caster's lane index catches up, as advance()
-  void editsMade() { caster_.follow(rayGrid_); }
+  void editsMade() {
+    caster_.follow(rayGrid_);
+    orderSense();
+  }
   // the iteration counter moves on (after the observers saw this iteration), and the caster's
   // lane index catches up with the step's changes to the disc grid
   void advance();
@@ -196,6 +200,14 @@ class World {
   std::vector<float> cosHeading_, sinHeading_;
   bool trigCurrent_ = false;  // cosHeading_ and sinHeading_ are those of robots_.headingDeg
   SceneGuarantees rayPromises_;  // what sense() promises the caster (set once)
+  // the robots in the order sense() casts their rays: by cell of the ray grid (CellOrder), so
+  // that a robot's rays walk cells its neighbours' rays have just read. Sorted again between
+  // steps (advance); any order gives the same readings, a stale one only a colder cache
+  // (none for a swarm of kPairwiseRobots or fewer: castFans in index order)
+  CellOrder senseCells_;
+  std::vector<int32_t> senseOrder_;
+  static constexpr int kSenseOrderSteps = 4;
+  void orderSense();
   // per ray of the layout: cos and sin of its angle to the heading
   std::vector<float> rayCos_, raySin_;
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)

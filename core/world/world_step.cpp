@@ -41,11 +41,32 @@ void World::sense(int begin, int end) {
     headingCosSin(heading + begin, end - begin, cosHeading_.data() + begin,
                   sinHeading_.data() + begin);
   }
-  const size_t rays = params_.rays.size();
-  caster_.castFans(rayScene(), rayPromises_, begin, end, robots_.x.data(), robots_.y.data(),
-                   cosHeading_.data(), sinHeading_.data(), params_.rays.data(), rayCos_.data(),
-                   raySin_.data(), static_cast<int>(rays), params_.sensorRange,
-                   &robots_.hits[static_cast<size_t>(begin) * rays]);
+  // the rays: a small swarm's in index order; a large one's in the order of the robots'
+  // cells (senseOrder_), all of it for every robot, else the range's robots picked out of it,
+  // so that each thread writes its own robots' readings only
+  const int rays = static_cast<int>(params_.rays.size());
+  if (senseOrder_.empty()) {
+    caster_.castFans(rayScene(), rayPromises_, begin, end, robots_.x.data(), robots_.y.data(),
+                     cosHeading_.data(), sinHeading_.data(), params_.rays.data(), rayCos_.data(),
+                     raySin_.data(), rays, params_.sensorRange,
+                     &robots_.hits[static_cast<size_t>(begin) * static_cast<size_t>(rays)]);
+  } else {
+    const int32_t* order = senseOrder_.data();
+    int count = end - begin;
+    if (count != params_.robotCount) {
+      thread_local std::vector<int32_t> picked;
+      picked.clear();
+      for (const int32_t i : senseOrder_) {
+        if (i >= begin && i < end) picked.push_back(i);
+      }
+      order = picked.data();
+      count = static_cast<int>(picked.size());
+    }
+    caster_.castFansInOrder(rayScene(), rayPromises_, order, 0, count, robots_.x.data(),
+                            robots_.y.data(), cosHeading_.data(), sinHeading_.data(),
+                            params_.rays.data(), rayCos_.data(), raySin_.data(), rays,
+                            params_.sensorRange, robots_.hits.data());
+  }
   // the ground sensors: the floor under each centre
   if (ground_ != nullptr) {
     for (int i = begin; i < end; ++i) {
@@ -60,6 +81,9 @@ void World::advance() {
   // (a serial point after every phase and plugin that changes the grid this step, before the
   // next sense: the few cells whose groups in use changed)
   caster_.follow(rayGrid_);
+  // (and the robots by cell again, for the next sense, every kSenseOrderSteps: a robot
+  // moves a few px a step, a cell is 64)
+  if (iteration_ % kSenseOrderSteps == 0) orderSense();
 }
 
 void World::move() {
@@ -198,7 +222,16 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
   // of the grid's cells, which make a new list
   claims_.clear();
   const float reach = params_.tokenRadius + params_.robotRadius;
+  // a claimed token that is not carryable is eaten this step (by its nearest claimant), so
+  // each claimant takes it off its near list at once, while the list is in the cache: it would
+  // otherwise find it again at every step the robot still covers the place (a list marks a
+  // token gone by a NaN centre; a token back near the anchor gets its new centre again)
+  const auto consumedOnClaim = [this](int32_t t) {
+    return !anyCarryable_ || !params_.carryableType(tokens_.type[t]);
+  };
   const float drift2 = kNearDrift * kNearDrift;
+  // (in index order: the near lists one after the other; by cell, as sense, was 20% slower at
+  // 10,000 robots, the lists then a miss each)
   for (int i = 0; i < n; ++i) {
     if (!moved_[i]) continue;
     const float x = robots_.x[i], y = robots_.y[i];
@@ -210,33 +243,40 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
       // the grid tests it: dx * dx + dy * dy below (token radius + body)^2)
       uint32_t within = nearListWithin(list.x, list.y, x, y, reach * reach);
       while (within != 0) {
-        const int32_t t = list.token[__builtin_ctz(within)];
+        const int k = __builtin_ctz(within);
+        const int32_t t = list.token[k];
         within &= within - 1;
         const float dx = tokens_.x[t] - x, dy = tokens_.y[t] - y;
         const float d2 = dx * dx + dy * dy;
-        if (tokens_.alive[t] && d2 < reach * reach) claims_.push_back({t, d2, i});
+        if (!(tokens_.alive[t] && d2 < reach * reach)) continue;
+        claims_.push_back({t, d2, i});
+        // (off the list now: see below)
+        if (consumedOnClaim(t)) list.x[k] = list.y[k] = kNoCentre;
       }
       continue;
     }
     // (a token may come from several cells: duplicate claims are merged below, the list
-    // holds it once; a list that does not fit is none)
+    // holds it once; a list that does not fit is none. The centres are the grid's copies,
+    // the tokens' own: the line just tested, where the token arrays are a miss each)
     int count = 0;
-    rayGrid_.forEachOverlapping(
-        x, y, params_.robotRadius + kNearMargin, kTokenRank, [&](int32_t key, float d2) {
-          const int32_t t = RayGrid::indexOf(key);
-          if (d2 < reach * reach) claims_.push_back({t, d2, i});
-          if (count >= 0) {
-            count = addToNearList(list, count, t, tokens_.x[t], tokens_.y[t]);
-          }
-        });
+    const size_t claimed = claims_.size();
+    rayGrid_.forEachOverlappingDisc(x, y, params_.robotRadius + kNearMargin, kTokenRank,
+                                    [&](int32_t key, float d2, float tx, float ty) {
+                                      const int32_t t = RayGrid::indexOf(key);
+                                      if (d2 < reach * reach) claims_.push_back({t, d2, i});
+                                      if (count >= 0) count = addToNearList(list, count, t, tx, ty);
+                                    });
     for (int k = std::max(count, 0); k < kNearTokens; ++k) list.x[k] = list.y[k] = kNoCentre;
+    // (the tokens it claims off the list, once the list is whole)
+    for (size_t c = claimed; c < claims_.size() && count > 0; ++c) {
+      const int32_t t = claims_[c].token;
+      const int32_t* at = std::find(list.token, list.token + count, t);
+      if (at != list.token + count && consumedOnClaim(t)) list.x[at - list.token] = kNoCentre;
+    }
     nearCount_[i] = count;
     nearAnchorX_[i] = x;
     nearAnchorY_[i] = y;
-    if (anchorsBinned_) {
-      if (anchorGrid_.contains(i)) anchorGrid_.remove(i);
-      anchorGrid_.insert(i, x, y);
-    }
+    if (anchorsBinned_) anchorGrid_.move(i, x, y);
   }
   if (claims_.empty()) return;
   // a token under several robots goes to the nearest one (ties: the lowest index)
@@ -254,13 +294,6 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
     const int64_t delay = respawnDelay_[static_cast<size_t>(type)];
     if (delay > 0) queueRespawn(c.token, iteration_ + delay);
     robots_.energy[c.robot] += value;
-    // (off its eater's list, which would otherwise find it again at every step the robot
-    // still covers the place)
-    if (nearCount_[c.robot] > 0) {
-      NearList& list = nearLists_[c.robot];
-      const int32_t* at = std::find(list.token, list.token + nearCount_[c.robot], c.token);
-      if (at != list.token + nearCount_[c.robot]) list.x[at - list.token] = kNoCentre;
-    }
     onEvent(Consumption{c.robot, type, c.token, value, iteration_});
   }
 }

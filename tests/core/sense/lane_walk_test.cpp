@@ -2,6 +2,7 @@
 // fans (castFan) to the bit: the same hit, kind, index and type for every ray.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <filesystem>
@@ -94,11 +95,29 @@ int expectSameFans(const Arena& arena, const RandomWorld& world, const Fans& fan
     followed.castFans(scene, promises, 0, robots, fans.x.data(), fans.y.data(), fans.c.data(),
                       fans.s.data(), fans.rays.data(), fans.rayCos.data(), fans.raySin.data(),
                       count, range, indexed.data());
+    // and in another order: the robots shuffled (each robot's fan to its own place)
+    std::vector<int32_t> order(static_cast<size_t>(robots));
+    for (int i = 0; i < robots; ++i) order[static_cast<size_t>(i)] = i;
+    Rng shuffle(static_cast<uint64_t>(77 + mode));
+    for (int i = robots - 1; i > 0; --i) {
+      const auto j = static_cast<int>(shuffle.uniform() * (i + 1));
+      std::swap(order[static_cast<size_t>(i)], order[static_cast<size_t>(std::min(j, i))]);
+    }
+    std::vector<RayHit> ordered(lanes.size());
+    followed.castFansInOrder(scene, promises, order.data(), 0, robots, fans.x.data(),
+                             fans.y.data(), fans.c.data(), fans.s.data(), fans.rays.data(),
+                             fans.rayCos.data(), fans.raySin.data(), count, range,
+                             ordered.data());
     hits = 0;
     for (size_t q = 0; q < lanes.size(); ++q) {
       const RayHit& a = lanes[q];
       const RayHit& b = one[q];
       const RayHit& i = indexed[q];
+      const RayHit& o = ordered[q];
+      EXPECT_EQ(std::bit_cast<uint32_t>(o.distance), std::bit_cast<uint32_t>(b.distance));
+      EXPECT_EQ(o.kind, b.kind);
+      EXPECT_EQ(o.index, b.index);
+      EXPECT_EQ(o.type, b.type);
       EXPECT_EQ(std::bit_cast<uint32_t>(i.distance), std::bit_cast<uint32_t>(b.distance));
       EXPECT_EQ(i.kind, b.kind);
       EXPECT_EQ(i.index, b.index);
@@ -194,6 +213,37 @@ TEST(LaneWalk, RobotSubrangesWriteOnlyTheirRays) {
       EXPECT_EQ(a.index, one[static_cast<size_t>(k)].index);
       // a robot never sees itself
       EXPECT_FALSE(a.kind == HitKind::Robot && a.index == i);
+    }
+  }
+}
+
+TEST(LaneWalk, OrderedFansWriteOnlyTheRobotsListed) {
+  // castFansInOrder over entries [begin, end) of an order writes the fans of the robots listed
+  // there, each at its own robot's place, and nothing else
+  const Arena arena = dataArena("arena_square.png", 1024, 1024);
+  const RandomWorld world(arena, 40, 600, 2, 64, 5);
+  const Fans fans(kDefaultSensorLayout, world, 23, false);
+  const RayCaster caster(arena, 196, 64);
+  const int count = fans.count();
+  const RayHit sentinel{-1.0f, HitKind::Wall, 99, 99};
+  std::vector<RayHit> out(static_cast<size_t>(40 * count), sentinel);
+  const std::vector<int32_t> order{39, 7, 8, 0, 21, 22, 3, 30};
+  caster.castFansInOrder(world.scene(), SceneGuarantees{}, order.data(), 1, 7, fans.x.data(),
+                         fans.y.data(), fans.c.data(), fans.s.data(), fans.rays.data(),
+                         fans.rayCos.data(), fans.raySin.data(), count, 196, out.data());
+  std::vector<RayHit> one(static_cast<size_t>(count));
+  for (int i = 0; i < 40; ++i) {
+    const bool listed = std::find(order.begin() + 1, order.begin() + 7, i) != order.begin() + 7;
+    caster.castFan(world.scene(), fans.x[i], fans.y[i], fans.c[i], fans.s[i], fans.rays.data(),
+                   fans.rayCos.data(), fans.raySin.data(), count, 196, i, one.data());
+    for (int k = 0; k < count; ++k) {
+      const RayHit& a = out[static_cast<size_t>(i * count + k)];
+      const RayHit& b = listed ? one[static_cast<size_t>(k)] : sentinel;
+      EXPECT_EQ(std::bit_cast<uint32_t>(a.distance), std::bit_cast<uint32_t>(b.distance))
+          << "robot " << i << " ray " << k;
+      EXPECT_EQ(a.kind, b.kind);
+      EXPECT_EQ(a.index, b.index);
+      EXPECT_EQ(a.type, b.type);
     }
   }
 }

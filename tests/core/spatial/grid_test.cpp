@@ -23,6 +23,37 @@ TEST(UniformGrid, InsertRemoveAndContains) {
   EXPECT_TRUE(grid.cell(5, 39).empty());
 }
 
+TEST(UniformGrid, MoveKeepsAnItemInItsCellOrTakesItToTheNewOne) {
+  UniformGrid grid(100, 40, 10);
+  grid.move(0, 15.0f, 5.0f);  // not in the grid yet: inserted, cell (1, 0)
+  grid.insert(1, 12.0f, 8.0f);
+  EXPECT_EQ(grid.cell(1, 0), (std::vector<int32_t>{0, 1}));
+  grid.move(0, 19.5f, 0.5f);  // the same cell: left where it is, before item 1
+  EXPECT_EQ(grid.cell(1, 0), (std::vector<int32_t>{0, 1}));
+  grid.move(0, 20.5f, 0.5f);  // cell (2, 0): out of (1, 0), into it
+  EXPECT_EQ(grid.cell(1, 0), std::vector<int32_t>{1});
+  EXPECT_EQ(grid.cell(2, 0), std::vector<int32_t>{0});
+  // whatever the moves, each item is in the cell of its last centre, once
+  std::vector<float> x(20, 50.0f), y(20, 20.0f);
+  for (int round = 0; round < 200; ++round) {
+    const int i = (round * 7) % 20;
+    x[static_cast<size_t>(i)] = static_cast<float>((round * 37) % 100) + 0.5f;
+    y[static_cast<size_t>(i)] = static_cast<float>((round * 13) % 40) + 0.25f;
+    grid.move(i + 2, x[static_cast<size_t>(i)], y[static_cast<size_t>(i)]);
+  }
+  for (int i = 0; i < 20; ++i) {
+    if (!grid.contains(i + 2)) continue;
+    const auto& cell = grid.cell(grid.cellX(x[static_cast<size_t>(i)]),
+                                 grid.cellY(y[static_cast<size_t>(i)]));
+    EXPECT_EQ(std::count(cell.begin(), cell.end(), i + 2), 1) << "item " << i + 2;
+  }
+  int listed = 0;
+  for (int cy = 0; cy < grid.ny(); ++cy) {
+    for (int cx = 0; cx < grid.nx(); ++cx) listed += static_cast<int>(grid.cell(cx, cy).size());
+  }
+  EXPECT_EQ(listed, 2 + 20);
+}
+
 TEST(UniformGrid, CandidatesCoverEveryItemWithinTheRadius) {
   UniformGrid grid(64, 64, 8);
   const std::vector<float> x = {1, 20, 33, 60, 9}, y = {1, 30, 33, 2, 9};

@@ -206,6 +206,17 @@ TEST(RayGrid, OverlapQueriesMatchBruteForceToTheBit) {
       }
       got[key] = d2;
     });
+    // and with their centres: the same discs, each at the centre it was inserted at (robots
+    // moved below)
+    std::map<int32_t, float> withCentres;
+    grid.forEachOverlappingDisc(x, y, extra, rank, [&](int32_t key, float d2, float cx, float cy) {
+      const auto& at = rank == kRobotRank ? robots : tokens;
+      const auto& centre = at[static_cast<size_t>(RayGrid::indexOf(key))];
+      EXPECT_EQ(cx, centre.first);
+      EXPECT_EQ(cy, centre.second);
+      withCentres[key] = d2;
+    });
+    EXPECT_EQ(withCentres, got);
     // every disc of that rank closer than its radius + extra, with dx * dx + dy * dy
     std::map<int32_t, float> expected;
     const auto& discs = rank == kRobotRank ? robots : tokens;
@@ -221,6 +232,17 @@ TEST(RayGrid, OverlapQueriesMatchBruteForceToTheBit) {
     }
     ASSERT_EQ(got, expected) << "query " << q << " at " << x << "," << y << " extra " << extra;
     found += static_cast<int>(got.size());
+    // (the robots moved a little now and then, in place or across cells)
+    if (q % 100 == 99) {
+      std::vector<float> rx, ry;
+      for (auto& robot : robots) {
+        robot.first = std::clamp(robot.first + static_cast<float>(rng.uniform(-20, 20)), 0.0f, 300.0f);
+        robot.second = std::clamp(robot.second + static_cast<float>(rng.uniform(-20, 20)), 0.0f, 200.0f);
+        rx.push_back(robot.first);
+        ry.push_back(robot.second);
+      }
+      grid.moveRobots(rx.data(), ry.data(), static_cast<int>(rx.size()), 16);
+    }
   }
   EXPECT_GT(found, 1000);
 }

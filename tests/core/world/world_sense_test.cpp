@@ -16,11 +16,14 @@
 namespace swarmsim {
 namespace {
 
-TEST(WorldSense, ReadingsThroughARunAreTheOneRayFans) {
-  // the study's square and layout, 100 robots and 2 x 1150 tokens that come back 5 steps after
-  // they are eaten (so the disc grid's counts change every step)
-  const Arena arena = Arena::load(SWARMSIM_SOURCE_DIR "/data/arena_square.png", 1024, 1024);
-  WorldParams p = test::smallParams(1024, 100, 1150);
+// a run of ROBOTS robots and 2 x TOKENS tokens in the square ARENA (SIDE px) with the study's
+// layout, tokens back 5 steps after they are eaten (so the disc grid's counts change every
+// step); every fifth step each robot's readings are held to castFan's. SPLIT > 0: every other
+// step sensed in two ranges, [0, SPLIT) and [SPLIT, robots), as two threads would
+void expectOneRayFansThroughARun(const char* arenaFile, int side, int robots, int tokens,
+                                 int split) {
+  const Arena arena = Arena::load(std::string(SWARMSIM_SOURCE_DIR "/data/") + arenaFile, side, side);
+  WorldParams p = test::smallParams(side, robots, tokens);
   p.rays = parseSensorLayout(kDefaultSensorLayout);
   p.sensorRange = 196;
   p.respawnDelay = 5;
@@ -41,7 +44,12 @@ TEST(WorldSense, ReadingsThroughARunAreTheOneRayFans) {
   int64_t eaten = 0;
   std::vector<RayHit> one(rays);
   for (int it = 0; it < 200; ++it) {
-    w.sense(0, p.robotCount);
+    if (split > 0 && it % 2 == 1) {
+      w.sense(split, p.robotCount);
+      w.sense(0, split);
+    } else {
+      w.sense(0, p.robotCount);
+    }
     if (it % 5 == 0) {
       const RayScene scene = w.rayScene();
       for (int i = 0; i < p.robotCount; ++i) {
@@ -72,6 +80,17 @@ TEST(WorldSense, ReadingsThroughARunAreTheOneRayFans) {
     w.advance();
   }
   EXPECT_GT(eaten, 100);
+}
+
+TEST(WorldSense, ReadingsThroughARunAreTheOneRayFans) {
+  // the study's swarm: its rays in index order
+  expectOneRayFansThroughARun("arena_square.png", 1024, 100, 1150, 0);
+}
+
+TEST(WorldSense, ALargeSwarmsReadingsInCellOrderAreTheOneRayFans) {
+  // over kPairwiseRobots robots: their rays in the order of their cells, sorted every few
+  // steps, and in two ranges picked out of that order
+  expectOneRayFansThroughARun("arena_square_2048.png", 2048, 400, 2500, 150);
 }
 
 }  // namespace
