@@ -115,16 +115,21 @@ void RayCaster::castFansOf(const RayScene& scene, const SceneGuarantees& promise
   for (int from = begin; from < end; from += robotsPerStream) {
     const int to = std::min(end, from + robotsPerStream);
     const int m = to - from, n = m * count;
-    for (int j = 0; j < m; ++j) {
-      const int i = robotAt(from + j);
-      id[j] = i;
-      rx[j] = x[i];
-      ry[j] = y[i];
-      rc[j] = c[i];
-      rs[j] = s[i];
+    // (in index order the robots' own arrays from FROM; in another order gathered)
+    const float *px = x + from, *py = y + from, *pc = c + from, *ps = s + from;
+    for (int j = 0; j < m; ++j) id[j] = robotAt(from + j);
+    if (order != nullptr) {
+      for (int j = 0; j < m; ++j) {
+        const int i = id[j];
+        rx[j] = x[i];
+        ry[j] = y[i];
+        rc[j] = c[i];
+        rs[j] = s[i];
+      }
+      px = rx, py = ry, pc = rc, ps = rs;
     }
     // the rays' origins and directions, robot by robot, as castFan's
-    laneGeometry(layout, m, id, rx, ry, rc, rs, ox, oy, dx, dy, ignore);
+    laneGeometry(layout, m, id, px, py, pc, ps, ox, oy, dx, dy, ignore);
     // and their walks' starts (walkStart's, sixteen at a time)
     laneStarts(grid.cellSize(), 1.0f / grid.cellSize(), grid.nx(), grid.ny(), ox, oy, dx, dy, n,
                starts);
