@@ -104,10 +104,9 @@ int expectSameFans(const Arena& arena, const RandomWorld& world, const Fans& fan
       std::swap(order[static_cast<size_t>(i)], order[static_cast<size_t>(std::min(j, i))]);
     }
     std::vector<RayHit> ordered(lanes.size());
-    followed.castFansInOrder(scene, promises, order.data(), 0, robots, fans.x.data(),
-                             fans.y.data(), fans.c.data(), fans.s.data(), fans.rays.data(),
-                             fans.rayCos.data(), fans.raySin.data(), count, range,
-                             ordered.data());
+    followed.castFansInOrder(scene, promises, order.data(), 0, robots, fans.x.data(), fans.y.data(),
+                             fans.c.data(), fans.s.data(), fans.rays.data(), fans.rayCos.data(),
+                             fans.raySin.data(), count, range, ordered.data());
     hits = 0;
     for (size_t q = 0; q < lanes.size(); ++q) {
       const RayHit& a = lanes[q];
@@ -188,24 +187,42 @@ TEST(LaneWalk, CellSizesWallCellsAndRangesMatch) {
   }
 }
 
+// forty random robots among 600 tokens in the study's square, their fans and a caster, for
+// the tests of casts over part of a swarm (WORLD and FAN seed the world and the headings)
+struct FortyRobots {
+  FortyRobots(uint64_t worldSeed, uint64_t fanSeed)
+      : world(arena, 40, 600, 2, 64, worldSeed),
+        fans(kDefaultSensorLayout, world, fanSeed, false) {}
+  // robot I's fan cast on its own into ONE
+  void castOne(int i, RayHit* one) const {
+    caster.castFan(world.scene(), fans.x[i], fans.y[i], fans.c[i], fans.s[i], fans.rays.data(),
+                   fans.rayCos.data(), fans.raySin.data(), fans.count(), 196, i, one);
+  }
+
+  const Arena arena = dataArena("arena_square.png", 1024, 1024);
+  const RandomWorld world;
+  const Fans fans;
+  const RayCaster caster{arena, 196, 64};
+  // what a cast over part of the swarm must leave where it does not write
+  static constexpr RayHit kSentinel{-1.0f, HitKind::Wall, 99, 99};
+};
+
 TEST(LaneWalk, RobotSubrangesWriteOnlyTheirRays) {
   // castFans over robots [begin, end) writes end - begin fans from OUT, each robot skipping
   // itself
-  const Arena arena = dataArena("arena_square.png", 1024, 1024);
-  const RandomWorld world(arena, 40, 600, 2, 64, 3);
-  const Fans fans(kDefaultSensorLayout, world, 19, false);
-  const RayCaster caster(arena, 196, 64);
+  const FortyRobots forty(3, 19);
+  const RandomWorld& world = forty.world;
+  const Fans& fans = forty.fans;
   const int count = fans.count();
-  const RayHit sentinel{-1.0f, HitKind::Wall, 99, 99};
+  const RayHit sentinel = FortyRobots::kSentinel;
   std::vector<RayHit> out(static_cast<size_t>(12 * count + 1), sentinel);
-  caster.castFans(world.scene(), SceneGuarantees{}, 10, 22, fans.x.data(), fans.y.data(),
-                  fans.c.data(), fans.s.data(), fans.rays.data(), fans.rayCos.data(),
-                  fans.raySin.data(), count, 196, out.data());
+  forty.caster.castFans(world.scene(), SceneGuarantees{}, 10, 22, fans.x.data(), fans.y.data(),
+                        fans.c.data(), fans.s.data(), fans.rays.data(), fans.rayCos.data(),
+                        fans.raySin.data(), count, 196, out.data());
   EXPECT_EQ(out.back().distance, -1.0f);
   std::vector<RayHit> one(static_cast<size_t>(count));
   for (int i = 10; i < 22; ++i) {
-    caster.castFan(world.scene(), fans.x[i], fans.y[i], fans.c[i], fans.s[i], fans.rays.data(),
-                   fans.rayCos.data(), fans.raySin.data(), count, 196, i, one.data());
+    forty.castOne(i, one.data());
     for (int k = 0; k < count; ++k) {
       const RayHit& a = out[static_cast<size_t>((i - 10) * count + k)];
       EXPECT_EQ(std::bit_cast<uint32_t>(a.distance),
@@ -220,22 +237,20 @@ TEST(LaneWalk, RobotSubrangesWriteOnlyTheirRays) {
 TEST(LaneWalk, OrderedFansWriteOnlyTheRobotsListed) {
   // castFansInOrder over entries [begin, end) of an order writes the fans of the robots listed
   // there, each at its own robot's place, and nothing else
-  const Arena arena = dataArena("arena_square.png", 1024, 1024);
-  const RandomWorld world(arena, 40, 600, 2, 64, 5);
-  const Fans fans(kDefaultSensorLayout, world, 23, false);
-  const RayCaster caster(arena, 196, 64);
+  const FortyRobots forty(5, 23);
+  const RandomWorld& world = forty.world;
+  const Fans& fans = forty.fans;
   const int count = fans.count();
-  const RayHit sentinel{-1.0f, HitKind::Wall, 99, 99};
+  const RayHit sentinel = FortyRobots::kSentinel;
   std::vector<RayHit> out(static_cast<size_t>(40 * count), sentinel);
   const std::vector<int32_t> order{39, 7, 8, 0, 21, 22, 3, 30};
-  caster.castFansInOrder(world.scene(), SceneGuarantees{}, order.data(), 1, 7, fans.x.data(),
-                         fans.y.data(), fans.c.data(), fans.s.data(), fans.rays.data(),
-                         fans.rayCos.data(), fans.raySin.data(), count, 196, out.data());
+  forty.caster.castFansInOrder(world.scene(), SceneGuarantees{}, order.data(), 1, 7, fans.x.data(),
+                               fans.y.data(), fans.c.data(), fans.s.data(), fans.rays.data(),
+                               fans.rayCos.data(), fans.raySin.data(), count, 196, out.data());
   std::vector<RayHit> one(static_cast<size_t>(count));
   for (int i = 0; i < 40; ++i) {
     const bool listed = std::find(order.begin() + 1, order.begin() + 7, i) != order.begin() + 7;
-    caster.castFan(world.scene(), fans.x[i], fans.y[i], fans.c[i], fans.s[i], fans.rays.data(),
-                   fans.rayCos.data(), fans.raySin.data(), count, 196, i, one.data());
+    forty.castOne(i, one.data());
     for (int k = 0; k < count; ++k) {
       const RayHit& a = out[static_cast<size_t>(i * count + k)];
       const RayHit& b = listed ? one[static_cast<size_t>(k)] : sentinel;
