@@ -93,6 +93,13 @@ void Simulation::step() {
     mark(PhaseTimes::Sense, since);
     control(0, n);
     mark(PhaseTimes::Control, since);
+  } else if (pool_.threads() > 1 && world_.sensesInOrder()) {
+    // a large swarm's threads take bands of cells for the rays (a thread's rays then walk
+    // the cells its other rays walk), robots by index for the rest
+    pool_.parallelFor(n, [this](int b, int e) { world_.senseFrames(b, e); });
+    pool_.parallelFor(n, [this](int b, int e) { world_.senseRaysInOrder(b, e); });
+    pool_.parallelFor(n, [this](int b, int e) { control(b, e); });
+    mark(PhaseTimes::Sense, since);
   } else {
     pool_.parallelFor(n, [this](int b, int e) {
       world_.sense(b, e);

@@ -94,6 +94,13 @@ class World {
   // sense: robots [begin, end) cast their rays against the state at this iteration, and read
   // the floor under their centres (with a ground, setGround)
   void sense(int begin, int end);
+  // the same in two passes, for threads that split a large swarm by where its robots are:
+  // the frames and floor readings of robots [begin, end), then, once every robot's frame is
+  // done, the rays of the robots at [begin, end) of the cell order (each robot's readings
+  // written by the one range that lists it). Only while sensesInOrder()
+  void senseFrames(int begin, int end);
+  void senseRaysInOrder(int begin, int end);
+  bool sensesInOrder() const { return !senseOrder_.empty(); }
   // the floor the ground sensors read (nullptr: none; it must outlive the world)
   void setGround(const Ground* ground) { ground_ = ground; }
   const Ground* ground() const { return ground_; }

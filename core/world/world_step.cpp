@@ -33,14 +33,7 @@ inline uint32_t nearListWithin(const float (&lx)[N], const float (&ly)[N], float
 }  // namespace
 
 void World::sense(int begin, int end) {
-  // the robot frames: heading direction (c, s), lateral direction (-s, c), which move has
-  // computed after the turn (this range's own before the first move; ranges run in parallel,
-  // so the flag is move's alone to set)
-  if (!trigCurrent_ && end > begin) {
-    const float* heading = robots_.headingDeg.data();
-    headingCosSin(heading + begin, end - begin, cosHeading_.data() + begin,
-                  sinHeading_.data() + begin);
-  }
+  senseFrames(begin, end);
   // the rays: a small swarm's in index order; a large one's in the order of the robots'
   // cells (senseOrder_), all of it for every robot, else the range's robots picked out of it,
   // so that each thread writes its own robots' readings only
@@ -50,22 +43,32 @@ void World::sense(int begin, int end) {
                      cosHeading_.data(), sinHeading_.data(), params_.rays.data(), rayCos_.data(),
                      raySin_.data(), rays, params_.sensorRange,
                      &robots_.hits[static_cast<size_t>(begin) * static_cast<size_t>(rays)]);
-  } else {
-    const int32_t* order = senseOrder_.data();
-    int count = end - begin;
-    if (count != params_.robotCount) {
-      thread_local std::vector<int32_t> picked;
-      picked.clear();
-      for (const int32_t i : senseOrder_) {
-        if (i >= begin && i < end) picked.push_back(i);
-      }
-      order = picked.data();
-      count = static_cast<int>(picked.size());
-    }
-    caster_.castFansInOrder(rayScene(), rayPromises_, order, 0, count, robots_.x.data(),
-                            robots_.y.data(), cosHeading_.data(), sinHeading_.data(),
-                            params_.rays.data(), rayCos_.data(), raySin_.data(), rays,
-                            params_.sensorRange, robots_.hits.data());
+    return;
+  }
+  if (end - begin == params_.robotCount) {
+    senseRaysInOrder(0, end - begin);
+    return;
+  }
+  thread_local std::vector<int32_t> picked;
+  picked.clear();
+  for (const int32_t i : senseOrder_) {
+    if (i >= begin && i < end) picked.push_back(i);
+  }
+  caster_.castFansInOrder(rayScene(), rayPromises_, picked.data(), 0,
+                          static_cast<int>(picked.size()), robots_.x.data(), robots_.y.data(),
+                          cosHeading_.data(), sinHeading_.data(), params_.rays.data(),
+                          rayCos_.data(), raySin_.data(), rays, params_.sensorRange,
+                          robots_.hits.data());
+}
+
+void World::senseFrames(int begin, int end) {
+  // the robot frames: heading direction (c, s), lateral direction (-s, c), which move has
+  // computed after the turn (this range's own before the first move; ranges run in parallel,
+  // so the flag is move's alone to set)
+  if (!trigCurrent_ && end > begin) {
+    const float* heading = robots_.headingDeg.data();
+    headingCosSin(heading + begin, end - begin, cosHeading_.data() + begin,
+                  sinHeading_.data() + begin);
   }
   // the ground sensors: the floor under each centre
   if (ground_ != nullptr) {
@@ -74,6 +77,15 @@ void World::sense(int begin, int end) {
       robots_.groundZone[i] = ground_->zone(robots_.x[i], robots_.y[i]);
     }
   }
+}
+
+void World::senseRaysInOrder(int begin, int end) {
+  // a band of cells' robots: their rays walk the cells the band's other rays bring in
+  const int rays = static_cast<int>(params_.rays.size());
+  caster_.castFansInOrder(rayScene(), rayPromises_, senseOrder_.data(), begin, end,
+                          robots_.x.data(), robots_.y.data(), cosHeading_.data(),
+                          sinHeading_.data(), params_.rays.data(), rayCos_.data(), raySin_.data(),
+                          rays, params_.sensorRange, robots_.hits.data());
 }
 
 void World::advance() {
