@@ -68,6 +68,22 @@ void Simulation::control(int begin, int end) {
   }
 }
 
+bool Simulation::sensesInBands() const {
+  return pool_.threads() > 1 && world_.sensesInOrder();
+}
+
+void Simulation::senseOnThreads() {
+  const int n = params_.robotCount;
+  if (!sensesInBands()) {
+    pool_.parallelFor(n, [this](int b, int e) { world_.sense(b, e); });
+    return;
+  }
+  // a large swarm's threads take bands of cells for the rays (a thread's rays then walk the
+  // cells its other rays walk), once every robot's frame is done by index
+  pool_.parallelFor(n, [this](int b, int e) { world_.senseFrames(b, e); });
+  pool_.parallelFor(n, [this](int b, int e) { world_.senseRaysInOrder(b, e); });
+}
+
 void Simulation::controlSwarm() {
   const size_t n = static_cast<size_t>(params_.robotCount);
   swarmActuators_.assign(2 * n, 0.0f);
@@ -81,25 +97,19 @@ void Simulation::step() {
   const int n = params_.robotCount;
   // (a clock read after each phase when the phases are timed)
   Clock::time_point since = phaseTimes_ != nullptr ? Clock::now() : Clock::time_point{};
-  // sense and control: per robot, in parallel (timed apart on one thread); a swarm
-  // controller sees every robot's readings at once, on this thread
+  // sense and control: per robot, in parallel (timed apart on one thread, and when a large
+  // swarm senses in bands of its cells); a swarm controller sees every robot's readings at
+  // once, on this thread
   if (swarmController_ != nullptr) {
-    pool_.parallelFor(n, [this](int b, int e) { world_.sense(b, e); });
+    senseOnThreads();
     mark(PhaseTimes::Sense, since);
     controlSwarm();
     mark(PhaseTimes::Control, since);
-  } else if (phaseTimes_ != nullptr && pool_.threads() == 1) {
-    world_.sense(0, n);
+  } else if ((phaseTimes_ != nullptr && pool_.threads() == 1) || sensesInBands()) {
+    senseOnThreads();
     mark(PhaseTimes::Sense, since);
-    control(0, n);
-    mark(PhaseTimes::Control, since);
-  } else if (pool_.threads() > 1 && world_.sensesInOrder()) {
-    // a large swarm's threads take bands of cells for the rays (a thread's rays then walk
-    // the cells its other rays walk), robots by index for the rest
-    pool_.parallelFor(n, [this](int b, int e) { world_.senseFrames(b, e); });
-    pool_.parallelFor(n, [this](int b, int e) { world_.senseRaysInOrder(b, e); });
     pool_.parallelFor(n, [this](int b, int e) { control(b, e); });
-    mark(PhaseTimes::Sense, since);
+    mark(PhaseTimes::Control, since);
   } else {
     pool_.parallelFor(n, [this](int b, int e) {
       world_.sense(b, e);

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "sim/parallel.h"
-#include "swarmsim/plugin.h"
 #include "spatial/robot_neighbours.h"
+#include "swarmsim/plugin.h"
 #include "world/world.h"
 
 namespace swarmsim {
@@ -147,6 +147,10 @@ class Simulation final : public WorldView {
   }
   // the control phase of a swarm controller: every robot at once, on this thread
   void controlSwarm();
+  // every robot's readings, on the threads: by index, or (sensesInBands) the frames by
+  // index and the rays by bands of the world's cell order
+  void senseOnThreads();
+  bool sensesInBands() const;
   // when the phases are timed: the time since SINCE added to PHASE, and SINCE now
   using Clock = std::chrono::steady_clock;
   void mark(PhaseTimes::Phase phase, Clock::time_point& since) {
