@@ -214,8 +214,7 @@ TEST(LaneWalk, RobotSubrangesWriteOnlyTheirRays) {
   const RandomWorld& world = forty.world;
   const Fans& fans = forty.fans;
   const int count = fans.count();
-  const RayHit sentinel = FortyRobots::kSentinel;
-  std::vector<RayHit> out(static_cast<size_t>(12 * count + 1), sentinel);
+  std::vector<RayHit> out(static_cast<size_t>(12 * count + 1), FortyRobots::kSentinel);
   forty.caster.castFans(world.scene(), SceneGuarantees{}, 10, 22, fans.x.data(), fans.y.data(),
                         fans.c.data(), fans.s.data(), fans.rays.data(), fans.rayCos.data(),
                         fans.raySin.data(), count, 196, out.data());
@@ -241,8 +240,7 @@ TEST(LaneWalk, OrderedFansWriteOnlyTheRobotsListed) {
   const RandomWorld& world = forty.world;
   const Fans& fans = forty.fans;
   const int count = fans.count();
-  const RayHit sentinel = FortyRobots::kSentinel;
-  std::vector<RayHit> out(static_cast<size_t>(40 * count), sentinel);
+  std::vector<RayHit> out(static_cast<size_t>(40 * count), FortyRobots::kSentinel);
   const std::vector<int32_t> order{39, 7, 8, 0, 21, 22, 3, 30};
   forty.caster.castFansInOrder(world.scene(), SceneGuarantees{}, order.data(), 1, 7, fans.x.data(),
                                fans.y.data(), fans.c.data(), fans.s.data(), fans.rays.data(),
@@ -253,7 +251,7 @@ TEST(LaneWalk, OrderedFansWriteOnlyTheRobotsListed) {
     forty.castOne(i, one.data());
     for (int k = 0; k < count; ++k) {
       const RayHit& a = out[static_cast<size_t>(i * count + k)];
-      const RayHit& b = listed ? one[static_cast<size_t>(k)] : sentinel;
+      const RayHit& b = listed ? one[static_cast<size_t>(k)] : FortyRobots::kSentinel;
       EXPECT_EQ(std::bit_cast<uint32_t>(a.distance), std::bit_cast<uint32_t>(b.distance))
           << "robot " << i << " ray " << k;
       EXPECT_EQ(a.kind, b.kind);

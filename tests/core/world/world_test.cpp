@@ -126,11 +126,17 @@ TEST(World, RobotsNeverOverlapAfter10000RandomSteps) {
   }
 }
 
-// STEPS steps of PAIRWISE and GRID (one world, two overlap paths) driven by the same random
-// speeds from RNG: the same state after every step; BLOCKED counts the robots of PAIRWISE a
-// step left where they were (stopped by others or walls)
-void moveSideBySide(World& pairwise, World& grid, int robots, Rng& rng, int steps,
-                    int& blocked) {
+// ROBOTS robots in a walled SIDE px square (world seed SEED) moved STEPS steps through the
+// close-pair list and through the grid (one world, two overlap paths), driven by the same
+// random speeds (seed DRIVE): the same state after every step, no overlap at the end, and more
+// than STEPS robots left where they were by a step (stopped by others or walls)
+void expectCloseListMovesAsTheGrid(int side, int robots, uint64_t seed, uint64_t drive, int steps) {
+  const Arena arena = test::walledSquare(side, 4);
+  WorldParams p = test::smallParams(side, robots, 0);
+  World pairwise(p, arena, seed), grid(p, arena, seed);
+  grid.setPairwiseOverlapRobots(0);
+  Rng rng(drive);
+  int blocked = 0;
   for (int it = 0; it < steps; ++it) {
     for (int i = 0; i < robots; ++i) {
       const float v = static_cast<float>(rng.uniform(-2.0, 2.0));
@@ -146,34 +152,20 @@ void moveSideBySide(World& pairwise, World& grid, int robots, Rng& rng, int step
     pairwise.advance();
     grid.advance();
   }
+  expectNoOverlap(pairwise);
+  EXPECT_GT(blocked, steps);
 }
 
 TEST(World, PairwiseAndGridOverlapTestsMoveTheSame) {
-  // the same crowded world moved with robot-against-robot tests and with the grid: the same
-  // state after every step (reverts included: 40 robots in a 400 px box collide all the time)
-  const Arena arena = test::walledSquare(400, 4);
-  WorldParams p = test::smallParams(400, 40, 0);
-  World pairwise(p, arena, 4), grid(p, arena, 4);
-  grid.setPairwiseOverlapRobots(0);
-  Rng rng(17);
-  int blocked = 0;
-  ASSERT_NO_FATAL_FAILURE(moveSideBySide(pairwise, grid, p.robotCount, rng, 1500, blocked));
-  expectNoOverlap(pairwise);
-  EXPECT_GT(blocked, 1500);  // robots stopped by others or walls many times
+  // the same crowded world moved with robot-against-robot tests and with the grid (reverts
+  // included: 40 robots in a 400 px box collide all the time)
+  expectCloseListMovesAsTheGrid(400, 40, 4, 17, 1500);
 }
 
 TEST(World, ALargeSwarmsCloseListAndTheGridMoveTheSame) {
   // 400 robots (over kPairwiseRobots: the close-pair list made through cells) crowded into a
-  // 1000 px box: the same state as the grid's after every step
-  const Arena arena = test::walledSquare(1000, 4);
-  WorldParams p = test::smallParams(1000, 400, 0);
-  World pairwise(p, arena, 6), grid(p, arena, 6);
-  grid.setPairwiseOverlapRobots(0);
-  Rng rng(23);
-  int blocked = 0;
-  ASSERT_NO_FATAL_FAILURE(moveSideBySide(pairwise, grid, p.robotCount, rng, 300, blocked));
-  expectNoOverlap(pairwise);
-  EXPECT_GT(blocked, 300);
+  // 1000 px box
+  expectCloseListMovesAsTheGrid(1000, 400, 6, 23, 300);
 }
 
 // ROBOTS driving at random through 2 x TOKENS tokens in a SIDE px square, the tokens back
