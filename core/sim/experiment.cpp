@@ -137,8 +137,7 @@ int runExperiment(const RunRequest& request, const PluginRegistry& plugins) {
       logWarning(why);
       return 130;
     }
-    // (the last lines of the log first: between run.json's "complete" and the folder's lock
-    // going, as little as can be, see ~Run)
+    // (the last lines of the log first: the log is whole once run.json says "complete")
     const double rate = seconds > 0 ? static_cast<double>(it) * e.params.robotCount / seconds : 0;
     const std::string stoppedBy = sim.stopReason();
     if (!stoppedBy.empty()) {

@@ -126,10 +126,9 @@ Run::Run(const RunRequest& request, const PluginRegistry& plugins, const std::at
 }
 
 Run::~Run() {
-  // the folder's lock goes first, right after run.json was last written, as the command line
-  // always did: a run killed between the two leaves a complete run.json and a stale lock
-  // file that nothing cleans up (a campaign does not run a complete run again). The world and
-  // the plugin, which write nothing when they go, are freed after it
+  // the folder's lock goes first (its file went before the last run.json, record()), as the
+  // command line always did. The world and the plugin, which write nothing when they go, are
+  // freed after it
   snapshots_.reset();
   closeFolder();
   sim_.reset();
@@ -185,6 +184,9 @@ void Run::record(int64_t done, double seconds, const std::string& error, bool ou
   r.stoppedBy = error.empty() ? sim_->stopReason() : "";
   if (!writeFolder_) return;
   if (outputError && claim_) claim_->releaseReserve();
+  // (the lock file's name first: a run killed after its last run.json leaves no stale lock
+  // file in a folder a campaign counts complete)
+  if (claim_) claim_->unlinkLockFile();
   output_->writeRunJson();
 }
 

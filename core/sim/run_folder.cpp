@@ -144,9 +144,15 @@ void RunFolderClaim::releaseReserve() const {
   if (fd_ >= 0 && ::ftruncate(fd_, 0) != 0) return;  // (nothing more to free)
 }
 
+void RunFolderClaim::unlinkLockFile() {
+  if (fd_ < 0 || !named_) return;
+  ::unlink(lock_.c_str());
+  named_ = false;
+}
+
 RunFolderClaim::~RunFolderClaim() {
   if (fd_ < 0) return;
-  ::unlink(lock_.c_str());
+  unlinkLockFile();
   ::close(fd_);
 }
 

@@ -35,11 +35,17 @@ class RunFolderClaim {
 
   // frees the reserved disk space (after a failed write, before run.json records it)
   void releaseReserve() const;
+  // the lock file's name goes now, the lock itself (the open file) when the claim does:
+  // called before the last run.json is written, so that a complete run's folder holds its
+  // own files only, however the process ends after it. (A second run on the folder in
+  // between finds it not empty, and is refused unless it asks to --force it)
+  void unlinkLockFile();
   static constexpr long kReserveBytes = 64 * 1024;
 
  private:
   std::filesystem::path lock_;
   int fd_ = -1;
+  bool named_ = true;  // the lock file still has its name (unlinkLockFile)
 };
 
 }  // namespace swarmsim

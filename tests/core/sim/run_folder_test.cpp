@@ -5,9 +5,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "../config/config_test_util.h"
+#include "sim/run.h"
 #include "swarmsim/config.h"
 
 namespace swarmsim {
@@ -55,6 +57,49 @@ TEST(RunFolderClaim, ALockFileLeftByAKilledRunIsFree) {
   std::ofstream(dir.path() / "log.txt") << "half a run";
   { const RunFolderClaim forced(dir.path(), true, false); }
   EXPECT_TRUE(fs::is_empty(dir.path()));
+}
+
+TEST(RunFolderClaim, TheLockFileCanGoBeforeTheClaim) {
+  const Dir dir;
+  const fs::path out = dir.path() / "out";
+  {
+    RunFolderClaim claim(out, false, false);
+    std::ofstream(out / "run.json") << "{}";
+    claim.unlinkLockFile();
+    EXPECT_FALSE(fs::exists(out / ".swarmsim.lock"));
+    // a second run in between finds the run's files (its own lock file goes with it)
+    EXPECT_NE(configErrorOf([&] { RunFolderClaim(out, false, false); })
+                  .find("--out directory is not empty"),
+              std::string::npos);
+    EXPECT_FALSE(fs::exists(out / ".swarmsim.lock"));
+    claim.unlinkLockFile();  // (once is enough)
+  }
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 1);
+}
+
+// the last run.json is written with no lock file left to go: a run killed after it (a
+// campaign's child taken down with its runner) leaves a folder of its own files only
+TEST(RunFolderClaim, ACompleteRunsFolderHasNoLockFileOnceRecorded) {
+  const Dir dir;
+  RunRequest request;
+  request.properties = SWARMSIM_SOURCE_DIR "/tests/scenarios/common/tiny.properties";
+  request.overrides = {"gMaxIt=5"};
+  request.outDir = dir.path() / "out";
+  request.quiet = true;
+  request.logLevel = LogLevel::Error;
+  const PluginRegistry registry({SWARMSIM_PLUGIN_DIR});
+  swarmsim::Run run(request, registry);
+  run.open();
+  EXPECT_TRUE(fs::exists(request.outDir / ".swarmsim.lock"));
+  run.sim().start();
+  for (int i = 0; i < 5; ++i) run.sim().step();
+  run.sim().finish();
+  run.record(5, 0.1, "");
+  // (the run still holds its folder here, as a process about to end would)
+  EXPECT_FALSE(fs::exists(request.outDir / ".swarmsim.lock"));
+  std::ifstream in(request.outDir / "run.json");
+  const std::string json(std::istreambuf_iterator<char>(in), {});
+  EXPECT_NE(json.find("\"status\": \"complete\""), std::string::npos) << json;
 }
 
 TEST(RunFolderClaim, ANewFolderMustNotExistYet) {
