@@ -8,13 +8,23 @@
 //   --scaling: the density-scaling set instead (scalingBenchCases: 100 to 10,000 robots)
 //   --phases: one more run of each case with a clock read after each phase of the step
 //   (Simulation::setPhaseTimes), printed as nanoseconds per robot-step and share of the step
+//   --pair: one more round of each case as two independent runs side by side, one per thread,
+//   printed with their sum against the best single run (what two cores give right now, the
+//   ceiling of a gThreads = 2 figure), and once, first, how long a cache line takes from one
+//   thread to the other: the price of every line one thread writes and the other reads, which
+//   on this VM is 200-230 ns at some times (where two threads on one run gain little) and
+//   less at others
+#include <pthread.h>
+#include <sched.h>
 #include <time.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "bench_run.h"
@@ -59,6 +69,75 @@ double runOnce(const BenchCase& c, int64_t iterations, const PluginRegistry& reg
   return static_cast<double>(iterations) * run.params().robotCount / s;
 }
 
+// the rates of two runs of case C stepped side by side, one per thread, started together once
+// both worlds are built (wall time: the question is what the two cores do at once)
+std::pair<double, double> runPair(const BenchCase& c, int64_t iterations,
+                                  const PluginRegistry& registry) {
+  BenchRun first(c, iterations, registry), second(c, iterations, registry);
+  std::atomic<int> ready{0};
+  const auto steps = [&](BenchRun& run) {
+    ready.fetch_add(1);
+    while (ready.load() < 2) std::this_thread::yield();
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int64_t i = 0; i < iterations; ++i) run.sim().step();
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return static_cast<double>(iterations) * run.params().robotCount / s;
+  };
+  double secondRate = 0;
+  std::thread other([&] { secondRate = steps(second); });
+  const double firstRate = steps(first);
+  other.join();
+  return {firstRate, secondRate};
+}
+
+// nanoseconds a cache line written by one thread takes to reach another that waits for it: two
+// threads, on the first two processors this process may use, hand a counter to each other,
+// each waiting for the other's value (one way: half a round trip); -1 with one processor
+double lineHandOffNs() {
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof allowed, &allowed) != 0) return -1;
+  int processors[2] = {-1, -1};
+  for (int c = 0, found = 0; c < CPU_SETSIZE && found < 2; ++c) {
+    if (CPU_ISSET(c, &allowed)) processors[found++] = c;
+  }
+  if (processors[1] < 0) return -1;
+  const auto pinTo = [](int processor) {
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(processor, &one);
+    pthread_setaffinity_np(pthread_self(), sizeof one, &one);
+  };
+  struct alignas(64) Line {
+    std::atomic<long> value{0};
+  };
+  static Line line;
+  line.value.store(0);
+  constexpr long kRounds = 100000;
+  const auto handOff = [](long first) {
+    for (long v = first; v < 2 * kRounds; v += 2) {
+      while (line.value.load(std::memory_order_acquire) != v) {
+      }
+      line.value.store(v + 1, std::memory_order_release);
+    }
+  };
+  double ns = 0;
+  std::thread first([&] {
+    pinTo(processors[0]);
+    const auto t0 = std::chrono::steady_clock::now();
+    handOff(0);
+    ns = 1e9 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() /
+         (2.0 * kRounds);
+  });
+  std::thread second([&] {
+    pinTo(processors[1]);
+    handOff(1);
+  });
+  first.join();
+  second.join();
+  return ns;
+}
+
 // one more run of case C, its phases timed, printed under its row
 void printPhases(const BenchCase& c, int64_t iterations, const PluginRegistry& registry) {
   BenchRun run(c, iterations, registry);
@@ -80,7 +159,7 @@ void printPhases(const BenchCase& c, int64_t iterations, const PluginRegistry& r
 int main(int argc, char** argv) {
   int64_t iterations = 20000;
   int repeat = 3;
-  bool phases = false, cpuTime = false;
+  bool phases = false, cpuTime = false, pair = false;
   bool scaling = false;
   std::vector<BenchCase> cases;
   for (int i = 1; i < argc; ++i) {
@@ -94,13 +173,15 @@ int main(int argc, char** argv) {
       cpuTime = true;
     } else if (!std::strcmp(argv[i], "--scaling")) {
       scaling = true;
+    } else if (!std::strcmp(argv[i], "--pair")) {
+      pair = true;
     } else if (std::strchr(argv[i], '=')) {
       cases.push_back(parseCase(argv[i]));
     } else {
       std::fprintf(
           stderr,
           "usage: %s [--iterations N] [--repeat K] [--phases] [--cpu-time] [--scaling] "
-          "[NAME=FILE[,KEY=VALUE...]]\n",
+          "[--pair] [NAME=FILE[,KEY=VALUE...]]\n",
           argv[0]);
       return 2;
     }
@@ -111,6 +192,14 @@ int main(int argc, char** argv) {
   }
   if (cases.empty()) cases = standardBenchCases();
   const PluginRegistry registry(PluginRegistry::defaultSearchPath());
+  if (pair) {
+    const double ns = lineHandOffNs();
+    if (ns < 0) {
+      std::printf("a cache line between two processors: one processor only\n");
+    } else {
+      std::printf("a cache line from one processor to the other: %.0f ns\n", ns);
+    }
+  }
   std::printf("%-24s %12s %16s %16s\n", "case", "iterations", "best robot-st/s", "median");
   for (const BenchCase& c : cases) {
     try {
@@ -120,6 +209,11 @@ int main(int argc, char** argv) {
       std::printf("%-24s %12lld %16.0f %16.0f\n", c.name.c_str(),
                   static_cast<long long>(iterations), rates.back(), rates[rates.size() / 2]);
       if (phases) printPhases(c, iterations, registry);
+      if (pair) {
+        const auto [a, b] = runPair(c, iterations, registry);
+        std::printf("  %-22s %12s %16.0f %16.0f   sum %.2fx the best single run\n",
+                    "two side by side", "", a, b, (a + b) / rates.back());
+      }
       std::fflush(stdout);
     } catch (const std::exception& err) {
       std::printf("%-24s failed: %s\n", c.name.c_str(), err.what());
