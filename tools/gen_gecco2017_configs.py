@@ -13,12 +13,14 @@ experiment: gTokenCount and gTokenValue (the environment), gSeasonLength and gLe
 """
 import argparse
 import json
+import os
 import pathlib
 import re
 import sys
 
 REPOSITORY = pathlib.Path(__file__).resolve().parent.parent
 OUT = REPOSITORY / "config" / "gecco2017"
+ARENA = REPOSITORY / "data" / "arena_square.png"
 
 # docs/MODEL.md §10: environment -> (tokens per type, positive value), as published
 ENVIRONMENTS = {"scarce": (300, 1150), "balanced": (625, 625), "abundant": (1150, 425)}
@@ -39,7 +41,7 @@ gInitialNumberOfRobots = 100
 # the arena: 1024 x 1024 px with a solid wall on the border
 gScreenWidth = 1024
 gScreenHeight = 1024
-gEnvironmentImageFilename = ../../data/arena_square.png
+gEnvironmentImageFilename = {arena}
 
 # the robots: 32 px, 2 px and 30 degrees per iteration, 8 rays of 196 px
 gRobotDiameter = 32
@@ -162,9 +164,18 @@ def with_settings(base: str, settings: list[str]) -> str:
     return base
 
 
+def arena_path(out: pathlib.Path) -> str:
+    """the arena image as base.properties in OUT names it: relative to OUT inside the
+    repository (the set moves with its clone), absolute outside it"""
+    folder = out.resolve()
+    if folder == REPOSITORY or REPOSITORY in folder.parents:
+        return os.path.relpath(ARENA, folder)
+    return str(ARENA)
+
+
 def write_set(out: pathlib.Path, environments, base: str, provenance: str = "", points=None):
     out.mkdir(parents=True, exist_ok=True)
-    (out / "base.properties").write_text(base)
+    (out / "base.properties").write_text(base.replace("{arena}", arena_path(out)))
     for name, environment, count, value, season, variant in experiments(environments):
         season_text = "static" if season == 0 else f"colours swap every {season} iterations"
         where = provenance

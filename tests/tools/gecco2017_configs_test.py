@@ -2,6 +2,7 @@
 """Tests of tools/gen_gecco2017_configs.py: the published set as it is, and a calibrated set
 made from a roots.json (its values, its --set pairs, where each value came from)."""
 
+import importlib.util
 import json
 import os
 from pathlib import Path
@@ -64,12 +65,45 @@ class CalibratedSetTest(unittest.TestCase):
             self.assertIn("0123456789ab", text)
             self.assertIn("2026-12-24", text)
             self.assertIn("[546.1, 557.1]", text)
-            # and the set is one the simulator accepts
+            # its arena found wherever the set lies, and the set one the simulator runs (a run
+            # loads the images, which --print-config does not)
+            self.assertTrue((out / base["gEnvironmentImageFilename"]).is_file(),
+                            base["gEnvironmentImageFilename"])
             if BINARY.is_file():
                 check = subprocess.run([str(BINARY), "-l", str(out / "scarce-s5000-il.properties"),
-                                        "--print-config"], capture_output=True, text=True,
+                                        "--seed", "1", "--iterations", "2", "--out",
+                                        str(Path(tmp) / "run")], capture_output=True, text=True,
                                        timeout=60)
                 self.assertEqual(check.returncode, 0, check.stderr)
+
+    def test_every_set_in_the_repository_runs(self):
+        # (one experiment of each set the campaigns run, two iterations: its imports and
+        # images found from where the set lies)
+        sets = [ROOT / "config" / "gecco2017", ROOT / "config" / "gecco2017-calibrated",
+                *sorted((ROOT / "config" / "gecco2017-sensitivity").iterdir())]
+        if not BINARY.is_file():
+            self.skipTest(f"no binary at {BINARY}")
+        with tempfile.TemporaryDirectory() as tmp:
+            for folder in sets:
+                with self.subTest(folder=folder.name):
+                    run = subprocess.run([str(BINARY), "-l", str(folder / "abundant-s5000-evo_il.properties"),
+                                          "--seed", "1", "--iterations", "2", "--out",
+                                          str(Path(tmp) / folder.name)],
+                                         capture_output=True, text=True, timeout=60)
+                    self.assertEqual(run.returncode, 0, run.stderr)
+
+    def test_a_set_names_its_arena_from_where_it_lies(self):
+        # (in the repository relative to the set's folder at any depth, so that a clone
+        # moves with it; outside it absolute)
+        spec = importlib.util.spec_from_file_location("gen_gecco2017_configs", GENERATOR)
+        generator = importlib.util.module_from_spec(spec)
+        spec.loader.exec_module(generator)
+        self.assertEqual(generator.arena_path(ROOT / "config" / "gecco2017"),
+                         "../../data/arena_square.png")
+        self.assertEqual(generator.arena_path(ROOT / "config" / "gecco2017-sensitivity" / "x"),
+                         "../../../data/arena_square.png")
+        with tempfile.TemporaryDirectory() as tmp:
+            self.assertEqual(generator.arena_path(Path(tmp)), str(ROOT / "data" / "arena_square.png"))
 
     def test_a_root_that_did_not_converge_is_refused(self):
         with tempfile.TemporaryDirectory() as tmp:
@@ -91,8 +125,13 @@ class CalibratedSetTest(unittest.TestCase):
             self.assertEqual(names, sorted(p.name for p in Path(tmp).glob("*.properties")))
             for name in names:
                 if name == "base.properties":
-                    # (its comment lines wait for the shipped campaign, which hashes the file)
-                    self.assertEqual(keys(published / name), keys(Path(tmp) / name))
+                    # (its comment lines wait for the shipped campaign, which hashes the file;
+                    # the arena named from each folder, the same file)
+                    ours, theirs = keys(published / name), keys(Path(tmp) / name)
+                    arena = "gEnvironmentImageFilename"
+                    self.assertEqual((published / ours.pop(arena)).resolve(),
+                                     (Path(tmp) / theirs.pop(arena)).resolve())
+                    self.assertEqual(ours, theirs)
                 else:
                     self.assertEqual((published / name).read_text(),
                                      (Path(tmp) / name).read_text(), name)
