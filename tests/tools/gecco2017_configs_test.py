@@ -28,6 +28,13 @@ def generate(*arguments):
                           text=True, timeout=60)
 
 
+def run_two_iterations(properties: Path, out: Path):
+    """the simulator on PROPERTIES for two iterations into OUT (a run loads the images, which
+    --print-config does not)"""
+    return subprocess.run([str(BINARY), "-l", str(properties), "--seed", "1", "--iterations", "2",
+                           "--out", str(out)], capture_output=True, text=True, timeout=60)
+
+
 def keys(path: Path) -> dict:
     entries = {}
     for line in path.read_text().splitlines():
@@ -65,15 +72,11 @@ class CalibratedSetTest(unittest.TestCase):
             self.assertIn("0123456789ab", text)
             self.assertIn("2026-12-24", text)
             self.assertIn("[546.1, 557.1]", text)
-            # its arena found wherever the set lies, and the set one the simulator runs (a run
-            # loads the images, which --print-config does not)
+            # its arena found wherever the set lies, and the set one the simulator runs
             self.assertTrue((out / base["gEnvironmentImageFilename"]).is_file(),
                             base["gEnvironmentImageFilename"])
             if BINARY.is_file():
-                check = subprocess.run([str(BINARY), "-l", str(out / "scarce-s5000-il.properties"),
-                                        "--seed", "1", "--iterations", "2", "--out",
-                                        str(Path(tmp) / "run")], capture_output=True, text=True,
-                                       timeout=60)
+                check = run_two_iterations(out / "scarce-s5000-il.properties", Path(tmp) / "run")
                 self.assertEqual(check.returncode, 0, check.stderr)
 
     def test_every_set_in_the_repository_runs(self):
@@ -86,10 +89,8 @@ class CalibratedSetTest(unittest.TestCase):
         with tempfile.TemporaryDirectory() as tmp:
             for folder in sets:
                 with self.subTest(folder=folder.name):
-                    run = subprocess.run([str(BINARY), "-l", str(folder / "abundant-s5000-evo_il.properties"),
-                                          "--seed", "1", "--iterations", "2", "--out",
-                                          str(Path(tmp) / folder.name)],
-                                         capture_output=True, text=True, timeout=60)
+                    run = run_two_iterations(folder / "abundant-s5000-evo_il.properties",
+                                             Path(tmp) / folder.name)
                     self.assertEqual(run.returncode, 0, run.stderr)
 
     def test_a_set_names_its_arena_from_where_it_lies(self):

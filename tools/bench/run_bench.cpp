@@ -12,7 +12,7 @@
 //   printed with their sum against the best single run (what two cores give right now, the
 //   ceiling of a gThreads = 2 figure), and once, first, how long a cache line takes from one
 //   thread to the other: the price of every line one thread writes and the other reads, which
-//   on this VM is 200-230 ns at some times (where two threads on one run gain little) and
+//   on this VM is 170-230 ns at some times (where two threads on one run gain little) and
 //   less at others
 #include <pthread.h>
 #include <sched.h>
@@ -55,11 +55,9 @@ double processSeconds() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-// robot-steps per second of ITERATIONS iterations, after the world is built (per second of
-// processor time with CPUTIME)
-double runOnce(const BenchCase& c, int64_t iterations, const PluginRegistry& registry,
-               bool cpuTime) {
-  BenchRun run(c, iterations, registry);
+// robot-steps per second of ITERATIONS steps of RUN (per second of processor time with
+// CPUTIME)
+double stepRate(BenchRun& run, int64_t iterations, bool cpuTime) {
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = processSeconds();
   for (int64_t i = 0; i < iterations; ++i) run.sim().step();
@@ -67,6 +65,14 @@ double runOnce(const BenchCase& c, int64_t iterations, const PluginRegistry& reg
                            : std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
                                  .count();
   return static_cast<double>(iterations) * run.params().robotCount / s;
+}
+
+// robot-steps per second of ITERATIONS iterations, after the world is built (per second of
+// processor time with CPUTIME)
+double runOnce(const BenchCase& c, int64_t iterations, const PluginRegistry& registry,
+               bool cpuTime) {
+  BenchRun run(c, iterations, registry);
+  return stepRate(run, iterations, cpuTime);
 }
 
 // the rates of two runs of case C stepped side by side, one per thread, started together once
@@ -78,10 +84,7 @@ std::pair<double, double> runPair(const BenchCase& c, int64_t iterations,
   const auto steps = [&](BenchRun& run) {
     ready.fetch_add(1);
     while (ready.load() < 2) std::this_thread::yield();
-    const auto t0 = std::chrono::steady_clock::now();
-    for (int64_t i = 0; i < iterations; ++i) run.sim().step();
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return static_cast<double>(iterations) * run.params().robotCount / s;
+    return stepRate(run, iterations, false);
   };
   double secondRate = 0;
   std::thread other([&] { secondRate = steps(second); });
