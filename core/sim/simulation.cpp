@@ -228,4 +228,11 @@ void Simulation::neighbors(int robot, float radius, std::vector<int>& out) const
                     out);
 }
 
+NeighbourLists Simulation::neighbourLists(float radius) const {
+  const RobotArrays& r = world_.robots();
+  neighbours_.lists(r.x.data(), r.y.data(), params_.robotCount, world_.iteration(), radius,
+                    neighbourLists_);
+  return neighbourLists_.view();
+}
+
 }  // namespace swarmsim

@@ -80,6 +80,7 @@ class Simulation final : public WorldView {
   double* energy() override { return world_.robots().energy.data(); }
   const RobotStatus* status() const override { return world_.robots().status.data(); }
   void neighbors(int robot, float radius, std::vector<int>& out) const override;
+  NeighbourLists neighbourLists(float radius) const override;
   int64_t season() const override { return params_.seasonAt(iteration()); }
   int positiveType() const override { return params_.positiveTypeAt(iteration()); }
   double tokenValue(int type) const override { return world_.tokenValueAt(type, iteration()); }
@@ -191,6 +192,7 @@ class Simulation final : public WorldView {
   ThreadPool pool_;
   // the plugins' neighbour queries (a const query fills its caches)
   mutable RobotNeighbours neighbours_;
+  mutable NeighbourListStore neighbourLists_;
   PhaseTimes* phaseTimes_ = nullptr;
   bool editsAllowed_ = false;
   // a floor or carried tokens: the controllers get the ground and carrying readings and the

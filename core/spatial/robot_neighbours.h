@@ -9,7 +9,9 @@
 // ascending within a cell, so a row of cells is one contiguous run, rebuilt by a counting
 // sort on the first query after the positions change; a query collects the robots in range
 // from the cells' runs and sorts those few. Both give the same set in the same (ascending)
-// order.
+// order. Every robot's lists at once (lists, WorldView::neighbourLists) are the same queries
+// made in the cells' order, so that one robot's candidates are still in cache for the next,
+// and turned into ascending lists by symmetry instead of sorted.
 #pragma once
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 
 #include "spatial/cell_layout.h"
 #include "spatial/robot_proximity.h"
+#include "swarmsim/plugin.h"
 
 namespace swarmsim {
 
@@ -34,8 +37,16 @@ class RobotNeighbours {
   // and a call into it, with its row reader, cost 7% of mEDEA_rf's observe phase)
   [[gnu::always_inline]] void query(const float* x, const float* y, int count, int64_t stamp,
                                     int robot, float radius, std::vector<int>& out);
+  // every robot's query at once into OUT (NeighbourLists; a large swarm's made in the cells'
+  // order, each list then written ascending without a sort); kept until the stamp or the
+  // radius changes
+  void lists(const float* x, const float* y, int count, int64_t stamp, float radius,
+             NeighbourListStore& out);
   // the positions moved under the same stamp: the next query rebuilds
-  void positionsMoved() { stamp_ = -1; }
+  void positionsMoved() {
+    stamp_ = -1;
+    listsStamp_ = -1;
+  }
 
  private:
   struct BinnedRobot {
@@ -43,9 +54,18 @@ class RobotNeighbours {
     int32_t robot;
   };
   void rebin(const float* x, const float* y, int count, float radius);
+  // the rows and the cells current for STAMP and RADIUS
+  void refreshRows(const float* x, const float* y, int count, int64_t stamp, float radius);
+  void refreshCells(const float* x, const float* y, int count, int64_t stamp, float radius);
+  // the robots in range of ROBOT at (PX, PY) (a large swarm's cells), unsorted, written from
+  // OUT on; returns the end. At most candidates(...) of them
+  [[gnu::always_inline]] int32_t* collect(int robot, float px, float py, float radius,
+                                          int32_t* out) const;
+  int candidates(float px, float py, float radius) const;
   // sorts [FIRST, LAST) ascending (a query's few robots)
   static void sortFew(int32_t* first, int32_t* last);
 
+  static constexpr float kReachMargin = 1.0f;  // px (see collect)
   float width_, height_, robotRadius_;
   CellLayout layout_;
   std::vector<int32_t> start_;  // cell c (row-major) holds binned_[start_[c], start_[c + 1])
@@ -57,6 +77,13 @@ class RobotNeighbours {
   // the positions and radius the cells or the rows hold (-1: none yet)
   int64_t stamp_ = -1;
   float radius_ = 0;
+  // what the last lists were made for (-1: none, or stale)
+  int64_t listsStamp_ = -1;
+  float listsRadius_ = 0;
+  const NeighbourListStore* listsOut_ = nullptr;
+  // lists' scratch: each robot's found robots in the cells' order, its place in that order,
+  // and each list's next free slot
+  std::vector<int32_t> found_, foundStart_, placeOf_, fill_;
 };
 
 inline void RobotNeighbours::query(const float* x, const float* y, int count, int64_t stamp,
@@ -65,31 +92,52 @@ inline void RobotNeighbours::query(const float* x, const float* y, int count, in
   // a small swarm: every pair tested once per positions and radius, each robot's neighbours a
   // row of bits read out in ascending order
   if (count <= kPairwiseRobots) {
+    refreshRows(x, y, count, stamp, radius);
     const int words = (count + 63) / 64;
-    if (stamp_ != stamp || radius_ != radius) {
-      withinRows_.resize(static_cast<size_t>(count) * static_cast<size_t>(words));
-      robotsWithinAll(x, y, count, radius * radius, words, withinRows_.data());
-      stamp_ = stamp;
-      radius_ = radius;
-    }
     forEachRobotIn(withinRows_.data() + static_cast<size_t>(robot) * words, words,
                    [&](int32_t j) { out.push_back(j); });
     return;
   }
   // the cells of these positions, in cells of the query radius
-  if (stamp_ != stamp || radius_ != radius) {
-    rebin(x, y, count, radius);
-    stamp_ = stamp;
-  }
+  refreshCells(x, y, count, stamp, radius);
+  int32_t* const first = ids_.data();
+  int32_t* const last = collect(robot, x[robot], y[robot], radius, first);
+  // ascending: each cell's run ascends, the few runs are merged by insertion (a crowd by a
+  // sort; either costs the found robots only, where marking them as bits cost a word per 64
+  // robots of the swarm per query, the part of a 10,000-robot step that grew with the swarm)
+  sortFew(first, last);
+  out.assign(first, last);
+}
+
+inline void RobotNeighbours::refreshRows(const float* x, const float* y, int count, int64_t stamp,
+                                         float radius) {
+  if (stamp_ == stamp && radius_ == radius) return;
+  const int words = (count + 63) / 64;
+  withinRows_.resize(static_cast<size_t>(count) * static_cast<size_t>(words));
+  robotsWithinAll(x, y, count, radius * radius, words, withinRows_.data());
+  stamp_ = stamp;
+  radius_ = radius;
+}
+
+inline void RobotNeighbours::refreshCells(const float* x, const float* y, int count, int64_t stamp,
+                                          float radius) {
+  if (stamp_ == stamp && radius_ == radius) return;
+  rebin(x, y, count, radius);
+  stamp_ = stamp;
+}
+
+inline int32_t* RobotNeighbours::collect(int robot, float px, float py, float radius,
+                                         int32_t* out) const {
   // every robot in the rows of cells the square [x-r, x+r] x [y-r, y+r] touches, tested by
   // distance
-  const float px = x[robot], py = y[robot], r2 = radius * radius;
-  const int x0 = layout_.cellX(px - radius), x1 = layout_.cellX(px + radius);
-  const int y0 = layout_.cellY(py - radius), y1 = layout_.cellY(py + radius);
+  // (reach: a pixel more than the radius, so that no rounding of px - radius leaves out a
+  // cell holding a robot in range; the relation stays symmetric, as lists needs)
+  const float r2 = radius * radius, reach = radius + kReachMargin;
+  const int x0 = layout_.cellX(px - reach), x1 = layout_.cellX(px + reach);
+  const int y0 = layout_.cellY(py - reach), y1 = layout_.cellY(py + reach);
   // (each candidate written, kept by moving on only when within range: no branch on the
   // distance, which is a coin flip for the predictor)
-  int32_t* const first = ids_.data();
-  int32_t* next = first;
+  int32_t* next = out;
   for (int cy = y0; cy <= y1; ++cy) {
     const BinnedRobot* b = binned_.data() + start_[cy * layout_.nx + x0];
     const BinnedRobot* const last = binned_.data() + start_[cy * layout_.nx + x1 + 1];
@@ -99,11 +147,7 @@ inline void RobotNeighbours::query(const float* x, const float* y, int count, in
       next += (dx * dx + dy * dy <= r2) & (b->robot != robot);
     }
   }
-  // ascending: each cell's run ascends, the few runs are merged by insertion (a crowd by a
-  // sort; either costs the found robots only, where marking them as bits cost a word per 64
-  // robots of the swarm per query, the part of a 10,000-robot step that grew with the swarm)
-  sortFew(first, next);
-  out.assign(first, next);
+  return next;
 }
 
 inline void RobotNeighbours::sortFew(int32_t* first, int32_t* last) {

@@ -67,7 +67,6 @@ MedeaPlugin::MedeaPlugin(const PluginEnv& env)
   genomeOf_.resize(robots);
   rf_.resize(robots);
   broadcasts_.resize(robots);
-  listStart_.resize(robots + 1);
   sentCursor_.resize(robots);
   cost_.resize(robots);
   neighbours_.reserve(robots);
@@ -87,8 +86,7 @@ void MedeaPlugin::controlRange(int begin, int end, const RobotSensors* sensors, 
   for (int i = begin; i < end; i += group) {
     const int k = i - begin, next = i + group;
     RobotAgent::controlGroup(&agent(i), sensors + k, out + k, ctx + k, std::min(group, end - i),
-                             agents_.data() + std::min(next, end),
-                             std::clamp(end - next, 0, group),
+                             agents_.data() + std::min(next, end), std::clamp(end - next, 0, group),
                              std::clamp(end - next - group, 0, further));
   }
 }
@@ -206,21 +204,17 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
   const bool bySender = p.inboxKey == InboxKey::Sender;
   const size_t robots = agents_.size();
 
-  // every robot's robots in range, one list after the other (ascending within each); the
-  // relation is symmetric (the same squared distance both ways), so a robot's list is both
-  // whom it sends to and whom it hears. An active robot with an active robot in range
-  // broadcasts, with rf over itself and those
-  listStart_[0] = 0;
+  // every robot's robots in range at once (ascending within each); the relation is symmetric
+  // (the same squared distance both ways), so a robot's list is both whom it sends to and
+  // whom it hears. An active robot with an active robot in range broadcasts, with rf over
+  // itself and those
+  const NeighbourLists lists = world.neighbourLists(range);
+  const std::span<const int32_t> listStart = lists.start, ids = lists.ids;
   for (size_t robot = 0; robot < robots; ++robot) {
-    world.neighbors(static_cast<int>(robot), range, neighbours_);
-    const size_t at = listStart_[robot];
-    listStart_[robot + 1] = at + neighbours_.size();
-    if (lists_.size() < listStart_[robot + 1]) lists_.resize(2 * listStart_[robot + 1]);
-    std::copy(neighbours_.begin(), neighbours_.end(), lists_.begin() + static_cast<ptrdiff_t>(at));
     broadcasts_[robot] = 0;
     if (!wasActive_[robot]) continue;
     neighbourDelta_.clear();
-    for (int other : neighbours_) {
+    for (const int32_t other : lists.of(static_cast<int>(robot))) {
       if (wasActive_[static_cast<size_t>(other)]) {
         neighbourDelta_.push_back(delta_[static_cast<size_t>(other)]);
       }
@@ -235,12 +229,14 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
   // inboxes all over the memory of a large swarm). Which copies are paid is kept both ways:
   // by the receiver's list, and by the sender's (a sender's receivers come in ascending
   // order, so each sender's next slot is the next of its list)
-  const size_t pairs = listStart_[robots];
+  const size_t pairs = ids.size();
   if (paidHeard_.size() < pairs) {
-    paidHeard_.resize(lists_.size());
-    paidSent_.resize(lists_.size());
+    paidHeard_.resize(2 * pairs);
+    paidSent_.resize(2 * pairs);
   }
-  std::copy(listStart_.begin(), listStart_.end() - 1, sentCursor_.begin());
+  for (size_t robot = 0; robot < robots; ++robot) {
+    sentCursor_[robot] = static_cast<size_t>(listStart[robot]);
+  }
   // (a large swarm's inboxes are out of cache by the next step: each is asked for ahead, its
   // hints and heads kPrefetchAhead receivers ahead, the hinted entries half as far; the same
   // results either way)
@@ -251,29 +247,31 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
       if (far < robots) agents_[far].inbox().prefetchSelf();
       if (near < robots) {
         const Inbox& ahead = agents_[near].inbox();
-        for (size_t k = listStart_[near]; k < listStart_[near + 1]; ++k) {
-          const size_t sender = static_cast<size_t>(lists_[k]);
+        for (size_t k = static_cast<size_t>(listStart[near]);
+             k < static_cast<size_t>(listStart[near + 1]); ++k) {
+          const size_t sender = static_cast<size_t>(ids[k]);
           ahead.prefetchEntry(bySender ? sender : ownId_[sender]);
         }
       }
     }
     Inbox& inbox = agents_[receiver].inbox();
     const uint64_t own = ownId_[receiver];
-    for (size_t k = listStart_[receiver]; k < listStart_[receiver + 1]; ++k) {
-      const size_t sender = static_cast<size_t>(lists_[k]);
+    for (size_t k = static_cast<size_t>(listStart[receiver]);
+         k < static_cast<size_t>(listStart[receiver + 1]); ++k) {
+      const size_t sender = static_cast<size_t>(ids[k]);
       uint8_t paid = 0;
       if (broadcasts_[sender]) {
         // (a broadcasting robot is active: its own id is its genome's, read from the
         // snapshot, not from the genome)
         const GenomePtr& genome = *genomeOf_[sender];
         const uint64_t id = ownId_[sender];
-        const bool stored = bySender
-                                ? inbox.offerFromSender(genome, id, rf_[sender], own, sender)
-                                : inbox.offer(genome, id, rf_[sender], own);
+        const bool stored = bySender ? inbox.offerFromSender(genome, id, rf_[sender], own, sender)
+                                     : inbox.offer(genome, id, rf_[sender], own);
         paid = stored || payEveryone ? 1 : 0;
         const size_t slot = sentCursor_[sender]++;
-        if (slot >= listStart_[sender + 1] || static_cast<size_t>(lists_[slot]) != receiver) {
-          throw std::logic_error("medea_rf: WorldView::neighbors is not symmetric");
+        if (slot >= static_cast<size_t>(listStart[sender + 1]) ||
+            static_cast<size_t>(ids[slot]) != receiver) {
+          throw std::logic_error("medea_rf: WorldView::neighbourLists is not symmetric");
         }
         paidSent_[slot] = paid;
       }
@@ -286,16 +284,17 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
   // receptions from higher senders), so the same bits
   const double rx = receiveCost(p.energy);
   for (size_t robot = 0; robot < robots; ++robot) {
-    const size_t begin = listStart_[robot], end = listStart_[robot + 1];
+    const size_t begin = static_cast<size_t>(listStart[robot]);
+    const size_t end = static_cast<size_t>(listStart[robot + 1]);
     double cost = 0.0;
     size_t k = begin;
-    for (; k < end && static_cast<size_t>(lists_[k]) < robot; ++k) {
+    for (; k < end && static_cast<size_t>(ids[k]) < robot; ++k) {
       if (paidHeard_[k]) cost += rx;
     }
     if (broadcasts_[robot]) {
       for (size_t j = begin; j < end; ++j) {
         if (!paidSent_[j]) continue;
-        const size_t receiver = static_cast<size_t>(lists_[j]);
+        const size_t receiver = static_cast<size_t>(ids[j]);
         const double dx = static_cast<double>(x[robot]) - static_cast<double>(x[receiver]);
         const double dy = static_cast<double>(y[robot]) - static_cast<double>(y[receiver]);
         cost += transmitCost(p.energy, std::sqrt(dx * dx + dy * dy));

@@ -86,11 +86,9 @@ class MedeaPlugin : public Plugin {
   std::vector<double> rf_;                  // its rf, when it broadcasts
   std::vector<double> cost_;                // E_com, sender by sender
   size_t receiverOrderFrom_ = kReceiverOrderRobots;
-  // every robot's robots in range: robot i's are lists_[listStart_[i], listStart_[i + 1]),
-  // and for each of those pairs whether the copy i heard from it was paid (paidHeard_) and
-  // whether the copy i sent to it was (paidSent_)
-  std::vector<size_t> listStart_;
-  std::vector<int32_t> lists_;
+  // for each pair of WorldView::neighbourLists's (robot i and one of its robots in range),
+  // whether the copy i heard from it was paid (paidHeard_) and whether the copy i sent to it
+  // was (paidSent_)
   std::vector<uint8_t> paidHeard_;
   std::vector<uint8_t> paidSent_;
   std::vector<size_t> sentCursor_;  // each sender's next slot of paidSent_

@@ -40,6 +40,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -54,7 +55,8 @@ namespace swarmsim {
 
 // 3: WorldView reads tokens and shapes the world (see above), WorldEditError; carryable
 // tokens (Grip, CarryEvent, onCarry); the ground sensor (RobotSensors::groundColour, zone)
-inline constexpr int kPluginApiVersion = 3;
+// 4: WorldView::neighbourLists (every robot's neighbours at once, NeighbourLists)
+inline constexpr int kPluginApiVersion = 4;
 
 // an edit of the world refused (see above); what() is one line
 class WorldEditError : public std::runtime_error {
@@ -67,7 +69,7 @@ inline constexpr uint32_t kRobotDefaultColour = 0x2060E0;
 
 // what a robot does with carryable tokens (gCarriedTokenTypes) this step
 enum class Grip : int32_t {  // (four bytes: Actuators has no padding)
-  Keep = 0,    // nothing
+  Keep = 0,                  // nothing
   PickUp = 1,  // pick up the nearest carryable token its body touches, when it holds none
   Drop = 2,    // put the token it holds on the floor just behind it, when there is room
 };
@@ -85,8 +87,8 @@ enum class RobotStatus : uint8_t { Stopped = 0, Active = 1 };
 struct RobotContext {
   int robot = 0;
   int64_t iteration = 0;
-  Rng* rng = nullptr;          // this robot's own stream
-  double* energy = nullptr;    // this robot's energy account
+  Rng* rng = nullptr;             // this robot's own stream
+  double* energy = nullptr;       // this robot's energy account
   RobotStatus* status = nullptr;  // drawn filled when Active, hollow when Stopped
   float x = 0, y = 0, headingDeg = 0;
 };
@@ -118,6 +120,27 @@ class Controller {
   virtual void onCarry(const CarryEvent& /*event*/, RobotContext& /*ctx*/) {}
 };
 
+// every robot's neighbours within one radius at once (WorldView::neighbourLists): robot r's
+// robots in range are ids[start[r], start[r + 1]), ascending (what neighbors gives it)
+struct NeighbourLists {
+  std::span<const int32_t> start;  // one more than robots
+  std::span<const int32_t> ids;
+  // robot ROBOT's robots in range, ascending
+  std::span<const int32_t> of(int robot) const {
+    const size_t r = static_cast<size_t>(robot);
+    return ids.subspan(static_cast<size_t>(start[r]), static_cast<size_t>(start[r + 1] - start[r]));
+  }
+};
+
+// the storage behind a NeighbourLists, refilled by each call (IDS may be longer than used)
+struct NeighbourListStore {
+  std::vector<int32_t> start, ids;
+  NeighbourLists view() const {
+    const size_t used = start.empty() ? 0 : static_cast<size_t>(start.back());
+    return {start, std::span<const int32_t>(ids).first(used)};
+  }
+};
+
 // the world as observers see it (positions, energies, neighbour queries, season)
 class WorldView {
  public:
@@ -134,6 +157,11 @@ class WorldView {
   // For the world-level hooks (onStep, onEpoch...), which run on one thread; not for
   // Controller::control, which runs in parallel
   virtual void neighbors(int robot, float radius, std::vector<int>& out) const = 0;
+  // every robot's robots within RADIUS px at once (each list the one neighbors gives), valid
+  // until the next call or the iteration's end; for the same hooks as neighbors. A hook that
+  // asks for every robot's neighbours asks for them here: the engine finds a large swarm's
+  // cell by cell, each pair once (the default: neighbors robot by robot)
+  virtual NeighbourLists neighbourLists(float radius) const;
   // the built-in season clock (WorldParams::seasonAt): season and its positive type
   virtual int64_t season() const = 0;
   virtual int positiveType() const = 0;
@@ -203,7 +231,24 @@ class WorldView {
   [[noreturn]] static void refuse(const char* edit) {
     throw WorldEditError(std::string(edit) + ": this world cannot be edited");
   }
+
+ private:
+  mutable NeighbourListStore defaultLists_;  // the default neighbourLists's
 };
+
+inline NeighbourLists WorldView::neighbourLists(float radius) const {
+  // robot by robot
+  NeighbourListStore& lists = defaultLists_;
+  lists.start.assign(1, 0);
+  lists.ids.clear();
+  std::vector<int> found;
+  for (int robot = 0; robot < robotCount(); ++robot) {
+    neighbors(robot, radius, found);
+    lists.ids.insert(lists.ids.end(), found.begin(), found.end());
+    lists.start.push_back(static_cast<int32_t>(lists.ids.size()));
+  }
+  return lists.view();
+}
 
 class Observer {
  public:
@@ -253,12 +298,12 @@ struct PluginDescriptor {
 // SWARMSIM_PLUGIN(wander, "Braitenberg obstacle avoider", wanderKeys, WanderPlugin)
 // KEYS_FN: std::vector<swarmsim::KeyDecl>() listing every key the plugin reads.
 // CLASS: a swarmsim::Plugin constructible from const swarmsim::PluginEnv&.
-#define SWARMSIM_PLUGIN(NAME, DESCRIPTION, KEYS_FN, CLASS)                                    \
-  SWARMSIM_PLUGIN_EXPORT const swarmsim::PluginDescriptor* swarmsim_plugin_descriptor() {     \
-    static const swarmsim::PluginDescriptor descriptor{                                       \
-        swarmsim::kPluginApiVersion, #NAME, DESCRIPTION, &KEYS_FN,                            \
-        [](const swarmsim::PluginEnv& env) -> std::unique_ptr<swarmsim::Plugin> {             \
-          return std::make_unique<CLASS>(env);                                                \
-        }};                                                                                   \
-    return &descriptor;                                                                       \
+#define SWARMSIM_PLUGIN(NAME, DESCRIPTION, KEYS_FN, CLASS)                                \
+  SWARMSIM_PLUGIN_EXPORT const swarmsim::PluginDescriptor* swarmsim_plugin_descriptor() { \
+    static const swarmsim::PluginDescriptor descriptor{                                   \
+        swarmsim::kPluginApiVersion, #NAME, DESCRIPTION, &KEYS_FN,                        \
+        [](const swarmsim::PluginEnv& env) -> std::unique_ptr<swarmsim::Plugin> {         \
+          return std::make_unique<CLASS>(env);                                            \
+        }};                                                                               \
+    return &descriptor;                                                                   \
   }

@@ -81,8 +81,8 @@ TEST(PluginRegistry, APluginBuiltAgainstAnOlderApiNamesBothVersions) {
   const PluginRegistry registry({dir});
   const std::string msg = errorOf([&] { registry.load("old_api", "test"); });
   EXPECT_EQ(msg, (dir / "old_api.so").string() +
-                     ": plugin API version 2, this swarmsim expects 3: rebuild the plugin");
-  EXPECT_EQ(kPluginApiVersion, 3);
+                     ": plugin API version 2, this swarmsim expects 4: rebuild the plugin");
+  EXPECT_EQ(kPluginApiVersion, 4);
   // (and list() skips it, as any foreign library)
   EXPECT_TRUE(registry.list().empty());
   fs::remove_all(dir);

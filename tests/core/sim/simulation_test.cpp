@@ -146,10 +146,13 @@ TEST(Simulation, NeighboursMatchBruteForceAtAnyRadius) {
       sim.step();
       if (it % 100 != 0) continue;
       for (float radius : {128.0f, 40.0f, 300.0f}) {
+        // (and every robot's lists at once: the same lists)
+        const NeighbourLists lists = sim.neighbourLists(radius);
         for (int i = 0; i < sim.robotCount(); ++i) {
           sim.neighbors(i, radius, got);
           ASSERT_EQ(got, bruteNeighbours(sim, i, radius))
               << robots << " robots, robot " << i << " radius " << radius;
+          ASSERT_EQ(std::vector<int>(lists.of(i).begin(), lists.of(i).end()), got);
         }
       }
     }
@@ -163,9 +166,11 @@ struct NeighbourChecker : Observer {
   void onStep(WorldView& view) override {
     auto& sim = static_cast<Simulation&>(view);
     std::vector<int> got;
+    const NeighbourLists lists = sim.neighbourLists(128);
     for (int i = 0; i < sim.robotCount(); ++i) {
       sim.neighbors(i, 128, got);
       EXPECT_EQ(got, bruteNeighbours(sim, i, 128)) << "robot " << i << " at " << sim.iteration();
+      EXPECT_EQ(std::vector<int>(lists.of(i).begin(), lists.of(i).end()), got);
     }
     ++checked;
   }
@@ -174,15 +179,19 @@ struct NeighbourChecker : Observer {
 TEST(Simulation, NeighboursAfterMoveSeeTheNewPositionsInTheSameIteration) {
   // a query before the first step (iteration 0, start positions), then queries in onStep of
   // iteration 0 (after the robots moved): the second must not reuse the first one's cells
-  WanderSim w;
-  Simulation& sim = w.sim;
-  NeighbourChecker checker;
-  sim.addObserver(&checker);
-  sim.start();
-  std::vector<int> before;
-  for (int i = 0; i < sim.robotCount(); ++i) sim.neighbors(i, 128, before);
-  for (int it = 0; it < 3; ++it) sim.step();
-  EXPECT_EQ(checker.checked, 3);
+  // (100 robots: the pairwise rows; 300: the cells)
+  for (const int robots : {100, 300}) {
+    WanderSim w(robots);
+    Simulation& sim = w.sim;
+    NeighbourChecker checker;
+    sim.addObserver(&checker);
+    sim.start();
+    std::vector<int> before;
+    for (int i = 0; i < sim.robotCount(); ++i) sim.neighbors(i, 128, before);
+    sim.neighbourLists(128);
+    for (int it = 0; it < 3; ++it) sim.step();
+    EXPECT_EQ(checker.checked, 3);
+  }
 }
 
 TEST(Simulation, EpochHooksAndRunDirectoryFiles) {
