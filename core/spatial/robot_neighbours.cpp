@@ -12,7 +12,9 @@ void RobotNeighbours::rebin(const float* x, const float* y, int count, float rad
   if (radius_ != radius || start_.empty()) {
     layout_ = CellLayout(width_, height_, std::max(radius, robotRadius_));
     start_.resize(static_cast<size_t>(layout_.cells()) + 1);
-    binned_.resize(static_cast<size_t>(count));
+    binnedX_.resize(static_cast<size_t>(count));
+    binnedY_.resize(static_cast<size_t>(count));
+    binnedId_.resize(static_cast<size_t>(count));
     cellOf_.resize(static_cast<size_t>(count));
     ids_.resize(static_cast<size_t>(count));
     radius_ = radius;
@@ -27,7 +29,12 @@ void RobotNeighbours::rebin(const float* x, const float* y, int count, float rad
   for (size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
   // scatter in ascending robot order (each cell's run ascends); start[c] ends at the next
   // cell's start, so shift it back afterwards
-  for (int i = 0; i < count; ++i) binned_[start_[cellOf_[i]]++] = BinnedRobot{x[i], y[i], i};
+  for (int i = 0; i < count; ++i) {
+    const size_t at = static_cast<size_t>(start_[cellOf_[i]]++);
+    binnedX_[at] = x[i];
+    binnedY_[at] = y[i];
+    binnedId_[at] = i;
+  }
   for (size_t c = start_.size() - 1; c > 0; --c) start_[c] = start_[c - 1];
   start_[0] = 0;
 }
@@ -71,14 +78,15 @@ void RobotNeighbours::lists(const float* x, const float* y, int count, int64_t s
     foundStart_[0] = 0;
     size_t at = 0;
     for (size_t p = 0; p < n; ++p) {
-      const BinnedRobot& b = binned_[p];
-      const size_t room = at + static_cast<size_t>(candidates(b.x, b.y, radius));
+      const float bx = binnedX_[p], by = binnedY_[p];
+      const int32_t robot = binnedId_[p];
+      const size_t room = at + static_cast<size_t>(candidates(bx, by, radius));
       if (found_.size() < room) found_.resize(std::max(room, 2 * found_.size()));
-      int32_t* const last = collect(b.robot, b.x, b.y, radius, found_.data() + at);
+      int32_t* const last = collect(robot, bx, by, radius, found_.data() + at);
       const size_t size = static_cast<size_t>(last - (found_.data() + at));
       at += size;
       foundStart_[p + 1] = static_cast<int32_t>(at);
-      out.start[static_cast<size_t>(b.robot) + 1] = static_cast<int32_t>(size);
+      out.start[static_cast<size_t>(robot) + 1] = static_cast<int32_t>(size);
     }
     // the lists by robot: robot i holds j when j's query found i (the relation is symmetric:
     // the same squared distance both ways), written for j ascending, so each list ascends
@@ -87,7 +95,7 @@ void RobotNeighbours::lists(const float* x, const float* y, int count, int64_t s
     if (out.ids.size() < at) out.ids.resize(std::max(at, 2 * out.ids.size()));
     fill_.assign(out.start.begin(), out.start.end() - 1);
     for (size_t p = 0; p < n; ++p)
-      placeOf_[static_cast<size_t>(binned_[p].robot)] = static_cast<int32_t>(p);
+      placeOf_[static_cast<size_t>(binnedId_[p])] = static_cast<int32_t>(p);
     for (size_t j = 0; j < n; ++j) {
       const size_t p = static_cast<size_t>(placeOf_[j]);
       for (int32_t k = foundStart_[p]; k < foundStart_[p + 1]; ++k) {

@@ -49,10 +49,6 @@ class RobotNeighbours {
   }
 
  private:
-  struct BinnedRobot {
-    float x, y;
-    int32_t robot;
-  };
   void rebin(const float* x, const float* y, int count, float radius);
   // the rows and the cells current for STAMP and RADIUS
   void refreshRows(const float* x, const float* y, int count, int64_t stamp, float radius);
@@ -68,8 +64,11 @@ class RobotNeighbours {
   static constexpr float kReachMargin = 1.0f;  // px (see collect)
   float width_, height_, robotRadius_;
   CellLayout layout_;
-  std::vector<int32_t> start_;  // cell c (row-major) holds binned_[start_[c], start_[c + 1])
-  std::vector<BinnedRobot> binned_;
+  // cell c (row-major) holds the robots binnedId_[start_[c], start_[c + 1]), centred at
+  // binnedX_, binnedY_ of the same places
+  std::vector<int32_t> start_;
+  std::vector<float> binnedX_, binnedY_;
+  std::vector<int32_t> binnedId_;
   std::vector<int32_t> cellOf_;  // each robot's cell, kept between the count and the scatter
   std::vector<int32_t> ids_;     // a query's neighbours (room for every robot)
   // a small swarm's neighbours, robot i's the bits of row i (robotsWithinAll)
@@ -135,17 +134,13 @@ inline int32_t* RobotNeighbours::collect(int robot, float px, float py, float ra
   const float r2 = radius * radius, reach = radius + kReachMargin;
   const int x0 = layout_.cellX(px - reach), x1 = layout_.cellX(px + reach);
   const int y0 = layout_.cellY(py - reach), y1 = layout_.cellY(py + reach);
-  // (each candidate written, kept by moving on only when within range: no branch on the
-  // distance, which is a coin flip for the predictor)
+  // (a row of cells is one run of the binned robots, tested sixteen at a time)
   int32_t* next = out;
   for (int cy = y0; cy <= y1; ++cy) {
-    const BinnedRobot* b = binned_.data() + start_[cy * layout_.nx + x0];
-    const BinnedRobot* const last = binned_.data() + start_[cy * layout_.nx + x1 + 1];
-    for (; b != last; ++b) {
-      const float dx = b->x - px, dy = b->y - py;
-      *next = b->robot;
-      next += (dx * dx + dy * dy <= r2) & (b->robot != robot);
-    }
+    const int32_t first = start_[cy * layout_.nx + x0];
+    const int32_t last = start_[cy * layout_.nx + x1 + 1];
+    next += robotsInRunWithin(binnedX_.data() + first, binnedY_.data() + first,
+                              binnedId_.data() + first, last - first, px, py, r2, robot, next);
   }
   return next;
 }

@@ -36,6 +36,48 @@ void withinAllScalar(const float* x, const float* y, int n, float radius2, int w
   }
 }
 
+int inRunScalar(const float* x, const float* y, const int32_t* id, int n, float px, float py,
+                float radius2, int32_t self, int32_t* out) {
+  // (each candidate written, kept by moving on only when within range: no branch on the
+  // distance, which is a coin flip for the predictor)
+  int found = 0;
+  for (int k = 0; k < n; ++k) {
+    const float dx = x[k] - px, dy = y[k] - py;
+    out[found] = id[k];
+    found += (dx * dx + dy * dy <= radius2) & (id[k] != self);
+  }
+  return found;
+}
+
+#if defined(SWARMSIM_AVX512_KERNELS)
+
+SWARMSIM_AVX512 int inRunAvx512(const float* x, const float* y, const int32_t* id, int n, float px,
+                                float py, float radius2, int32_t self, int32_t* out) {
+  // sixteen at a time, the last ones masked (a masked load reads nothing past the run); the
+  // ids kept packed in a register, then stored
+  const __m512 vx = _mm512_set1_ps(px), vy = _mm512_set1_ps(py);
+  const __m512 limit = _mm512_set1_ps(radius2);
+  const __m512i own = _mm512_set1_epi32(self);
+  int found = 0;
+  for (int k = 0; k < n; k += 16) {
+    const __mmask16 m =
+        n - k >= 16 ? static_cast<__mmask16>(0xFFFF) : static_cast<__mmask16>((1u << (n - k)) - 1u);
+    const __m512 dx = _mm512_sub_ps(_mm512_maskz_loadu_ps(m, x + k), vx);
+    const __m512 dy = _mm512_sub_ps(_mm512_maskz_loadu_ps(m, y + k), vy);
+    const __m512 d2 = _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy));
+    const __m512i ids = _mm512_maskz_loadu_epi32(m, id + k);
+    const __mmask16 keep = static_cast<__mmask16>(
+        _mm512_mask_cmp_ps_mask(m, d2, limit, _CMP_LE_OQ) & ~_mm512_cmpeq_epi32_mask(ids, own));
+    const int count = __builtin_popcount(keep);
+    _mm512_mask_storeu_epi32(out + found, static_cast<__mmask16>((1u << count) - 1u),
+                             _mm512_maskz_compress_epi32(keep, ids));
+    found += count;
+  }
+  return found;
+}
+
+#endif
+
 #if defined(SWARMSIM_AVX512_KERNELS)
 
 // the robots J..J+15 (those below N) other than I, as a mask, their squared distances in D2
@@ -128,6 +170,14 @@ void robotsWithinAll(const float* x, const float* y, int n, float radius2, int w
   }
 #endif
   withinAllScalar(x, y, n, radius2, words, rows);
+}
+
+int robotsInRunWithin(const float* x, const float* y, const int32_t* id, int n, float px, float py,
+                      float radius2, int32_t self, int32_t* out) {
+#if defined(SWARMSIM_AVX512_KERNELS)
+  if (avx512Supported()) return inRunAvx512(x, y, id, n, px, py, radius2, self, out);
+#endif
+  return inRunScalar(x, y, id, n, px, py, radius2, self, out);
 }
 
 int robotsWithin(const float* x, const float* y, int n, int i, float radius2, int32_t* out) {

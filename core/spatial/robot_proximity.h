@@ -21,6 +21,11 @@ int robotsWithin(const float* x, const float* y, int n, int i, float radius2, in
 // ways, so the rows hold exactly robotsWithin's sets
 void robotsWithinAll(const float* x, const float* y, int n, float radius2, int words,
                      uint64_t* rows);
+// of the N robots ID[k] at X[k], Y[k] (a run of a grid's cell), those other than SELF with
+// (X[k] - PX)^2 + (Y[k] - PY)^2 <= RADIUS2, their ids in run order into OUT (room for N);
+// returns how many
+int robotsInRunWithin(const float* x, const float* y, const int32_t* id, int n, float px, float py,
+                      float radius2, int32_t self, int32_t* out);
 // F(j) for every robot j whose bit is set in the WORDS words of ROW (robotsWithinAll's), in
 // ascending order (always inlined, F with it: it runs for every neighbour query)
 template <class F>

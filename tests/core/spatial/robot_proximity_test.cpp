@@ -1,5 +1,5 @@
 // robot_proximity_test.cpp — the neighbours within a radius (its edge included) come in
-// ascending order, one robot's or every robot's at once.
+// ascending order, one robot's or every robot's at once; a cell's run keeps its order.
 #include "spatial/robot_proximity.h"
 
 #include <gtest/gtest.h>
@@ -89,6 +89,37 @@ TEST(RobotProximity, AllRowsAtOnceAreEachRobotsNeighbours) {
       ASSERT_EQ(fromRow, std::vector<int32_t>(out.begin(), out.begin() + found))
           << "round " << round << ", " << n << " robots, robot " << i;
     }
+  }
+}
+
+TEST(RobotProximity, ARunsRobotsWithinComeInRunOrder) {
+  // runs of 0 to 40 robots with scrambled ids (one of them the asking robot's), a third on the
+  // radius's edge or on the asking robot's spot: the robots within, as one by one finds them
+  Rng draw(11);
+  const float px = 500, py = 300, radius = 20;
+  for (int n = 0; n <= 40; ++n) {
+    std::vector<float> x, y;
+    std::vector<int32_t> id;
+    for (int k = 0; k < n; ++k) {
+      const double angle = draw.uniform() * 6.283185307179586;
+      const double r = k % 3 == 0 ? radius : k % 7 == 0 ? 0.0 : draw.uniform() * 2 * radius;
+      x.push_back(px + static_cast<float>(r * std::cos(angle)));
+      y.push_back(py + static_cast<float>(r * std::sin(angle)));
+      id.push_back((k * 37 + 5) % 97);
+    }
+    const int32_t self = n > 3 ? id[3] : -1;
+    std::vector<int32_t> expected;
+    for (int k = 0; k < n; ++k) {
+      const float dx = x[static_cast<size_t>(k)] - px, dy = y[static_cast<size_t>(k)] - py;
+      if (dx * dx + dy * dy <= radius * radius && id[static_cast<size_t>(k)] != self) {
+        expected.push_back(id[static_cast<size_t>(k)]);
+      }
+    }
+    std::vector<int32_t> got(static_cast<size_t>(n) + 1, -7);
+    const int found = robotsInRunWithin(x.data(), y.data(), id.data(), n, px, py,
+                                        radius * radius, self, got.data());
+    got.resize(static_cast<size_t>(found));
+    EXPECT_EQ(got, expected) << n << " robots";
   }
 }
 
