@@ -107,12 +107,13 @@ PYBIND11_MODULE(_swarmsim, m) {
              if (!seed.is_none()) overrides.push_back("gRandomSeed=" + overrideText(seed));
              const std::string outDir = out.is_none() ? "" : pathText(out);
              if (!out.is_none() && outDir.empty()) {
-               throw py::value_error("out='' is empty; expected a folder path (or None: no run "
-                                     "folder)");
+               throw py::value_error(
+                   "out='' is empty; expected a folder path (or None: no run "
+                   "folder)");
              }
              py::list observerList = observers.is_none() ? py::list() : py::list(observers);
-             return std::make_unique<PySimulation>(pathText(properties), overrides, outDir,
-                                                   force, logLevel, controller, observerList);
+             return std::make_unique<PySimulation>(pathText(properties), overrides, outDir, force,
+                                                   logLevel, controller, observerList);
            }),
            py::arg("properties"), py::arg("set") = py::none(), py::arg("seed") = py::none(),
            py::arg("out") = py::none(), py::arg("force") = false,
@@ -130,6 +131,9 @@ PYBIND11_MODULE(_swarmsim, m) {
            "FNV-1a of the whole state, as run.json's state hash")
       .def("neighbors", &PySimulation::neighbors, py::arg("robot"), py::arg("radius"),
            "robots other than ROBOT within RADIUS px of its centre, ascending")
+      .def("neighbour_lists", &PySimulation::neighbourLists, py::arg("radius"),
+           "every robot's neighbors at once: (start, ids), robot i's ascending in "
+           "ids[start[i]:start[i + 1]] (new arrays)")
       .def("set_energy", &PySimulation::setEnergy, py::arg("robot"), py::arg("energy"),
            "sets a robot's energy (an observer's world-level power)")
       .def("token_values", &PySimulation::tokenValues,
@@ -139,18 +143,16 @@ PYBIND11_MODULE(_swarmsim, m) {
       .def("active_tokens", &PySimulation::activeTokens, "live tokens of each type")
       // the world's edits (plugin.h's WorldView): from on_start, on_step and on_epoch only,
       // refused with WorldEditError otherwise or when the world cannot take them
-      .def("place_token", &PySimulation::placeToken, py::arg("token"), py::arg("x"),
-           py::arg("y"), "token TOKEN, off the floor, appears at (X, Y)")
+      .def("place_token", &PySimulation::placeToken, py::arg("token"), py::arg("x"), py::arg("y"),
+           "token TOKEN, off the floor, appears at (X, Y)")
       .def("move_token", &PySimulation::moveToken, py::arg("token"), py::arg("x"), py::arg("y"),
            "token TOKEN, on the floor, moves to (X, Y)")
-      .def("remove_token", &PySimulation::removeToken, py::arg("token"),
-           py::arg("respawn_after"),
+      .def("remove_token", &PySimulation::removeToken, py::arg("token"), py::arg("respawn_after"),
            "token TOKEN leaves the floor; back at a random free place RESPAWN_AFTER >= 1 "
            "iterations later, or -1: only when place_token puts it back")
       .def("set_token_value", &PySimulation::setTokenValue, py::arg("type"), py::arg("value"),
            "from the next consumption on, a token of TYPE is worth VALUE (whatever the season)")
-      .def("set_respawn_delay", &PySimulation::setRespawnDelay, py::arg("type"),
-           py::arg("delay"),
+      .def("set_respawn_delay", &PySimulation::setRespawnDelay, py::arg("type"), py::arg("delay"),
            "a token of TYPE consumed from now on is back DELAY >= 1 iterations later (-1: "
            "only when place_token puts it back)")
       .def("teleport_robot", &PySimulation::teleportRobot, py::arg("robot"), py::arg("x"),

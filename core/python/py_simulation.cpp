@@ -39,10 +39,9 @@ std::string pythonErrorText(const py::error_already_set& e) {
 
 }  // namespace
 
-PySimulation::PySimulation(const std::string& properties,
-                           const std::vector<std::string>& overrides, const std::string& out,
-                           bool force, const std::string& logLevel, py::object controller,
-                           py::list observers) {
+PySimulation::PySimulation(const std::string& properties, const std::vector<std::string>& overrides,
+                           const std::string& out, bool force, const std::string& logLevel,
+                           py::object controller, py::list observers) {
   const auto level = parseLogLevel(logLevel);
   if (!level) {
     throw py::value_error("log_level " + quoteText(logLevel) +
@@ -331,6 +330,20 @@ std::vector<int> PySimulation::neighbors(int robot, float radius) const {
   return out;
 }
 
+py::tuple PySimulation::neighbourLists(float radius) const {
+  checkOpen("neighbour_lists");
+  if (!(radius >= 0) || !std::isfinite(radius)) {
+    throw py::value_error("neighbour_lists: radius must be a finite number >= 0");
+  }
+  // (copies: the engine's lists are refilled by its next call)
+  const NeighbourLists lists = run_->sim().neighbourLists(radius);
+  py::array_t<int32_t> start(static_cast<py::ssize_t>(lists.start.size()));
+  py::array_t<int32_t> ids(static_cast<py::ssize_t>(lists.ids.size()));
+  std::copy(lists.start.begin(), lists.start.end(), start.mutable_data());
+  std::copy(lists.ids.begin(), lists.ids.end(), ids.mutable_data());
+  return py::make_tuple(start, ids);
+}
+
 void PySimulation::setEnergy(int robot, double value) {
   checkOpen("set_energy");
   if (robot < 0 || robot >= run_->experiment().params.robotCount) {
@@ -340,7 +353,6 @@ void PySimulation::setEnergy(int robot, double value) {
   if (!std::isfinite(value)) throw py::value_error("set_energy: the energy must be finite");
   run_->sim().energy()[robot] = value;
 }
-
 
 int64_t PySimulation::season() const {
   checkOpen("season");

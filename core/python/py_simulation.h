@@ -61,6 +61,8 @@ class PySimulation {
   py::array tokenValues() const;
   // robots other than ROBOT within RADIUS px of its centre, ascending (as WorldView)
   std::vector<int> neighbors(int robot, float radius) const;
+  // every robot's neighbors at once (WorldView::neighbourLists): new arrays START and IDS
+  py::tuple neighbourLists(float radius) const;
   // world-level power of an observer (as WorldView::energy): robot ROBOT's energy
   void setEnergy(int robot, double value);
   // the season now and its positive type (as WorldView), live tokens of each type
@@ -118,6 +120,5 @@ class PySimulation {
   std::chrono::steady_clock::time_point t0_;
   double seconds_ = 0;
 };
-
 
 }  // namespace swarmsim::python

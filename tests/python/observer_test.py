@@ -139,6 +139,19 @@ def test_set_energy_is_seen_by_the_engine(in_tmp):
     assert sim.neighbors(0, 1000.0) == [1, 2, 3]
 
 
+def test_every_robots_neighbour_lists_are_its_neighbors(in_tmp):
+    sim = swarmsim.Simulation(TINY)
+    sim.step(3)
+    for radius in (0.0, 40.0, 1000.0):
+        start, ids = sim.neighbour_lists(radius)
+        assert start.dtype == np.int32 and len(start) == 5 and start[0] == 0
+        for robot in range(4):
+            assert list(ids[start[robot]:start[robot + 1]]) == sim.neighbors(robot, radius)
+    assert list(sim.neighbour_lists(1000.0)[1]) == [1, 2, 3, 0, 2, 3, 0, 1, 3, 0, 1, 2]
+    with pytest.raises(ValueError):
+        sim.neighbour_lists(float("nan"))
+
+
 def test_an_exception_in_an_observer_propagates_as_itself(in_tmp):
     class Boom(Exception):
         pass
