@@ -39,14 +39,10 @@ void RobotNeighbours::rebin(const float* x, const float* y, int count, float rad
   start_[0] = 0;
 }
 
-int RobotNeighbours::candidates(float px, float py, float radius) const {
-  // the robots in the rows of cells collect reads
-  const float reach = radius + kReachMargin;
-  const int x0 = layout_.cellX(px - reach), x1 = layout_.cellX(px + reach);
-  const int y0 = layout_.cellY(py - reach), y1 = layout_.cellY(py + reach);
+int RobotNeighbours::candidates(const CellSpan& span) const {
   int n = 0;
-  for (int cy = y0; cy <= y1; ++cy) {
-    n += start_[cy * layout_.nx + x1 + 1] - start_[cy * layout_.nx + x0];
+  for (int cy = span.y0; cy <= span.y1; ++cy) {
+    n += start_[cy * layout_.nx + span.x1 + 1] - start_[cy * layout_.nx + span.x0];
   }
   return n;
 }
@@ -80,9 +76,10 @@ void RobotNeighbours::lists(const float* x, const float* y, int count, int64_t s
     for (size_t p = 0; p < n; ++p) {
       const float bx = binnedX_[p], by = binnedY_[p];
       const int32_t robot = binnedId_[p];
-      const size_t room = at + static_cast<size_t>(candidates(bx, by, radius));
+      const CellSpan span = spanOf(bx, by, radius);
+      const size_t room = at + static_cast<size_t>(candidates(span));
       if (found_.size() < room) found_.resize(std::max(room, 2 * found_.size()));
-      int32_t* const last = collect(robot, bx, by, radius, found_.data() + at);
+      int32_t* const last = collect(robot, bx, by, radius, span, found_.data() + at);
       const size_t size = static_cast<size_t>(last - (found_.data() + at));
       at += size;
       foundStart_[p + 1] = static_cast<int32_t>(at);

@@ -53,15 +53,22 @@ class RobotNeighbours {
   // the rows and the cells current for STAMP and RADIUS
   void refreshRows(const float* x, const float* y, int count, int64_t stamp, float radius);
   void refreshCells(const float* x, const float* y, int count, int64_t stamp, float radius);
-  // the robots in range of ROBOT at (PX, PY) (a large swarm's cells), unsorted, written from
-  // OUT on; returns the end. At most candidates(...) of them
+  // the columns X0..X1 and rows Y0..Y1 of cells that hold every robot within RADIUS of
+  // (PX, PY) (a large swarm's cells)
+  struct CellSpan {
+    int x0, x1, y0, y1;
+  };
+  CellSpan spanOf(float px, float py, float radius) const;
+  // the robots in SPAN's cells, those collect tests
+  int candidates(const CellSpan& span) const;
+  // the robots in range of ROBOT at (PX, PY), SPAN its spanOf, unsorted, written from OUT on;
+  // returns the end
   [[gnu::always_inline]] int32_t* collect(int robot, float px, float py, float radius,
-                                          int32_t* out) const;
-  int candidates(float px, float py, float radius) const;
+                                          const CellSpan& span, int32_t* out) const;
   // sorts [FIRST, LAST) ascending (a query's few robots)
   static void sortFew(int32_t* first, int32_t* last);
 
-  static constexpr float kReachMargin = 1.0f;  // px (see collect)
+  static constexpr float kReachMargin = 1.0f;  // px (see spanOf)
   float width_, height_, robotRadius_;
   CellLayout layout_;
   // cell c (row-major) holds the robots binnedId_[start_[c], start_[c + 1]), centred at
@@ -100,7 +107,8 @@ inline void RobotNeighbours::query(const float* x, const float* y, int count, in
   // the cells of these positions, in cells of the query radius
   refreshCells(x, y, count, stamp, radius);
   int32_t* const first = ids_.data();
-  int32_t* const last = collect(robot, x[robot], y[robot], radius, first);
+  const float px = x[robot], py = y[robot];
+  int32_t* const last = collect(robot, px, py, radius, spanOf(px, py, radius), first);
   // ascending: each cell's run ascends, the few runs are merged by insertion (a crowd by a
   // sort; either costs the found robots only, where marking them as bits cost a word per 64
   // robots of the swarm per query, the part of a 10,000-robot step that grew with the swarm)
@@ -125,20 +133,24 @@ inline void RobotNeighbours::refreshCells(const float* x, const float* y, int co
   stamp_ = stamp;
 }
 
+inline RobotNeighbours::CellSpan RobotNeighbours::spanOf(float px, float py, float radius) const {
+  // the cells the square [x-r, x+r] x [y-r, y+r] touches. (reach: a pixel more than the
+  // radius, so that no rounding of px - radius leaves out a cell holding a robot in range;
+  // the relation stays symmetric, as lists needs)
+  const float reach = radius + kReachMargin;
+  return {layout_.cellX(px - reach), layout_.cellX(px + reach), layout_.cellY(py - reach),
+          layout_.cellY(py + reach)};
+}
+
 inline int32_t* RobotNeighbours::collect(int robot, float px, float py, float radius,
-                                         int32_t* out) const {
-  // every robot in the rows of cells the square [x-r, x+r] x [y-r, y+r] touches, tested by
-  // distance
-  // (reach: a pixel more than the radius, so that no rounding of px - radius leaves out a
-  // cell holding a robot in range; the relation stays symmetric, as lists needs)
-  const float r2 = radius * radius, reach = radius + kReachMargin;
-  const int x0 = layout_.cellX(px - reach), x1 = layout_.cellX(px + reach);
-  const int y0 = layout_.cellY(py - reach), y1 = layout_.cellY(py + reach);
-  // (a row of cells is one run of the binned robots, tested sixteen at a time)
+                                         const CellSpan& span, int32_t* out) const {
+  // every robot in the span's rows of cells, tested by distance (a row of cells is one run
+  // of the binned robots, tested sixteen at a time)
+  const float r2 = radius * radius;
   int32_t* next = out;
-  for (int cy = y0; cy <= y1; ++cy) {
-    const int32_t first = start_[cy * layout_.nx + x0];
-    const int32_t last = start_[cy * layout_.nx + x1 + 1];
+  for (int cy = span.y0; cy <= span.y1; ++cy) {
+    const int32_t first = start_[cy * layout_.nx + span.x0];
+    const int32_t last = start_[cy * layout_.nx + span.x1 + 1];
     next += robotsInRunWithin(binnedX_.data() + first, binnedY_.data() + first,
                               binnedId_.data() + first, last - first, px, py, r2, robot, next);
   }
