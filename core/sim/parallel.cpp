@@ -61,6 +61,7 @@ void ThreadPool::parallelFor(int n, const std::function<void(int, int)>& f) {
   {
     std::lock_guard lock(mutex_);
     job_ = &f;
+    chunkJob_ = nullptr;
     jobSize_ = n;
     pending_.store(t - 1);
     generation_.fetch_add(1);
@@ -68,6 +69,43 @@ void ThreadPool::parallelFor(int n, const std::function<void(int, int)>& f) {
   start_.notify_all();
   const auto [b, e] = chunk(n, 0, t);
   f(b, e);
+  const auto finished = [this] { return pending_.load() == 0; };
+  if (!spinUntil(spin_, finished)) {
+    std::unique_lock lock(mutex_);
+    done_.wait(lock, finished);
+  }
+}
+
+void ThreadPool::launch(int chunks, const std::function<void(int)>& f) {
+  launched_ = true;
+  if (threads() == 1) {
+    // (no worker: the caller takes every chunk in join)
+    chunkJob_ = &f;
+    jobSize_ = chunks;
+    nextChunk_.store(0);
+    return;
+  }
+  {
+    std::lock_guard lock(mutex_);
+    job_ = nullptr;
+    chunkJob_ = &f;
+    jobSize_ = chunks;
+    nextChunk_.store(0);
+    pending_.store(threads() - 1);
+    generation_.fetch_add(1);
+  }
+  start_.notify_all();
+}
+
+void ThreadPool::takeChunks() {
+  for (int k = nextChunk_.fetch_add(1); k < jobSize_; k = nextChunk_.fetch_add(1)) (*chunkJob_)(k);
+}
+
+void ThreadPool::join() {
+  if (!launched_) return;
+  launched_ = false;
+  takeChunks();
+  if (threads() == 1) return;
   const auto finished = [this] { return pending_.load() == 0; };
   if (!spinUntil(spin_, finished)) {
     std::unique_lock lock(mutex_);
@@ -87,10 +125,12 @@ void ThreadPool::workerLoop(int index) {
     }
     if (stop_.load()) return;
     seen = generation_.load();
-    const std::function<void(int, int)>* job = job_;
-    const int n = jobSize_;
-    const auto [b, e] = chunk(n, index, threads());
-    (*job)(b, e);
+    if (job_ != nullptr) {
+      const auto [b, e] = chunk(jobSize_, index, threads());
+      (*job_)(b, e);
+    } else {
+      takeChunks();
+    }
     // the last worker done wakes the caller if it sleeps (under the mutex, as above)
     if (pending_.fetch_sub(1) == 1) {
       std::lock_guard lock(mutex_);

@@ -27,6 +27,13 @@ class ThreadPool {
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
   void parallelFor(int n, const std::function<void(int, int)>& f);
+  // work beside the caller's: F(k) for every k < CHUNKS, the chunks taken one by one from a
+  // counter by the workers from now on, and by the caller in join(), which returns once every
+  // chunk is done. Results are independent of who takes which chunk as long as F(k) writes
+  // only chunk k's items. One job at a time (no parallelFor in between); F must outlive join()
+  void launch(int chunks, const std::function<void(int)>& f);
+  void join();
+  bool launched() const { return launched_; }
 
  private:
   void workerLoop(int index);
@@ -36,6 +43,11 @@ class ThreadPool {
   std::condition_variable start_, done_;
   const std::function<void(int, int)>* job_ = nullptr;
   int jobSize_ = 0;
+  const std::function<void(int)>* chunkJob_ = nullptr;  // launch's (job_ is then nullptr)
+  std::atomic<int> nextChunk_{0};
+  bool launched_ = false;
+  // the chunks of the launched job left, taken until none is
+  void takeChunks();
   std::atomic<long> generation_{0};  // a new job when it changes (set under the mutex)
   std::atomic<int> pending_{0};      // workers still on the job
   std::atomic<bool> stop_{false};

@@ -84,6 +84,41 @@ void Simulation::senseOnThreads() {
   pool_.parallelFor(n, [this](int b, int e) { world_.senseRaysInOrder(b, e); });
 }
 
+void Simulation::startSenseAhead() {
+  const int n = params_.robotCount;
+  world_.prepareNextSense();
+  world_.senseAhead(true);
+  aheadHolds_ = true;
+  // chunks taken one by one, by the workers at once and by this thread after the observe
+  // phase; each writes its own robots' readings (a large swarm's rays by its cell order,
+  // once every frame is done)
+  const int chunks = std::min(n, kSenseAheadChunks);
+  if (world_.sensesInOrder()) {
+    world_.senseFrames(0, n);
+    senseAheadJob_ = [this, n, chunks](int k) {
+      world_.senseRaysInOrder(static_cast<int>(static_cast<long>(n) * k / chunks),
+                              static_cast<int>(static_cast<long>(n) * (k + 1) / chunks));
+    };
+  } else {
+    senseAheadJob_ = [this, n, chunks](int k) {
+      world_.sense(static_cast<int>(static_cast<long>(n) * k / chunks),
+                   static_cast<int>(static_cast<long>(n) * (k + 1) / chunks));
+    };
+  }
+  pool_.launch(chunks, senseAheadJob_);
+}
+
+void Simulation::joinSenseAhead() {
+  if (!pool_.launched()) return;
+  pool_.join();
+  world_.senseAhead(false);
+}
+
+void Simulation::spoilSenseAhead() {
+  joinSenseAhead();
+  aheadHolds_ = false;
+}
+
 void Simulation::controlSwarm() {
   const size_t n = static_cast<size_t>(params_.robotCount);
   swarmActuators_.assign(2 * n, 0.0f);
@@ -100,7 +135,23 @@ void Simulation::step() {
   // sense and control: per robot, in parallel (timed apart on one thread, and when a large
   // swarm senses in bands of its cells); a swarm controller sees every robot's readings at
   // once, on this thread
-  if (swarmController_ != nullptr) {
+  if (sensedAhead_) {
+    // sensed beside the last observe phase: the readings taken in, then control
+    // (timed as control: the sense itself is in the observe phase's time)
+    sensedAhead_ = false;
+    ++stepsSensedAhead_;
+    mark(PhaseTimes::Sense, since);
+    if (swarmController_ != nullptr) {
+      world_.takeReadingsAhead(0, n);
+      controlSwarm();
+    } else {
+      pool_.parallelFor(n, [this](int b, int e) {
+        world_.takeReadingsAhead(b, e);
+        control(b, e);
+      });
+    }
+    mark(PhaseTimes::Control, since);
+  } else if (swarmController_ != nullptr) {
     senseOnThreads();
     mark(PhaseTimes::Sense, since);
     controlSwarm();
@@ -142,17 +193,31 @@ void Simulation::step() {
   // world: respawns (seasons follow the iteration number)
   world_.respawn();
   mark(PhaseTimes::Respawn, since);
+  // the next iteration's sense on the workers, beside the observe phase: nothing its hooks
+  // do changes what sensing reads but their edits, which wait for it and spoil it. (Only a
+  // swarm that senses in bands: a small one's threads sense and control their own robots in
+  // one pass, which the readings made on the other processor would cost more than the
+  // overlap wins; at 100 robots 3.5-3.7 M robot-steps/s against 4.7 M)
+  if (sensesInBands()) startSenseAhead();
   // observe: world-level logic, then per-epoch hooks; their edits apply at once
-  editing([this] {
-    plugin_->onStep(*this);
-    for (Observer* o : observers_) o->onStep(*this);
-    const int64_t done = world_.iteration() + 1;
-    if (done % params_.logEpoch == 0) {
-      const int64_t epoch = done / params_.logEpoch;
-      plugin_->onEpoch(*this, epoch);
-      for (Observer* o : observers_) o->onEpoch(*this, epoch);
-    }
-  });
+  try {
+    editing([this] {
+      plugin_->onStep(*this);
+      for (Observer* o : observers_) o->onStep(*this);
+      const int64_t done = world_.iteration() + 1;
+      if (done % params_.logEpoch == 0) {
+        const int64_t epoch = done / params_.logEpoch;
+        plugin_->onEpoch(*this, epoch);
+        for (Observer* o : observers_) o->onEpoch(*this, epoch);
+      }
+    });
+  } catch (...) {
+    spoilSenseAhead();
+    throw;
+  }
+  joinSenseAhead();
+  sensedAhead_ = aheadHolds_;
+  aheadHolds_ = false;
   world_.advance();
   mark(PhaseTimes::Observe, since);
   if (phaseTimes_ != nullptr) ++phaseTimes_->steps;
@@ -172,16 +237,19 @@ void Simulation::checkEditsAllowed(const char* edit) const {
 
 void Simulation::placeToken(int token, float x, float y) {
   checkEditsAllowed("placeToken");
+  spoilSenseAhead();
   world_.placeToken(token, x, y);
 }
 
 void Simulation::moveToken(int token, float x, float y) {
   checkEditsAllowed("moveToken");
+  spoilSenseAhead();
   world_.moveToken(token, x, y);
 }
 
 void Simulation::removeToken(int token, int64_t respawnAfter) {
   checkEditsAllowed("removeToken");
+  spoilSenseAhead();
   world_.removeToken(token, respawnAfter);
 }
 
@@ -197,6 +265,7 @@ void Simulation::setRespawnDelay(int type, int64_t delay) {
 
 void Simulation::teleportRobot(int robot, float x, float y, float headingDeg) {
   checkEditsAllowed("teleportRobot");
+  spoilSenseAhead();
   world_.teleportRobot(robot, x, y, headingDeg);
   neighbours_.positionsMoved();
 }

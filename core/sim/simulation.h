@@ -66,6 +66,9 @@ class Simulation final : public WorldView {
 
   // the floor of the ground sensors (nullptr: none), before start(); it must outlive the run
   void setGround(const Ground* ground) { world_.setGround(ground); }
+  // how many iterations so far began with readings made beside the last observe phase
+  int64_t stepsSensedAhead() const { return stepsSensedAhead_; }
+
   World& world() { return world_; }
   const World& world() const { return world_; }
   Plugin& plugin() { return *plugin_; }
@@ -152,6 +155,14 @@ class Simulation final : public WorldView {
   // index and the rays by bands of the world's cell order
   void senseOnThreads();
   bool sensesInBands() const;
+  // the next iteration's sense, started on the workers before the observe phase (whose hooks
+  // cannot change what it reads but through the edits, which wait for it and spoil it), into
+  // the world's spare readings; joinSenseAhead waits for it to be done
+  void startSenseAhead();
+  void joinSenseAhead();
+  // an edit is coming that may change what sensing reads: the sense ahead done and spoilt
+  void spoilSenseAhead();
+  static constexpr int kSenseAheadChunks = 32;
   // when the phases are timed: the time since SINCE added to PHASE, and SINCE now
   using Clock = std::chrono::steady_clock;
   void mark(PhaseTimes::Phase phase, Clock::time_point& since) {
@@ -190,6 +201,10 @@ class Simulation final : public WorldView {
   SwarmController* swarmController_ = nullptr;
   std::vector<float> swarmActuators_;  // robots x 2, for the swarm controller
   ThreadPool pool_;
+  std::function<void(int)> senseAheadJob_;
+  bool sensedAhead_ = false;  // this iteration's readings are made already (in the spare set)
+  bool aheadHolds_ = false;   // the next readings are being made, and no edit came since
+  int64_t stepsSensedAhead_ = 0;
   // the plugins' neighbour queries (a const query fills its caches)
   mutable RobotNeighbours neighbours_;
   mutable NeighbourListStore neighbourLists_;

@@ -143,6 +143,16 @@ class World {
   // the iteration counter moves on (after the observers saw this iteration), and the caster's
   // lane index catches up with the step's changes to the disc grid
   void advance();
+  // what advance() does for the next sense, done now, before the observe phase, so that the
+  // next iteration's sense can run beside it (advance() then leaves it as it is, unless an
+  // edit came in between: the edits clear the mark)
+  void prepareNextSense();
+  // ON: from now on the sense functions write the readings (rays, floor) into a spare set,
+  // so that the robots' own stay those of this iteration while the next one's are made; OFF:
+  // into the robots' arrays again. takeReadingsAhead copies robots [begin, end)'s spare
+  // readings into their arrays (at the next iteration, before its control phase)
+  void senseAhead(bool on);
+  void takeReadingsAhead(int begin, int end);
   // robots().headingDeg was written outside the phases (tests, tools): the next sense works
   // the headings' cos and sin out again
   void headingsEdited() { trigCurrent_ = false; }
@@ -206,6 +216,14 @@ class World {
   // until the first move, or after headingsEdited(), sense() computes its own robots'
   std::vector<float> cosHeading_, sinHeading_;
   bool trigCurrent_ = false;  // cosHeading_ and sinHeading_ are those of robots_.headingDeg
+  // prepareNextSense() ran, and no edit since
+  bool nextSensePrepared_ = false;
+  // senseAhead's spare readings, and whether the sense functions write them
+  bool sensingAhead_ = false;
+  std::vector<RayHit> hitsAhead_;
+  std::vector<uint32_t> groundColourAhead_;
+  std::vector<int32_t> groundZoneAhead_;
+  RayHit* hitsOut() { return sensingAhead_ ? hitsAhead_.data() : robots_.hits.data(); }
   SceneGuarantees rayPromises_;  // what sense() promises the caster (set once)
   // the robots in the order sense() casts their rays: by cell of the ray grid (CellOrder), so
   // that a robot's rays walk cells its neighbours' rays have just read. Sorted again between

@@ -71,6 +71,7 @@ bool World::robotFits(int robot, float x, float y) const {
 }
 
 void World::placeToken(int32_t token, float x, float y) {
+  nextSensePrepared_ = false;
   checkToken(token, "placeToken");
   if (tokens_.alive[token]) {
     throw WorldEditError("placeToken: token " + std::to_string(token) +
@@ -92,6 +93,7 @@ void World::placeToken(int32_t token, float x, float y) {
 }
 
 void World::moveToken(int32_t token, float x, float y) {
+  nextSensePrepared_ = false;
   checkToken(token, "moveToken");
   if (!tokens_.alive[token]) {
     throw WorldEditError("moveToken: token " + std::to_string(token) +
@@ -106,6 +108,7 @@ void World::moveToken(int32_t token, float x, float y) {
 }
 
 void World::removeToken(int32_t token, int64_t respawnAfter) {
+  nextSensePrepared_ = false;
   checkToken(token, "removeToken");
   if (!tokens_.alive[token]) {
     throw WorldEditError("removeToken: token " + std::to_string(token) + " is not on the floor");
@@ -140,6 +143,7 @@ void World::setRespawnDelay(int type, int64_t delay) {
 }
 
 void World::teleportRobot(int robot, float x, float y, float headingDeg) {
+  nextSensePrepared_ = false;
   checkRobot(robot, "teleportRobot");
   if (!std::isfinite(headingDeg)) {
     throw WorldEditError("teleportRobot: robot " + std::to_string(robot) + ": heading " +

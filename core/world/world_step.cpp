@@ -42,7 +42,7 @@ void World::sense(int begin, int end) {
     caster_.castFans(rayScene(), rayPromises_, begin, end, robots_.x.data(), robots_.y.data(),
                      cosHeading_.data(), sinHeading_.data(), params_.rays.data(), rayCos_.data(),
                      raySin_.data(), rays, params_.sensorRange,
-                     &robots_.hits[static_cast<size_t>(begin) * static_cast<size_t>(rays)]);
+                     hitsOut() + static_cast<size_t>(begin) * static_cast<size_t>(rays));
     return;
   }
   if (end - begin == params_.robotCount) {
@@ -57,8 +57,7 @@ void World::sense(int begin, int end) {
   caster_.castFansInOrder(rayScene(), rayPromises_, picked.data(), 0,
                           static_cast<int>(picked.size()), robots_.x.data(), robots_.y.data(),
                           cosHeading_.data(), sinHeading_.data(), params_.rays.data(),
-                          rayCos_.data(), raySin_.data(), rays, params_.sensorRange,
-                          robots_.hits.data());
+                          rayCos_.data(), raySin_.data(), rays, params_.sensorRange, hitsOut());
 }
 
 void World::senseFrames(int begin, int end) {
@@ -72,10 +71,36 @@ void World::senseFrames(int begin, int end) {
   }
   // the ground sensors: the floor under each centre
   if (ground_ != nullptr) {
+    uint32_t* colour = sensingAhead_ ? groundColourAhead_.data() : robots_.groundColour.data();
+    int32_t* zone = sensingAhead_ ? groundZoneAhead_.data() : robots_.groundZone.data();
     for (int i = begin; i < end; ++i) {
-      robots_.groundColour[i] = ground_->colour(robots_.x[i], robots_.y[i]);
-      robots_.groundZone[i] = ground_->zone(robots_.x[i], robots_.y[i]);
+      colour[i] = ground_->colour(robots_.x[i], robots_.y[i]);
+      zone[i] = ground_->zone(robots_.x[i], robots_.y[i]);
     }
+  }
+}
+
+void World::senseAhead(bool on) {
+  if (on && hitsAhead_.size() != robots_.hits.size()) {
+    hitsAhead_.resize(robots_.hits.size());
+    groundColourAhead_.resize(robots_.groundColour.size());
+    groundZoneAhead_.resize(robots_.groundZone.size());
+  }
+  sensingAhead_ = on;
+}
+
+void World::takeReadingsAhead(int begin, int end) {
+  if (end <= begin) return;
+  const size_t rays = params_.rays.size();
+  const size_t b = static_cast<size_t>(begin), e = static_cast<size_t>(end);
+  std::copy(hitsAhead_.begin() + static_cast<std::ptrdiff_t>(b * rays),
+            hitsAhead_.begin() + static_cast<std::ptrdiff_t>(e * rays),
+            robots_.hits.begin() + static_cast<std::ptrdiff_t>(b * rays));
+  if (ground_ != nullptr) {
+    std::copy(groundColourAhead_.begin() + begin, groundColourAhead_.begin() + end,
+              robots_.groundColour.begin() + begin);
+    std::copy(groundZoneAhead_.begin() + begin, groundZoneAhead_.begin() + end,
+              robots_.groundZone.begin() + begin);
   }
 }
 
@@ -85,11 +110,21 @@ void World::senseRaysInOrder(int begin, int end) {
   caster_.castFansInOrder(rayScene(), rayPromises_, senseOrder_.data(), begin, end,
                           robots_.x.data(), robots_.y.data(), cosHeading_.data(),
                           sinHeading_.data(), params_.rays.data(), rayCos_.data(), raySin_.data(),
-                          rays, params_.sensorRange, robots_.hits.data());
+                          rays, params_.sensorRange, hitsOut());
+}
+
+void World::prepareNextSense() {
+  caster_.follow(rayGrid_);
+  if ((iteration_ + 1) % kSenseOrderSteps == 0) orderSense();
+  nextSensePrepared_ = true;
 }
 
 void World::advance() {
   ++iteration_;
+  if (nextSensePrepared_) {
+    nextSensePrepared_ = false;
+    return;
+  }
   // (a serial point after every phase and plugin that changes the grid this step, before the
   // next sense: the few cells whose groups in use changed)
   caster_.follow(rayGrid_);

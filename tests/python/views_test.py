@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 import swarmsim
 
-from conftest import TINY
+from conftest import ROOT, TINY, WANDER
 
 
 def test_shapes_and_dtypes(in_tmp):
@@ -117,3 +117,28 @@ def test_views_outlive_close_and_the_simulation(in_tmp):
     # the memory is the run's, kept by the arrays: still the last state
     np.testing.assert_array_equal(x, last_x)
     np.testing.assert_array_equal(hits, last_hits)
+
+
+def test_sensor_views_hold_each_iterations_readings_at_two_threads(in_tmp):
+    # (on two threads a swarm over 256 robots senses the next iteration beside the observe
+    # phase, into spare storage: the views, taken once, must still show the readings of the
+    # iteration just done)
+    def readings(threads):
+        sim = swarmsim.Simulation(WANDER, set={
+            "gThreads": threads, "gSnapshots": False, "gWanderCsv": False,
+            "gInitialNumberOfRobots": 300, "gScreenWidth": 2048, "gScreenHeight": 2048,
+            "gEnvironmentImageFilename": str(ROOT / "data" / "arena_square_2048.png")}, seed=3)
+        s = sim.sensors
+        seen = []
+        for _ in range(40):
+            sim.step()
+            seen.append((s.distance.copy(), s.kind.copy(), s.index.copy()))
+        return seen
+
+    one, two = readings(1), readings(2)
+    assert len(one) == len(two) == 40
+    for k, (a, b) in enumerate(zip(one, two)):
+        for x, y in zip(a, b):
+            assert np.array_equal(x, y), k
+    # and they change from one iteration to the next (else the test proves nothing)
+    assert any(not np.array_equal(one[k][0], one[k + 1][0]) for k in range(39))

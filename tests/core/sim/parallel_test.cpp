@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -49,6 +50,51 @@ TEST(ThreadPool, WorkersThatSleptWakeForTheNextJob) {
     });
     EXPECT_EQ(sum.load(), 4950);
   }
+}
+
+// a launched job: every chunk taken exactly once, by the workers while the caller is busy
+// elsewhere and by the caller in join(), for job after job (a parallelFor between them)
+void expectEveryChunkOnce(int threads, int jobs) {
+  ThreadPool pool(threads);
+  for (int job = 0; job < jobs; ++job) {
+    const int chunks = job % 40;
+    std::vector<std::atomic<int>> visits(static_cast<size_t>(chunks));
+    const std::function<void(int)> f = [&](int k) { visits[static_cast<size_t>(k)].fetch_add(1); };
+    pool.launch(chunks, f);
+    EXPECT_TRUE(pool.launched());
+    if (job % 3 == 0) std::this_thread::sleep_for(std::chrono::microseconds(50));
+    pool.join();
+    EXPECT_FALSE(pool.launched());
+    for (int k = 0; k < chunks; ++k)
+      ASSERT_EQ(visits[static_cast<size_t>(k)].load(), 1) << job << ":" << k;
+    if (job % 5 == 0) {
+      std::atomic<int> sum{0};
+      pool.parallelFor(10, [&](int begin, int end) {
+        for (int i = begin; i < end; ++i) sum.fetch_add(i);
+      });
+      ASSERT_EQ(sum.load(), 45);
+    }
+  }
+}
+
+TEST(ThreadPool, LaunchedChunksAreEachTakenOnce) {
+  expectEveryChunkOnce(1, 50);
+  expectEveryChunkOnce(2, 2000);
+  expectEveryChunkOnce(static_cast<int>(std::thread::hardware_concurrency()) + 2, 200);
+}
+
+TEST(ThreadPool, TheWorkersTakeChunksBeforeTheCallerJoins) {
+  // (the caller's work beside the job: here it waits until some worker took a chunk)
+  ThreadPool pool(2);
+  std::atomic<int> taken{0};
+  const std::function<void(int)> f = [&](int) { taken.fetch_add(1); };
+  pool.launch(8, f);
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (taken.load() == 0 && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+  EXPECT_GT(taken.load(), 0);
+  pool.join();
+  EXPECT_EQ(taken.load(), 8);
+  pool.join();  // (nothing launched: returns at once)
 }
 
 }  // namespace
