@@ -100,8 +100,7 @@ TEST(Simulation, ThreadCountDoesNotChangeTheResult) {
 }
 
 // timing the phases (the benchmark's --phases) changes nothing of the run, and times each
-// phase of each step (on two threads the first step's sense; the later ones are made beside
-// the observe phase, in its time)
+// phase of each step: on one thread sense and control apart, on two together under sense
 TEST(Simulation, TimedPhasesLeaveTheRunAsItIs) {
   for (int threads : {1, 2}) {
     auto timedRun = [&](bool timed) {
@@ -126,7 +125,11 @@ TEST(Simulation, TimedPhasesLeaveTheRunAsItIs) {
     EXPECT_EQ(none.steps, 0);
     EXPECT_EQ(times.steps, 300);
     for (int p = 0; p < PhaseTimes::kCount; ++p) {
-      EXPECT_GT(times.ns[p], 0.0) << PhaseTimes::kNames[p] << ", " << threads << " threads";
+      if (p == PhaseTimes::Control && threads > 1) {
+        EXPECT_EQ(times.ns[p], 0.0) << PhaseTimes::kNames[p];
+      } else {
+        EXPECT_GT(times.ns[p], 0.0) << PhaseTimes::kNames[p] << ", " << threads << " threads";
+      }
     }
   }
 }
