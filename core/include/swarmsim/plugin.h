@@ -34,7 +34,9 @@
 // token on a wall, outside the arena, over a robot or another token; a robot into a wall or
 // another robot; an index out of range; an edit from another hook) throws WorldEditError with
 // one line saying why; check first with tokenFits / robotFits, or catch it. Left uncaught, it
-// ends the run: run.json says `status: failed` and the error, swarmsim exits 1.
+// ends the run: run.json says `status: failed` and the error, swarmsim exits 1. (On more than
+// one thread a large swarm's sense of t + 1 runs beside the observe phase; a token or robot
+// edit waits for it and has it done again after the hooks: the same results, less overlap.)
 #pragma once
 
 #include <cstdint>
