@@ -1,7 +1,8 @@
 // run_bench.cpp — the whole-run benchmark: robot-steps per second of the engine with a plugin
 // on the study's world. Not a test: it prints numbers, it asserts nothing.
 //
-//   swarmsim_bench [--iterations N] [--repeat K] [--phases] [--cpu-time] [--scaling] [CASE...]
+//   swarmsim_bench [--iterations N] [--repeat K] [--phases] [--cpu-time] [--scaling] [--pair]
+//                  [--threads T] [CASE...]
 //   a case is NAME=FILE.properties[,KEY=VALUE...]; without cases it runs the standard set.
 //   --cpu-time: per second of the process's processor time instead of wall time (on a loaded
 //   machine a run is off its processor much of the time, which wall time counts)
@@ -14,15 +15,20 @@
 //   thread to the other: the price of every line one thread writes and the other reads, which
 //   on this VM is 170-230 ns at some times (where two threads on one run gain little) and
 //   less at others
+//   --threads T: each case's runs also with gThreads = T, in turn with the one-thread runs,
+//   printed with their best against the best on one thread (issue 25's measure)
 #include <pthread.h>
 #include <sched.h>
 #include <time.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -32,6 +38,15 @@
 using namespace swarmsim;
 
 namespace {
+
+// ARG as a whole number from 1 to MAX, or nothing (not a number, or out of range)
+std::optional<long long> positive(const char* arg, long long max) {
+  char* end = nullptr;
+  errno = 0;
+  const long long value = std::strtoll(arg, &end, 10);
+  if (errno != 0 || end == arg || *end != '\0' || value < 1 || value > max) return std::nullopt;
+  return value;
+}
 
 BenchCase parseCase(const std::string& text) {
   BenchCase c;
@@ -161,15 +176,37 @@ void printPhases(const BenchCase& c, int64_t iterations, const PluginRegistry& r
 
 int main(int argc, char** argv) {
   int64_t iterations = 20000;
-  int repeat = 3;
+  int repeat = 3, threads = 1;
   bool phases = false, cpuTime = false, pair = false;
   bool scaling = false;
   std::vector<BenchCase> cases;
+  // (a number option's value: a whole number from 1 to MAX, else one line and exit 2)
+  const auto number = [&](int& i, long long max) -> std::optional<long long> {
+    const char* option = argv[i];
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "%s: %s needs a value\n", argv[0], option);
+      return std::nullopt;
+    }
+    const std::optional<long long> value = positive(argv[++i], max);
+    if (!value) {
+      std::fprintf(stderr, "%s: %s takes a whole number from 1 to %lld, not '%s'\n", argv[0],
+                   option, max, argv[i]);
+    }
+    return value;
+  };
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--iterations") && i + 1 < argc) {
-      iterations = std::stoll(argv[++i]);
-    } else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) {
-      repeat = std::stoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--iterations")) {
+      const auto n = number(i, 1'000'000'000'000LL);
+      if (!n) return 2;
+      iterations = *n;
+    } else if (!std::strcmp(argv[i], "--repeat")) {
+      const auto n = number(i, 1000);
+      if (!n) return 2;
+      repeat = static_cast<int>(*n);
+    } else if (!std::strcmp(argv[i], "--threads")) {
+      const auto n = number(i, 256);
+      if (!n) return 2;
+      threads = static_cast<int>(*n);
     } else if (!std::strcmp(argv[i], "--phases")) {
       phases = true;
     } else if (!std::strcmp(argv[i], "--cpu-time")) {
@@ -184,7 +221,7 @@ int main(int argc, char** argv) {
       std::fprintf(
           stderr,
           "usage: %s [--iterations N] [--repeat K] [--phases] [--cpu-time] [--scaling] "
-          "[--pair] [NAME=FILE[,KEY=VALUE...]]\n",
+          "[--pair] [--threads T] [NAME=FILE[,KEY=VALUE...]]\n",
           argv[0]);
       return 2;
     }
@@ -206,11 +243,23 @@ int main(int argc, char** argv) {
   std::printf("%-24s %12s %16s %16s\n", "case", "iterations", "best robot-st/s", "median");
   for (const BenchCase& c : cases) {
     try {
-      std::vector<double> rates;
-      for (int k = 0; k < repeat; ++k) rates.push_back(runOnce(c, iterations, registry, cpuTime));
+      // (with --threads, the runs on T threads in turn with those on one)
+      BenchCase onThreads = c;
+      onThreads.overrides.push_back("gThreads=" + std::to_string(threads));
+      std::vector<double> rates, threadRates;
+      for (int k = 0; k < repeat; ++k) {
+        rates.push_back(runOnce(c, iterations, registry, cpuTime));
+        if (threads > 1) threadRates.push_back(runOnce(onThreads, iterations, registry, cpuTime));
+      }
       std::sort(rates.begin(), rates.end());
       std::printf("%-24s %12lld %16.0f %16.0f\n", c.name.c_str(),
                   static_cast<long long>(iterations), rates.back(), rates[rates.size() / 2]);
+      if (threads > 1) {
+        std::sort(threadRates.begin(), threadRates.end());
+        std::printf("  %-22s %12s %16.0f %16.0f   best %.2fx the best on one\n",
+                    (std::to_string(threads) + " threads").c_str(), "", threadRates.back(),
+                    threadRates[threadRates.size() / 2], threadRates.back() / rates.back());
+      }
       if (phases) printPhases(c, iterations, registry);
       if (pair) {
         const auto [a, b] = runPair(c, iterations, registry);
