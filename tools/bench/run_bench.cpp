@@ -231,6 +231,16 @@ int main(int argc, char** argv) {
     cases.insert(cases.end(), more.begin(), more.end());
   }
   if (cases.empty()) cases = standardBenchCases();
+  // (--threads compares T threads with one: a case of its own thread count would be neither)
+  for (const BenchCase& c : cases) {
+    for (const std::string& o : c.overrides) {
+      if (threads > 1 && o.rfind("gThreads=", 0) == 0) {
+        std::fprintf(stderr, "%s: case %s sets gThreads, which --threads sets for its runs\n",
+                     argv[0], c.name.c_str());
+        return 2;
+      }
+    }
+  }
   const PluginRegistry registry(PluginRegistry::defaultSearchPath());
   if (pair) {
     const double ns = lineHandOffNs();
