@@ -102,7 +102,13 @@ class ReadingsRecorder : public Observer {
   void record() {
     const RobotArrays& r = sim_.world().robots();
     uint64_t h = 0xCBF29CE484222325ull;
-    h = fold(h, r.hits.data(), r.hits.size() * sizeof(RayHit));
+    // (field by field: a RayHit's three bytes of padding are not a reading)
+    for (const RayHit& hit : r.hits) {
+      h = fold(h, &hit.distance, sizeof hit.distance);
+      h = fold(h, &hit.kind, sizeof hit.kind);
+      h = fold(h, &hit.type, sizeof hit.type);
+      h = fold(h, &hit.index, sizeof hit.index);
+    }
     h = fold(h, r.groundColour.data(), r.groundColour.size() * sizeof(uint32_t));
     h = fold(h, r.groundZone.data(), r.groundZone.size() * sizeof(int32_t));
     seen.push_back(h);
