@@ -91,8 +91,10 @@ void Simulation::startSenseAhead() {
   aheadHolds_ = true;
   // chunks taken one by one, by the workers at once and by this thread after the observe
   // phase; each writes its own robots' readings (a large swarm's rays by its cell order,
-  // once every frame is done)
-  const int chunks = std::min(n, kSenseAheadChunks);
+  // once every frame is done). A chunk of about kSenseAheadChunkRobots robots, and one per
+  // thread at least (an empty observe phase leaves every thread its share): each chunk's walk
+  // ends with its flights running dry, which chunks of a dozen robots paid at every step
+  const int chunks = std::max(pool_.threads(), n / kSenseAheadChunkRobots);
   if (world_.sensesInOrder()) {
     world_.senseFrames(0, n);
     senseAheadJob_ = [this, n, chunks](int k) {

@@ -162,7 +162,7 @@ class Simulation final : public WorldView {
   void joinSenseAhead();
   // an edit is coming that may change what sensing reads: the sense ahead done and spoilt
   void spoilSenseAhead();
-  static constexpr int kSenseAheadChunks = 32;
+  static constexpr int kSenseAheadChunkRobots = 256;
   // when the phases are timed: the time since SINCE added to PHASE, and SINCE now
   using Clock = std::chrono::steady_clock;
   void mark(PhaseTimes::Phase phase, Clock::time_point& since) {
