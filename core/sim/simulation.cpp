@@ -134,6 +134,9 @@ void Simulation::step() {
   const int n = params_.robotCount;
   // (a clock read after each phase when the phases are timed)
   Clock::time_point since = phaseTimes_ != nullptr ? Clock::now() : Clock::time_point{};
+  // (and the step's start and its hooks' time where a sense ahead is to be decided)
+  const bool banded = sensesInBands();
+  const Clock::time_point stepStart = banded ? Clock::now() : Clock::time_point{};
   // sense and control: per robot, in parallel (timed apart on one thread, and when a large
   // swarm senses in bands of its cells); a swarm controller sees every robot's readings at
   // once, on this thread
@@ -199,8 +202,14 @@ void Simulation::step() {
   // do changes what sensing reads but their edits, which wait for it and spoil it. (Only a
   // swarm that senses in bands: a small one's threads sense and control their own robots in
   // one pass, which the readings made on the other processor would cost more than the
-  // overlap wins; at 100 robots 3.5-3.7 M robot-steps/s against 4.7 M)
-  if (sensesInBands()) startSenseAhead();
+  // overlap wins, at 100 robots 3.5-3.7 M robot-steps/s against 4.7 M; and, unless told,
+  // only when the last step's hooks took an eighth of it or more: an empty observe phase
+  // leaves nothing to run beside, and wander at 10,000 robots then lost 7%)
+  const bool ahead =
+      banded && (senseAhead_ == SenseAhead::Always ||
+                 (senseAhead_ == SenseAhead::Auto && 8 * lastHooksNs_ >= lastStepNs_));
+  if (ahead) startSenseAhead();
+  const Clock::time_point hooksStart = banded ? Clock::now() : Clock::time_point{};
   // observe: world-level logic, then per-epoch hooks; their edits apply at once
   try {
     editing([this] {
@@ -216,6 +225,11 @@ void Simulation::step() {
   } catch (...) {
     spoilSenseAhead();
     throw;
+  }
+  if (banded) {
+    const Clock::time_point hooksEnd = Clock::now();
+    lastHooksNs_ = std::chrono::duration<double, std::nano>(hooksEnd - hooksStart).count();
+    lastStepNs_ = std::chrono::duration<double, std::nano>(hooksEnd - stepStart).count();
   }
   joinSenseAhead();
   sensedAhead_ = aheadHolds_;

@@ -68,6 +68,11 @@ class Simulation final : public WorldView {
   void setGround(const Ground* ground) { world_.setGround(ground); }
   // how many iterations so far began with readings made beside the last observe phase
   int64_t stepsSensedAhead() const { return stepsSensedAhead_; }
+  // whether a large swarm on threads senses the next iteration beside the observe phase:
+  // Auto when the last step's hooks took an eighth of it or more (the default), Always, or
+  // Never. The same results every way; the choice is speed's alone
+  enum class SenseAhead { Auto, Always, Never };
+  void setSenseAhead(SenseAhead mode) { senseAhead_ = mode; }
 
   World& world() { return world_; }
   const World& world() const { return world_; }
@@ -205,6 +210,8 @@ class Simulation final : public WorldView {
   bool sensedAhead_ = false;  // this iteration's readings are made already (in the spare set)
   bool aheadHolds_ = false;   // the next readings are being made, and no edit came since
   int64_t stepsSensedAhead_ = 0;
+  SenseAhead senseAhead_ = SenseAhead::Auto;
+  double lastHooksNs_ = 0, lastStepNs_ = 0;  // the last banded step's observe hooks, and all of it
   // the plugins' neighbour queries (a const query fills its caches)
   mutable RobotNeighbours neighbours_;
   mutable NeighbourListStore neighbourLists_;

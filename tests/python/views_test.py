@@ -2,6 +2,7 @@
 
 import gc
 import math
+import time
 
 import numpy as np
 import pytest
@@ -120,14 +121,19 @@ def test_views_outlive_close_and_the_simulation(in_tmp):
 
 
 def test_sensor_views_hold_each_iterations_readings_at_two_threads(in_tmp):
-    # (on two threads a swarm over 256 robots senses the next iteration beside the observe
-    # phase, into spare storage: the views, taken once, must still show the readings of the
-    # iteration just done)
+    # (on two threads a swarm over 256 robots senses the next iteration beside an observe
+    # phase that takes its time, here an observer's, into spare storage: the views, taken
+    # once, must still show the readings of the iteration just done)
+    class Slow:
+        def on_step(self, sim):
+            time.sleep(0.0003)
+
     def readings(threads):
         sim = swarmsim.Simulation(WANDER, set={
             "gThreads": threads, "gSnapshots": False, "gWanderCsv": False,
             "gInitialNumberOfRobots": 300, "gScreenWidth": 2048, "gScreenHeight": 2048,
-            "gEnvironmentImageFilename": str(ROOT / "data" / "arena_square_2048.png")}, seed=3)
+            "gEnvironmentImageFilename": str(ROOT / "data" / "arena_square_2048.png")}, seed=3,
+            observers=[Slow()])
         s = sim.sensors
         seen = []
         for _ in range(40):

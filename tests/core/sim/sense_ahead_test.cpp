@@ -123,8 +123,10 @@ struct Outcome {
 };
 
 // ROBOTS robots and 2 x TOKENS tokens in a walled SIZE px square with a striped floor, on
-// THREADS threads for ITERATIONS iterations
-Outcome run(int size, int robots, int tokens, int threads, bool edits, int iterations) {
+// THREADS threads for ITERATIONS iterations, sensing ahead as MODE says (always, by default:
+// the hooks here are too light for Auto to choose it)
+Outcome run(int size, int robots, int tokens, int threads, bool edits, int iterations,
+            Simulation::SenseAhead mode = Simulation::SenseAhead::Always) {
   WorldParams params = test::smallParams(size, robots, tokens);
   params.tokenTypes = 2;
   params.threads = threads;
@@ -145,6 +147,7 @@ Outcome run(int size, int robots, int tokens, int threads, bool edits, int itera
     gEdits = edits;
     Simulation sim(config, params, arena, kEditingPlugin, output);
     sim.setGround(&ground);
+    sim.setSenseAhead(mode);
     ReadingsRecorder recorder(sim);
     sim.addObserver(&recorder);
     sim.start();
@@ -172,6 +175,21 @@ TEST(SenseAhead, ALargeSwarmSeesTheSameReadingsOnEveryThreadCount) {
         EXPECT_LT(more.sensedAhead, 119);
       } else {
         EXPECT_EQ(more.sensedAhead, 119);
+      }
+    }
+  }
+}
+
+TEST(SenseAhead, NeverAndAutoGiveTheSameRun) {
+  // (Never: the bands as before; Auto: ahead or not by the hooks' time, step by step)
+  for (const bool edits : {false, true}) {
+    const Outcome one = run(1400, 300, 200, 1, edits, 80);
+    for (const auto mode : {Simulation::SenseAhead::Never, Simulation::SenseAhead::Auto}) {
+      const Outcome two = run(1400, 300, 200, 2, edits, 80, mode);
+      EXPECT_EQ(one.state, two.state) << "edits " << edits;
+      EXPECT_EQ(one.readings, two.readings) << "edits " << edits;
+      if (mode == Simulation::SenseAhead::Never) {
+        EXPECT_EQ(two.sensedAhead, 0);
       }
     }
   }
