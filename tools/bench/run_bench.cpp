@@ -23,10 +23,8 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <optional>
 #include <string>
@@ -34,18 +32,18 @@
 #include <vector>
 
 #include "bench_run.h"
+#include "config/value_text.h"
 
 using namespace swarmsim;
 
 namespace {
 
-// ARG as a whole number from 1 to MAX, or nothing (not a number, or out of range)
+// ARG as a whole number from 1 to MAX (the integers of a .properties value: value_text), or
+// nothing (not an integer, or out of range)
 std::optional<long long> positive(const char* arg, long long max) {
-  char* end = nullptr;
-  errno = 0;
-  const long long value = std::strtoll(arg, &end, 10);
-  if (errno != 0 || end == arg || *end != '\0' || value < 1 || value > max) return std::nullopt;
-  return value;
+  const value_text::IntResult n = value_text::parseInt(arg);
+  if (n.status != value_text::IntStatus::Ok || n.value < 1 || n.value > max) return std::nullopt;
+  return n.value;
 }
 
 BenchCase parseCase(const std::string& text) {
