@@ -89,24 +89,18 @@ void Simulation::startSenseAhead() {
   world_.prepareNextSense();
   world_.senseAhead(true);
   aheadHolds_ = true;
-  // chunks taken one by one, by the workers at once and by this thread after the observe
-  // phase; each writes its own robots' readings (a large swarm's rays by its cell order,
-  // once every frame is done). A chunk of about kSenseAheadChunkRobots robots, and one per
-  // thread at least (an empty observe phase leaves every thread its share): each chunk's walk
-  // ends with its flights running dry, which chunks of a dozen robots paid at every step
+  // (only a swarm that senses in bands: step()) every frame first, then the rays in chunks
+  // of the cell order taken one by one, by the workers at once and by this thread after the
+  // observe phase; each writes its own robots' readings. A chunk of about
+  // kSenseAheadChunkRobots robots, and one per thread at least (an empty observe phase leaves
+  // every thread its share): each chunk's walk ends with its flights running dry, which
+  // chunks of a dozen robots paid at every step
+  world_.senseFrames(0, n);
   const int chunks = std::max(pool_.threads(), n / kSenseAheadChunkRobots);
-  if (world_.sensesInOrder()) {
-    world_.senseFrames(0, n);
-    senseAheadJob_ = [this, n, chunks](int k) {
-      world_.senseRaysInOrder(static_cast<int>(static_cast<long>(n) * k / chunks),
-                              static_cast<int>(static_cast<long>(n) * (k + 1) / chunks));
-    };
-  } else {
-    senseAheadJob_ = [this, n, chunks](int k) {
-      world_.sense(static_cast<int>(static_cast<long>(n) * k / chunks),
-                   static_cast<int>(static_cast<long>(n) * (k + 1) / chunks));
-    };
-  }
+  senseAheadJob_ = [this, n, chunks](int k) {
+    world_.senseRaysInOrder(static_cast<int>(static_cast<long>(n) * k / chunks),
+                            static_cast<int>(static_cast<long>(n) * (k + 1) / chunks));
+  };
   pool_.launch(chunks, senseAheadJob_);
 }
 
@@ -161,7 +155,7 @@ void Simulation::step() {
     mark(PhaseTimes::Sense, since);
     controlSwarm();
     mark(PhaseTimes::Control, since);
-  } else if ((phaseTimes_ != nullptr && pool_.threads() == 1) || sensesInBands()) {
+  } else if ((phaseTimes_ != nullptr && pool_.threads() == 1) || banded) {
     senseOnThreads();
     mark(PhaseTimes::Sense, since);
     pool_.parallelFor(n, [this](int b, int e) { control(b, e); });
