@@ -218,6 +218,8 @@ class World {
   bool trigCurrent_ = false;  // cosHeading_ and sinHeading_ are those of robots_.headingDeg
   // prepareNextSense() ran, and no edit since
   bool nextSensePrepared_ = false;
+  // the caster's lane index and the cell order made ready for ITERATION's sense
+  void readyForSense(int64_t iteration);
   // senseAhead's spare readings, and whether the sense functions write them
   bool sensingAhead_ = false;
   std::vector<RayHit> hitsAhead_;

@@ -113,9 +113,17 @@ void World::senseRaysInOrder(int begin, int end) {
                           rays, params_.sensorRange, hitsOut());
 }
 
-void World::prepareNextSense() {
+void World::readyForSense(int64_t iteration) {
+  // (a serial point after every phase and plugin that changes the grid this step, before the
+  // next sense: the few cells whose groups in use changed)
   caster_.follow(rayGrid_);
-  if ((iteration_ + 1) % kSenseOrderSteps == 0) orderSense();
+  // (and the robots by cell again, for the next sense, every kSenseOrderSteps: a robot
+  // moves a few px a step, a cell is 64)
+  if (iteration % kSenseOrderSteps == 0) orderSense();
+}
+
+void World::prepareNextSense() {
+  readyForSense(iteration_ + 1);
   nextSensePrepared_ = true;
 }
 
@@ -125,12 +133,7 @@ void World::advance() {
     nextSensePrepared_ = false;
     return;
   }
-  // (a serial point after every phase and plugin that changes the grid this step, before the
-  // next sense: the few cells whose groups in use changed)
-  caster_.follow(rayGrid_);
-  // (and the robots by cell again, for the next sense, every kSenseOrderSteps: a robot
-  // moves a few px a step, a cell is 64)
-  if (iteration_ % kSenseOrderSteps == 0) orderSense();
+  readyForSense(iteration_);
 }
 
 void World::move() {
