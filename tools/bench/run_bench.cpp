@@ -16,7 +16,10 @@
 //   on this VM is 170-230 ns at some times (where two threads on one run gain little) and
 //   less at others
 //   --threads T: each case's runs also with gThreads = T, in turn with the one-thread runs,
-//   printed with their best against the best on one thread (issue 25's measure)
+//   printed with their best against the best on one thread (issue 25's measure) and with the
+//   cache line's way between the processors before and after them (the regime the ratio was
+//   measured in: on this VM it switches between about 50-90 ns and 160-230 ns, and with it a
+//   two-thread ratio); with --phases, the phases of a T-thread run too
 #include <pthread.h>
 #include <sched.h>
 #include <time.h>
@@ -155,6 +158,16 @@ double lineHandOffNs() {
 }
 
 // one more run of case C, its phases timed, printed under its row
+// the way between the processors as one line of output ("a cache line ... N ns")
+void printLineHandOff(const char* when) {
+  const double ns = lineHandOffNs();
+  if (ns < 0) {
+    std::printf("a cache line between two processors%s: one processor only\n", when);
+  } else {
+    std::printf("a cache line from one processor to the other%s: %.0f ns\n", when, ns);
+  }
+}
+
 void printPhases(const BenchCase& c, int64_t iterations, const PluginRegistry& registry) {
   BenchRun run(c, iterations, registry);
   PhaseTimes times;
@@ -240,14 +253,7 @@ int main(int argc, char** argv) {
     }
   }
   const PluginRegistry registry(PluginRegistry::defaultSearchPath());
-  if (pair) {
-    const double ns = lineHandOffNs();
-    if (ns < 0) {
-      std::printf("a cache line between two processors: one processor only\n");
-    } else {
-      std::printf("a cache line from one processor to the other: %.0f ns\n", ns);
-    }
-  }
+  if (pair || threads > 1) printLineHandOff("");
   std::printf("%-24s %12s %16s %16s\n", "case", "iterations", "best robot-st/s", "median");
   for (const BenchCase& c : cases) {
     try {
@@ -267,8 +273,13 @@ int main(int argc, char** argv) {
         std::printf("  %-22s %12s %16.0f %16.0f   best %.2fx the best on one\n",
                     (std::to_string(threads) + " threads").c_str(), "", threadRates.back(),
                     threadRates[threadRates.size() / 2], threadRates.back() / rates.back());
+        printLineHandOff(" after them");
       }
       if (phases) printPhases(c, iterations, registry);
+      if (phases && threads > 1) {
+        std::printf("  %d threads:\n", threads);
+        printPhases(onThreads, iterations, registry);
+      }
       if (pair) {
         const auto [a, b] = runPair(c, iterations, registry);
         std::printf("  %-22s %12s %16.0f %16.0f   sum %.2fx the best single run\n",
