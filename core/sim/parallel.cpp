@@ -2,6 +2,7 @@
 #include "sim/parallel.h"
 
 #include <chrono>
+#include <stdexcept>
 
 #include "simd/simd.h"
 
@@ -49,6 +50,11 @@ ThreadPool::~ThreadPool() {
   }
   start_.notify_all();
   for (auto& w : workers_) w.join();
+}
+
+void ThreadPool::setSerial(bool serial) {
+  if (launched_) throw std::logic_error("ThreadPool::setSerial while a job is launched");
+  serial_ = serial;
 }
 
 void ThreadPool::parallelFor(int n, const std::function<void(int, int)>& f) {
@@ -126,7 +132,7 @@ void ThreadPool::workerLoop(int index) {
     if (stop_.load()) return;
     seen = generation_.load();
     if (job_ != nullptr) {
-      const auto [b, e] = chunk(jobSize_, index, threads());
+      const auto [b, e] = chunk(jobSize_, index, size());
       (*job_)(b, e);
     } else {
       takeChunks();

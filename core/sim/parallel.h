@@ -25,7 +25,13 @@ class ThreadPool {
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
 
-  int threads() const { return static_cast<int>(workers_.size()) + 1; }
+  // the threads a job runs on now: all of them, or the caller alone while serial
+  int threads() const { return serial_ ? 1 : size(); }
+  // the threads the pool holds (the caller and its workers)
+  int size() const { return static_cast<int>(workers_.size()) + 1; }
+  // from now on every job on the caller alone (SERIAL), or on all threads again; only between
+  // jobs (not while one is launched)
+  void setSerial(bool serial);
   void parallelFor(int n, const std::function<void(int, int)>& f);
   // work beside the caller's: F(k) for every k < CHUNKS, the chunks taken one by one from a
   // counter by the workers from now on, and by the caller in join(), which returns once every
@@ -51,6 +57,7 @@ class ThreadPool {
   std::atomic<long> generation_{0};  // a new job when it changes (set under the mutex)
   std::atomic<int> pending_{0};      // workers still on the job
   std::atomic<bool> stop_{false};
+  bool serial_ = false;
   std::chrono::microseconds spin_;  // how long to spin before sleeping
 };
 

@@ -176,6 +176,8 @@ void Run::record(int64_t done, double seconds, const std::string& error, bool ou
   r.wallSeconds = seconds;
   r.robotStepsPerSecond =
       seconds > 0 ? static_cast<double>(done) * experiment_->params.robotCount / seconds : 0;
+  r.threads = experiment_->params.threads;
+  r.stepsOnAllThreads = sim_->stepsOnAllThreads();
   r.stateHash = sim_->world().stateHash();
   r.endTime = isoTimeNow();
   r.status = error.empty() ? "complete" : "failed";

@@ -84,6 +84,10 @@ std::string runRecordJson(const RunRecord& r) {
   field("robots", std::to_string(r.robots));
   field("wall_seconds", jsonNumber(r.wallSeconds));
   field("robot_steps_per_second", jsonNumber(r.robotStepsPerSecond));
+  field("threads", std::to_string(r.threads));
+  // (with more than one thread: how many iterations ran on all of them, the rest having run
+  // on one where the trials found that faster)
+  field("steps_on_all_threads", r.threads > 1 ? std::to_string(r.stepsOnAllThreads) : "null");
   char hash[32];
   std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.stateHash));
   field("state_hash", jsonString(hash));

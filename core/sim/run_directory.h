@@ -24,6 +24,8 @@ struct RunRecord {
   int robots = 0;
   double wallSeconds = 0;
   double robotStepsPerSecond = 0;
+  int threads = 1;                // gThreads
+  int64_t stepsOnAllThreads = 0;  // of iterationsDone (the rest on one: thread_use.h)
   uint64_t stateHash = 0;
   std::map<std::string, std::optional<double>> results;
 };

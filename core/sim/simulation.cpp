@@ -126,6 +126,14 @@ void Simulation::controlSwarm() {
 
 void Simulation::step() {
   const int n = params_.robotCount;
+  // on threads: all of them, or this one alone where that was faster lately (the same bits)
+  const bool threaded = pool_.size() > 1;
+  if (threaded) {
+    const bool all = threadUse_ == ThreadUse::All || threadChooser_.allThreads();
+    pool_.setSerial(!all);
+    if (all) ++stepsOnAllThreads_;
+  }
+  const Clock::time_point threadedStart = threaded ? Clock::now() : Clock::time_point{};
   // (a clock read after each phase when the phases are timed)
   Clock::time_point since = phaseTimes_ != nullptr ? Clock::now() : Clock::time_point{};
   // (and the step's start and its hooks' time where a sense ahead is to be decided)
@@ -231,6 +239,10 @@ void Simulation::step() {
   world_.advance();
   mark(PhaseTimes::Observe, since);
   if (phaseTimes_ != nullptr) ++phaseTimes_->steps;
+  if (threaded) {
+    threadChooser_.stepped(
+        std::chrono::duration<double, std::nano>(Clock::now() - threadedStart).count());
+  }
 }
 
 void Simulation::finish() {

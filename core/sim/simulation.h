@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/parallel.h"
+#include "sim/thread_use.h"
 #include "spatial/robot_neighbours.h"
 #include "swarmsim/plugin.h"
 #include "world/world.h"
@@ -56,8 +57,8 @@ class Simulation final : public WorldView {
   void step();
   void finish();
   // from now on each step adds its phases' times to TIMES (nullptr: none, the default); the
-  // sense and control of a run on one thread only (with more they overlap, and are timed as
-  // one, under sense)
+  // sense and control apart for a step on one thread only (on more they overlap, and are
+  // timed as one, under sense; see setThreadUse for a run's steps on one)
   void setPhaseTimes(PhaseTimes* times) { phaseTimes_ = times; }
 
   // the control phase alone, robots [BEGIN, END), on this step's readings (step() calls it;
@@ -73,6 +74,17 @@ class Simulation final : public WorldView {
   // Never. The same results every way; the choice is speed's alone
   enum class SenseAhead { Auto, Always, Never };
   void setSenseAhead(SenseAhead mode) { senseAhead_ = mode; }
+  // on more than one thread, whether each step runs on all of them (All) or, by default
+  // (Auto), on all of them or on this thread alone, whichever the latest trials found faster
+  // (thread_use.h: on a machine whose processors are far apart two threads can be slower than
+  // one). The same results every way
+  enum class ThreadUse { Auto, All };
+  void setThreadUse(ThreadUse mode, ThreadTrials trials = {}) {
+    threadUse_ = mode;
+    threadChooser_ = ThreadUseChooser(trials);
+  }
+  // how many iterations so far ran on all the threads (the rest on this thread alone)
+  int64_t stepsOnAllThreads() const { return stepsOnAllThreads_; }
 
   World& world() { return world_; }
   const World& world() const { return world_; }
@@ -211,6 +223,9 @@ class Simulation final : public WorldView {
   bool aheadHolds_ = false;   // the next readings are being made, and no edit came since
   int64_t stepsSensedAhead_ = 0;
   SenseAhead senseAhead_ = SenseAhead::Auto;
+  ThreadUse threadUse_ = ThreadUse::Auto;
+  ThreadUseChooser threadChooser_;
+  int64_t stepsOnAllThreads_ = 0;
   double lastHooksNs_ = 0, lastStepNs_ = 0;  // the last banded step's observe hooks, and all of it
   // the plugins' neighbour queries (a const query fills its caches)
   mutable RobotNeighbours neighbours_;

@@ -97,5 +97,34 @@ TEST(ThreadPool, TheWorkersTakeChunksBeforeTheCallerJoins) {
   pool.join();  // (nothing launched: returns at once)
 }
 
+TEST(ThreadPool, SerialRunsEveryJobOnTheCaller) {
+  // (while serial, a job's chunks all run on the calling thread; then on all threads again)
+  ThreadPool pool(2);
+  EXPECT_EQ(pool.size(), 2);
+  pool.setSerial(true);
+  EXPECT_EQ(pool.threads(), 1);
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<int> elsewhere{0}, calls{0};
+  pool.parallelFor(100, [&](int begin, int end) {
+    calls.fetch_add(1);
+    EXPECT_EQ(begin, 0);
+    EXPECT_EQ(end, 100);
+    if (std::this_thread::get_id() != caller) elsewhere.fetch_add(1);
+  });
+  const std::function<void(int)> chunkJob = [&](int) {
+    if (std::this_thread::get_id() != caller) elsewhere.fetch_add(1);
+  };
+  pool.launch(8, chunkJob);
+  EXPECT_THROW(pool.setSerial(false), std::logic_error);  // (not while a job is launched)
+  pool.join();
+  EXPECT_EQ(calls.load(), 1);
+  EXPECT_EQ(elsewhere.load(), 0);
+  pool.setSerial(false);
+  EXPECT_EQ(pool.threads(), 2);
+  std::atomic<int> chunks{0};
+  pool.parallelFor(100, [&](int, int) { chunks.fetch_add(1); });
+  EXPECT_EQ(chunks.load(), 2);
+}
+
 }  // namespace
 }  // namespace swarmsim

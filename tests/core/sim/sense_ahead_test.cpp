@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "../world/world_test_util.h"
@@ -120,13 +121,22 @@ struct Outcome {
   uint64_t state;
   std::vector<uint64_t> readings;
   int64_t sensedAhead;
+  int64_t onAllThreads;
+};
+
+// every step on all threads (the sense ahead's tests), or switching between them and one
+// (THREADS-step trials: with trials of one step in cycles of two, every step switches)
+struct ThreadChoice {
+  Simulation::ThreadUse use = Simulation::ThreadUse::All;
+  ThreadTrials trials{};
 };
 
 // ROBOTS robots and 2 x TOKENS tokens in a walled SIZE px square with a striped floor, on
 // THREADS threads for ITERATIONS iterations, sensing ahead as MODE says (always, by default:
 // the hooks here are too light for Auto to choose it)
 Outcome run(int size, int robots, int tokens, int threads, bool edits, int iterations,
-            Simulation::SenseAhead mode = Simulation::SenseAhead::Always) {
+            Simulation::SenseAhead mode = Simulation::SenseAhead::Always,
+            ThreadChoice choice = {}) {
   WorldParams params = test::smallParams(size, robots, tokens);
   params.tokenTypes = 2;
   params.threads = threads;
@@ -148,12 +158,14 @@ Outcome run(int size, int robots, int tokens, int threads, bool edits, int itera
     Simulation sim(config, params, arena, kEditingPlugin, output);
     sim.setGround(&ground);
     sim.setSenseAhead(mode);
+    sim.setThreadUse(choice.use, choice.trials);
     ReadingsRecorder recorder(sim);
     sim.addObserver(&recorder);
     sim.start();
     for (int i = 0; i < iterations; ++i) sim.step();
     sim.finish();
-    out = Outcome{sim.world().stateHash(), recorder.seen, sim.stepsSensedAhead()};
+    out = Outcome{sim.world().stateHash(), recorder.seen, sim.stepsSensedAhead(),
+                  sim.stepsOnAllThreads()};
   }
   fs::remove_all(dir);
   return out;
@@ -203,6 +215,27 @@ TEST(SenseAhead, ASmallSwarmSensesAndControlsInOnePass) {
     EXPECT_EQ(one.state, two.state) << "edits " << edits;
     EXPECT_EQ(one.readings, two.readings) << "edits " << edits;
     EXPECT_EQ(two.sensedAhead, 0);
+  }
+}
+
+TEST(SenseAhead, StepsSwitchingBetweenThreadsAndOneGiveTheSameRun) {
+  // (thread_use.h's trials of one step in cycles of two: the way switches every step, so a
+  // step sensed ahead on the workers is followed by one on this thread alone and back; a
+  // large swarm, sensing ahead, and a small one, sensing and controlling in one pass)
+  const ThreadChoice everyStep{Simulation::ThreadUse::Auto, ThreadTrials{2, 1, 0, 0.0}};
+  for (const bool edits : {false, true}) {
+    for (const auto& [size, robots, tokens] : {std::tuple{1400, 300, 200}, {400, 20, 30}}) {
+      const Outcome one = run(size, robots, tokens, 1, edits, 120);
+      const Outcome two =
+          run(size, robots, tokens, 2, edits, 120, Simulation::SenseAhead::Always, everyStep);
+      EXPECT_EQ(one.state, two.state) << robots << " robots, edits " << edits;
+      EXPECT_EQ(one.readings, two.readings) << robots << " robots, edits " << edits;
+      EXPECT_EQ(one.onAllThreads, 0);
+      EXPECT_EQ(two.onAllThreads, 60);  // (one step of each two, whichever way holds)
+      if (robots > 256 && !edits) {
+        EXPECT_GT(two.sensedAhead, 0);
+      }
+    }
   }
 }
 

@@ -115,6 +115,8 @@ TEST(Simulation, TimedPhasesLeaveTheRunAsItIs) {
       Simulation sim(e.config, e.params, arena, *e.plugin.descriptor, out);
       PhaseTimes times;
       if (timed) sim.setPhaseTimes(&times);
+      // (every step on both threads: one on one thread would time its control apart)
+      sim.setThreadUse(Simulation::ThreadUse::All);
       sim.start();
       for (int i = 0; i < 300; ++i) sim.step();
       return std::make_pair(sim.world().stateHash(), times);
