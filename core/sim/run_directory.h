@@ -17,7 +17,7 @@ struct RunRecord {
   std::string stoppedBy;           // "" = ran every iteration (or failed); else the plugin's reason
   uint64_t seed = 0;
   std::string controller;
-  std::string properties;  // the file given with -l
+  std::string properties;          // the file given with -l
   std::string startTime, endTime;  // ISO 8601, UTC
   int64_t iterations = 0;          // planned
   int64_t iterationsDone = 0;

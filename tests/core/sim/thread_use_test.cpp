@@ -28,18 +28,26 @@ TEST(ThreadUse, OneThreadFasterTakesOverAfterTheFirstTrials) {
   // one thread's 90 ns beat all threads' 100 by more than 3%, so one holds; each later cycle
   // is 8 steps held (1, the last 2 its trial) and 2 the other way (A)
   const ThreadTrials t{10, 2, 0, 0.03};
-  EXPECT_EQ(ways(t, 24, 100, 90), "AA11" "11111111AA" "11111111AA");
+  EXPECT_EQ(ways(t, 24, 100, 90),
+            "AA11"
+            "11111111AA"
+            "11111111AA");
 }
 
 TEST(ThreadUse, AllThreadsFasterHold) {
   const ThreadTrials t{10, 2, 0, 0.03};
-  EXPECT_EQ(ways(t, 24, 60, 100), "AA11" "AAAAAAAA11" "AAAAAAAA11");
+  EXPECT_EQ(ways(t, 24, 60, 100),
+            "AA11"
+            "AAAAAAAA11"
+            "AAAAAAAA11");
 }
 
 TEST(ThreadUse, WithinTheMarginTheHoldingWayStays) {
   // (98 is only 2% below 100: all threads hold)
   const ThreadTrials t{10, 2, 0, 0.03};
-  EXPECT_EQ(ways(t, 14, 100, 98), "AA11" "AAAAAAAA11");
+  EXPECT_EQ(ways(t, 14, 100, 98),
+            "AA11"
+            "AAAAAAAA11");
 }
 
 TEST(ThreadUse, TheFastestComparedStepDecides) {
