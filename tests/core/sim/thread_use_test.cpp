@@ -23,31 +23,23 @@ std::string ways(ThreadTrials trials, int steps, double all, double one) {
   return out;
 }
 
-TEST(ThreadUse, OneThreadFasterTakesOverAfterTheFirstTrials) {
-  // period 10, trials of 2, none skipped: the first cycle is the two trials (AA then 11);
-  // one thread's 90 ns beat all threads' 100 by more than 3%, so one holds; each later cycle
-  // is 8 steps held (1, the last 2 its trial) and 2 the other way (A)
+TEST(ThreadUse, TheFasterWayHoldsEachCycle) {
+  // period 10, trials of 2, none skipped, a margin of 3%: the first cycle is the two trials
+  // alone (AA, then 11); each later cycle is 8 steps the holding way (its last 2 its trial)
+  // and 2 the other way
   const ThreadTrials t{10, 2, 0, 0.03};
-  EXPECT_EQ(ways(t, 24, 100, 90),
-            "AA11"
-            "11111111AA"
-            "11111111AA");
-}
-
-TEST(ThreadUse, AllThreadsFasterHold) {
-  const ThreadTrials t{10, 2, 0, 0.03};
-  EXPECT_EQ(ways(t, 24, 60, 100),
-            "AA11"
-            "AAAAAAAA11"
-            "AAAAAAAA11");
-}
-
-TEST(ThreadUse, WithinTheMarginTheHoldingWayStays) {
-  // (98 is only 2% below 100: all threads hold)
-  const ThreadTrials t{10, 2, 0, 0.03};
-  EXPECT_EQ(ways(t, 14, 100, 98),
-            "AA11"
-            "AAAAAAAA11");
+  struct Case {
+    double all, one;  // ns a step on all threads, on one
+    int steps;
+    const char* ways;
+    const char* why;
+  };
+  const Case cases[] = {
+      {100, 90, 24, "AA1111111111AA11111111AA", "90 beats 100 by more than 3%: one holds"},
+      {60, 100, 24, "AA11AAAAAAAA11AAAAAAAA11", "all threads faster: they hold"},
+      {100, 98, 14, "AA11AAAAAAAA11", "98 is only 2% below 100: all threads stay"},
+  };
+  for (const Case& c : cases) EXPECT_EQ(ways(t, c.steps, c.all, c.one), c.ways) << c.why;
 }
 
 TEST(ThreadUse, TheFastestComparedStepDecides) {
