@@ -13,6 +13,7 @@ hashes compared with each other and with the pinned one (`--print` prints the ta
 """
 
 from pathlib import Path
+import json
 import sys
 import tempfile
 import unittest
@@ -53,6 +54,13 @@ class LargeSwarmTest(unittest.TestCase):
                 one = state_hash(properties, iterations, overrides, 1, Path(tmp) / "one")
                 two = state_hash(properties, iterations, overrides, 2, Path(tmp) / "two")
                 self.assertEqual(one, two, f"{name}: 2 threads differ from 1")
+                # (the run on 2 threads stepped on both for the first trial's 24 steps at
+                # least, and on one for the next trial's: thread_use.h; so the two-thread
+                # paths ran, and a switch between the ways)
+                record = json.loads((Path(tmp) / "two" / "run.json").read_text())
+                self.assertEqual(record["threads"], 2)
+                self.assertGreaterEqual(record["steps_on_all_threads"], 24, name)
+                self.assertLessEqual(record["steps_on_all_threads"], iterations - 16, name)
                 self.assertEqual(one, PINNED[name], f"{name}: results changed")
 
 
