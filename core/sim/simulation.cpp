@@ -133,12 +133,12 @@ void Simulation::step() {
     pool_.setSerial(!all);
     if (all) ++stepsOnAllThreads_;
   }
-  const Clock::time_point threadedStart = threaded ? Clock::now() : Clock::time_point{};
+  // (the step's start on threads: for the choice of the way, and for the hooks' share of the
+  // step where a sense ahead is to be decided, which needs threads)
+  const Clock::time_point stepStart = threaded ? Clock::now() : Clock::time_point{};
   // (a clock read after each phase when the phases are timed)
   Clock::time_point since = phaseTimes_ != nullptr ? Clock::now() : Clock::time_point{};
-  // (and the step's start and its hooks' time where a sense ahead is to be decided)
   const bool banded = sensesInBands();
-  const Clock::time_point stepStart = banded ? Clock::now() : Clock::time_point{};
   // sense and control: per robot, in parallel (timed apart on one thread, and when a large
   // swarm senses in bands of its cells); a swarm controller sees every robot's readings at
   // once, on this thread
@@ -241,7 +241,7 @@ void Simulation::step() {
   if (phaseTimes_ != nullptr) ++phaseTimes_->steps;
   if (threaded) {
     threadChooser_.stepped(
-        std::chrono::duration<double, std::nano>(Clock::now() - threadedStart).count());
+        std::chrono::duration<double, std::nano>(Clock::now() - stepStart).count());
   }
 }
 

@@ -157,7 +157,6 @@ double lineHandOffNs() {
   return ns;
 }
 
-// one more run of case C, its phases timed, printed under its row
 // the way between the processors as one line of output ("a cache line ... N ns")
 void printLineHandOff(const char* when) {
   const double ns = lineHandOffNs();
@@ -168,6 +167,7 @@ void printLineHandOff(const char* when) {
   }
 }
 
+// one more run of case C, its phases timed, printed under its row
 void printPhases(const BenchCase& c, int64_t iterations, const PluginRegistry& registry) {
   BenchRun run(c, iterations, registry);
   PhaseTimes times;

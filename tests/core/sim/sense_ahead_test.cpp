@@ -125,7 +125,7 @@ struct Outcome {
 };
 
 // every step on all threads (the sense ahead's tests), or switching between them and one
-// (THREADS-step trials: with trials of one step in cycles of two, every step switches)
+// as TRIALS say (with trials of one step in cycles of two, every step switches)
 struct ThreadChoice {
   Simulation::ThreadUse use = Simulation::ThreadUse::All;
   ThreadTrials trials{};
