@@ -176,17 +176,30 @@ void Simulation::step() {
     mark(PhaseTimes::Sense, since);
   }
   // move: collisions resolved in rounds, order-independent (the neighbour query of this
-  // iteration, if a controller asked already, now holds old positions)
-  world_.move();
+  // iteration, if a controller asked already, now holds old positions). A large swarm's
+  // turns and proposed positions on the threads, each range its own robots'
+  if (banded) {
+    pool_.parallelFor(n, [this](int b, int e) { world_.proposeMoves(b, e); });
+    world_.resolveMoves();
+  } else {
+    world_.move();
+  }
   neighbours_.positionsMoved();
   mark(PhaseTimes::Move, since);
-  // consume: credit, then tell the controller and the observers
-  world_.consume([this](const Consumption& c) {
+  // consume: credit, then tell the controller and the observers (a large swarm's claims on
+  // the threads, each range its own robots' near lists; the events here, in robot order)
+  const auto consumed = [this](const Consumption& c) {
     RobotContext ctx = context(c.robot);
     controllers_[c.robot]->onConsume(c, ctx);
     plugin_->onConsume(c);
     for (Observer* o : observers_) o->onConsume(c);
-  });
+  };
+  if (banded) {
+    pool_.parallelFor(n, [this](int b, int e) { world_.claimTokens(b, e); });
+    world_.settleClaims(consumed);
+  } else {
+    world_.consume(consumed);
+  }
   // carry: drops, then pick-ups, as the grips ask (nothing without carryable types)
   if (world_.carrying()) {
     world_.carry([this](const CarryEvent& c) {

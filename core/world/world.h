@@ -104,10 +104,20 @@ class World {
   // the floor the ground sensors read (nullptr: none; it must outlive the world)
   void setGround(const Ground* ground) { ground_ = ground; }
   const Ground* ground() const { return ground_; }
-  // move: integrate the clamped actuators, resolve collisions (walls, robots)
+  // move: integrate the clamped actuators, resolve collisions (walls, robots). In two parts
+  // for threads: the turns and proposed positions of robots [begin, end) (each robot's own:
+  // ranges may run in parallel), then, once every robot's are in, the collisions
   void move();
-  // consume: tokens under robot bodies; calls onEvent for each, ordered by robot then token
+  void proposeMoves(int begin, int end);
+  void resolveMoves();
+  // consume: tokens under robot bodies; calls onEvent for each, ordered by robot then token.
+  // In two parts for threads: the tokens robots [begin, end) claim (each robot's near list its
+  // own; ranges may run in parallel, at most kClaimRanges between two settles), then, once
+  // every robot's claims are in, each token to its nearest claimant and the events
   void consume(const std::function<void(const Consumption&)>& onEvent);
+  static constexpr int kClaimRanges = 256;  // (gThreads' largest)
+  void claimTokens(int begin, int end);
+  void settleClaims(const std::function<void(const Consumption&)>& onEvent);
   // carry: robots whose grip asks drop the token they hold just behind them, where it fits,
   // then others pick up the nearest carryable token they touch (a token touched by several
   // goes to the nearest robot, ties the lowest index; a robot touching several takes its
@@ -277,6 +287,16 @@ class World {
     int32_t robot;
   };
   std::vector<Claim> claims_;
+  // claimTokens' ranges since the last settle: each range's first robot, its claims, and the
+  // robots whose near list got a new anchor (binned at the settle, in robot order); a range
+  // takes the next slot (claimRangesUsed_, counted atomically)
+  struct ClaimRange {
+    int begin = 0;
+    std::vector<Claim> claims;
+    std::vector<int32_t> anchored;
+  };
+  std::vector<ClaimRange> claimRanges_ = std::vector<ClaimRange>(kClaimRanges);
+  int claimRangesUsed_ = 0;
   // CLAIMS reduced to one a token, its nearest robot's (ties: the lower robot index), in
   // token order (consume and carry share the rule)
   static void keepNearestClaims(std::vector<Claim>& claims);

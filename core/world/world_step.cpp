@@ -1,7 +1,10 @@
 // world_step.cpp — the engine's phases of one iteration: sense, move, consume, world.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <utility>
 
 #include "simd/float4.h"
 #include "simd/heading_trig.h"
@@ -137,11 +140,14 @@ void World::advance() {
 }
 
 void World::move() {
-  const int n = params_.robotCount;
+  proposeMoves(0, params_.robotCount);
+  resolveMoves();
+}
+
+void World::proposeMoves(int begin, int end) {
   const float r = params_.robotRadius;
-  const float minDist2 = 4 * r * r;
   // rotate (into [0, 360); fmod, exact, only when the turn left that range)
-  for (int i = 0; i < n; ++i) {
+  for (int i = begin; i < end; ++i) {
     float heading = robots_.headingDeg[i] + robots_.rotation[i];
     if (!(heading >= 0.0f && heading < 360.0f)) {
       heading = std::fmod(heading, 360.0f);
@@ -149,10 +155,10 @@ void World::move() {
     }
     robots_.headingDeg[i] = heading;
   }
-  headingCosSin(robots_.headingDeg.data(), n, cosHeading_.data(), sinHeading_.data());
-  trigCurrent_ = true;
+  headingCosSin(robots_.headingDeg.data() + begin, end - begin, cosHeading_.data() + begin,
+                sinHeading_.data() + begin);
   // then propose the translated position; a move into a wall is refused outright
-  for (int i = 0; i < n; ++i) {
+  for (int i = begin; i < end; ++i) {
     oldX_[i] = robots_.x[i];
     oldY_[i] = robots_.y[i];
     moved_[i] = 0;
@@ -165,6 +171,13 @@ void World::move() {
     robots_.y[i] = ny;
     moved_[i] = 1;
   }
+}
+
+void World::resolveMoves() {
+  const int n = params_.robotCount;
+  const float r = params_.robotRadius;
+  const float minDist2 = 4 * r * r;
+  trigCurrent_ = true;
   // robots that now overlap another robot go back, in rounds, until nobody overlaps: a round
   // decides from one snapshot, so the outcome does not depend on robot order. The first round
   // checks every robot that moved; a later one only the moved robots near a place a robot just
@@ -266,11 +279,24 @@ void World::keepNearestClaims(std::vector<Claim>& claims) {
 }
 
 void World::consume(const std::function<void(const Consumption&)>& onEvent) {
-  const int n = params_.robotCount;
+  claimTokens(0, params_.robotCount);
+  settleClaims(onEvent);
+}
+
+void World::claimTokens(int begin, int end) {
+  // this range's slot (ranges may run on several threads at once)
+  const int slot = std::atomic_ref<int>(claimRangesUsed_).fetch_add(1);
+  if (slot >= kClaimRanges) {
+    throw std::logic_error("World::claimTokens: more than kClaimRanges ranges in one step");
+  }
+  ClaimRange& range = claimRanges_[static_cast<size_t>(slot)];
+  range.begin = begin;
+  range.claims.clear();
+  range.anchored.clear();
+  std::vector<Claim>& claims = range.claims;
   // every (token, robot) overlap of a robot that moved (tokens never appear under a robot):
   // the tokens of its near list, or, when it has none or drifted too far from its anchor, those
   // of the grid's cells, which make a new list
-  claims_.clear();
   const float reach = params_.tokenRadius + params_.robotRadius;
   // a claimed token that is not carryable is eaten this step (by its nearest claimant), so
   // each claimant takes it off its near list at once, while the list is in the cache: it would
@@ -282,7 +308,7 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
   const float drift2 = kNearDrift * kNearDrift;
   // (in index order: the near lists one after the other; by cell, as sense, was 20% slower at
   // 10,000 robots, the lists then a miss each)
-  for (int i = 0; i < n; ++i) {
+  for (int i = begin; i < end; ++i) {
     if (!moved_[i]) continue;
     const float x = robots_.x[i], y = robots_.y[i];
     const float ax = x - nearAnchorX_[i], ay = y - nearAnchorY_[i];
@@ -299,7 +325,7 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
         const float dx = tokens_.x[t] - x, dy = tokens_.y[t] - y;
         const float d2 = dx * dx + dy * dy;
         if (!(tokens_.alive[t] && d2 < reach * reach)) continue;
-        claims_.push_back({t, d2, i});
+        claims.push_back({t, d2, i});
         // (off the list now: see below)
         if (consumedOnClaim(t)) list.x[k] = list.y[k] = kNoCentre;
       }
@@ -309,24 +335,37 @@ void World::consume(const std::function<void(const Consumption&)>& onEvent) {
     // holds it once; a list that does not fit is none. The centres are the grid's copies,
     // the tokens' own: the line just tested, where the token arrays are a miss each)
     int count = 0;
-    const size_t claimed = claims_.size();
+    const size_t claimed = claims.size();
     rayGrid_.forEachOverlappingDisc(x, y, params_.robotRadius + kNearMargin, kTokenRank,
                                     [&](int32_t key, float d2, float tx, float ty) {
                                       const int32_t t = RayGrid::indexOf(key);
-                                      if (d2 < reach * reach) claims_.push_back({t, d2, i});
+                                      if (d2 < reach * reach) claims.push_back({t, d2, i});
                                       if (count >= 0) count = addToNearList(list, count, t, tx, ty);
                                     });
     for (int k = std::max(count, 0); k < kNearTokens; ++k) list.x[k] = list.y[k] = kNoCentre;
     // (the tokens it claims off the list, once the list is whole)
-    for (size_t c = claimed; c < claims_.size() && count > 0; ++c) {
-      const int32_t t = claims_[c].token;
+    for (size_t c = claimed; c < claims.size() && count > 0; ++c) {
+      const int32_t t = claims[c].token;
       const int32_t* at = std::find(list.token, list.token + count, t);
       if (at != list.token + count && consumedOnClaim(t)) list.x[at - list.token] = kNoCentre;
     }
     nearCount_[i] = count;
     nearAnchorX_[i] = x;
     nearAnchorY_[i] = y;
-    if (anchorsBinned_) anchorGrid_.move(i, x, y);
+    if (anchorsBinned_) range.anchored.push_back(i);
+  }
+}
+
+void World::settleClaims(const std::function<void(const Consumption&)>& onEvent) {
+  // the ranges' claims and new anchors in robot order, as one range gives them
+  const int used = std::exchange(claimRangesUsed_, 0);
+  std::sort(claimRanges_.begin(), claimRanges_.begin() + used,
+            [](const ClaimRange& a, const ClaimRange& b) { return a.begin < b.begin; });
+  claims_.clear();
+  for (int k = 0; k < used; ++k) {
+    const ClaimRange& range = claimRanges_[static_cast<size_t>(k)];
+    claims_.insert(claims_.end(), range.claims.begin(), range.claims.end());
+    for (const int32_t i : range.anchored) anchorGrid_.move(i, nearAnchorX_[i], nearAnchorY_[i]);
   }
   if (claims_.empty()) return;
   // a token under several robots goes to the nearest one (ties: the lowest index)
