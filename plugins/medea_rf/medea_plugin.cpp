@@ -69,8 +69,8 @@ MedeaPlugin::MedeaPlugin(const PluginEnv& env)
   broadcasts_.resize(robots);
   sentCursor_.resize(robots);
   cost_.resize(robots);
-  neighbours_.reserve(robots);
   neighbourDelta_.reserve(robots);
+  heardDelta_.resize(robots);
 }
 
 std::unique_ptr<Controller> MedeaPlugin::makeController(int robot) {
@@ -163,21 +163,25 @@ void MedeaPlugin::exchangeBySender(WorldView& world) {
   const size_t robots = agents_.size();
 
   for (size_t robot = 0; robot < robots; ++robot) cost_[robot] = 0.0;
+  // every robot's robots in range at once (ascending within each: one call a step instead of
+  // a query per sender, which from kPairwiseRobots robots each collected and sorted its own)
+  const NeighbourLists lists = world.neighbourLists(range);
+  double* const heard = heardDelta_.data();
   for (size_t sender = 0; sender < robots; ++sender) {
     if (!wasActive_[sender]) continue;
     // the active robots in range form the rf neighbourhood; none: no broadcast
-    world.neighbors(static_cast<int>(sender), range, neighbours_);
-    neighbourDelta_.clear();
-    for (int other : neighbours_) {
-      if (wasActive_[static_cast<size_t>(other)]) {
-        neighbourDelta_.push_back(delta_[static_cast<size_t>(other)]);
-      }
+    const std::span<const int32_t> inRange = lists.of(static_cast<int>(sender));
+    size_t count = 0;
+    for (const int32_t other : inRange) {
+      // (every one's written, only the active ones' kept)
+      heard[count] = delta_[static_cast<size_t>(other)];
+      count += wasActive_[static_cast<size_t>(other)];
     }
-    if (neighbourDelta_.empty()) continue;
-    const double rf = relativeFitness(delta_[sender], neighbourDelta_, p.rf);
+    if (count == 0) continue;
+    const double rf = relativeFitness(delta_[sender], std::span<const double>(heard, count), p.rf);
     // offer (genome, rf) to every robot in range; paid transmissions cost both sides
     const GenomePtr& genome = agents_[sender].genome();
-    for (int other : neighbours_) {
+    for (const int32_t other : inRange) {
       const size_t receiver = static_cast<size_t>(other);
       Inbox& inbox = agents_[receiver].inbox();
       const bool stored = bySender ? inbox.offerFromSender(genome, rf, ownId_[receiver], sender)

@@ -75,8 +75,8 @@ class MedeaPlugin : public Plugin {
   SwarmLog log_;
   int64_t steps_ = 0;
   // scratch buffers reused every step (no allocation on the per-step path once grown)
-  std::vector<int> neighbours_;
   std::vector<double> neighbourDelta_;
+  std::vector<double> heardDelta_;  // a sender's active neighbours' δE (room for every robot)
   // the step's snapshot, per robot
   std::vector<uint8_t> wasActive_;
   std::vector<double> delta_;
