@@ -142,6 +142,9 @@ void Simulation::step() {
   // sense and control: per robot, in parallel (timed apart on one thread, and when a large
   // swarm senses in bands of its cells); a swarm controller sees every robot's readings at
   // once, on this thread
+  // (whether this step's readings were made beside the last observe phase: the sense of the
+  // next one likely is too)
+  const bool readAhead = sensedAhead_;
   if (sensedAhead_) {
     // sensed beside the last observe phase: the readings taken in, then control
     // (timed as control: the sense itself is in the observe phase's time)
@@ -181,6 +184,16 @@ void Simulation::step() {
   if (banded) {
     pool_.parallelFor(n, [this](int b, int e) { world_.proposeMoves(b, e); });
     world_.resolveMoves();
+    // the ray grid's robots by bands of the cell order where the next sense goes by those bands
+    // (a thread writes the lines it reads next); where it goes beside the observe phase, whose
+    // chunks go to whichever thread comes first, here (mEDEA_rf at 10,000 robots was 3% slower
+    // with them on the threads, wander 1-5% faster)
+    if (readAhead) {
+      world_.gridFollowsMoves();
+    } else {
+      pool_.parallelFor(n, [this](int b, int e) { world_.gridFollowsMovesInOrder(b, e); });
+      world_.gridFollowsMovesLeft();
+    }
   } else {
     world_.move();
   }

@@ -214,6 +214,66 @@ class RayGrid {
     }
   }
 
+  // moveRobots in two parts, the first for threads: robots ROBOTS[begin, end) (indices, each
+  // listed once) that moved within the same cells, their lanes known, are moved in place,
+  // and the others that moved are flagged, LEFT[i] = 1. A call writes only its robots'
+  // lanes, entries and flags, so calls on ranges of distinct robots may run at once (the grid
+  // changing in no other way meanwhile); then moveRobotsLeft moves the flagged ones in index
+  // order, and the grid is as moveRobots leaves it (a robot moved in place changes no count
+  // and no other robot's lane, so moving it first changes nothing else)
+  void moveRobotsInPlace(const int32_t* robots, int begin, int end, const float* x,
+                         const float* y, float r, uint8_t* left) {
+    Group* groups = groups_.data();
+    for (int k = begin; k < end; ++k) {
+      const int32_t i = robots[k];
+      const size_t robot = static_cast<size_t>(i);
+      if (!contains(robotKey(i))) {
+        left[robot] = 1;
+        continue;
+      }
+      Entry& at = where_[0][robot];
+      if (at.x == x[i] && at.y == y[i]) continue;
+      const RobotSlots& slots = robotSlots_[robot];
+      uint32_t columns = 0, rows = 0;
+      cellBoxes(x + i, y + i, 1, r, &columns, &rows);
+      if (columns != slots.columns || rows != slots.rows || slots.count < 0) {
+        left[robot] = 1;
+        continue;
+      }
+      // (its used slots only: the spare group is written by no thread)
+      for (int s = 0; s < slots.count; ++s) {
+        Group& g = groups[groupBase(slots.cell[s]) + static_cast<size_t>(slots.lane[s] / kLanes)];
+        g.x[slots.lane[s] % kLanes] = x[i];
+        g.y[slots.lane[s] % kLanes] = y[i];
+      }
+      at.x = x[i];
+      at.y = y[i];
+    }
+  }
+  void moveRobotsLeft(const float* x, const float* y, int count, float r, uint8_t* left) {
+    for (int32_t i = 0; i < count; ++i) {
+      const size_t robot = static_cast<size_t>(i);
+      if (left[robot] == 0) continue;
+      left[robot] = 0;
+      const int32_t key = robotKey(i);
+      if (!contains(key)) {
+        insert(key, x[i], y[i], r);
+        continue;
+      }
+      Entry& at = where_[0][robot];
+      const RobotSlots& slots = robotSlots_[robot];
+      uint32_t columns = 0, rows = 0;
+      cellBoxes(x + i, y + i, 1, r, &columns, &rows);
+      if (columns != slots.columns || rows != slots.rows) {
+        moveAcross(key, at, x[i], y[i], r);
+      } else {
+        forCells(x[i], y[i], r, [&](int c) { update(c, key, x[i], y[i]); });
+      }
+      at.x = x[i];
+      at.y = y[i];
+    }
+  }
+
  private:
   // robot KEY, at AT, moves to (X, Y) into other cells: it leaves the cells of its old box
   // that the new one does not cover, is moved in place in the cells both cover, and joins the

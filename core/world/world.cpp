@@ -87,6 +87,7 @@ World::World(const WorldParams& params, const Arena& arena, uint64_t seed,
   moved_.resize(n);
   check_.resize(n);
   overlapping_.resize(n);
+  gridLeft_.assign(n, 0);
   reverted_.reserve(n);
   nearAnchorX_.assign(n, 0.0f);
   nearAnchorY_.assign(n, 0.0f);

@@ -110,6 +110,12 @@ class World {
   void move();
   void proposeMoves(int begin, int end);
   void resolveMoves();
+  // (after resolveMoves) the ray grid follows the moves: all at once; or in parts for threads,
+  // the robots at [begin, end) of the cell order that stayed in their cells (ranges in
+  // parallel, covering the order; only while sensesInOrder()), then the others
+  void gridFollowsMoves();
+  void gridFollowsMovesInOrder(int begin, int end);
+  void gridFollowsMovesLeft();
   // consume: tokens under robot bodies; calls onEvent for each, ordered by robot then token.
   // In two parts for threads: the tokens robots [begin, end) claim (each robot's near list its
   // own; ranges may run in parallel, at most kClaimRanges between two settles), then, once
@@ -250,6 +256,7 @@ class World {
   // scratch buffers of the move and consume phases (kept to avoid allocation per step)
   std::vector<float> oldX_, oldY_;
   std::vector<uint8_t> moved_, check_, overlapping_;
+  std::vector<uint8_t> gridLeft_;  // robots gridFollowsMovesInOrder left to gridFollowsMovesLeft
   std::vector<int> reverted_;
   // consumption: per robot, the live and dead tokens whose centres were within the body, a
   // token radius and kNearMargin px of where the list was made (its anchor). While the robot

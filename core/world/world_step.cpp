@@ -142,6 +142,22 @@ void World::advance() {
 void World::move() {
   proposeMoves(0, params_.robotCount);
   resolveMoves();
+  gridFollowsMoves();
+}
+
+void World::gridFollowsMoves() {
+  rayGrid_.moveRobots(robots_.x.data(), robots_.y.data(), params_.robotCount,
+                      params_.robotRadius);
+}
+
+void World::gridFollowsMovesInOrder(int begin, int end) {
+  rayGrid_.moveRobotsInPlace(senseOrder_.data(), begin, end, robots_.x.data(), robots_.y.data(),
+                             params_.robotRadius, gridLeft_.data());
+}
+
+void World::gridFollowsMovesLeft() {
+  rayGrid_.moveRobotsLeft(robots_.x.data(), robots_.y.data(), params_.robotCount,
+                          params_.robotRadius, gridLeft_.data());
 }
 
 void World::proposeMoves(int begin, int end) {
@@ -263,7 +279,6 @@ void World::resolveMoves() {
       });
     }
   }
-  rayGrid_.moveRobots(robots_.x.data(), robots_.y.data(), n, r);
 }
 
 void World::keepNearestClaims(std::vector<Claim>& claims) {

@@ -51,6 +51,12 @@ void expectRangesStepAsTheWhole(int side, int robots, int tokens, int cuts, int 
     whole.consume([&](const Consumption& c) { byWhole.emplace_back(c.robot, c.tokenIndex); });
     for (const auto& [b, e] : rangesLastFirst(robots, cuts)) ranged.proposeMoves(b, e);
     ranged.resolveMoves();
+    if (ranged.sensesInOrder()) {
+      for (const auto& [b, e] : rangesLastFirst(robots, cuts)) ranged.gridFollowsMovesInOrder(b, e);
+      ranged.gridFollowsMovesLeft();
+    } else {
+      ranged.gridFollowsMoves();
+    }
     for (const auto& [b, e] : rangesLastFirst(robots, cuts)) ranged.claimTokens(b, e);
     ranged.settleClaims(
         [&](const Consumption& c) { byRanges.emplace_back(c.robot, c.tokenIndex); });
@@ -70,9 +76,9 @@ TEST(WorldRanges, ASmallSwarmInRangesStepsAsTheWhole) {
 }
 
 TEST(WorldRanges, ALargeSwarmInRangesStepsAsTheWhole) {
-  // 300 robots (over kPairwiseRobots: the close-pair list through cells, the near lists'
-  // anchors binned, which the settle moves in robot order), in seven ranges and in ranges of
-  // one or two robots
+  // 300 robots (over kPairwiseRobots: the close-pair list through cells, the ray grid's robots
+  // moved by ranges of the cell order, the near lists' anchors binned, which the settle moves
+  // in robot order), in seven ranges and in ranges of one or two robots
   expectRangesStepAsTheWhole(1100, 300, 500, 7, 200);
   expectRangesStepAsTheWhole(1100, 300, 500, 250, 40);
 }
