@@ -139,12 +139,12 @@ void Simulation::step() {
   // (a clock read after each phase when the phases are timed)
   Clock::time_point since = phaseTimes_ != nullptr ? Clock::now() : Clock::time_point{};
   const bool banded = sensesInBands();
+  // (whether this step's readings were made beside the last observe phase: the next step's
+  // likely are too)
+  const bool readAhead = sensedAhead_;
   // sense and control: per robot, in parallel (timed apart on one thread, and when a large
   // swarm senses in bands of its cells); a swarm controller sees every robot's readings at
   // once, on this thread
-  // (whether this step's readings were made beside the last observe phase: the sense of the
-  // next one likely is too)
-  const bool readAhead = sensedAhead_;
   if (sensedAhead_) {
     // sensed beside the last observe phase: the readings taken in, then control
     // (timed as control: the sense itself is in the observe phase's time)
