@@ -85,7 +85,8 @@ TEST(WorldRanges, ALargeSwarmInRangesStepsAsTheWhole) {
 
 TEST(WorldRanges, MoreClaimRangesThanASettleHoldsIsAnInternalError) {
   const Arena arena = test::walledSquare(400, 4);
-  World w(test::smallParams(400, 10, 20), arena, 3);
+  const WorldParams p = test::smallParams(400, 10, 20);  // (the world keeps a reference)
+  World w(p, arena, 3);
   w.move();
   for (int k = 0; k < World::kClaimRanges; ++k) w.claimTokens(0, 0);
   EXPECT_THROW(w.claimTokens(0, 0), std::logic_error);
