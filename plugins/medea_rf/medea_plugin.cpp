@@ -61,12 +61,7 @@ MedeaPlugin::MedeaPlugin(const PluginEnv& env)
     agents_.emplace_back(*setup_, std::move(genome), rng);
   }
   const size_t robots = static_cast<size_t>(p.robots);
-  wasActive_.resize(robots);
-  delta_.resize(robots);
-  ownId_.resize(robots);
-  genomeOf_.resize(robots);
-  rf_.resize(robots);
-  broadcasts_.resize(robots);
+  snapshot_.resize(robots);
   sentCursor_.resize(robots);
   cost_.resize(robots);
   neighbourDelta_.reserve(robots);
@@ -137,10 +132,10 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
   // (with each robot's own genome id, which its inbox refuses; none while inactive)
   for (size_t robot = 0; robot < robots; ++robot) {
     const RobotAgent& a = agents_[robot];
-    wasActive_[robot] = a.active() ? 1 : 0;
-    delta_[robot] = a.active() ? a.deltaEnergy(energy[robot]) : 0.0;
-    ownId_[robot] = a.active() ? a.genome()->id : ~uint64_t{0};
-    genomeOf_[robot] = &a.genome();
+    Snapshot& own = snapshot_[robot];
+    own.delta = a.active() ? a.deltaEnergy(energy[robot]) : 0.0;
+    own.id = a.active() ? a.genome()->id : kNoGenome;
+    own.genome = nullptr;
   }
 
   // a swarm that stays in cache sender by sender; a larger one receiver by receiver (the same
@@ -168,24 +163,29 @@ void MedeaPlugin::exchangeBySender(WorldView& world) {
   const NeighbourLists lists = world.neighbourLists(range);
   double* const heard = heardDelta_.data();
   for (size_t sender = 0; sender < robots; ++sender) {
-    if (!wasActive_[sender]) continue;
+    if (!snapshot_[sender].active()) continue;
     // the active robots in range form the rf neighbourhood; none: no broadcast
     const std::span<const int32_t> inRange = lists.of(static_cast<int>(sender));
     size_t count = 0;
     for (const int32_t other : inRange) {
       // (every one's written, only the active ones' kept)
-      heard[count] = delta_[static_cast<size_t>(other)];
-      count += wasActive_[static_cast<size_t>(other)];
+      const Snapshot& them = snapshot_[static_cast<size_t>(other)];
+      heard[count] = them.delta;
+      count += them.active() ? 1 : 0;
     }
     if (count == 0) continue;
-    const double rf = relativeFitness(delta_[sender], std::span<const double>(heard, count), p.rf);
-    // offer (genome, rf) to every robot in range; paid transmissions cost both sides
+    const double rf =
+        relativeFitness(snapshot_[sender].delta, std::span<const double>(heard, count), p.rf);
+    // offer (genome, rf) to every robot in range; paid transmissions cost both sides (the
+    // genome's id from the snapshot)
     const GenomePtr& genome = agents_[sender].genome();
+    const uint64_t id = snapshot_[sender].id;
     for (const int32_t other : inRange) {
       const size_t receiver = static_cast<size_t>(other);
       Inbox& inbox = agents_[receiver].inbox();
-      const bool stored = bySender ? inbox.offerFromSender(genome, rf, ownId_[receiver], sender)
-                                   : inbox.offer(genome, rf, ownId_[receiver]);
+      const uint64_t own = snapshot_[receiver].id;
+      const bool stored = bySender ? inbox.offerFromSender(genome, id, rf, own, sender)
+                                   : inbox.offer(genome, id, rf, own);
       if (!stored && !payEveryone) continue;
       const double dx = static_cast<double>(x[sender]) - static_cast<double>(x[receiver]);
       const double dy = static_cast<double>(y[sender]) - static_cast<double>(y[receiver]);
@@ -215,17 +215,16 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
   const NeighbourLists lists = world.neighbourLists(range);
   const std::span<const int32_t> listStart = lists.start, ids = lists.ids;
   for (size_t robot = 0; robot < robots; ++robot) {
-    broadcasts_[robot] = 0;
-    if (!wasActive_[robot]) continue;
+    Snapshot& own = snapshot_[robot];
+    if (!own.active()) continue;
     neighbourDelta_.clear();
     for (const int32_t other : lists.of(static_cast<int>(robot))) {
-      if (wasActive_[static_cast<size_t>(other)]) {
-        neighbourDelta_.push_back(delta_[static_cast<size_t>(other)]);
-      }
+      const Snapshot& them = snapshot_[static_cast<size_t>(other)];
+      if (them.active()) neighbourDelta_.push_back(them.delta);
     }
     if (neighbourDelta_.empty()) continue;
-    broadcasts_[robot] = 1;
-    rf_[robot] = relativeFitness(delta_[robot], neighbourDelta_, p.rf);
+    own.genome = &agents_[robot].genome();
+    own.rf = relativeFitness(own.delta, neighbourDelta_, p.rf);
   }
 
   // the offers, receiver by receiver (each inbox taken up once, its senders ascending: the
@@ -238,9 +237,7 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
     paidHeard_.resize(2 * pairs);
     paidSent_.resize(2 * pairs);
   }
-  for (size_t robot = 0; robot < robots; ++robot) {
-    sentCursor_[robot] = static_cast<size_t>(listStart[robot]);
-  }
+  for (size_t robot = 0; robot < robots; ++robot) sentCursor_[robot] = listStart[robot];
   // (a large swarm's inboxes are out of cache by the next step: each is asked for ahead, its
   // hints and heads kPrefetchAhead receivers ahead, the hinted entries half as far; the same
   // results either way)
@@ -254,30 +251,29 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
         for (size_t k = static_cast<size_t>(listStart[near]);
              k < static_cast<size_t>(listStart[near + 1]); ++k) {
           const size_t sender = static_cast<size_t>(ids[k]);
-          ahead.prefetchEntry(bySender ? sender : ownId_[sender]);
+          ahead.prefetchEntry(bySender ? sender : snapshot_[sender].id);
         }
       }
     }
     Inbox& inbox = agents_[receiver].inbox();
-    const uint64_t own = ownId_[receiver];
+    const uint64_t own = snapshot_[receiver].id;
     for (size_t k = static_cast<size_t>(listStart[receiver]);
          k < static_cast<size_t>(listStart[receiver + 1]); ++k) {
       const size_t sender = static_cast<size_t>(ids[k]);
+      const Snapshot& from = snapshot_[sender];
       uint8_t paid = 0;
-      if (broadcasts_[sender]) {
+      if (from.genome != nullptr) {
         // (a broadcasting robot is active: its own id is its genome's, read from the
         // snapshot, not from the genome)
-        const GenomePtr& genome = *genomeOf_[sender];
-        const uint64_t id = ownId_[sender];
-        const bool stored = bySender ? inbox.offerFromSender(genome, id, rf_[sender], own, sender)
-                                     : inbox.offer(genome, id, rf_[sender], own);
+        const bool stored = bySender ? inbox.offerFromSender(*from.genome, from.id, from.rf, own,
+                                                             sender)
+                                     : inbox.offer(*from.genome, from.id, from.rf, own);
         paid = stored || payEveryone ? 1 : 0;
-        const size_t slot = sentCursor_[sender]++;
-        if (slot >= static_cast<size_t>(listStart[sender + 1]) ||
-            static_cast<size_t>(ids[slot]) != receiver) {
+        const int32_t slot = sentCursor_[sender]++;
+        if (slot >= listStart[sender + 1] || static_cast<size_t>(ids[slot]) != receiver) {
           throw std::logic_error("medea_rf: WorldView::neighbourLists is not symmetric");
         }
-        paidSent_[slot] = paid;
+        paidSent_[static_cast<size_t>(slot)] = paid;
       }
       paidHeard_[k] = paid;
     }
@@ -295,7 +291,7 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
     for (; k < end && static_cast<size_t>(ids[k]) < robot; ++k) {
       if (paidHeard_[k]) cost += rx;
     }
-    if (broadcasts_[robot]) {
+    if (snapshot_[robot].genome != nullptr) {
       for (size_t j = begin; j < end; ++j) {
         if (!paidSent_[j]) continue;
         const size_t receiver = static_cast<size_t>(ids[j]);

@@ -77,21 +77,26 @@ class MedeaPlugin : public Plugin {
   // scratch buffers reused every step (no allocation on the per-step path once grown)
   std::vector<double> neighbourDelta_;
   std::vector<double> heardDelta_;  // a sender's active neighbours' δE (room for every robot)
-  // the step's snapshot, per robot
-  std::vector<uint8_t> wasActive_;
-  std::vector<double> delta_;
-  std::vector<uint64_t> ownId_;
-  std::vector<const GenomePtr*> genomeOf_;  // its agent's genome (null inside while inactive)
-  std::vector<uint8_t> broadcasts_;         // active with an active robot in range
-  std::vector<double> rf_;                  // its rf, when it broadcasts
-  std::vector<double> cost_;                // E_com, sender by sender
+  // the step's snapshot, per robot: what its neighbours read of it, in one place (a large
+  // swarm's offers read a sender's at random, two to a cache line)
+  struct Snapshot {
+    double delta = 0;           // δE (0 while inactive)
+    uint64_t id = kNoGenome;    // its genome's id (its inbox refuses it); kNoGenome: inactive
+    double rf = 0;              // its rf, while it broadcasts
+    const GenomePtr* genome = nullptr;  // its agent's genome while it broadcasts, else null
+    bool active() const { return id != kNoGenome; }
+  };
+  // (no genome's id: genomeId puts the robot, below 2^24, above bit 40)
+  static constexpr uint64_t kNoGenome = ~uint64_t{0};
+  std::vector<Snapshot> snapshot_;
+  std::vector<double> cost_;  // E_com, sender by sender
   size_t receiverOrderFrom_ = kReceiverOrderRobots;
   // for each pair of WorldView::neighbourLists's (robot i and one of its robots in range),
   // whether the copy i heard from it was paid (paidHeard_) and whether the copy i sent to it
   // was (paidSent_)
   std::vector<uint8_t> paidHeard_;
   std::vector<uint8_t> paidSent_;
-  std::vector<size_t> sentCursor_;  // each sender's next slot of paidSent_
+  std::vector<int32_t> sentCursor_;  // each sender's next slot of paidSent_
 };
 
 }  // namespace swarmsim::medea
