@@ -75,8 +75,9 @@ std::vector<KeyDecl> coreKeys() {
       intKey("gRandomSeed", -1, -1, kMaxInt,
              "master random seed; -1 draws one at start and records it in config.properties"),
       intKey("gThreads", 1, 1, 256,
-             "threads for the sense and control phases (results do not depend on it; a step "
-             "runs on one where trials find that faster: run.json's steps_on_all_threads)"),
+             "threads for the sense and control phases, and a large swarm's moves and token "
+             "claims (results do not depend on it; a step runs on one where trials find that "
+             "faster: run.json's steps_on_all_threads)"),
       intKey("gLogEpoch", 5000, 1, kMaxInt, "iterations per logging epoch (observers' onEpoch)"),
       // the arena
       intKey("gScreenWidth", 1024, 16, 16384, "arena width in px (the images must match)"),
