@@ -223,6 +223,27 @@ TEST(ForageRun, DeliversTokensAndLogsThemPerEpochTheSameAtOneAndTwoThreads) {
   EXPECT_EQ(hash(json), hash(slurp(dir.path / "two" / "run.json")));
 }
 
+TEST(ForageRun, ALargeSwarmCarriesTheSameAtOneAndTwoThreads) {
+  // 300 robots (over 256: on two threads their moves, token claims and grid moves go by
+  // ranges, the carrying after them on one thread)
+  TempDir dir("large");
+  const std::vector<std::string> large = {"gInitialNumberOfRobots=300", "gTokenCount=300"};
+  std::vector<std::string> two = large;
+  two.push_back("gThreads=2");
+  ASSERT_EQ(runForage(dir.path / "one", 1000, large), 0);
+  ASSERT_EQ(runForage(dir.path / "two", 1000, two), 0);
+  const std::string csv = slurp(dir.path / "one" / "forage.csv");
+  EXPECT_EQ(csv, slurp(dir.path / "two" / "forage.csv"));
+  const std::string json = slurp(dir.path / "one" / "run.json");
+  const std::string jsonTwo = slurp(dir.path / "two" / "run.json");
+  const auto hash = [](const std::string& j) { return j.substr(j.find("\"state_hash\""), 32); };
+  EXPECT_EQ(hash(json), hash(jsonTwo));
+  // (the first of the thread trials runs on both threads)
+  const size_t at = jsonTwo.find("\"steps_on_all_threads\": ");
+  ASSERT_NE(at, std::string::npos) << jsonTwo;
+  EXPECT_GE(std::stoi(jsonTwo.substr(at + 24)), 24) << jsonTwo;
+}
+
 TEST(ForageRun, StopsOnceEnoughWereDelivered) {
   TempDir dir("stop");
   ASSERT_EQ(runForage(dir.path / "out", 4000, {"gForageStopAfter=5"}), 0);
