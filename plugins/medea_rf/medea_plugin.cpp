@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "energy.h"
@@ -64,7 +65,6 @@ MedeaPlugin::MedeaPlugin(const PluginEnv& env)
   snapshot_.resize(robots);
   sentCursor_.resize(robots);
   cost_.resize(robots);
-  neighbourDelta_.reserve(robots);
   heardDelta_.resize(robots);
 }
 
@@ -147,6 +147,22 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
   }
 }
 
+inline std::optional<double> MedeaPlugin::rfAmong(size_t robot,
+                                                  std::span<const int32_t> inRange) {
+  // the active ones' δE one after the other (every one's written, only the active ones' kept:
+  // no branch on a coin flip)
+  double* const heard = heardDelta_.data();
+  size_t count = 0;
+  for (const int32_t other : inRange) {
+    const Snapshot& them = snapshot_[static_cast<size_t>(other)];
+    heard[count] = them.delta;
+    count += them.active() ? 1 : 0;
+  }
+  if (count == 0) return std::nullopt;
+  return relativeFitness(snapshot_[robot].delta, std::span<const double>(heard, count),
+                         setup_->params.rf);
+}
+
 void MedeaPlugin::exchangeBySender(WorldView& world) {
   const MedeaParams& p = setup_->params;
   const float* x = world.x();
@@ -161,21 +177,13 @@ void MedeaPlugin::exchangeBySender(WorldView& world) {
   // every robot's robots in range at once (ascending within each: one call a step instead of
   // a query per sender, which from kPairwiseRobots robots each collected and sorted its own)
   const NeighbourLists lists = world.neighbourLists(range);
-  double* const heard = heardDelta_.data();
   for (size_t sender = 0; sender < robots; ++sender) {
     if (!snapshot_[sender].active()) continue;
     // the active robots in range form the rf neighbourhood; none: no broadcast
     const std::span<const int32_t> inRange = lists.of(static_cast<int>(sender));
-    size_t count = 0;
-    for (const int32_t other : inRange) {
-      // (every one's written, only the active ones' kept)
-      const Snapshot& them = snapshot_[static_cast<size_t>(other)];
-      heard[count] = them.delta;
-      count += them.active() ? 1 : 0;
-    }
-    if (count == 0) continue;
-    const double rf =
-        relativeFitness(snapshot_[sender].delta, std::span<const double>(heard, count), p.rf);
+    const std::optional<double> broadcast = rfAmong(sender, inRange);
+    if (!broadcast) continue;
+    const double rf = *broadcast;
     // offer (genome, rf) to every robot in range; paid transmissions cost both sides (the
     // genome's id from the snapshot)
     const GenomePtr& genome = agents_[sender].genome();
@@ -217,14 +225,10 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
   for (size_t robot = 0; robot < robots; ++robot) {
     Snapshot& own = snapshot_[robot];
     if (!own.active()) continue;
-    neighbourDelta_.clear();
-    for (const int32_t other : lists.of(static_cast<int>(robot))) {
-      const Snapshot& them = snapshot_[static_cast<size_t>(other)];
-      if (them.active()) neighbourDelta_.push_back(them.delta);
-    }
-    if (neighbourDelta_.empty()) continue;
+    const std::optional<double> rf = rfAmong(robot, lists.of(static_cast<int>(robot)));
+    if (!rf) continue;
     own.genome = &agents_[robot].genome();
-    own.rf = relativeFitness(own.delta, neighbourDelta_, p.rf);
+    own.rf = *rf;
   }
 
   // the offers, receiver by receiver (each inbox taken up once, its senders ascending: the

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "robot_agent.h"
@@ -66,6 +67,10 @@ class MedeaPlugin : public Plugin {
   // robots in range, ascending), or receiver by receiver (each inbox's offers at once, its
   // senders ascending; the costs summed per robot in the order sender by sender adds them)
   void exchangeBySender(WorldView& world);
+  // ROBOT's rf over itself and the active robots of INRANGE (its robots in range), from the
+  // snapshot; none when none of them is active (then it does not broadcast)
+  [[gnu::always_inline]] std::optional<double> rfAmong(size_t robot,
+                                                     std::span<const int32_t> inRange);
   void exchangeByReceiver(WorldView& world);
   void loadGenomes(double* energy);
   SwarmSample sample(WorldView& world) const;
@@ -75,8 +80,7 @@ class MedeaPlugin : public Plugin {
   SwarmLog log_;
   int64_t steps_ = 0;
   // scratch buffers reused every step (no allocation on the per-step path once grown)
-  std::vector<double> neighbourDelta_;
-  std::vector<double> heardDelta_;  // a sender's active neighbours' δE (room for every robot)
+  std::vector<double> heardDelta_;  // a robot's active neighbours' δE (room for every robot)
   // the step's snapshot, per robot: what its neighbours read of it, in one place (a large
   // swarm's offers read a sender's at random, two to a cache line)
   struct Snapshot {
