@@ -183,34 +183,31 @@ class RayGrid {
     cellBoxes(x, y, count, r, boxColumns_.data(), boxRows_.data());
     for (int32_t i = 0; i < count; ++i) {
       const size_t robot = static_cast<size_t>(i);
-      const int32_t key = robotKey(i);
-      if (!contains(key)) {
-        insert(key, x[i], y[i], r);
-        continue;
-      }
-      Entry& at = where_[0][robot];
-      if (at.x == x[i] && at.y == y[i]) continue;
-      const RobotSlots& slots = robotSlots_[robot];
-      if (boxColumns_[robot] != slots.columns || boxRows_[robot] != slots.rows) {
-        moveAcross(key, at, x[i], y[i], r);
-      } else if (slots.count >= 0) {
-        // the same cells, its lanes known: all kSlots centres written, those past its count
-        // into the spare group (no branch on how many cells the robot spans, a coin flip)
-        Group* groups = groups_.data();
-        const size_t spare = groups_.size() - 1;
-        for (int k = 0; k < RobotSlots::kSlots; ++k) {
-          const bool used = k < slots.count;
-          const size_t group =
-              used ? groupBase(slots.cell[k]) + static_cast<size_t>(slots.lane[k] / kLanes) : spare;
-          const int lane = used ? slots.lane[k] % kLanes : 0;
-          groups[group].x[lane] = x[i];
-          groups[group].y[lane] = y[i];
+      if (contains(robotKey(i))) {
+        Entry& at = where_[0][robot];
+        if (at.x == x[i] && at.y == y[i]) continue;
+        const RobotSlots& slots = robotSlots_[robot];
+        if (boxColumns_[robot] == slots.columns && boxRows_[robot] == slots.rows &&
+            slots.count >= 0) {
+          // the same cells, its lanes known: all kSlots centres written, those past its count
+          // into the spare group (no branch on how many cells the robot spans, a coin flip)
+          Group* groups = groups_.data();
+          const size_t spare = groups_.size() - 1;
+          for (int k = 0; k < RobotSlots::kSlots; ++k) {
+            const bool used = k < slots.count;
+            const size_t group = used ? groupBase(slots.cell[k]) +
+                                            static_cast<size_t>(slots.lane[k] / kLanes)
+                                      : spare;
+            const int lane = used ? slots.lane[k] % kLanes : 0;
+            groups[group].x[lane] = x[i];
+            groups[group].y[lane] = y[i];
+          }
+          at.x = x[i];
+          at.y = y[i];
+          continue;
         }
-      } else {
-        forCells(x[i], y[i], r, [&](int c) { update(c, key, x[i], y[i]); });
       }
-      at.x = x[i];
-      at.y = y[i];
+      moveRobotOtherwise(i, x[i], y[i], r, boxColumns_[robot], boxRows_[robot]);
     }
   }
 
@@ -255,26 +252,32 @@ class RayGrid {
       const size_t robot = static_cast<size_t>(i);
       if (left[robot] == 0) continue;
       left[robot] = 0;
-      const int32_t key = robotKey(i);
-      if (!contains(key)) {
-        insert(key, x[i], y[i], r);
-        continue;
-      }
-      Entry& at = where_[0][robot];
-      const RobotSlots& slots = robotSlots_[robot];
       uint32_t columns = 0, rows = 0;
       cellBoxes(x + i, y + i, 1, r, &columns, &rows);
-      if (columns != slots.columns || rows != slots.rows) {
-        moveAcross(key, at, x[i], y[i], r);
-      } else {
-        forCells(x[i], y[i], r, [&](int c) { update(c, key, x[i], y[i]); });
-      }
-      at.x = x[i];
-      at.y = y[i];
+      moveRobotOtherwise(i, x[i], y[i], r, columns, rows);
     }
   }
 
  private:
+  // robot I (radius R), not moved in place, to (X, Y), its new box's COLUMNS and ROWS
+  // (cellBoxes): inserted when the grid does not hold it, else across cells when its box
+  // changed, else its lanes searched for in its cells
+  void moveRobotOtherwise(int32_t i, float x, float y, float r, uint32_t columns, uint32_t rows) {
+    const int32_t key = robotKey(i);
+    if (!contains(key)) {
+      insert(key, x, y, r);
+      return;
+    }
+    Entry& at = where_[0][static_cast<size_t>(i)];
+    const RobotSlots& slots = robotSlots_[static_cast<size_t>(i)];
+    if (columns != slots.columns || rows != slots.rows) {
+      moveAcross(key, at, x, y, r);
+    } else {
+      forCells(x, y, r, [&](int c) { update(c, key, x, y); });
+    }
+    at.x = x;
+    at.y = y;
+  }
   // robot KEY, at AT, moves to (X, Y) into other cells: it leaves the cells of its old box
   // that the new one does not cover, is moved in place in the cells both cover, and joins the
   // new ones (one cell or two touched where removing and inserting touched all, up to eight)
