@@ -144,6 +144,7 @@ template <int N>
   };
   Sixteen evenFed[N] = {}, oddFed[N] = {}, evenContext[N] = {}, oddContext[N] = {};
   // the inputs J and J + 1 of each network into its fed chains
+#pragma GCC unroll 16
   for (int j = 0; j + 1 < inputs; j += 2) {
     for (int n = 0; n < N; ++n) {
       Sixteen first, second;
@@ -169,6 +170,7 @@ template <int N>
   }
   // the context columns K and K + 1 into the context chains
   const int fed = inputs + 1;
+#pragma GCC unroll 16
   for (int k = 0; k < 16; k += 2) {
     for (int n = 0; n < N; ++n) {
       Sixteen first, second;
