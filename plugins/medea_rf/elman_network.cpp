@@ -360,7 +360,8 @@ void ElmanNetwork::stepPair(ElmanNetwork& a, float* outputsA, ElmanNetwork& b, f
 }
 
 void ElmanNetwork::stepAll(ElmanNetwork* const* networks, float* const* outputs, int count,
-                           const ElmanNetwork* const* upcoming, int upcomingCount) {
+                           const ElmanNetwork* const* upcoming, int upcomingCount,
+                           bool fetchAhead) {
   int k = 0;
   // (four side by side while the next four share the first one's 16-unit shape)
   for (; k + 3 < count; k += 4) {
@@ -384,7 +385,7 @@ void ElmanNetwork::stepAll(ElmanNetwork* const* networks, float* const* outputs,
                                                 : blocks[n];
     }
     step16Four(blocks, outputs + k, shape.inputs, shape.outputs,
-               count + upcomingCount > k + 4 ? ahead : nullptr);
+               fetchAhead && count + upcomingCount > k + 4 ? ahead : nullptr);
   }
   for (; k + 1 < count; k += 2) stepPair(*networks[k], outputs[k], *networks[k + 1], outputs[k + 1]);
   if (k < count) networks[k]->step(outputs[k]);

@@ -60,9 +60,10 @@ class ElmanNetwork {
   // NETWORKS[k].step(OUTPUTS[k]) for k < COUNT: four at a time side by side where they have
   // the study's shape, then two, then one (the same bits as one by one); while four step,
   // the processor is asked for the lines of the next four, of NETWORKS or after them of
-  // UPCOMING[0..UPCOMINGCOUNT) (the networks a caller steps next)
+  // UPCOMING[0..UPCOMINGCOUNT) (the networks a caller steps next), unless not FETCHAHEAD
   static void stepAll(ElmanNetwork* const* networks, float* const* outputs, int count,
-                      const ElmanNetwork* const* upcoming = nullptr, int upcomingCount = 0);
+                      const ElmanNetwork* const* upcoming = nullptr, int upcomingCount = 0,
+                      bool fetchAhead = true);
   // the hidden activations of the last step (the next step's context)
   std::span<const float> hidden() const;
 

@@ -78,11 +78,12 @@ void MedeaPlugin::controlRange(int begin, int end, const RobotSensors* sensors, 
   // its group)
   const int group = RobotAgent::kGroup;
   const int further = agents_.size() >= RobotAgent::kFetchAgentsFrom ? group : 0;
+  const bool fetchNetworks = agents_.size() >= RobotAgent::kFetchNetworksFrom;
   for (int i = begin; i < end; i += group) {
     const int k = i - begin, next = i + group;
     RobotAgent::controlGroup(&agent(i), sensors + k, out + k, ctx + k, std::min(group, end - i),
                              agents_.data() + std::min(next, end), std::clamp(end - next, 0, group),
-                             std::clamp(end - next - group, 0, further));
+                             std::clamp(end - next - group, 0, further), fetchNetworks);
   }
 }
 

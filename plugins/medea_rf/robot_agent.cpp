@@ -41,7 +41,7 @@ void RobotAgent::control(const RobotSensors& sensors, Actuators& out, RobotConte
 
 void RobotAgent::controlGroup(RobotAgent* agents, const RobotSensors* sensors, Actuators* out,
                               RobotContext* ctx, int count, const RobotAgent* upcoming,
-                              int upcomingCount, int furtherCount) {
+                              int upcomingCount, int furtherCount, bool fetchNetworks) {
   // the agents after the next group: the lines of what control reads and writes of them
   for (int k = kGroup; k < kGroup + furtherCount; ++k) {
     const RobotAgent& a = upcoming[k];
@@ -72,7 +72,7 @@ void RobotAgent::controlGroup(RobotAgent* agents, const RobotSensors* sensors, A
     outputsOf[n] = outputs[n];
     active[n++] = k;
   }
-  ElmanNetwork::stepAll(networks, outputsOf, n, next, upcomingCount);
+  ElmanNetwork::stepAll(networks, outputsOf, n, next, upcomingCount, fetchNetworks);
   for (int j = 0; j < n; ++j) {
     const int k = active[j];
     agents[k].endControl(outputs[j], out[k], ctx[k]);

@@ -45,9 +45,16 @@ class RobotAgent {
   // swarms from this size ask for the agents after the next group too (a smaller swarm's stay
   // in cache, where those requests cost 3% of the control phase)
   static constexpr size_t kFetchAgentsFrom = 2048;
+  // swarms from this size ask for the next networks' lines while four step (FETCHNETWORKS); a
+  // smaller swarm's networks (2.5 KB each for the study's) stay in the second-level cache,
+  // where the requests cost more than they save: at 100 robots the control phase was 7%
+  // faster without them (controlInRun/medea_balanced, 11 paired runs), at 1,600 and 10,000
+  // robots slower
+  static constexpr size_t kFetchNetworksFrom = 1024;
   static void controlGroup(RobotAgent* agents, const RobotSensors* sensors, Actuators* out,
                            RobotContext* ctx, int count, const RobotAgent* upcoming = nullptr,
-                           int upcomingCount = 0, int furtherCount = 0);
+                           int upcomingCount = 0, int furtherCount = 0,
+                           bool fetchNetworks = true);
   // a token was consumed (its value is already in the energy account, which this holds to
   // gEnergyMax): the learning update, or with gLearningValue = step its type kept for
   // learnFromStep

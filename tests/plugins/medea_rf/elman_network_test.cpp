@@ -260,10 +260,10 @@ TEST(ElmanNetwork, TwoSideBySideStepLikeEachAlone) {
 }
 
 // COUNT networks stepped by stepAll (four side by side, then two, then one; the next ones'
-// lines asked for) give each what its own step gives, to the bit; SHAPES cycles over the
-// networks (a mix makes stepAll fall back)
+// lines asked for unless not FETCHAHEAD) give each what its own step gives, to the bit; SHAPES
+// cycles over the networks (a mix makes stepAll fall back)
 void expectAllMatchSteps(const std::vector<NetworkShape>& shapes, int count, uint64_t seed,
-                         bool upcoming) {
+                         bool upcoming, bool fetchAhead = true) {
   Rng rng(seed);
   std::vector<ElmanNetwork> alone, together;
   for (int n = 0; n < count + 3; ++n) {
@@ -298,7 +298,7 @@ void expectAllMatchSteps(const std::vector<NetworkShape>& shapes, int count, uin
       alone[k].step(a[k].data());
     }
     ElmanNetwork::stepAll(networks.data(), outputs.data(), count,
-                          upcoming ? next.data() : nullptr, upcoming ? 3 : 0);
+                          upcoming ? next.data() : nullptr, upcoming ? 3 : 0, fetchAhead);
     for (int n = 0; n < count; ++n) {
       const size_t k = static_cast<size_t>(n);
       ASSERT_EQ(std::memcmp(a[k].data(), t[k].data(), a[k].size() * sizeof(float)), 0)
@@ -315,6 +315,7 @@ TEST(ElmanNetwork, AllSideBySideStepLikeEachAlone) {
     expectAllMatchSteps({{16, 16, 2}}, count, 60 + static_cast<uint64_t>(count), count % 2 == 0);
   }
   expectAllMatchSteps({{16, 16, 2}}, 8, 71, true);
+  expectAllMatchSteps({{16, 16, 2}}, 8, 75, true, false);
   expectAllMatchSteps({{16, 16, 5}}, 9, 72, true);
   expectAllMatchSteps({{15, 16, 1}}, 8, 73, false);
   expectAllMatchSteps({{16, 7, 2}}, 5, 74, true);
