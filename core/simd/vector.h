@@ -4,7 +4,8 @@
 //
 // Plain IEEE arithmetic lane by lane and no fused multiply-add (the build passes
 // -ffp-contract=off), so every target gives the same bits. mEDEA_rf's network and reading
-// kernels are written with these (plugins/medea_rf/elman_network.cpp, ray_inputs.cpp).
+// kernels are written with these (plugins/medea_rf/elman_network.cpp, ray_inputs.cpp,
+// relative_fitness.cpp).
 #pragma once
 
 #include <cstdint>
@@ -17,6 +18,8 @@ using Float4v = float __attribute__((vector_size(16)));
 using Int16 = int32_t __attribute__((vector_size(64)));
 using Int8 = int32_t __attribute__((vector_size(32)));
 using Int4v = int32_t __attribute__((vector_size(16)));
+using Double8 = double __attribute__((vector_size(64)));
+using Long8 = int64_t __attribute__((vector_size(64)));  // a Double8's comparisons
 
 // a vector from and to any float's address (memcpy: clang emits aligned moves through a
 // pointer to an under-aligned vector type)

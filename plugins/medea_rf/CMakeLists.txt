@@ -8,6 +8,11 @@ target_include_directories(medea_rf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(medea_rf_core PUBLIC swarmsim::core PRIVATE swarmsim_simd swarmsim_warnings)
 # no fused multiply-add: the AVX2 and baseline network kernels must give the same bits
 target_compile_options(medea_rf_core PRIVATE -ffp-contract=off -Wno-psabi)
+# rf's square roots eight at a time: a root of a negative number (which rf never takes) need
+# not set errno, so the compiler may use one vector square root (the same correctly rounded
+# bits as the scalar one)
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/relative_fitness.cpp PROPERTIES
+                            COMPILE_OPTIONS -fno-math-errno)
 
 swarmsim_add_plugin(medea_rf plugin.cpp)
 target_link_libraries(medea_rf PRIVATE medea_rf_core)

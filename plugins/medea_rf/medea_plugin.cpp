@@ -65,7 +65,13 @@ MedeaPlugin::MedeaPlugin(const PluginEnv& env)
   snapshot_.resize(robots);
   sentCursor_.resize(robots);
   cost_.resize(robots);
-  heardDelta_.resize(robots);
+  // (room for every robot, and the last group's empty lanes)
+  const size_t lanes = (robots + kRfLanes - 1) / kRfLanes * kRfLanes;
+  rfRobot_.resize(robots);
+  rfSelf_.resize(lanes);
+  rfSize_.resize(lanes);
+  rfBase_.resize(lanes / kRfLanes + 1);
+  rfValue_.resize(lanes);
 }
 
 std::unique_ptr<Controller> MedeaPlugin::makeController(int robot) {
@@ -148,20 +154,55 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
   }
 }
 
-inline std::optional<double> MedeaPlugin::rfAmong(size_t robot,
-                                                  std::span<const int32_t> inRange) {
-  // the active ones' δE one after the other (every one's written, only the active ones' kept:
-  // no branch on a coin flip)
-  double* const heard = heardDelta_.data();
-  size_t count = 0;
-  for (const int32_t other : inRange) {
-    const Snapshot& them = snapshot_[static_cast<size_t>(other)];
-    heard[count] = them.delta;
-    count += them.active() ? 1 : 0;
+void MedeaPlugin::findBroadcasts(const NeighbourLists& lists) {
+  // each active robot's active robots in range, their δE one after the other (every one's
+  // written, only the active ones' kept: no branch on a coin flip), for those that have any:
+  // eight broadcasters side by side, broadcaster k's j-th at heardDelta_[base + 8j + k % 8]
+  // where base is its group's start (each group as deep as its longest)
+  const size_t robots = agents_.size();
+  size_t broadcasters = 0;
+  int32_t base = 0, depth = 0;
+  rfBase_[0] = 0;
+  for (size_t robot = 0; robot < robots; ++robot) {
+    if (!snapshot_[robot].active()) continue;
+    const std::span<const int32_t> inRange = lists.of(static_cast<int>(robot));
+    const size_t lane = broadcasters % kRfLanes;
+    const size_t room = static_cast<size_t>(base) + kRfLanes * (inRange.size() + 1);
+    if (heardDelta_.size() < room) heardDelta_.resize(2 * room);
+    double* const heard = heardDelta_.data() + base + lane;
+    int32_t count = 0;
+    for (const int32_t other : inRange) {
+      const Snapshot& them = snapshot_[static_cast<size_t>(other)];
+      heard[kRfLanes * static_cast<size_t>(count)] = them.delta;
+      count += them.active() ? 1 : 0;
+    }
+    if (count == 0) continue;
+    rfRobot_[broadcasters] = static_cast<int32_t>(robot);
+    rfSelf_[broadcasters] = snapshot_[robot].delta;
+    rfSize_[broadcasters] = count;
+    depth = std::max(depth, count);
+    if (lane == kRfLanes - 1) {
+      base += kRfLanes * depth;
+      depth = 0;
+      rfBase_[(broadcasters + 1) / kRfLanes] = base;
+    }
+    ++broadcasters;
   }
-  if (count == 0) return std::nullopt;
-  return relativeFitness(snapshot_[robot].delta, std::span<const double>(heard, count),
-                         setup_->params.rf);
+  // the last group's empty lanes
+  const size_t groups = (broadcasters + kRfLanes - 1) / kRfLanes;
+  for (size_t k = broadcasters; k < groups * kRfLanes; ++k) {
+    rfSelf_[k] = 0.0;
+    rfSize_[k] = 0.0;
+  }
+  if (broadcasters % kRfLanes != 0) rfBase_[groups] = base + kRfLanes * depth;
+  // their rf, all at once; each broadcasts its genome with it
+  relativeFitnessBatch(rfSelf_.data(), rfSize_.data(), rfBase_.data(), groups,
+                       heardDelta_.data(), setup_->params.rf, rfValue_.data());
+  for (size_t k = 0; k < broadcasters; ++k) {
+    const size_t robot = static_cast<size_t>(rfRobot_[k]);
+    snapshot_[robot].genome = &agents_[robot].genome();
+    snapshot_[robot].rf = rfValue_[k];
+  }
 }
 
 void MedeaPlugin::exchangeBySender(WorldView& world) {
@@ -178,18 +219,16 @@ void MedeaPlugin::exchangeBySender(WorldView& world) {
   // every robot's robots in range at once (ascending within each: one call a step instead of
   // a query per sender, which from kPairwiseRobots robots each collected and sorted its own)
   const NeighbourLists lists = world.neighbourLists(range);
+  findBroadcasts(lists);
   for (size_t sender = 0; sender < robots; ++sender) {
-    if (!snapshot_[sender].active()) continue;
-    // the active robots in range form the rf neighbourhood; none: no broadcast
-    const std::span<const int32_t> inRange = lists.of(static_cast<int>(sender));
-    const std::optional<double> broadcast = rfAmong(sender, inRange);
-    if (!broadcast) continue;
-    const double rf = *broadcast;
-    // offer (genome, rf) to every robot in range; paid transmissions cost both sides (the
-    // genome's id from the snapshot)
-    const GenomePtr& genome = agents_[sender].genome();
-    const uint64_t id = snapshot_[sender].id;
-    for (const int32_t other : inRange) {
+    // an active robot with an active robot in range offers (genome, rf) to every robot in
+    // range; paid transmissions cost both sides
+    const Snapshot& from = snapshot_[sender];
+    if (from.genome == nullptr) continue;
+    const GenomePtr& genome = *from.genome;
+    const uint64_t id = from.id;
+    const double rf = from.rf;
+    for (const int32_t other : lists.of(static_cast<int>(sender))) {
       const size_t receiver = static_cast<size_t>(other);
       Inbox& inbox = agents_[receiver].inbox();
       const uint64_t own = snapshot_[receiver].id;
@@ -223,14 +262,7 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
   // itself and those
   const NeighbourLists lists = world.neighbourLists(range);
   const std::span<const int32_t> listStart = lists.start, ids = lists.ids;
-  for (size_t robot = 0; robot < robots; ++robot) {
-    Snapshot& own = snapshot_[robot];
-    if (!own.active()) continue;
-    const std::optional<double> rf = rfAmong(robot, lists.of(static_cast<int>(robot)));
-    if (!rf) continue;
-    own.genome = &agents_[robot].genome();
-    own.rf = *rf;
-  }
+  findBroadcasts(lists);
 
   // the offers, receiver by receiver (each inbox taken up once, its senders ascending: the
   // same offers in the same order as sender by sender, which sent every step's offers to

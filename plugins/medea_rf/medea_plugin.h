@@ -67,10 +67,9 @@ class MedeaPlugin : public Plugin {
   // robots in range, ascending), or receiver by receiver (each inbox's offers at once, its
   // senders ascending; the costs summed per robot in the order sender by sender adds them)
   void exchangeBySender(WorldView& world);
-  // ROBOT's rf over itself and the active robots of INRANGE (its robots in range), from the
-  // snapshot; none when none of them is active (then it does not broadcast)
-  [[gnu::always_inline]] std::optional<double> rfAmong(size_t robot,
-                                                     std::span<const int32_t> inRange);
+  // the step's broadcasters: every active robot with an active robot in its LISTS, with its
+  // rf over itself and those (from the snapshot), into the snapshot's genome and rf
+  void findBroadcasts(const NeighbourLists& lists);
   void exchangeByReceiver(WorldView& world);
   void loadGenomes(double* energy);
   SwarmSample sample(WorldView& world) const;
@@ -80,7 +79,14 @@ class MedeaPlugin : public Plugin {
   SwarmLog log_;
   int64_t steps_ = 0;
   // scratch buffers reused every step (no allocation on the per-step path once grown)
-  std::vector<double> heardDelta_;  // a robot's active neighbours' δE (room for every robot)
+  // the broadcasters' rf (relativeFitnessBatch's groups): each one's index, own δE and count
+  // of active robots in range, each group's start in heardDelta_ (their δE), the rf found
+  std::vector<int32_t> rfRobot_;
+  std::vector<double> rfSelf_;
+  std::vector<double> rfSize_;
+  std::vector<int32_t> rfBase_;
+  std::vector<double> heardDelta_;
+  std::vector<double> rfValue_;
   // the step's snapshot, per robot: what its neighbours read of it, in one place (a large
   // swarm's offers read a sender's at random, two to a cache line)
   struct Snapshot {
