@@ -2,7 +2,8 @@
 // of the whole-run benchmark run for kWarmUp iterations (tokens eaten and waiting to respawn,
 // robots where their controllers took them), then World::sense of every robot timed over and
 // over on that state (it only writes the readings, so every iteration does the same work);
-// and the control phase on that state's readings, and the plugin's onStep on its positions.
+// and the control phase on that state's readings, and the plugin's onStep on its positions;
+// and the whole step of a run that moves on (stepLive).
 //
 // The caster micro-benchmarks' random worlds spread tokens evenly, a run does not: there, 32 px
 // cells were 1.43x faster than 64 px at 2x1150 tokens, while whole runs were 0.57-0.94x as fast.
@@ -75,6 +76,22 @@ void senseLive(benchmark::State& state, const std::string& name) {
   senseOf(state, name, true);
 }
 
+// the whole step, timed, the run moving on: every phase with the caches as the phases before
+// it left them (a whole run's speed; the paired medians of tools/compare --micro resolve a
+// few percent where best-of whole runs do not). Each process's run advances by as many steps
+// as the benchmark asks, so two builds time nearly, not exactly, the same stretch of the same
+// trajectory. Items per second are robot-steps per second
+void stepLive(benchmark::State& state, const std::string& name) {
+  BenchRun* found = warmRunOrSkip(state, name, true);
+  if (found == nullptr) return;
+  Simulation& sim = found->sim();
+  for (auto _ : state) {
+    sim.step();
+    benchmark::DoNotOptimize(sim.energy());
+  }
+  state.SetItemsProcessed(state.iterations() * found->params().robotCount);
+}
+
 // the control phase of every robot on a run's readings, timed (the controllers' states move
 // on, the readings stay). Items per second are robot-steps per second
 void controlInRun(benchmark::State& state, const std::string& name) {
@@ -129,6 +146,10 @@ BENCHMARK_CAPTURE(senseInRun, wander_2x300, std::string("wander-2x300"));
 BENCHMARK_CAPTURE(senseInRun, medea_scarce, std::string("medea-evo_il-scarce"));
 BENCHMARK_CAPTURE(senseInRun, medea_balanced, std::string("medea-evo_il-balanced"));
 BENCHMARK_CAPTURE(senseInRun, medea_abundant, std::string("medea-evo_il-abundant"));
+BENCHMARK_CAPTURE(stepLive, wander_2x1150, std::string("wander-2x1150"));
+BENCHMARK_CAPTURE(stepLive, medea_scarce, std::string("medea-evo_il-scarce"));
+BENCHMARK_CAPTURE(stepLive, medea_balanced, std::string("medea-evo_il-balanced"));
+BENCHMARK_CAPTURE(stepLive, medea_abundant, std::string("medea-evo_il-abundant"));
 BENCHMARK_CAPTURE(senseLive, wander_2x1150, std::string("wander-2x1150"));
 BENCHMARK_CAPTURE(senseLive, wander_2x300, std::string("wander-2x300"));
 BENCHMARK_CAPTURE(senseLive, medea_scarce, std::string("medea-evo_il-scarce"));
