@@ -64,6 +64,7 @@ MedeaPlugin::MedeaPlugin(const PluginEnv& env)
   const size_t robots = static_cast<size_t>(p.robots);
   snapshot_.resize(robots);
   sentCursor_.resize(robots);
+  paidStart_.resize(robots + 1);
   cost_.resize(robots);
   // (room for every robot, and the last group's empty lanes)
   const size_t lanes = (robots + kRfLanes - 1) / kRfLanes * kRfLanes;
@@ -196,8 +197,8 @@ void MedeaPlugin::findBroadcasts(const NeighbourLists& lists) {
   }
   if (broadcasters % kRfLanes != 0) rfBase_[groups] = base + kRfLanes * depth;
   // their rf, all at once; each broadcasts its genome with it
-  relativeFitnessBatch(rfSelf_.data(), rfSize_.data(), rfBase_.data(), groups,
-                       heardDelta_.data(), setup_->params.rf, rfValue_.data());
+  relativeFitnessBatch(rfSelf_.data(), rfSize_.data(), rfBase_.data(), groups, heardDelta_.data(),
+                       setup_->params.rf, rfValue_.data());
   for (size_t k = 0; k < broadcasters; ++k) {
     const size_t robot = static_cast<size_t>(rfRobot_[k]);
     snapshot_[robot].genome = &agents_[robot].genome();
@@ -266,15 +267,12 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
 
   // the offers, receiver by receiver (each inbox taken up once, its senders ascending: the
   // same offers in the same order as sender by sender, which sent every step's offers to
-  // inboxes all over the memory of a large swarm). Which copies are paid is kept both ways:
-  // by the receiver's list, and by the sender's (a sender's receivers come in ascending
-  // order, so each sender's next slot is the next of its list)
+  // inboxes all over the memory of a large swarm). Which copies are paid is kept by the
+  // receiver's list (paidHeard_), and each paid copy as (sender, receiver), in receiver order
+  // (paidCopies_: few, with gCommunicationCost = new-genome, where most offers repeat a genome)
   const size_t pairs = ids.size();
-  if (paidHeard_.size() < pairs) {
-    paidHeard_.resize(2 * pairs);
-    paidSent_.resize(2 * pairs);
-  }
-  for (size_t robot = 0; robot < robots; ++robot) sentCursor_[robot] = listStart[robot];
+  if (paidHeard_.size() < pairs) paidHeard_.resize(2 * pairs);
+  paidCopies_.clear();
   // (a large swarm's inboxes are out of cache by the next step: each is asked for ahead, its
   // hints and heads kPrefetchAhead receivers ahead, the hinted entries half as far; the same
   // results either way)
@@ -306,14 +304,24 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
                                                              sender)
                                      : inbox.offer(*from.genome, from.id, from.rf, own);
         paid = stored || payEveryone ? 1 : 0;
-        const int32_t slot = sentCursor_[sender]++;
-        if (slot >= listStart[sender + 1] || static_cast<size_t>(ids[slot]) != receiver) {
-          throw std::logic_error("medea_rf: WorldView::neighbourLists is not symmetric");
+        if (paid != 0) {
+          paidCopies_.push_back({static_cast<int32_t>(sender), static_cast<int32_t>(receiver)});
         }
-        paidSent_[static_cast<size_t>(slot)] = paid;
       }
       paidHeard_[k] = paid;
     }
+  }
+
+  // each sender's paid copies, its receivers ascending (a stable counting sort of the copies
+  // by sender: receiver order within each)
+  const size_t copies = paidCopies_.size();
+  if (paidTo_.size() < copies) paidTo_.resize(2 * copies);
+  std::fill(paidStart_.begin(), paidStart_.end(), 0);
+  for (const PaidCopy& copy : paidCopies_) ++paidStart_[static_cast<size_t>(copy.sender) + 1];
+  for (size_t robot = 0; robot < robots; ++robot) paidStart_[robot + 1] += paidStart_[robot];
+  sentCursor_.assign(paidStart_.begin(), paidStart_.end() - 1);
+  for (const PaidCopy& copy : paidCopies_) {
+    paidTo_[static_cast<size_t>(sentCursor_[static_cast<size_t>(copy.sender)]++)] = copy.receiver;
   }
 
   // E_com, all at once; each robot's sum taken in the order sender by sender gave it (the
@@ -328,14 +336,11 @@ void MedeaPlugin::exchangeByReceiver(WorldView& world) {
     for (; k < end && static_cast<size_t>(ids[k]) < robot; ++k) {
       if (paidHeard_[k]) cost += rx;
     }
-    if (snapshot_[robot].genome != nullptr) {
-      for (size_t j = begin; j < end; ++j) {
-        if (!paidSent_[j]) continue;
-        const size_t receiver = static_cast<size_t>(ids[j]);
-        const double dx = static_cast<double>(x[robot]) - static_cast<double>(x[receiver]);
-        const double dy = static_cast<double>(y[robot]) - static_cast<double>(y[receiver]);
-        cost += transmitCost(p.energy, std::sqrt(dx * dx + dy * dy));
-      }
+    for (int32_t c = paidStart_[robot]; c < paidStart_[robot + 1]; ++c) {
+      const size_t receiver = static_cast<size_t>(paidTo_[static_cast<size_t>(c)]);
+      const double dx = static_cast<double>(x[robot]) - static_cast<double>(x[receiver]);
+      const double dy = static_cast<double>(y[robot]) - static_cast<double>(y[receiver]);
+      cost += transmitCost(p.energy, std::sqrt(dx * dx + dy * dy));
     }
     for (; k < end; ++k) {
       if (paidHeard_[k]) cost += rx;

@@ -102,11 +102,17 @@ class MedeaPlugin : public Plugin {
   std::vector<double> cost_;  // E_com, sender by sender
   size_t receiverOrderFrom_ = kReceiverOrderRobots;
   // for each pair of WorldView::neighbourLists's (robot i and one of its robots in range),
-  // whether the copy i heard from it was paid (paidHeard_) and whether the copy i sent to it
-  // was (paidSent_)
+  // whether the copy i heard from it was paid
   std::vector<uint8_t> paidHeard_;
-  std::vector<uint8_t> paidSent_;
-  std::vector<int32_t> sentCursor_;  // each sender's next slot of paidSent_
+  // the step's paid copies in receiver order, then each sender's receivers ascending
+  // (paidTo_[paidStart_[s] .. paidStart_[s + 1]); sentCursor_: each sender's next slot)
+  struct PaidCopy {
+    int32_t sender, receiver;
+  };
+  std::vector<PaidCopy> paidCopies_;
+  std::vector<int32_t> paidTo_;
+  std::vector<int32_t> paidStart_;
+  std::vector<int32_t> sentCursor_;
 };
 
 }  // namespace swarmsim::medea

@@ -33,10 +33,15 @@ BenchRun* warmRun(const std::string& name, bool live = false) {
   static std::map<std::pair<std::string, bool>, std::unique_ptr<BenchRun>> runs;
   auto& run = runs[{name, live}];
   if (!run) {
-    for (const BenchCase& c : standardBenchCases()) {
+    std::vector<BenchCase> cases = standardBenchCases();
+    for (BenchCase& c : scalingBenchCases()) cases.push_back(std::move(c));
+    for (const BenchCase& c : cases) {
       if (c.name != name) continue;
-      run = std::make_unique<BenchRun>(c, live ? kLiveIterations : kWarmUp + 1, registry);
-      for (int64_t i = 0; i < kWarmUp; ++i) run->sim().step();
+      // (a 10,000-robot step is a hundred times a 100-robot one: a tenth of the warm-up)
+      const int64_t warmUp = name.ends_with("10000") ? kWarmUp / 10 : kWarmUp;
+      run = std::make_unique<BenchRun>(c, live ? kLiveIterations : warmUp + 1, registry);
+      for (int64_t i = 0; i < warmUp; ++i) run->sim().step();
+      break;
     }
   }
   return run.get();
@@ -139,6 +144,7 @@ void neighboursInRun(benchmark::State& state, const std::string& name) {
 BENCHMARK_CAPTURE(neighboursInRun, medea_abundant, std::string("medea-evo_il-abundant"));
 BENCHMARK_CAPTURE(observeInRun, medea_balanced, std::string("medea-evo_il-balanced"));
 BENCHMARK_CAPTURE(observeInRun, medea_abundant, std::string("medea-evo_il-abundant"));
+BENCHMARK_CAPTURE(observeInRun, medea_10000, std::string("medea-10000"));
 BENCHMARK_CAPTURE(controlInRun, wander_2x1150, std::string("wander-2x1150"));
 BENCHMARK_CAPTURE(controlInRun, medea_balanced, std::string("medea-evo_il-balanced"));
 BENCHMARK_CAPTURE(senseInRun, wander_2x1150, std::string("wander-2x1150"));

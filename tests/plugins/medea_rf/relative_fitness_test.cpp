@@ -97,9 +97,9 @@ uint64_t bitsOf(double value) {
 TEST(RelativeFitnessBatch, TheHandWorkedNeighbourhoods) {
   // the three robots of NeighbourhoodOfThree, the pair of TwoRobots, equal values, and a
   // robot alone (no neighbours: rf 0): two groups, the second with three empty lanes
-  const std::vector<std::vector<double>> heard = {{20, 60}, {10, 60}, {10, 20}, {0},  {10},
-                                                  {0.1, 0.1}, {7, 7, 7}, {20}, {}, {1, 2, 3},
-                                                  {4, 5, 6, 7, 8}, {9}, {1}};
+  const std::vector<std::vector<double>> heard = {
+      {20, 60}, {10, 60},  {10, 20},        {0}, {10}, {0.1, 0.1}, {7, 7, 7}, {20},
+      {},       {1, 2, 3}, {4, 5, 6, 7, 8}, {9}, {1}};
   const std::vector<double> own = {10, 20, 60, 10, 0, 0.1, 7, 10, 5, 2, 6, 9, 1};
   Batch batch;
   batch.add(heard, own, 1e300);
@@ -112,9 +112,9 @@ TEST(RelativeFitnessBatch, TheHandWorkedNeighbourhoods) {
   EXPECT_EQ(rf[5], 0.0);
   EXPECT_EQ(rf[6], 0.0);
   EXPECT_EQ(rf[8], 0.0);
-  EXPECT_EQ(rf[9], 0.0);    // 2 is the mean of 1, 2, 2, 3
-  EXPECT_EQ(rf[11], 0.0);   // 9 and 9
-  EXPECT_EQ(rf[12], 0.0);   // 1 and 1
+  EXPECT_EQ(rf[9], 0.0);   // 2 is the mean of 1, 2, 2, 3
+  EXPECT_EQ(rf[11], 0.0);  // 9 and 9
+  EXPECT_EQ(rf[12], 0.0);  // 1 and 1
   for (size_t k = own.size(); k < rf.size(); ++k) EXPECT_EQ(rf[k], 0.0) << k;
   // without self: {20} alone has sd 0, {20, 60} gives (10 - 40) / 20
   const std::vector<double> noSelf = batch.rf({false, false});
