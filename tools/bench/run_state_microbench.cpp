@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "bench_run.h"
+#include "spatial/robot_neighbours.h"
 #include "spatial/robot_proximity.h"
 
 namespace swarmsim {
@@ -125,6 +126,26 @@ void observeInRun(benchmark::State& state, const std::string& name) {
   state.SetItemsProcessed(state.iterations() * found->params().robotCount);
 }
 
+// every robot's list of robots within mEDEA_rf's broadcast range (RobotNeighbours::lists,
+// 128 px: what WorldView::neighbourLists returns; a new stamp each time, so made each time) on
+// a run's positions, timed. Items per second are robot-steps per second
+void neighbourListsInRun(benchmark::State& state, const std::string& name) {
+  BenchRun* found = warmRunOrSkip(state, name);
+  if (found == nullptr) return;
+  const RobotArrays& robots = found->sim().world().robots();
+  const WorldParams& params = found->params();
+  const int n = params.robotCount;
+  RobotNeighbours neighbours(static_cast<float>(params.width), static_cast<float>(params.height),
+                             params.robotRadius);
+  NeighbourListStore store;
+  int64_t stamp = 0;
+  for (auto _ : state) {
+    neighbours.lists(robots.x.data(), robots.y.data(), n, ++stamp, 128.0f, store);
+    benchmark::DoNotOptimize(store.ids.data());
+  }
+  state.SetItemsProcessed(state.iterations() * n);
+}
+
 // every robot's neighbours within mEDEA_rf's broadcast range (robotsWithinAll, 128 px: the
 // table Simulation::neighbors reads) on a run's positions, timed. Items per second are
 // robot-steps per second
@@ -142,6 +163,8 @@ void neighboursInRun(benchmark::State& state, const std::string& name) {
 }
 
 BENCHMARK_CAPTURE(neighboursInRun, medea_abundant, std::string("medea-evo_il-abundant"));
+BENCHMARK_CAPTURE(neighbourListsInRun, medea_balanced, std::string("medea-evo_il-balanced"));
+BENCHMARK_CAPTURE(neighbourListsInRun, medea_10000, std::string("medea-10000"));
 BENCHMARK_CAPTURE(observeInRun, medea_balanced, std::string("medea-evo_il-balanced"));
 BENCHMARK_CAPTURE(observeInRun, medea_abundant, std::string("medea-evo_il-abundant"));
 BENCHMARK_CAPTURE(observeInRun, medea_10000, std::string("medea-10000"));
