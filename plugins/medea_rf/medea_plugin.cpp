@@ -142,7 +142,7 @@ void MedeaPlugin::exchangeGenomes(WorldView& world) {
     const RobotAgent& a = agents_[robot];
     Snapshot& own = snapshot_[robot];
     own.delta = a.active() ? a.deltaEnergy(energy[robot]) : 0.0;
-    own.id = a.active() ? a.genome()->id : kNoGenome;
+    own.id = a.active() ? a.genomeId() : kNoGenome;
     own.genome = nullptr;
   }
 

@@ -171,6 +171,7 @@ void RobotAgent::load(GenomePtr genome, double& energy) {
 
 void RobotAgent::startLife(GenomePtr genome, double energy) {
   genome_ = std::move(genome);
+  genomeId_ = genome_->id;
   lifetime_ = 0;
   energyAtLoad_ = energy;
   cutByCap_ = 0;

@@ -65,6 +65,9 @@ class RobotAgent {
 
   bool active() const { return genome_ != nullptr; }
   const GenomePtr& genome() const { return genome_; }
+  // its genome's id (the copy beside the pointer: the swarm's snapshot reads it every step
+  // without a read of the genome); only while active
+  uint64_t genomeId() const { return genomeId_; }
   int64_t lifetime() const { return lifetime_; }
   uint64_t lives() const { return lives_; }
   // δE: the energy gained minus the energy lost since the genome was loaded (gDeltaEnergy:
@@ -98,6 +101,7 @@ class RobotAgent {
 
   const SwarmSetup* setup_;
   GenomePtr genome_;
+  uint64_t genomeId_ = 0;
   ElmanNetwork network_;
   LearningState learning_;
   Inbox inbox_;
