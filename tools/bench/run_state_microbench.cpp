@@ -170,6 +170,7 @@ BENCHMARK_CAPTURE(observeInRun, medea_abundant, std::string("medea-evo_il-abunda
 BENCHMARK_CAPTURE(observeInRun, medea_10000, std::string("medea-10000"));
 BENCHMARK_CAPTURE(controlInRun, wander_2x1150, std::string("wander-2x1150"));
 BENCHMARK_CAPTURE(controlInRun, medea_balanced, std::string("medea-evo_il-balanced"));
+BENCHMARK_CAPTURE(controlInRun, medea_10000, std::string("medea-10000"));
 BENCHMARK_CAPTURE(senseInRun, wander_2x1150, std::string("wander-2x1150"));
 BENCHMARK_CAPTURE(senseInRun, wander_2x300, std::string("wander-2x300"));
 BENCHMARK_CAPTURE(senseInRun, medea_scarce, std::string("medea-evo_il-scarce"));
@@ -179,6 +180,7 @@ BENCHMARK_CAPTURE(stepLive, wander_2x1150, std::string("wander-2x1150"));
 BENCHMARK_CAPTURE(stepLive, medea_scarce, std::string("medea-evo_il-scarce"));
 BENCHMARK_CAPTURE(stepLive, medea_balanced, std::string("medea-evo_il-balanced"));
 BENCHMARK_CAPTURE(stepLive, medea_abundant, std::string("medea-evo_il-abundant"));
+BENCHMARK_CAPTURE(stepLive, medea_10000, std::string("medea-10000"));
 BENCHMARK_CAPTURE(senseLive, wander_2x1150, std::string("wander-2x1150"));
 BENCHMARK_CAPTURE(senseLive, wander_2x300, std::string("wander-2x300"));
 BENCHMARK_CAPTURE(senseLive, medea_scarce, std::string("medea-evo_il-scarce"));
