@@ -6,7 +6,10 @@
 //   a case is NAME=FILE.properties[,KEY=VALUE...]; without cases it runs the standard set.
 //   --cpu-time: per second of the process's processor time instead of wall time (on a loaded
 //   machine a run is off its processor much of the time, which wall time counts)
-//   --scaling: the density-scaling set instead (scalingBenchCases: 100 to 10,000 robots)
+//   --scaling: the density-scaling set instead (scalingBenchCases: 100 to 10,000 robots),
+//   with how fast one core reads memory before and after them (a large swarm's step is bound
+//   by its caches and memory, and this VM's memory has slow phases: the regime its figures
+//   belong to)
 //   --phases: one more run of each case with a clock read after each phase of the step
 //   (Simulation::setPhaseTimes), printed as nanoseconds per robot-step and share of the step
 //   --pair: one more round of each case as two independent runs side by side, one per thread,
@@ -27,6 +30,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <optional>
@@ -167,6 +171,32 @@ void printLineHandOff(const char* when) {
   }
 }
 
+// gigabytes a second one core reads from memory: a 256 MB array summed, best of three passes
+// (the sum's integer additions, which the compiler may vectorise without changing it)
+double memoryReadGBs() {
+  static std::vector<uint64_t> words(size_t{32} << 20, 1);
+  double best = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    const auto t0 = std::chrono::steady_clock::now();
+    // (eight sums, so that the loads are not one chain of additions)
+    uint64_t part[8] = {};
+    for (size_t i = 0; i < words.size(); i += 8) {
+      for (size_t k = 0; k < 8; ++k) part[k] += words[i + k];
+    }
+    uint64_t sum = 0;
+    for (const uint64_t p : part) sum += p;
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (sum != words.size()) return -1;  // (and the sum is used)
+    best = std::max(best, static_cast<double>(words.size() * sizeof(uint64_t)) / s / 1e9);
+  }
+  return best;
+}
+void printMemoryRead(const char* when) {
+  std::printf("one core reads memory at %.1f GB/s%s (256 MB, best of three)\n", memoryReadGBs(),
+              when);
+}
+
 // one more run of case C, its phases timed, printed under its row
 void printPhases(const BenchCase& c, int64_t iterations, const PluginRegistry& registry) {
   BenchRun run(c, iterations, registry);
@@ -254,6 +284,7 @@ int main(int argc, char** argv) {
   }
   const PluginRegistry registry(PluginRegistry::defaultSearchPath());
   if (pair || threads > 1) printLineHandOff("");
+  if (scaling) printMemoryRead("");
   std::printf("%-24s %12s %16s %16s\n", "case", "iterations", "best robot-st/s", "median");
   for (const BenchCase& c : cases) {
     try {
@@ -290,5 +321,6 @@ int main(int argc, char** argv) {
       std::printf("%-24s failed: %s\n", c.name.c_str(), err.what());
     }
   }
+  if (scaling) printMemoryRead(" after them");
   return 0;
 }
