@@ -172,9 +172,10 @@ void printLineHandOff(const char* when) {
 }
 
 // gigabytes a second one core reads from memory: a 256 MB array summed, best of three passes
-// (the sum's integer additions, which the compiler may vectorise without changing it)
+// (the sum's integer additions, which the compiler may vectorise without changing it). The
+// array lives only for the measure, so the cases run with the memory they had before
 double memoryReadGBs() {
-  static std::vector<uint64_t> words(size_t{32} << 20, 1);
+  const std::vector<uint64_t> words(size_t{32} << 20, 1);
   double best = 0;
   for (int pass = 0; pass < 3; ++pass) {
     const auto t0 = std::chrono::steady_clock::now();
