@@ -2,6 +2,7 @@
 // castFan robot by robot where the lanes do not run.
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -153,8 +154,15 @@ void RayCaster::castFansOf(const RayScene& scene, const SceneGuarantees& promise
       if (wallT >= 0) readings[q] = RayHit{wallT, HitKind::Wall, -1, -1};
     }
     if (order != nullptr) {
+      // (a fan of the study's eight rays as one copy of fixed size, inlined: the call to
+      // memmove a robot that std::copy makes was 2.3% of wander's 10,000-robot step)
+      constexpr int kStudyRays = 8;
       for (int j = 0; j < m; ++j) {
-        std::copy(gathered + j * count, gathered + (j + 1) * count, fanOf(id[j]));
+        if (count == kStudyRays) {
+          std::memcpy(fanOf(id[j]), gathered + j * kStudyRays, kStudyRays * sizeof(RayHit));
+        } else {
+          std::copy(gathered + j * count, gathered + (j + 1) * count, fanOf(id[j]));
+        }
       }
     }
   }
