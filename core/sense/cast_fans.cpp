@@ -71,13 +71,22 @@ void RayCaster::castFansOf(const RayScene& scene, const SceneGuarantees& promise
   const int cellCount = grid.nx() * grid.ny(), per = grid.groupsPerCell();
   const uint8_t* wallCells = wallCellsFor(grid);
   const int32_t* words = lanes_.words();
+  int multiGroupCells = lanes_.multiGroupCells();
   if (!lanes_.current(grid, wallCells)) {
     thread_local std::vector<int32_t> built;
     built.resize(static_cast<size_t>(cellCount) * static_cast<size_t>(per));
     LaneIndex::build(grid, wallCells, built.data());
     words = built.data();
+    multiGroupCells = LaneIndex::multiGroupCellsOf(grid);
   }
   LaneGrid lanes{grid.groups(), per, words, grid.nx(), grid.ny()};
+  // a pair of groups a step where many cells hold more than one: fewer steps, each testing
+  // twice the discs (senseInRun, pairs against single groups, paired medians of 13-15 rounds:
+  // abundant 0.88-0.92 of the time, balanced 0.99, scarce 1.08-1.17, 10,000 robots 0.86-0.94;
+  // 76%, 48%, 14% and ~50% of their cells hold more than four discs)
+  lanes.groupsPerStep = laneSteps_ == LaneSteps::ByFill
+                            ? groupsPerStepByFill(multiGroupCells, cellCount)
+                            : (laneSteps_ == LaneSteps::TwoGroups ? 2 : 1);
   lanes.sharedRadii = promises.sharedRadii;
   lanes.robotR2 = scene.robotRadius * scene.robotRadius;
   lanes.tokenR2 = scene.tokenRadius * scene.tokenRadius;

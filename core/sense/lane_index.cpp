@@ -20,6 +20,7 @@ void LaneIndex::follow(const RayGrid& grid, const uint8_t* wallCells) {
     words_.resize(static_cast<size_t>(grid.nx()) * static_cast<size_t>(grid.ny()) *
                   static_cast<size_t>(grid.groupsPerCell()));
     build(grid, wallCells, words_.data());
+    multiGroupCells_ = multiGroupCellsOf(grid);
     grid_ = &grid;
     wallCells_ = wallCells;
     epoch_ = grid.epoch();
@@ -31,11 +32,22 @@ void LaneIndex::follow(const RayGrid& grid, const uint8_t* wallCells) {
   seen_ = changes.size();
 }
 
+int LaneIndex::multiGroupCellsOf(const RayGrid& grid) {
+  const int cells = grid.nx() * grid.ny();
+  const int* counts = grid.counts();
+  int multi = 0;
+  for (int c = 0; c < cells; ++c) multi += counts[c] > RayGrid::kLanes ? 1 : 0;
+  return multi;
+}
+
 void LaneIndex::update(const RayGrid& grid, int c) {
   const int per = grid.groupsPerCell();
   const bool near = wallCells_ == nullptr || wallCells_[c] != 0;
   int32_t* words = words_.data() + static_cast<size_t>(c) * static_cast<size_t>(per);
+  // (group 0's word says whether a further group holds discs: the cell's count, then and now)
+  multiGroupCells_ -= words[0] & 1;
   for (int g = 0; g < per; ++g) words[g] = word(g, grid.counts()[c], near);
+  multiGroupCells_ += words[0] & 1;
 }
 
 }  // namespace swarmsim

@@ -37,6 +37,11 @@ class LaneIndex {
            seen_ == grid.groupChanges().size();
   }
   const int32_t* words() const { return words_.data(); }
+  // how many cells of the grid the words are of hold discs in more than one group (the lane
+  // walk's choice of groups a step)
+  int multiGroupCells() const { return multiGroupCells_; }
+  // the same of GRID as it is now, counted
+  static int multiGroupCellsOf(const RayGrid& grid);
 
  private:
   // cell C's words, from GRID's count
@@ -47,6 +52,7 @@ class LaneIndex {
   bool built_ = false;
   uint64_t epoch_ = 0;  // the grid's epoch the words are of
   size_t seen_ = 0;     // how many of that epoch's groupChanges() they include
+  int multiGroupCells_ = 0;
   std::vector<int32_t> words_;
 };
 

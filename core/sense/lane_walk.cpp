@@ -1,6 +1,8 @@
 // lane_walk.cpp — sixteen ray walks in one set of 16-lane vectors (AVX-512), two sets in flight.
 #include "sense/lane_walk.h"
 
+#include <stdexcept>
+
 #include "simd/avx512_target.h"
 
 namespace swarmsim {
@@ -241,9 +243,10 @@ struct Flight {
     if (stream.next > n) stream.next = n;
   }
 
-  // each ray's current group tested, then its walk one group on (CLEAR: laneWalk's
-  // clearOrigins; SHARED: the grid's sharedRadii, SceneGuarantees')
-  template <bool Clear, bool Shared>
+  // each ray's current WIDTH groups tested (1, or 2: a pair, the cell's groups 2k and 2k + 1),
+  // then its walk that many groups on (CLEAR: laneWalk's clearOrigins; SHARED: the grid's
+  // sharedRadii, SceneGuarantees')
+  template <bool Clear, bool Shared, int Width>
   SWARMSIM_AVX512_INLINE void step(const LaneGrid& grid) {
     const __m512 zero = _mm512_setzero_ps();
     const __m512 inf = _mm512_set1_ps(__builtin_inff());
@@ -255,35 +258,13 @@ struct Flight {
 
     const __mmask16 live = _mm512_cmpgt_epi32_mask(ray, none);
 
-    // each ray's current group (one cache line) and what LaneIndex::word() says of it
+    // each ray's current group (one cache line; a pair: two, the cell's groups come in pairs)
+    // and what LaneIndex::word() says of the last of them
     alignas(64) int32_t lineAt[16];
     _mm512_store_si512(lineAt, line);
-    const __m512i info = _mm512_i32gather_epi32(line, grid.lines, 4);
+    const __m512i info = _mm512_i32gather_epi32(
+        Width == 1 ? line : _mm512_add_epi32(line, _mm512_set1_epi32(Width - 1)), grid.lines, 4);
     for (int g = 0; g < 4; ++g) {
-      // the four rays' groups as x, y, r and key vectors, ray 4g + b's in block b
-      const RayGrid::Group& g0 = grid.groups[lineAt[4 * g]];
-      const RayGrid::Group& g1 = grid.groups[lineAt[4 * g + 1]];
-      const RayGrid::Group& g2 = grid.groups[lineAt[4 * g + 2]];
-      const RayGrid::Group& g3 = grid.groups[lineAt[4 * g + 3]];
-      const __m512 X = quarters(g0.x, g1.x, g2.x, g3.x);
-      const __m512 Y = quarters(g0.y, g1.y, g2.y, g3.y);
-      const __m512i KEY = _mm512_castps_si512(
-          quarters(reinterpret_cast<const float*>(g0.key), reinterpret_cast<const float*>(g1.key),
-                   reinterpret_cast<const float*>(g2.key), reinterpret_cast<const float*>(g3.key)));
-      // the squared radii: by rank where the grid's are shared (a robot's key is below every
-      // token's; an empty lane's NaN centre fails whatever its radius), which saves the
-      // loads and inserts of the radii (senseInRun, median of 9 paired ratios: wander
-      // 1.016-1.027 faster, mEDEA_rf within 1-3% either way)
-      __m512 r2;
-      if constexpr (Shared) {
-        const __mmask16 robots =
-            _mm512_cmplt_epi32_mask(KEY, _mm512_set1_epi32(kTokenRank << RayGrid::kRankShift));
-        r2 = _mm512_mask_blend_ps(robots, _mm512_set1_ps(grid.tokenR2),
-                                  _mm512_set1_ps(grid.robotR2));
-      } else {
-        const __m512 R = quarters(g0.r, g1.r, g2.r, g3.r);
-        r2 = _mm512_mul_ps(R, R);
-      }
       // ray 4g + b's origin, direction and skipped key over block b
       const __m512i spread =
           _mm512_add_epi32(_mm512_setr_epi32(0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3),
@@ -294,38 +275,69 @@ struct Flight {
       const __m512 DY = _mm512_permutexvar_ps(spread, dy);
       [[maybe_unused]] __m512i IGNORE;
       if constexpr (!Clear) IGNORE = _mm512_permutexvar_epi32(spread, ignore);
-      // the disc test of rayDisc (ray_disc.h), operation for operation, but without its cut
-      // to the ray's nearest so far (along - r <= limit, along + r >= 0; the one-ray walk uses
-      // it to skip the square root): a disc beyond that limit enters beyond it too (its entry is
-      // at least along - r), which the minimum below drops, and from inside a disc along is at
-      // least -r; so the same nearest hits, 4-7% faster (senseLive). (Only an entry rounded
-      // below along - r, within an ulp of a limit that along - r exceeds, could differ.)
-      const __m512 fx = _mm512_sub_ps(X, OX), fy = _mm512_sub_ps(Y, OY);
-      const __m512 across = _mm512_sub_ps(_mm512_mul_ps(fx, DY), _mm512_mul_ps(fy, DX));
-      const __m512 disc = _mm512_sub_ps(r2, _mm512_mul_ps(across, across));
-      const __m512 along = _mm512_add_ps(_mm512_mul_ps(fx, DX), _mm512_mul_ps(fy, DY));
-      const __m512 entry = _mm512_sub_ps(along, _mm512_sqrt_ps(disc));
-      // (nor its tests that the line meets the disc, disc >= 0, and that the disc lies ahead,
-      // along > 0, where the origin is outside it: where the line misses, the square root is
-      // the processor's default NaN, and behind the origin the entry is negative (along <= 0
-      // from outside leaves along^2 > disc, so along - sqrt(disc) < 0); both have the sign bit
-      // set, which makes the entry's bits larger than every distance, so the minimum drops
-      // them as it drops the +inf of the ray's own robot)
-      __m512 t = entry;
-      if constexpr (!Clear) {
-        // 0 from inside a disc (along^2 + across^2 <= r^2, as along^2 <= disc), and +inf for
-        // the ray's own robot. (Where the origins are clear, the only disc holding one is its
-        // own robot's, whose entry is then negative: dropped like the rest)
-        const __mmask16 inside = _mm512_cmp_ps_mask(_mm512_mul_ps(along, along), disc, _CMP_LE_OS);
-        const __mmask16 self = _mm512_cmpeq_epi32_mask(KEY, IGNORE);
-        t = _mm512_mask_mov_ps(_mm512_mask_mov_ps(entry, inside, zero), self, inf);
+      const RayGrid::Group* const at[4] = {
+          grid.groups + lineAt[4 * g], grid.groups + lineAt[4 * g + 1],
+          grid.groups + lineAt[4 * g + 2], grid.groups + lineAt[4 * g + 3]};
+      for (int h = 0; h < Width; ++h) {
+        // the four rays' groups as x, y, r and key vectors, ray 4g + b's in block b
+        const RayGrid::Group& g0 = at[0][h];
+        const RayGrid::Group& g1 = at[1][h];
+        const RayGrid::Group& g2 = at[2][h];
+        const RayGrid::Group& g3 = at[3][h];
+        const __m512 X = quarters(g0.x, g1.x, g2.x, g3.x);
+        const __m512 Y = quarters(g0.y, g1.y, g2.y, g3.y);
+        const __m512i KEY = _mm512_castps_si512(quarters(
+            reinterpret_cast<const float*>(g0.key), reinterpret_cast<const float*>(g1.key),
+            reinterpret_cast<const float*>(g2.key), reinterpret_cast<const float*>(g3.key)));
+        // the squared radii: by rank where the grid's are shared (a robot's key is below every
+        // token's; an empty lane's NaN centre fails whatever its radius), which saves the
+        // loads and inserts of the radii (senseInRun, median of 9 paired ratios: wander
+        // 1.016-1.027 faster, mEDEA_rf within 1-3% either way)
+        __m512 r2;
+        if constexpr (Shared) {
+          const __mmask16 robots =
+              _mm512_cmplt_epi32_mask(KEY, _mm512_set1_epi32(kTokenRank << RayGrid::kRankShift));
+          r2 = _mm512_mask_blend_ps(robots, _mm512_set1_ps(grid.tokenR2),
+                                    _mm512_set1_ps(grid.robotR2));
+        } else {
+          const __m512 R = quarters(g0.r, g1.r, g2.r, g3.r);
+          r2 = _mm512_mul_ps(R, R);
+        }
+        // the disc test of rayDisc (ray_disc.h), operation for operation, but without its cut
+        // to the ray's nearest so far (along - r <= limit, along + r >= 0; the one-ray walk
+        // uses it to skip the square root): a disc beyond that limit enters beyond it too (its
+        // entry is at least along - r), which the minimum below drops, and from inside a disc
+        // along is at least -r; so the same nearest hits, 4-7% faster (senseLive). (Only an
+        // entry rounded below along - r, within an ulp of a limit that along - r exceeds,
+        // could differ.)
+        const __m512 fx = _mm512_sub_ps(X, OX), fy = _mm512_sub_ps(Y, OY);
+        const __m512 across = _mm512_sub_ps(_mm512_mul_ps(fx, DY), _mm512_mul_ps(fy, DX));
+        const __m512 disc = _mm512_sub_ps(r2, _mm512_mul_ps(across, across));
+        const __m512 along = _mm512_add_ps(_mm512_mul_ps(fx, DX), _mm512_mul_ps(fy, DY));
+        const __m512 entry = _mm512_sub_ps(along, _mm512_sqrt_ps(disc));
+        // (nor its tests that the line meets the disc, disc >= 0, and that the disc lies
+        // ahead, along > 0, where the origin is outside it: where the line misses, the square
+        // root is the processor's default NaN, and behind the origin the entry is negative
+        // (along <= 0 from outside leaves along^2 > disc, so along - sqrt(disc) < 0); both
+        // have the sign bit set, which makes the entry's bits larger than every distance, so
+        // the minimum drops them as it drops the +inf of the ray's own robot)
+        __m512 t = entry;
+        if constexpr (!Clear) {
+          // 0 from inside a disc (along^2 + across^2 <= r^2, as along^2 <= disc), and +inf
+          // for the ray's own robot. (Where the origins are clear, the only disc holding one
+          // is its own robot's, whose entry is then negative: dropped like the rest)
+          const __mmask16 inside =
+              _mm512_cmp_ps_mask(_mm512_mul_ps(along, along), disc, _CMP_LE_OS);
+          const __mmask16 self = _mm512_cmpeq_epi32_mask(KEY, IGNORE);
+          t = _mm512_mask_mov_ps(_mm512_mask_mov_ps(entry, inside, zero), self, inf);
+        }
+        // the ray's nearest of its four and of what it met before, as one 64-bit minimum
+        const __m512i tBits = _mm512_castps_si512(t);
+        __m512i pairs =
+            _mm512_min_epu64(_mm512_unpacklo_epi32(KEY, tBits), _mm512_unpackhi_epi32(KEY, tBits));
+        pairs = _mm512_min_epu64(pairs, _mm512_shuffle_epi32(pairs, _MM_PERM_BADC));
+        nearest[g] = _mm512_min_epu64(nearest[g], pairs);
       }
-      // the ray's nearest of its four and of what it met before, as one 64-bit minimum
-      const __m512i tBits = _mm512_castps_si512(t);
-      __m512i pairs =
-          _mm512_min_epu64(_mm512_unpacklo_epi32(KEY, tBits), _mm512_unpackhi_epi32(KEY, tBits));
-      pairs = _mm512_min_epu64(pairs, _mm512_shuffle_epi32(pairs, _MM_PERM_BADC));
-      nearest[g] = _mm512_min_epu64(nearest[g], pairs);
     }
 
     // the walk (Walk::step): the cell's next group, else the next cell, found without the
@@ -350,7 +362,8 @@ struct Flight {
     cx = _mm512_maskz_mov_epi32(static_cast<__mmask16>(~beyond), cx);
     cy = _mm512_maskz_mov_epi32(static_cast<__mmask16>(~beyond), cy);
     line = _mm512_mask_add_epi32(
-        _mm512_mullo_epi32(_mm512_add_epi32(_mm512_mullo_epi32(cy, nx), cx), per), more, line, one);
+        _mm512_mullo_epi32(_mm512_add_epi32(_mm512_mullo_epi32(cy, nx), cx), per), more, line,
+        _mm512_set1_epi32(Width));
     const __m512 best = _mm512_castsi512_ps(nearestHalves(1));
     const __mmask16 done =
         static_cast<__mmask16>(~more & _mm512_cmp_ps_mask(best, exit, _CMP_LE_OS));
@@ -364,7 +377,7 @@ struct Flight {
 
 namespace {
 
-template <bool Clear, bool Shared>
+template <bool Clear, bool Shared, int Width>
 SWARMSIM_AVX512_INLINE void walkAll(const LaneGrid& grid, const LaneRays& rays, int n, float range,
                                     const LaneHits& out) {
   // two flights, their steps interleaved: two independent chains of loads and tests for the
@@ -379,24 +392,40 @@ SWARMSIM_AVX512_INLINE void walkAll(const LaneGrid& grid, const LaneRays& rays, 
     if (first.stopped != 0) first.land<Clear>(stream);
     if (second.stopped != 0) second.land<Clear>(stream);
     if (!first.live() && !second.live()) break;
-    first.step<Clear, Shared>(grid);
-    second.step<Clear, Shared>(grid);
+    first.step<Clear, Shared, Width>(grid);
+    second.step<Clear, Shared, Width>(grid);
   }
   stream.flush();
+}
+
+template <int Width>
+SWARMSIM_AVX512_INLINE void walkAllOf(const LaneGrid& grid, const LaneRays& rays, int n,
+                                      float range, const LaneHits& out, bool clearOrigins) {
+  if (clearOrigins && grid.sharedRadii) {
+    walkAll<true, true, Width>(grid, rays, n, range, out);
+  } else if (clearOrigins) {
+    walkAll<true, false, Width>(grid, rays, n, range, out);
+  } else if (grid.sharedRadii) {
+    walkAll<false, true, Width>(grid, rays, n, range, out);
+  } else {
+    walkAll<false, false, Width>(grid, rays, n, range, out);
+  }
 }
 
 }  // namespace
 
 SWARMSIM_AVX512 void laneWalk(const LaneGrid& grid, const LaneRays& rays, int n, float range,
                               const LaneHits& out, bool clearOrigins) {
-  if (clearOrigins && grid.sharedRadii) {
-    walkAll<true, true>(grid, rays, n, range, out);
-  } else if (clearOrigins) {
-    walkAll<true, false>(grid, rays, n, range, out);
-  } else if (grid.sharedRadii) {
-    walkAll<false, true>(grid, rays, n, range, out);
+  if (grid.groupsPerStep == 2) {
+    // (a pair never reaches past its cell: the cells' groups come in pairs)
+    if (grid.groupsPerCell % 2 != 0) {
+      throw std::invalid_argument("laneWalk: two groups a step need an even number a cell");
+    }
+    walkAllOf<2>(grid, rays, n, range, out, clearOrigins);
+  } else if (grid.groupsPerStep == 1) {
+    walkAllOf<1>(grid, rays, n, range, out, clearOrigins);
   } else {
-    walkAll<false, false>(grid, rays, n, range, out);
+    throw std::invalid_argument("laneWalk: a step tests one group of a cell or two");
   }
 }
 

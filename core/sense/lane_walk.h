@@ -1,6 +1,6 @@
 // lane_walk.h — the grid walks of many rays at once: two flights of sixteen rays, each step of
 // a flight testing four rays' current groups of four discs per 16-lane vector (AVX-512, where
-// the processor has it).
+// the processor has it), one group of a cell a ray and step or a pair of them.
 //
 // It is RayCaster's walk (Walk in ray_caster.cpp) done for a stream of rays: the same cells in
 // the same order, the same single-precision operations on each disc, the same stop rule, so
@@ -8,6 +8,12 @@
 // one-ray walk's branches: how far a ray goes is a coin flip to the branch predictor, and a
 // miss costs more than testing a cell. Here a ray that stops hands its slot to the next ray of
 // the stream (an expansion and a blend), so the only branch left is "did any ray stop".
+//
+// A step's loads wait for the last step's walk, so where cells hold more than four discs a
+// pair of groups a step (LaneGrid::groupsPerStep) walks in fewer, fuller steps; where most
+// hold four or fewer, the pair's second group is an empty line tested for nothing. The pair
+// tests a superset of one group's discs, each with the same operations, and the cell is done
+// after the same discs: the same nearest hit either way.
 #pragma once
 
 #include <cstdint>
@@ -45,6 +51,11 @@ struct LaneGrid {
   // squares, r * r, taken by a disc's rank instead of its loaded radius (the same bits)
   bool sharedRadii = false;
   float robotR2 = 0, tokenR2 = 0;
+  // how many of a cell's groups a ray's step tests: 1, or 2 (the pair 2k, 2k + 1, then the
+  // next pair or cell; groupsPerCell must be even, as a RayGrid's is). The same hits either
+  // way; two halve the steps through cells of more than four discs and test an empty group
+  // in the others (RayCaster chooses by the grid's fill)
+  int groupsPerStep = 1;
 };
 
 // per ray: the nearest disc hit no further than the range (its distance and key; the range and
@@ -80,7 +91,9 @@ bool laneWalkSupported();
 // only where laneWalkSupported()
 void laneStarts(float cell, float inverse, int nx, int ny, const float* ox, const float* oy,
                 const float* dx, const float* dy, int n, const LaneStarts& out);
-// walks the N rays of RAYS through GRID up to RANGE into OUT; only where laneWalkSupported().
+// walks the N rays of RAYS through GRID up to RANGE into OUT, GRID.groupsPerStep groups a step
+// (std::invalid_argument unless 1, or 2 with an even groupsPerCell); only where
+// laneWalkSupported().
 // CLEARORIGINS: the caller guarantees that every ray's origin lies inside the disc of its
 // ignored key, at least 1 px from its edge, and inside no other disc of the grid (a robot's
 // rays from within its body, robots not overlapping, no token under a robot): the walk then

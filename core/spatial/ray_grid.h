@@ -6,8 +6,9 @@
 // share one grid, and each cell keeps its discs in groups of kLanes, each group one 64-byte
 // cache line holding the four discs' x, y, radius and key as arrays (so a cell of up to four
 // discs is one line, and the cells a ray walks stay in the first-level cache), tested four at
-// a time. Every cell has the same capacity, a multiple of kLanes, grown for all cells when
-// one overflows; unused lanes hold NaN centres, which every comparison of a disc test rejects.
+// a time. Every cell has the same capacity, a multiple of two groups (2 kLanes: the lane walk
+// may test a cell's groups in pairs), grown for all cells when one overflows; unused lanes
+// hold NaN centres, which every comparison of a disc test rejects.
 //
 // A key names a disc and its kind: rank << 28 | index, rank 1 for robots and 2 for tokens
 // (the ranks of NearestHit, so walls 0 < robots 1 < tokens 2 break ties).
@@ -349,7 +350,8 @@ class RayGrid {
     }
   }
 
-  static constexpr int kInitialCapacity = 8;
+  // (grown two groups at a time, so that a cell's groups come in pairs)
+  static constexpr int kInitialCapacity = 2 * kLanes;
 
   // where cell c's first group is
   size_t groupBase(int c) const {
@@ -489,7 +491,7 @@ class RayGrid {
                                 std::numeric_limits<float>::quiet_NaN(), 0.0f, kNoKey};
 
   CellLayout cells_;
-  int capacity_ = 0;        // lanes per cell, a multiple of kLanes, the same for all
+  int capacity_ = 0;        // lanes per cell, a multiple of 2 kLanes, the same for all
   std::vector<int> count_;  // discs in each cell
   // cell c: capacity_ / kLanes groups from groupBase(c)
   std::vector<Group> groups_;

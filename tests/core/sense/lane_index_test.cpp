@@ -76,6 +76,7 @@ void expectFollowedEqualsBuilt(float cellSize, int stride) {
   LaneIndex index;
   const uint64_t firstEpoch = grid.epoch();
   int stale = 0;  // follows that found the words out of date
+  int multiSeen = 0;  // the most cells of more than one group at a follow
   for (int step = 0; step < 600; ++step) {
     if (step % stride == 0) {
       stale += index.current(grid, near.data()) ? 0 : 1;
@@ -86,6 +87,12 @@ void expectFollowedEqualsBuilt(float cellSize, int stride) {
       for (size_t k = 0; k < built.size(); ++k) {
         ASSERT_EQ(index.words()[k], built[k]) << "step " << step << " word " << k;
       }
+      // and the cells of more than one group in use, kept as the words change, counted
+      int multi = 0;
+      for (int c = 0; c < grid.nx() * grid.ny(); ++c) multi += grid.counts()[c] > 4 ? 1 : 0;
+      ASSERT_EQ(index.multiGroupCells(), multi) << "step " << step;
+      ASSERT_EQ(LaneIndex::multiGroupCellsOf(grid), multi) << "step " << step;
+      multiSeen = std::max(multiSeen, multi);
     }
     // tokens come and go (up to 160), robots move a little or jump
     const int32_t key = RayGrid::tokenKey(static_cast<int32_t>(rng.uniform(0, 160)));
@@ -109,6 +116,8 @@ void expectFollowedEqualsBuilt(float cellSize, int stride) {
   // (the grid did go through new epochs, and the words were out of date at most follows)
   EXPECT_GT(grid.epoch(), firstEpoch);
   EXPECT_GT(stale, 300 / stride);
+  // (and cells of more than four discs were counted)
+  EXPECT_GT(multiSeen, 0);
 }
 
 TEST(LaneIndex, FollowedEqualsBuiltThroughGrowthRemovalsAndMoves) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -53,14 +54,15 @@ struct Fans {
 
 // every robot's fan both ways; returns how many rays hit something other than nothing. The
 // lanes twice: by a caster that builds its lane index per call, and by one that follows the
-// grid (RayCaster::follow). With each of the promises (SceneGuarantees) that hold: where the
-// layout's origins lie within the bodies, at least 1 px from the edge (RandomWorld places no
-// robot on another and no token under a robot), clearOrigins; the tokens' types type-major
-// (tokensPerType, which the readings work out instead of reading); and, where every disc has
-// its kind's radius (RADIISHARED), sharedRadii
+// grid (RayCaster::follow), each stepping one group of a cell at a time, two, and as the
+// grid's fill decides (RayCaster::LaneSteps). With each of the promises (SceneGuarantees) that
+// hold: where the layout's origins lie within the bodies, at least 1 px from the edge (RandomWorld
+// places no robot on another and no token under a robot), clearOrigins; the tokens' types
+// type-major (tokensPerType, which the readings work out instead of reading); and, where every disc
+// has its kind's radius (RADIISHARED), sharedRadii
 int expectSameFans(const Arena& arena, const RandomWorld& world, const Fans& fans, float range,
                    float casterCell, bool radiiShared = true) {
-  const RayCaster caster(arena, range, casterCell);
+  RayCaster caster(arena, range, casterCell);
   RayCaster followed(arena, range, casterCell);
   followed.follow(world.grid);
   const int robots = static_cast<int>(fans.x.size()), count = fans.count();
@@ -70,14 +72,20 @@ int expectSameFans(const Arena& arena, const RandomWorld& world, const Fans& fan
   std::vector<int32_t> typeMajor(world.tokenX.size());
   for (size_t t = 0; t < typeMajor.size(); ++t) typeMajor[t] = static_cast<int32_t>(t) / perType;
   int hits = 0;
-  for (int mode = 0; mode < 4; ++mode) {
-    if (mode == 1 && !clearLayout) continue;
-    if (mode == 3 && !radiiShared) continue;
+  for (int mode = 0; mode < 12; ++mode) {
+    const RayCaster::LaneSteps steps[3] = {RayCaster::LaneSteps::ByFill,
+                                           RayCaster::LaneSteps::OneGroup,
+                                           RayCaster::LaneSteps::TwoGroups};
+    caster.setLaneSteps(steps[mode / 4]);
+    followed.setLaneSteps(steps[mode / 4]);
+    const int promised = mode % 4;
+    if (promised == 1 && !clearLayout) continue;
+    if (promised == 3 && !radiiShared) continue;
     RayScene scene = world.scene();
     SceneGuarantees promises;
-    promises.clearOrigins = mode == 1;
-    promises.sharedRadii = mode != 0 && radiiShared;
-    if (mode == 2) {
+    promises.clearOrigins = promised == 1;
+    promises.sharedRadii = promised != 0 && radiiShared;
+    if (promised == 2) {
       scene.tokenType = typeMajor.data();
       promises.tokensPerType = perType;
       promises.tokenTypes = 3;
@@ -144,6 +152,32 @@ TEST(LaneWalk, ReportsWhetherItRunsHere) {
   // still check that)
   RecordProperty("laneWalkSupported", laneWalkSupported() ? "yes" : "no");
   if (!laneWalkSupported()) GTEST_SKIP() << "no AVX-512 here: castFans runs castFan per robot";
+}
+
+TEST(LaneWalk, StepsAPairOfGroupsWhereTwoCellsInFiveHoldMoreThanFour) {
+  // 2 of 5 cells, 103 of 256 (515 >= 512) a pair; 1 of 5, 102 of 256 (510 < 512) one group
+  EXPECT_EQ(RayCaster::groupsPerStepByFill(2, 5), 2);
+  EXPECT_EQ(RayCaster::groupsPerStepByFill(103, 256), 2);
+  EXPECT_EQ(RayCaster::groupsPerStepByFill(256, 256), 2);
+  EXPECT_EQ(RayCaster::groupsPerStepByFill(1, 5), 1);
+  EXPECT_EQ(RayCaster::groupsPerStepByFill(102, 256), 1);
+  EXPECT_EQ(RayCaster::groupsPerStepByFill(0, 256), 1);
+}
+
+TEST(LaneWalk, RejectsStepsOtherThanOneGroupOrAPairInEvenCells) {
+  if (!laneWalkSupported()) GTEST_SKIP() << "no AVX-512 here";
+  const RayGrid::Group none[4]{};
+  const int32_t words[4]{};
+  const LaneRays rays{};
+  const LaneHits hits{};
+  LaneGrid grid{none, 3, words, 1, 1};
+  grid.groupsPerStep = 2;  // a pair would reach past a cell of three groups
+  EXPECT_THROW(laneWalk(grid, rays, 0, 10, hits, false), std::invalid_argument);
+  grid.groupsPerStep = 3;
+  grid.groupsPerCell = 4;
+  EXPECT_THROW(laneWalk(grid, rays, 0, 10, hits, false), std::invalid_argument);
+  grid.groupsPerStep = 0;
+  EXPECT_THROW(laneWalk(grid, rays, 0, 10, hits, false), std::invalid_argument);
 }
 
 TEST(LaneWalk, StudySquareMatchesOneRayWalksToTheBit) {
