@@ -81,9 +81,10 @@ void RayCaster::castFansOf(const RayScene& scene, const SceneGuarantees& promise
   }
   LaneGrid lanes{grid.groups(), per, words, grid.nx(), grid.ny()};
   // a pair of groups a step where many cells hold more than one: fewer steps, each testing
-  // twice the discs (senseInRun, pairs against single groups, paired medians of 13-15 rounds:
-  // abundant 0.88-0.92 of the time, balanced 0.99, scarce 1.08-1.17, 10,000 robots 0.86-0.94;
-  // 76%, 48%, 14% and ~50% of their cells hold more than four discs)
+  // twice the discs (pairs against one group, the time's paired medians in three series of
+  // 11-15 rounds: senseInRun abundant 0.88-0.92, balanced 0.93-0.99, scarce 0.93-1.17,
+  // senseLive at 10,000 robots 0.78-0.94; 76%, 48%, 14% and ~50% of their cells hold more
+  // than four discs)
   lanes.groupsPerStep = laneSteps_ == LaneSteps::ByFill
                             ? groupsPerStepByFill(multiGroupCells, cellCount)
                             : (laneSteps_ == LaneSteps::TwoGroups ? 2 : 1);
