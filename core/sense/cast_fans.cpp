@@ -83,8 +83,8 @@ void RayCaster::castFansOf(const RayScene& scene, const SceneGuarantees& promise
   // a pair of groups a step where many cells hold more than one: fewer steps, each testing
   // twice the discs (pairs against one group, the time's paired medians in three series of
   // 11-15 rounds: senseInRun abundant 0.88-0.92, balanced 0.93-0.99, scarce 0.93-1.17,
-  // senseLive at 10,000 robots 0.78-0.94; 76%, 48%, 14% and ~50% of their cells hold more
-  // than four discs)
+  // senseLive at 10,000 robots 0.78-0.94; 76%, 48%, 14% and 39-46% of their cells hold more
+  // than four discs, the last falling as the large swarm eats its tokens: hence one in three)
   lanes.groupsPerStep = laneSteps_ == LaneSteps::ByFill
                             ? groupsPerStepByFill(multiGroupCells, cellCount)
                             : (laneSteps_ == LaneSteps::TwoGroups ? 2 : 1);

@@ -108,14 +108,14 @@ class RayCaster {
   // calls it between steps). Without it castFans builds the index each call, the same words
   void follow(const RayGrid& grid) { lanes_.follow(grid, wallCellsFor(grid)); }
   // how castFans' lane walks go through a cell's groups: by the grid's fill (a pair of groups
-  // a step where at least two cells in five hold more than four discs, else one group), or
+  // a step where at least one cell in three holds more than four discs, else one group), or
   // always one or two; the same readings every way (the choice is for the tests and the
   // benchmarks that compare them)
   enum class LaneSteps { ByFill, OneGroup, TwoGroups };
   void setLaneSteps(LaneSteps steps) { laneSteps_ = steps; }
   // the groups a step by the grid's fill: MULTIGROUPCELLS of CELLS hold more than four discs
   static int groupsPerStepByFill(int multiGroupCells, int cells) {
-    return 5 * static_cast<int64_t>(multiGroupCells) >= 2 * static_cast<int64_t>(cells) ? 2 : 1;
+    return 3 * static_cast<int64_t>(multiGroupCells) >= static_cast<int64_t>(cells) ? 2 : 1;
   }
   // the distance along the ray to the first wall pixel square within LIMIT, or a negative
   // number when there is none (exact to float rounding): from the wall boxes when the arena is

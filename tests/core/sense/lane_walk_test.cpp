@@ -154,13 +154,14 @@ TEST(LaneWalk, ReportsWhetherItRunsHere) {
   if (!laneWalkSupported()) GTEST_SKIP() << "no AVX-512 here: castFans runs castFan per robot";
 }
 
-TEST(LaneWalk, StepsAPairOfGroupsWhereTwoCellsInFiveHoldMoreThanFour) {
-  // 2 of 5 cells, 103 of 256 (515 >= 512) a pair; 1 of 5, 102 of 256 (510 < 512) one group
-  EXPECT_EQ(RayCaster::groupsPerStepByFill(2, 5), 2);
-  EXPECT_EQ(RayCaster::groupsPerStepByFill(103, 256), 2);
+TEST(LaneWalk, StepsAPairOfGroupsWhereOneCellInThreeHoldsMoreThanFour) {
+  // 1 of 3, 2 of 6, 86 of 256 (258 >= 256) a pair; 1 of 4, 85 of 256 (255 < 256) one group
+  EXPECT_EQ(RayCaster::groupsPerStepByFill(1, 3), 2);
+  EXPECT_EQ(RayCaster::groupsPerStepByFill(2, 6), 2);
+  EXPECT_EQ(RayCaster::groupsPerStepByFill(86, 256), 2);
   EXPECT_EQ(RayCaster::groupsPerStepByFill(256, 256), 2);
-  EXPECT_EQ(RayCaster::groupsPerStepByFill(1, 5), 1);
-  EXPECT_EQ(RayCaster::groupsPerStepByFill(102, 256), 1);
+  EXPECT_EQ(RayCaster::groupsPerStepByFill(1, 4), 1);
+  EXPECT_EQ(RayCaster::groupsPerStepByFill(85, 256), 1);
   EXPECT_EQ(RayCaster::groupsPerStepByFill(0, 256), 1);
 }
 
