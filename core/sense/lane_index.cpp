@@ -36,7 +36,8 @@ int LaneIndex::multiGroupCellsOf(const RayGrid& grid) {
   const int cells = grid.nx() * grid.ny();
   const int* counts = grid.counts();
   int multi = 0;
-  for (int c = 0; c < cells; ++c) multi += counts[c] > RayGrid::kLanes ? 1 : 0;
+  // (as update() counts them: group 0's word, whether a further group holds discs)
+  for (int c = 0; c < cells; ++c) multi += word(0, counts[c], false) & 1;
   return multi;
 }
 
