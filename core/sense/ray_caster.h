@@ -109,8 +109,8 @@ class RayCaster {
   void follow(const RayGrid& grid) { lanes_.follow(grid, wallCellsFor(grid)); }
   // how castFans' lane walks go through a cell's groups: by the grid's fill (a pair of groups
   // a step where at least one cell in three holds more than four discs, else one group), or
-  // always one or two; the same readings every way (the choice is for the tests and the
-  // benchmarks that compare them)
+  // always one or two; the same readings every way (the forced ways are for the tests, which
+  // hold each to the one-ray fans)
   enum class LaneSteps { ByFill, OneGroup, TwoGroups };
   void setLaneSteps(LaneSteps steps) { laneSteps_ = steps; }
   // the groups a step by the grid's fill: MULTIGROUPCELLS of CELLS hold more than four discs
