@@ -31,18 +31,57 @@ struct Offsets {
 
 }  // namespace
 
-ElmanNetwork::ElmanNetwork(NetworkShape shape)
-    : shape_(shape),
-      columns_(shape.inputs + 1 + shape.hidden) {
-  const Offsets at = offsetsOf(shape.inputs, shape.hidden, shape.outputs);
+size_t ElmanNetwork::blockFloats(NetworkShape shape) {
+  return offsetsOf(shape.inputs, shape.hidden, shape.outputs).size;
+}
+
+void ElmanNetwork::layOut() {
+  const Offsets at = offsetsOf(shape_.inputs, shape_.hidden, shape_.outputs);
   outputRow_ = at.outputRow;
   outputAt_ = at.output;
   outputBiasAt_ = at.biases;
   inputsAt_ = at.inputs;
   contextAt_ = at.context;
   sumsAt_ = at.sums;
-  floats_.assign(at.size, 0.0f);
-  resetContext();
+  blockSize_ = at.size;
+}
+
+ElmanNetwork::ElmanNetwork(NetworkShape shape)
+    : shape_(shape), columns_(shape.inputs + 1 + shape.hidden) {
+  layOut();
+  floats_.assign(blockSize_, 0.0f);
+  block_ = floats_.data();
+}
+
+ElmanNetwork::ElmanNetwork(NetworkShape shape, std::span<float> block)
+    : shape_(shape), columns_(shape.inputs + 1 + shape.hidden) {
+  layOut();
+  if (block.size() != blockSize_ || reinterpret_cast<uintptr_t>(block.data()) % kCacheLine != 0) {
+    throw std::invalid_argument(
+        "ElmanNetwork: a block of " + std::to_string(blockSize_) +
+        " floats from a cache line's start is needed, not " + std::to_string(block.size()) +
+        " floats at offset " +
+        std::to_string(reinterpret_cast<uintptr_t>(block.data()) % kCacheLine));
+  }
+  block_ = block.data();
+  std::fill(block_, block_ + blockSize_, 0.0f);
+}
+
+ElmanNetwork::ElmanNetwork(const ElmanNetwork& other)
+    : shape_(other.shape_), columns_(other.columns_) {
+  layOut();
+  floats_.assign(other.block_, other.block_ + other.blockSize_);
+  block_ = floats_.data();
+}
+
+ElmanNetwork& ElmanNetwork::operator=(const ElmanNetwork& other) {
+  if (this == &other) return *this;
+  shape_ = other.shape_;
+  columns_ = other.columns_;
+  layOut();
+  floats_.assign(other.block_, other.block_ + other.blockSize_);
+  block_ = floats_.data();
+  return *this;
 }
 
 void ElmanNetwork::load(std::span<const double> weights) {
@@ -338,7 +377,7 @@ void ElmanNetwork::step(const float* inputs, float* outputs) {
 
 void ElmanNetwork::step(float* outputs) {
   if (shape_.hidden == 16) {
-    float* blocks[1] = {floats_.data()};
+    float* blocks[1] = {block_};
     float* results[1] = {outputs};
     step16(blocks, results, shape_.inputs, shape_.outputs);
   } else {
@@ -354,7 +393,7 @@ void ElmanNetwork::stepPair(ElmanNetwork& a, float* outputsA, ElmanNetwork& b, f
     b.step(outputsB);
     return;
   }
-  float* blocks[2] = {a.floats_.data(), b.floats_.data()};
+  float* blocks[2] = {a.block_, b.block_};
   float* results[2] = {outputsA, outputsB};
   step16Pair(blocks, results, a.shape_.inputs, a.shape_.outputs);
 }
@@ -378,10 +417,10 @@ void ElmanNetwork::stepAll(ElmanNetwork* const* networks, float* const* outputs,
     float* blocks[4];
     const float* ahead[4];
     for (int n = 0; n < 4; ++n) {
-      blocks[n] = networks[k + n]->floats_.data();
+      blocks[n] = networks[k + n]->block_;
       const int next = k + 4 + n;
-      ahead[n] = next < count                   ? networks[next]->floats_.data()
-                 : next - count < upcomingCount ? upcoming[next - count]->floats_.data()
+      ahead[n] = next < count                   ? networks[next]->block_
+                 : next - count < upcomingCount ? upcoming[next - count]->block_
                                                 : blocks[n];
     }
     step16Four(blocks, outputs + k, shape.inputs, shape.outputs,

@@ -43,7 +43,19 @@ struct NetworkShape {
 
 class ElmanNetwork {
  public:
+  // a network in a block of its own
   explicit ElmanNetwork(NetworkShape shape);
+  // a network in the caller's BLOCK: blockFloats(shape) floats from a cache line's start, which
+  // outlive it (a swarm's networks one after the other in one allocation, so that a step reads
+  // them as one stream)
+  ElmanNetwork(NetworkShape shape, std::span<float> block);
+  // a copy is a network in a block of its own, whatever the block of the original
+  ElmanNetwork(const ElmanNetwork& other);
+  ElmanNetwork& operator=(const ElmanNetwork& other);
+  ElmanNetwork(ElmanNetwork&&) noexcept = default;
+  ElmanNetwork& operator=(ElmanNetwork&&) noexcept = default;
+  // the floats of a network's block (whole cache lines)
+  static size_t blockFloats(NetworkShape shape);
   const NetworkShape& shape() const { return shape_; }
   // takes the weights in genome order (above) and resets the context to 0
   void load(std::span<const double> weights);
@@ -68,13 +80,15 @@ class ElmanNetwork {
   std::span<const float> hidden() const;
 
  private:
-  float* hiddenColumns() { return floats_.data(); }
-  float* outputWeights() { return floats_.data() + outputAt_; }
-  float* outputBiases() { return floats_.data() + outputBiasAt_; }
-  float* inputs() { return floats_.data() + inputsAt_; }
-  float* context() { return floats_.data() + contextAt_; }
-  const float* context() const { return floats_.data() + contextAt_; }
-  float* sums() { return floats_.data() + sumsAt_; }
+  float* hiddenColumns() { return block_; }
+  float* outputWeights() { return block_ + outputAt_; }
+  float* outputBiases() { return block_ + outputBiasAt_; }
+  float* inputs() { return block_ + inputsAt_; }
+  float* context() { return block_ + contextAt_; }
+  const float* context() const { return block_ + contextAt_; }
+  float* sums() { return block_ + sumsAt_; }
+  // the shape's offsets, and a zeroed block
+  void layOut();
 
   NetworkShape shape_;
   int columns_;  // inputs + bias + context
@@ -84,8 +98,11 @@ class ElmanNetwork {
   //   output weights, row by row, each row from a line's start; the output biases;
   //   the inputs; the context (the previous hidden activations); the hidden units' weighted
   //   sums (the step for H != 16 only)
-  // 38 lines read a step for the study's shape
+  // 38 lines read a step for the study's shape. BLOCK_ is the start of FLOATS_ where the
+  // network owns its block, else of the caller's (FLOATS_ empty)
   std::vector<float, LineAligned<float>> floats_;
+  float* block_ = nullptr;
+  size_t blockSize_ = 0;  // floats
   size_t outputRow_;  // floats from one output row to the next
   size_t outputAt_, outputBiasAt_, inputsAt_, contextAt_, sumsAt_;  // where the parts start
 };

@@ -52,6 +52,8 @@ MedeaPlugin::MedeaPlugin(const PluginEnv& env)
       log_(logSetup(env, setup_->params)) {
   // iteration 0: every robot holds a random genome, drawn from its own stream
   const MedeaParams& p = setup_->params;
+  const size_t block = ElmanNetwork::blockFloats(setup_->shape);
+  networkBlocks_.assign(block * static_cast<size_t>(p.robots), 0.0f);
   agents_.reserve(static_cast<size_t>(p.robots));
   for (int robot = 0; robot < p.robots; ++robot) {
     Rng rng = Rng::stream(env.seed, StreamKind::PluginWorld, static_cast<uint64_t>(robot));
@@ -59,7 +61,9 @@ MedeaPlugin::MedeaPlugin(const PluginEnv& env)
     genome->id = genomeId(robot, 0);
     genome->genes =
         randomGenes(setup_->layout, p.initialLearningRate, p.randomInitialLearningRate, rng);
-    agents_.emplace_back(*setup_, std::move(genome), rng);
+    agents_.emplace_back(
+        *setup_, std::move(genome), rng,
+        std::span<float>(networkBlocks_).subspan(block * static_cast<size_t>(robot), block));
   }
   const size_t robots = static_cast<size_t>(p.robots);
   snapshot_.resize(robots);

@@ -20,9 +20,10 @@ SwarmSetup SwarmSetup::make(const MedeaParams& params) {
   return setup;
 }
 
-RobotAgent::RobotAgent(const SwarmSetup& setup, GenomePtr genome, Rng rng)
+RobotAgent::RobotAgent(const SwarmSetup& setup, GenomePtr genome, Rng rng,
+                       std::span<float> networkBlock)
     : setup_(&setup),
-      network_(setup.shape),
+      network_(setup.shape, networkBlock),
       learning_(setup.params.tokenTypes),
       rng_(rng),
       networkRays_(setup.shape.inputs / 2) {

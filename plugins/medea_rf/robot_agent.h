@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "elman_network.h"
@@ -29,8 +30,9 @@ struct SwarmSetup {
 
 class RobotAgent {
  public:
-  // an agent holding GENOME (its iteration-0 genome); its evolution draws come from RNG
-  RobotAgent(const SwarmSetup& setup, GenomePtr genome, Rng rng);
+  // an agent holding GENOME (its iteration-0 genome); its evolution draws come from RNG; its
+  // network lives in NETWORKBLOCK (ElmanNetwork's caller's block, which outlives the agent)
+  RobotAgent(const SwarmSetup& setup, GenomePtr genome, Rng rng, std::span<float> networkBlock);
 
   // the control phase: an active robot senses, runs its network, pays E_step and ages by
   // one; a stopped robot stands still and pays nothing

@@ -36,13 +36,18 @@ void BM_MedeaControl(benchmark::State& state) {
   std::vector<Rng> rngs;
   std::vector<double> energy(100, 1e9);
   std::vector<RobotStatus> status(100, RobotStatus::Active);
+  // (the networks one after the other, as the plugin lays them out)
+  const size_t block = ElmanNetwork::blockFloats(setup->shape);
+  std::vector<float, LineAligned<float>> networks(100 * block);
   agents.reserve(100);
   for (int robot = 0; robot < 100; ++robot) {
     Rng rng = Rng::stream(1, StreamKind::PluginWorld, static_cast<uint64_t>(robot));
     auto genome = std::make_shared<Genome>();
     genome->id = genomeId(robot, 0);
     genome->genes = randomGenes(setup->layout, 1.02, false, rng);
-    agents.emplace_back(*setup, std::move(genome), rng);
+    agents.emplace_back(
+        *setup, std::move(genome), rng,
+        std::span<float>(networks).subspan(static_cast<size_t>(robot) * block, block));
     rngs.push_back(Rng::stream(1, StreamKind::Robot, static_cast<uint64_t>(robot)));
   }
   const std::vector<RayHit> rays = benchRays();

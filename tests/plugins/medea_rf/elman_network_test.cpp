@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "swarmsim/rng.h"
@@ -216,6 +218,62 @@ TEST(ElmanNetwork, InputsWrittenInPlaceGiveTheSameBits) {
     ASSERT_EQ(a[0], b[0]) << "step " << step;
     ASSERT_EQ(a[1], b[1]) << "step " << step;
   }
+}
+
+TEST(ElmanNetwork, InACallersBlockStepsLikeInItsOwn) {
+  // two networks in one allocation, one after the other, give what networks in their own
+  // blocks give, to the bit; a copy of one takes a block of its own, so stepping it leaves
+  // the original (and its neighbour in the allocation) as they were
+  const NetworkShape shape;
+  const size_t block = ElmanNetwork::blockFloats(shape);
+  EXPECT_EQ(block % 16, 0u);  // whole lines
+  std::vector<float, LineAligned<float>> storage(2 * block, 1.0f);
+  std::span<float> all(storage);
+  ElmanNetwork own[2] = {ElmanNetwork(shape), ElmanNetwork(shape)};
+  ElmanNetwork inBlock[2] = {ElmanNetwork(shape, all.first(block)),
+                             ElmanNetwork(shape, all.subspan(block, block))};
+  EXPECT_TRUE(std::all_of(storage.begin(), storage.end(), [](float v) { return v == 0.0f; }));
+  Rng rng(47);
+  for (int n = 0; n < 2; ++n) {
+    std::vector<double> weights(shape.weightCount());
+    for (double& w : weights) w = rng.uniform(-1.0, 1.0);
+    own[n].load(weights);
+    inBlock[n].load(weights);
+  }
+  float a[2], b[2];
+  for (int step = 0; step < 300; ++step) {
+    for (int n = 0; n < 2; ++n) {
+      for (int i = 0; i < shape.inputs; ++i) {
+        const float value = static_cast<float>(rng.uniform());
+        own[n].inputSlots()[i] = value;
+        inBlock[n].inputSlots()[i] = value;
+      }
+      own[n].step(a);
+      inBlock[n].step(b);
+      ASSERT_EQ(a[0], b[0]) << "step " << step << " network " << n;
+      ASSERT_EQ(a[1], b[1]) << "step " << step << " network " << n;
+    }
+  }
+  const std::vector<float, LineAligned<float>> before = storage;
+  ElmanNetwork copy = inBlock[0];
+  for (int i = 0; i < shape.inputs; ++i) copy.inputSlots()[i] = 0.25f;
+  copy.step(a);
+  EXPECT_TRUE(std::equal(storage.begin(), storage.end(), before.begin()));
+  inBlock[0].step(b);  // the original's inputs are its own: the copy's step changed none of them
+  own[0].step(a);
+  EXPECT_EQ(a[0], b[0]);
+  EXPECT_EQ(a[1], b[1]);
+}
+
+TEST(ElmanNetwork, RefusesABlockOfAnotherSizeOrOffALine) {
+  const NetworkShape shape;
+  const size_t block = ElmanNetwork::blockFloats(shape);
+  std::vector<float, LineAligned<float>> storage(block + 16);
+  std::span<float> all(storage);
+  EXPECT_THROW(ElmanNetwork(shape, all.first(block - 16)), std::invalid_argument);
+  EXPECT_THROW(ElmanNetwork(shape, all.first(block + 16)), std::invalid_argument);
+  EXPECT_THROW(ElmanNetwork(shape, all.subspan(1, block)), std::invalid_argument);
+  EXPECT_NO_THROW(ElmanNetwork(shape, all.subspan(16, block)));
 }
 
 // two networks stepped side by side give each what its own step gives, to the bit: the
