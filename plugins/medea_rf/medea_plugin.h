@@ -77,7 +77,8 @@ class MedeaPlugin : public Plugin {
   std::unique_ptr<const SwarmSetup> setup_;  // agents point into it: never moves
   // every robot's network block, robot by robot in one allocation (the agents' networks live
   // in it: declared before them, so it outlives them): a control phase reads the networks as
-  // one stream, which at 10,000 robots took 10% less time than 10,000 blocks among the heap's
+  // one stream, wherever the heap would have put 10,000 separate blocks (which at 10,000 robots
+  // made the control phase up to 10% slower, by where they landed)
   std::vector<float, LineAligned<float>> networkBlocks_;
   std::vector<RobotAgent> agents_;
   SwarmLog log_;
