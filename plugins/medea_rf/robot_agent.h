@@ -106,7 +106,6 @@ class RobotAgent {
   uint64_t genomeId_ = 0;
   ElmanNetwork network_;
   LearningState learning_;
-  Inbox inbox_;
   Rng rng_;
   int64_t lifetime_ = 0;
   uint64_t lives_ = 0;
@@ -116,6 +115,7 @@ class RobotAgent {
   std::vector<int32_t> consumed_;  // gLearningValue = step: the types consumed this step
   bool diedStarving_ = false;
   int networkRays_ = 0;  // the rays the network reads (two inputs each)
+  Inbox inbox_;
 };
 
 }  // namespace swarmsim::medea
