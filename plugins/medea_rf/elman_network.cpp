@@ -56,12 +56,12 @@ ElmanNetwork::ElmanNetwork(NetworkShape shape)
 ElmanNetwork::ElmanNetwork(NetworkShape shape, std::span<float> block)
     : shape_(shape), columns_(shape.inputs + 1 + shape.hidden) {
   layOut();
-  if (block.size() != blockSize_ || reinterpret_cast<uintptr_t>(block.data()) % kCacheLine != 0) {
-    throw std::invalid_argument(
-        "ElmanNetwork: a block of " + std::to_string(blockSize_) +
-        " floats from a cache line's start is needed, not " + std::to_string(block.size()) +
-        " floats at offset " +
-        std::to_string(reinterpret_cast<uintptr_t>(block.data()) % kCacheLine));
+  const uintptr_t offset = reinterpret_cast<uintptr_t>(block.data()) % kCacheLine;
+  if (block.size() != blockSize_ || offset != 0) {
+    throw std::invalid_argument("ElmanNetwork: a block of " + std::to_string(blockSize_) +
+                                " floats from a cache line's start is needed, not " +
+                                std::to_string(block.size()) + " floats at offset " +
+                                std::to_string(offset));
   }
   block_ = block.data();
   std::fill(block_, block_ + blockSize_, 0.0f);
@@ -75,12 +75,8 @@ ElmanNetwork::ElmanNetwork(const ElmanNetwork& other)
 }
 
 ElmanNetwork& ElmanNetwork::operator=(const ElmanNetwork& other) {
-  if (this == &other) return *this;
-  shape_ = other.shape_;
-  columns_ = other.columns_;
-  layOut();
-  floats_.assign(other.block_, other.block_ + other.blockSize_);
-  block_ = floats_.data();
+  // (a copy of its own, moved in: the copy constructor's block, and safe for self-assignment)
+  if (this != &other) *this = ElmanNetwork(other);
   return *this;
 }
 

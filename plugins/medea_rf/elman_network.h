@@ -87,7 +87,7 @@ class ElmanNetwork {
   float* context() { return block_ + contextAt_; }
   const float* context() const { return block_ + contextAt_; }
   float* sums() { return block_ + sumsAt_; }
-  // the shape's offsets, and a zeroed block
+  // where the parts of the shape's block start, and its size (no block is touched)
   void layOut();
 
   NetworkShape shape_;

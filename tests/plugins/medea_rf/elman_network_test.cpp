@@ -259,6 +259,11 @@ TEST(ElmanNetwork, InACallersBlockStepsLikeInItsOwn) {
   for (int i = 0; i < shape.inputs; ++i) copy.inputSlots()[i] = 0.25f;
   copy.step(a);
   EXPECT_TRUE(std::equal(storage.begin(), storage.end(), before.begin()));
+  ElmanNetwork assigned(shape);
+  assigned = inBlock[1];  // likewise a copy assigned
+  for (int i = 0; i < shape.inputs; ++i) assigned.inputSlots()[i] = 0.5f;
+  assigned.step(a);
+  EXPECT_TRUE(std::equal(storage.begin(), storage.end(), before.begin()));
   inBlock[0].step(b);  // the original's inputs are its own: the copy's step changed none of them
   own[0].step(a);
   EXPECT_EQ(a[0], b[0]);
